@@ -1,0 +1,24 @@
+# motiondex-core: takes, readers, SVD features, the index, Psi, evaluation.
+# Plain C++20 + Eigen: no Qt, so the GUI, the CLI and the fuzzers all link it.
+
+set(MOTIONDEX_READER_SOURCES
+    readers/builtin_readers.cpp
+    readers/delimited_text_reader.cpp
+    readers/reader_registry.cpp
+)
+
+add_library(motiondex-core STATIC
+    input_error.cpp
+    take_loader.cpp
+    take_validation.cpp
+    ${MOTIONDEX_READER_SOURCES}
+)
+target_include_directories(motiondex-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/readers)
+target_link_libraries(motiondex-core PUBLIC Eigen3::Eigen)
+target_compile_features(motiondex-core PUBLIC cxx_std_20)
+set_target_properties(motiondex-core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(MOTIONDEX_FUZZ)
+    target_compile_options(motiondex-core PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+    target_link_options(motiondex-core PUBLIC -fsanitize=address,undefined)
+endif()

@@ -1,0 +1,10 @@
+#pragma once
+
+namespace motiondex {
+
+class ReaderRegistry;
+
+// Adds every reader core/ has, in lookup order.
+void registerBuiltinReaders(ReaderRegistry &registry);
+
+} // namespace motiondex

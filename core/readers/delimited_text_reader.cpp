@@ -1,0 +1,204 @@
+#include "delimited_text_reader.h"
+
+#include "input_error.h"
+#include "take_validation.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace motiondex {
+
+namespace {
+
+// Columns that label a frame rather than measure it (HuGaDB's "act").
+constexpr std::array labelColumnNames{"act", "activity", "label", "class"};
+
+bool isSeparator(char c)
+{
+    return c == ' ' || c == '\t' || c == ',' || c == ';' || c == '\r';
+}
+
+std::vector<std::string_view> splitFields(std::string_view line)
+{
+    std::vector<std::string_view> fields;
+    std::size_t i = 0;
+    const bool commaSeparated = line.find(',') != std::string_view::npos
+                                || line.find(';') != std::string_view::npos;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+            ++i;
+        if (i >= line.size())
+            break;
+        std::size_t end = i;
+        while (end < line.size() && !isSeparator(line[end]))
+            ++end;
+        fields.push_back(line.substr(i, end - i));
+        i = end;
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+            ++i;
+        if (commaSeparated && i < line.size() && (line[i] == ',' || line[i] == ';')) {
+            ++i;
+            // An empty field between two commas is a missing value, not nothing.
+            std::size_t next = i;
+            while (next < line.size() && (line[next] == ' ' || line[next] == '\t'))
+                ++next;
+            if (next >= line.size() || line[next] == ',' || line[next] == ';' || line[next] == '\r')
+                fields.push_back(std::string_view());
+        }
+    }
+    return fields;
+}
+
+bool parseNumber(std::string_view field, double &value)
+{
+    if (field.empty())
+        return false;
+    if (field.front() == '+')
+        field.remove_prefix(1);
+    const char *end = field.data() + field.size();
+    const auto result = std::from_chars(field.data(), end, value);
+    return result.ec == std::errc() && result.ptr == end;
+}
+
+bool looksNumeric(std::string_view field)
+{
+    double ignored = 0;
+    return parseNumber(field, ignored);
+}
+
+std::string lowerCase(std::string_view text)
+{
+    std::string lower(text);
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return lower;
+}
+
+} // namespace
+
+bool DelimitedTextReader::recognises(std::string_view head) const
+{
+    // Text: no NUL bytes, and some line of the head splits into two or more numbers.
+    if (head.find('\0') != std::string_view::npos)
+        return false;
+    std::size_t start = 0;
+    while (start < head.size()) {
+        std::size_t end = head.find('\n', start);
+        if (end == std::string_view::npos)
+            break; // the last line of a head may be cut
+        const auto fields = splitFields(head.substr(start, end - start));
+        if (fields.size() >= 2 && std::all_of(fields.begin(), fields.end(), looksNumeric))
+            return true;
+        start = end + 1;
+    }
+    return false;
+}
+
+Take DelimitedTextReader::read(const std::filesystem::path &file, const ReadOptions &options) const
+{
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+        throw InputError(file.string(), {}, "cannot open the file for reading");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad())
+        throw InputError(file.string(), {}, "reading the file failed");
+    return parse(buffer.str(), file.string(), options);
+}
+
+Take DelimitedTextReader::parse(std::string_view text, const std::string &fileName, const ReadOptions &options)
+{
+    std::vector<std::string> header;
+    std::vector<double> values;
+    std::size_t columnCount = 0;
+    std::size_t frameCount = 0;
+    std::size_t lineNumber = 0;
+    std::size_t firstDataLine = 0;
+
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string_view::npos)
+            end = text.size();
+        const std::string_view line = text.substr(start, end - start);
+        start = end + 1;
+        ++lineNumber;
+
+        const auto fields = splitFields(line);
+        if (fields.empty() || fields.front().starts_with('#'))
+            continue;
+
+        const bool numeric = std::all_of(fields.begin(), fields.end(), looksNumeric);
+        if (!numeric && frameCount == 0 && header.empty()) {
+            // Header row: every field must be a name, not a stray number.
+            for (auto field : fields)
+                header.emplace_back(field);
+            continue;
+        }
+        if (columnCount == 0) {
+            columnCount = fields.size();
+            firstDataLine = lineNumber;
+            if (!header.empty() && header.size() != columnCount)
+                throw InputError(fileName, "line " + std::to_string(lineNumber),
+                                 "the header names " + std::to_string(header.size()) + " columns but the first frame has "
+                                     + std::to_string(columnCount));
+        } else if (fields.size() != columnCount) {
+            throw InputError(fileName, "line " + std::to_string(lineNumber),
+                             "ragged row: " + std::to_string(fields.size()) + " values where line "
+                                 + std::to_string(firstDataLine) + " has " + std::to_string(columnCount));
+        }
+        for (std::size_t c = 0; c < fields.size(); ++c) {
+            double value = 0;
+            if (!parseNumber(fields[c], value))
+                throw InputError(fileName, "line " + std::to_string(lineNumber) + ", column " + std::to_string(c + 1),
+                                 fields[c].empty() ? std::string("missing value")
+                                                   : "not a number: '" + std::string(fields[c].substr(0, 40)) + "'");
+            if (!std::isfinite(value))
+                throw InputError(fileName, "line " + std::to_string(lineNumber) + ", column " + std::to_string(c + 1),
+                                 "value is not finite (" + std::string(fields[c].substr(0, 40)) + ")");
+            values.push_back(value);
+        }
+        ++frameCount;
+    }
+
+    if (frameCount == 0)
+        throw InputError(fileName, {}, text.find_first_not_of(" \t\r\n") == std::string_view::npos
+                                           ? "the file is empty"
+                                           : "the file holds no numeric frames");
+
+    // Which columns become channels.
+    std::vector<int> keep;
+    if (!options.columns.empty()) {
+        for (int c : options.columns) {
+            if (c < 0 || std::size_t(c) >= columnCount)
+                throw InputError(fileName, {}, "column " + std::to_string(c) + " was asked for but the file has "
+                                                   + std::to_string(columnCount) + " columns");
+            keep.push_back(c);
+        }
+    } else {
+        for (std::size_t c = 0; c < columnCount; ++c) {
+            const bool isLabel = !header.empty()
+                                 && std::find(labelColumnNames.begin(), labelColumnNames.end(), lowerCase(header[c]))
+                                        != labelColumnNames.end();
+            if (!isLabel)
+                keep.push_back(int(c));
+        }
+    }
+
+    Take take;
+    take.source = fileName;
+    take.frameRate = options.defaultFrameRate;
+    take.frames.resize(Eigen::Index(frameCount), Eigen::Index(keep.size()));
+    for (std::size_t r = 0; r < frameCount; ++r)
+        for (std::size_t k = 0; k < keep.size(); ++k)
+            take.frames(Eigen::Index(r), Eigen::Index(k)) = values[r * columnCount + std::size_t(keep[k])];
+    for (int c : keep)
+        take.channelNames.push_back(header.empty() ? "channel " + std::to_string(c + 1) : header[std::size_t(c)]);
+    validateTake(take);
+    return take;
+}
+
+} // namespace motiondex

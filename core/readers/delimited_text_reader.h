@@ -1,0 +1,23 @@
+#pragma once
+
+#include "take_reader.h"
+
+namespace motiondex {
+
+// Whitespace-, TAB-, comma- or semicolon-separated numbers, one frame a line:
+// Auslan .tsd, CSV/TSV with or without a header row, HuGaDB .txt (leading '#'
+// lines, a header row, and an activity column that is a label, not a channel).
+class DelimitedTextReader final : public TakeReader
+{
+public:
+    std::string formatName() const override { return "Delimited text"; }
+    std::vector<std::string> extensions() const override { return {".tsd", ".csv", ".tsv", ".txt"}; }
+    bool recognises(std::string_view head) const override;
+    Take read(const std::filesystem::path &file, const ReadOptions &options) const override;
+
+    // The parser itself, for in-memory input (tests, fuzzing). `fileName` names
+    // the input in errors.
+    static Take parse(std::string_view text, const std::string &fileName, const ReadOptions &options);
+};
+
+} // namespace motiondex

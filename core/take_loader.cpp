@@ -1,0 +1,68 @@
+#include "take_loader.h"
+
+#include "input_error.h"
+#include "readers/reader_registry.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace motiondex {
+
+std::string labelFromFileName(const std::filesystem::path &file)
+{
+    std::string stem = file.stem().string();
+    std::size_t end = stem.size();
+    while (end > 0 && std::isdigit(static_cast<unsigned char>(stem[end - 1])))
+        --end;
+    if (end < stem.size() && end > 1 && (stem[end - 1] == '-' || stem[end - 1] == '_'))
+        return stem.substr(0, end - 1);
+    return stem;
+}
+
+std::string labelFor(const std::filesystem::path &file, LabelSource source)
+{
+    if (source == LabelSource::Folder) {
+        const auto parent = file.parent_path().filename().string();
+        return parent.empty() ? labelFromFileName(file) : parent;
+    }
+    return labelFromFileName(file);
+}
+
+Take loadTake(const std::filesystem::path &file, const LoadOptions &options)
+{
+    Take take = ReaderRegistry::instance().read(file, options.read);
+    take.label = labelFor(file, options.labelSource);
+    if (auto alias = options.labelAliases.find(take.label); alias != options.labelAliases.end())
+        take.label = alias->second;
+    if (take.performer.empty())
+        take.performer = file.parent_path().filename().string();
+    return take;
+}
+
+LoadedLibrary loadTakes(const std::filesystem::path &root, const LoadOptions &options)
+{
+    LoadedLibrary library;
+    std::error_code ec;
+    if (!std::filesystem::is_directory(root, ec)) {
+        library.failures.push_back({root.string(), root.string() + ": not a folder"});
+        return library;
+    }
+    std::vector<std::filesystem::path> files;
+    const auto &registry = ReaderRegistry::instance();
+    for (auto it = std::filesystem::recursive_directory_iterator(root, std::filesystem::directory_options::skip_permission_denied, ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+        if (it->is_regular_file(ec) && registry.hasReaderForExtension(it->path()))
+            files.push_back(it->path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto &file : files) {
+        try {
+            library.takes.push_back(loadTake(file, options));
+        } catch (const InputError &error) {
+            library.failures.push_back({file.string(), error.what()});
+        }
+    }
+    return library;
+}
+
+} // namespace motiondex

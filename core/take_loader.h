@@ -1,0 +1,47 @@
+#pragma once
+
+#include "readers/take_reader.h"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace motiondex {
+
+enum class LabelSource {
+    FileName, // file name without extension and trailing take number ("hello-2.tsd" -> "hello")
+    Folder    // the parent folder's name (HDM05 classes)
+};
+
+// "hello-2" -> "hello", "walk_012" -> "walk", "jump" -> "jump".
+std::string labelFromFileName(const std::filesystem::path &file);
+std::string labelFor(const std::filesystem::path &file, LabelSource source);
+
+struct LoadFailure
+{
+    std::string file;
+    std::string reason; // the InputError message: file, place and reason
+};
+
+struct LoadedLibrary
+{
+    std::vector<Take> takes;
+    std::vector<LoadFailure> failures;
+};
+
+struct LoadOptions
+{
+    ReadOptions read;
+    LabelSource labelSource = LabelSource::FileName;
+    std::map<std::string, std::string> labelAliases; // e.g. Auslan tctodd1 "her" -> "his_hers"
+};
+
+// Every file under `root` (recursively, in path order) that a reader claims by
+// extension. A file that fails does not stop the rest: it is listed in failures.
+LoadedLibrary loadTakes(const std::filesystem::path &root, const LoadOptions &options = {});
+
+// One file, labelled as loadTakes would; throws InputError.
+Take loadTake(const std::filesystem::path &file, const LoadOptions &options = {});
+
+} // namespace motiondex

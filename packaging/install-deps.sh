@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages MotionDex builds, runs and tests with.
+# Idempotent: installs only what is missing. Needs root (or sudo).
+set -euo pipefail
+
+packages=(
+    build-essential cmake ninja-build pkg-config   # toolchain
+    qt6-base-dev qt6-base-dev-tools                # Qt Core/Gui/Widgets/Sql/Concurrent/Test
+    libqt6opengl6-dev libgl-dev libglx-dev         # Qt Charts' OpenGL dependency
+    qt6-charts-dev                                 # live plots and evaluation charts
+    libqt6sql6-sqlite                              # the SQLite driver behind the take library
+    libeigen3-dev                                  # the SVDs and linear algebra in core/
+    libhidapi-dev                                  # HID data gloves (hidraw backend)
+    xvfb xauth fonts-dejavu-core                   # GUI tests and screenshots without a display
+    clang libclang-rt-14-dev                       # libFuzzer harnesses of the readers
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    echo "Installing: ${missing[*]}"
+    $SUDO apt-get update -q
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,16 @@
+# libFuzzer harnesses, one per reader (configure with the "fuzz" preset: clang,
+# ASan, UBSan). tests/fuzz/run-fuzzers.sh builds seed corpora from ../shared/data
+# and runs each harness for a bounded time; crashes found are kept in
+# tests/fuzz/regressions/<harness>/ and replayed by the same script.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MOTIONDEX_FUZZ needs clang (use the 'fuzz' preset)")
+endif()
+
+function(motiondex_add_fuzzer name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE motiondex-core)
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endfunction()
+
+motiondex_add_fuzzer(fuzz_delimited_text fuzz_delimited_text.cpp)
