@@ -3,12 +3,21 @@
 
 set(MOTIONDEX_READER_SOURCES
     readers/builtin_readers.cpp
+    readers/c3d_reader.cpp
     readers/delimited_text_reader.cpp
     readers/reader_registry.cpp
 )
 
 add_library(motiondex-core STATIC
+    candidate_filter.cpp
+    delta_estimation.cpp
+    feature_space.cpp
     input_error.cpp
+    interval_tree.cpp
+    motion_index.cpp
+    motion_signature.cpp
+    psi_similarity.cpp
+    synthetic_motion.cpp
     take_loader.cpp
     take_validation.cpp
     ${MOTIONDEX_READER_SOURCES}

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace motiondex {
+
+// Section 4 of the paper. A holds the library's first right singular vectors
+// as rows; A = WΣZᵀ. A take's feature vector is u₁Z truncated to r components,
+// negated when its first component is negative (u₁'s sign is arbitrary).
+//
+// Z belongs to the library it was built from. Takes enrolled later are
+// projected with that same Z (and land in the existing tree); Z, the value
+// ranges and δ are recomputed only by a rebuild. Recomputing Z on every insert
+// would move every stored feature vector and so every tree entry, turning a
+// sub-millisecond insert into a full rebuild, and Z of a large library barely
+// moves when one take is added.
+class FeatureSpace
+{
+public:
+    FeatureSpace() = default;
+
+    // rows = first right singular vectors (each of length n). Throws
+    // std::invalid_argument when there are none or their lengths differ.
+    static FeatureSpace fromFirstVectors(const std::vector<Eigen::VectorXd> &firstVectors, int components);
+
+    Eigen::VectorXd project(const Eigen::VectorXd &firstVector) const;
+
+    int components() const { return m_components; }
+    Eigen::Index attributes() const { return m_basis.rows(); }
+    bool isEmpty() const { return m_components == 0; }
+    const Eigen::MatrixXd &basis() const { return m_basis; }                 // Z, n×n
+    const Eigen::VectorXd &singularValues() const { return m_singularValues; } // Σ of A
+
+private:
+    Eigen::MatrixXd m_basis;
+    Eigen::VectorXd m_singularValues;
+    int m_components = 0;
+};
+
+} // namespace motiondex

@@ -1,0 +1,722 @@
+#include "c3d_reader.h"
+
+#include "input_error.h"
+#include "take_validation.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+
+namespace motiondex {
+
+namespace {
+
+constexpr std::size_t blockSize = 512;
+constexpr unsigned char pointDataKey = 0x50;
+// Resampling a file that claims a tiny rate could otherwise ask for billions of frames.
+constexpr double maxResampledValues = 2.0e8;
+
+enum class Processor { Intel, Dec, Mips };
+
+std::string byteAt(std::size_t offset)
+{
+    return "byte " + std::to_string(offset);
+}
+
+std::string parameterAt(const std::string &key)
+{
+    return "parameter " + key;
+}
+
+// VAX F-floating: sign, 8-bit exponent with bias 128 and a 0.1fff mantissa, so
+// the same bits read as IEEE are 4 times too large; working in double keeps
+// the exponents IEEE single reserves for Inf/NaN (255) finite, as they are on a VAX.
+double vaxToDouble(std::uint32_t bits)
+{
+    const unsigned exponent = (bits >> 23) & 0xffu;
+    const bool negative = (bits >> 31) != 0;
+    if (exponent == 0)
+        return negative ? std::numeric_limits<double>::quiet_NaN() : 0.0; // sign + zero exponent: "reserved operand"
+    const double mantissa = double((bits & 0x7fffffu) | 0x800000u);
+    const double value = std::ldexp(mantissa, int(exponent) - 128 - 24);
+    return negative ? -value : value;
+}
+
+// Numbers as the file's processor wrote them. Callers check bounds first.
+class Decoder
+{
+public:
+    Decoder(std::string_view bytes, Processor processor)
+        : m_bytes(bytes)
+        , m_processor(processor)
+    {}
+
+    Processor processor() const { return m_processor; }
+    std::uint8_t u8(std::size_t at) const { return std::uint8_t(m_bytes[at]); }
+    std::int8_t i8(std::size_t at) const { return std::int8_t(u8(at)); }
+
+    std::uint16_t u16(std::size_t at) const
+    {
+        const unsigned first = u8(at);
+        const unsigned second = u8(at + 1);
+        return std::uint16_t(m_processor == Processor::Mips ? (first << 8) | second : (second << 8) | first);
+    }
+
+    std::int16_t i16(std::size_t at) const { return std::int16_t(u16(at)); }
+
+    double f32(std::size_t at) const
+    {
+        if (m_processor == Processor::Dec) {
+            // Little-endian 16-bit words, most significant word first.
+            const std::uint32_t bits = (std::uint32_t(u16(at)) << 16) | u16(at + 2);
+            return vaxToDouble(bits);
+        }
+        const std::uint32_t high = u16(m_processor == Processor::Mips ? at : at + 2);
+        const std::uint32_t low = u16(m_processor == Processor::Mips ? at + 2 : at);
+        return double(std::bit_cast<float>((high << 16) | low));
+    }
+
+private:
+    std::string_view m_bytes;
+    Processor m_processor;
+};
+
+struct Header
+{
+    std::size_t parameterBlock = 0; // 1-based, as in the file
+    std::size_t parameterStart = 0;
+    Processor processor = Processor::Intel;
+    unsigned pointCount = 0;
+    unsigned analogPerFrame = 0; // analog channels × samples per 3D frame
+    unsigned firstFrame = 0;
+    unsigned lastFrame = 0;
+    double scale = 0.0;
+    unsigned dataStartBlock = 0;
+    double frameRate = 0.0;
+};
+
+// The parameter header's 4th byte is 83 + processor type.
+Processor processorFromByte(unsigned value, std::size_t at, const std::string &fileName)
+{
+    switch (value) {
+    case 84: return Processor::Intel;
+    case 85: return Processor::Dec;
+    case 86: return Processor::Mips;
+    default:
+        throw InputError(fileName, byteAt(at), "unknown processor type " + std::to_string(value)
+                                                   + " (expected 84 Intel, 85 DEC or 86 MIPS)");
+    }
+}
+
+Header readHeader(std::string_view bytes, const std::string &fileName)
+{
+    if (bytes.empty())
+        throw InputError(fileName, {}, "the file is empty");
+    if (bytes.size() < blockSize)
+        throw InputError(fileName, byteAt(0), "the file has only " + std::to_string(bytes.size())
+                                                  + " bytes, less than the 512-byte C3D header");
+    if (std::uint8_t(bytes[1]) != pointDataKey)
+        throw InputError(fileName, byteAt(1), "not a C3D file: the second byte is "
+                                                  + std::to_string(std::uint8_t(bytes[1])) + ", not 80 (0x50)");
+    Header header;
+    header.parameterBlock = std::uint8_t(bytes[0]);
+    if (header.parameterBlock < 2)
+        throw InputError(fileName, byteAt(0), "the parameter section pointer is block "
+                                                  + std::to_string(header.parameterBlock) + "; it must follow the header");
+    header.parameterStart = (header.parameterBlock - 1) * blockSize;
+    if (header.parameterStart + 4 > bytes.size())
+        throw InputError(fileName, byteAt(0), "the parameter section starts at byte " + std::to_string(header.parameterStart)
+                                                  + " but the file has only " + std::to_string(bytes.size()) + " bytes");
+    header.processor = processorFromByte(std::uint8_t(bytes[header.parameterStart + 3]), header.parameterStart + 3, fileName);
+
+    // Header numbers use the processor's encoding too.
+    const Decoder decoder(bytes, header.processor);
+    header.pointCount = decoder.u16(2);
+    header.analogPerFrame = decoder.u16(4);
+    header.firstFrame = decoder.u16(6);
+    header.lastFrame = decoder.u16(8);
+    header.scale = decoder.f32(12);
+    header.dataStartBlock = decoder.u16(16);
+    header.frameRate = decoder.f32(20);
+    return header;
+}
+
+struct Parameter
+{
+    int type = 0; // -1 char, 1 byte, 2 int16, 4 float
+    std::vector<std::size_t> dimensions;
+    std::size_t dataOffset = 0;
+    std::size_t elementCount = 0;
+};
+
+using ParameterMap = std::map<std::string, Parameter, std::less<>>;
+
+std::string upperCase(std::string_view text)
+{
+    std::string upper(text);
+    std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return char(std::toupper(c)); });
+    return upper;
+}
+
+// Legal names are letters, digits and underscores; anything unprintable means
+// the chain has wandered into bytes that are not an entry (sample18).
+bool isPrintableName(std::string_view name)
+{
+    return std::all_of(name.begin(), name.end(), [](unsigned char c) { return c > 0x20 && c < 0x7f; });
+}
+
+class ParameterSectionReader
+{
+public:
+    ParameterSectionReader(std::string_view bytes, const Decoder &decoder, const std::string &fileName)
+        : m_bytes(bytes)
+        , m_decoder(decoder)
+        , m_fileName(fileName)
+    {}
+
+    ParameterMap read(const Header &header)
+    {
+        const std::size_t declaredBlocks = m_decoder.u8(header.parameterStart + 2);
+        // A zero block count is wrong but harmless: the file end still bounds the walk.
+        m_end = declaredBlocks == 0 ? m_bytes.size()
+                                    : std::min(m_bytes.size(), header.parameterStart + declaredBlocks * blockSize);
+        std::size_t at = header.parameterStart + 4;
+        while (at + 2 <= m_end) {
+            const std::optional<std::size_t> next = readEntry(at);
+            if (!next)
+                break;
+            at = *next;
+        }
+        return resolveGroups();
+    }
+
+private:
+    struct PendingParameter
+    {
+        int groupId;
+        std::string name;
+        Parameter parameter;
+    };
+
+    void need(std::size_t at, std::uint64_t size, std::size_t entry, const char *what) const
+    {
+        if (at > m_end || size > m_end - at)
+            throw InputError(m_fileName, byteAt(entry),
+                             std::string("the parameter entry's ") + what + " runs past the end of the parameter section (byte "
+                                 + std::to_string(m_end) + ")");
+    }
+
+    // Returns where the next entry starts, or nothing at the end of the chain.
+    std::optional<std::size_t> readEntry(std::size_t at)
+    {
+        const std::size_t nameLength = std::size_t(std::abs(int(m_decoder.i8(at)))); // negative = locked
+        if (nameLength == 0)
+            return std::nullopt;
+        const int id = m_decoder.i8(at + 1);
+        if (id == 0)
+            throw InputError(m_fileName, byteAt(at), "parameter entry with group id 0");
+        need(at + 2, nameLength + 2, at, "name");
+        const std::string_view name = m_bytes.substr(at + 2, nameLength);
+        if (!isPrintableName(name))
+            throw InputError(m_fileName, byteAt(at), std::string(id < 0 ? "group" : "parameter")
+                                                         + " name holds unprintable bytes: the parameter section is damaged");
+        const std::size_t offsetField = at + 2 + nameLength;
+        const int offset = m_decoder.i16(offsetField);
+
+        std::size_t entryEnd = offsetField + 2;
+        if (id < 0)
+            m_groups.emplace(-id, upperCase(name));
+        else
+            entryEnd = readParameterBody(at, entryEnd, id, name);
+
+        if (offset == 0)
+            return std::nullopt; // the last entry, by the standard
+        const std::ptrdiff_t next = std::ptrdiff_t(offsetField) + offset;
+        // Entries only move forward, which also rules out loops; a description may be
+        // missing (mocap36), so the next entry may start right after the data.
+        if (next < std::ptrdiff_t(entryEnd))
+            throw InputError(m_fileName, byteAt(offsetField),
+                             "the offset to the next parameter entry (" + std::to_string(offset)
+                                 + ") points back into the entry at byte " + std::to_string(at)
+                                 + ": the parameter section is damaged");
+        // Some writers leave a stray offset on the last entry (sample02's SGI files):
+        // past the declared section there is nothing more to read.
+        if (std::size_t(next) >= m_end)
+            return std::nullopt;
+        return std::size_t(next);
+    }
+
+    std::size_t readParameterBody(std::size_t entry, std::size_t at, int groupId, std::string_view name)
+    {
+        need(at, 2, entry, "type");
+        Parameter parameter;
+        parameter.type = m_decoder.i8(at);
+        if (parameter.type != -1 && parameter.type != 1 && parameter.type != 2 && parameter.type != 4)
+            throw InputError(m_fileName, byteAt(at), "parameter " + std::string(name) + " has type "
+                                                         + std::to_string(parameter.type) + " (expected -1, 1, 2 or 4)");
+        const std::size_t dimensionCount = m_decoder.u8(at + 1);
+        need(at + 2, dimensionCount, entry, "dimensions");
+        // At most 7 dimensions of at most 255: the product fits easily in 64 bits.
+        std::uint64_t elements = 1;
+        for (std::size_t d = 0; d < dimensionCount; ++d) {
+            const std::size_t size = m_decoder.u8(at + 2 + d);
+            parameter.dimensions.push_back(size);
+            elements *= size;
+            if (elements > m_end)
+                break; // already far past the section; need() reports it below
+        }
+        parameter.dataOffset = at + 2 + dimensionCount;
+        const std::uint64_t dataBytes = elements * std::uint64_t(std::abs(parameter.type));
+        need(parameter.dataOffset, dataBytes, entry, "data");
+        parameter.elementCount = std::size_t(elements);
+        m_pending.push_back({groupId, upperCase(name), std::move(parameter)});
+        return m_pending.back().parameter.dataOffset + std::size_t(dataBytes);
+    }
+
+    // Groups may come after their parameters, so names are joined at the end.
+    ParameterMap resolveGroups()
+    {
+        ParameterMap parameters;
+        for (auto &pending : m_pending) {
+            const auto group = m_groups.find(pending.groupId);
+            if (group == m_groups.end())
+                continue; // an orphan parameter is nothing the reader needs
+            parameters.emplace(group->second + ":" + pending.name, std::move(pending.parameter));
+        }
+        return parameters;
+    }
+
+    std::string_view m_bytes;
+    const Decoder &m_decoder;
+    const std::string &m_fileName;
+    std::size_t m_end = 0;
+    std::map<int, std::string> m_groups;
+    std::vector<PendingParameter> m_pending;
+};
+
+class Parameters
+{
+public:
+    Parameters(ParameterMap map, std::string_view bytes, const Decoder &decoder)
+        : m_map(std::move(map))
+        , m_bytes(bytes)
+        , m_decoder(decoder)
+    {}
+
+    bool has(std::string_view key) const { return m_map.find(key) != m_map.end(); }
+
+    // The first element as a number; nothing for strings, empty arrays and absent keys.
+    std::optional<double> number(std::string_view key) const
+    {
+        const Parameter *parameter = find(key);
+        if (!parameter || parameter->elementCount == 0)
+            return std::nullopt;
+        switch (parameter->type) {
+        case 1: return double(m_decoder.u8(parameter->dataOffset));
+        case 2: return double(m_decoder.i16(parameter->dataOffset));
+        case 4: return m_decoder.f32(parameter->dataOffset);
+        default: return std::nullopt;
+        }
+    }
+
+    // Counts and block numbers: C3D stores them as int16 but means them unsigned
+    // (POINT:FRAMES past 32767 is common).
+    std::optional<std::size_t> count(std::string_view key) const
+    {
+        const Parameter *parameter = find(key);
+        if (!parameter || parameter->elementCount == 0)
+            return std::nullopt;
+        if (parameter->type == 2)
+            return m_decoder.u16(parameter->dataOffset);
+        const std::optional<double> value = number(key);
+        if (!value || !std::isfinite(*value) || *value < 0 || *value > 65535)
+            return std::nullopt;
+        return std::size_t(std::lround(*value));
+    }
+
+    // A char array [length, count...] as trimmed strings.
+    std::vector<std::string> strings(std::string_view key) const
+    {
+        std::vector<std::string> result;
+        const Parameter *parameter = find(key);
+        if (!parameter || parameter->type != -1 || parameter->elementCount == 0)
+            return result;
+        const std::size_t length = parameter->dimensions.empty() ? 1 : parameter->dimensions.front();
+        const std::size_t count = parameter->elementCount / length;
+        for (std::size_t i = 0; i < count; ++i)
+            result.push_back(trimmed(m_bytes.substr(parameter->dataOffset + i * length, length)));
+        return result;
+    }
+
+private:
+    const Parameter *find(std::string_view key) const
+    {
+        const auto found = m_map.find(key);
+        return found == m_map.end() ? nullptr : &found->second;
+    }
+
+    static std::string trimmed(std::string_view text)
+    {
+        const auto isPadding = [](char c) { return c == ' ' || c == '\0' || c == '\t' || c == '\r' || c == '\n'; };
+        while (!text.empty() && isPadding(text.front()))
+            text.remove_prefix(1);
+        while (!text.empty() && isPadding(text.back()))
+            text.remove_suffix(1);
+        return std::string(text);
+    }
+
+    ParameterMap m_map;
+    std::string_view m_bytes;
+    const Decoder &m_decoder;
+};
+
+struct Layout
+{
+    std::size_t pointCount = 0;
+    std::size_t frameCount = 0;
+    std::size_t analogPerFrame = 0;
+    std::size_t dataOffset = 0;
+    std::size_t wordSize = 2;
+    bool floatForm = false;
+    double scale = 1.0;
+    double frameRate = 0.0;
+
+    std::size_t frameBytes() const { return (pointCount * 4 + analogPerFrame) * wordSize; }
+};
+
+struct Candidate
+{
+    std::size_t value;
+    std::string where;
+};
+
+// The parameter section is the master copy, but real files get either copy
+// wrong (PhoeniX's POINT:FRAMES is one too many), so frame and analog counts
+// try the parameter first and fall back to the header when the file cannot
+// hold what the parameter says.
+std::vector<Candidate> frameCandidates(const Header &header, const Parameters &parameters)
+{
+    std::vector<Candidate> candidates;
+    if (const auto frames = parameters.count("POINT:FRAMES"); frames && *frames > 0)
+        candidates.push_back({*frames, parameterAt("POINT:FRAMES")});
+    if (header.lastFrame >= header.firstFrame)
+        candidates.push_back({std::size_t(header.lastFrame - header.firstFrame + 1), byteAt(6)});
+    return candidates;
+}
+
+std::vector<Candidate> analogCandidates(const Header &header, const Parameters &parameters, double pointRate)
+{
+    std::vector<Candidate> candidates;
+    const auto used = parameters.count("ANALOG:USED");
+    const auto analogRate = parameters.number("ANALOG:RATE");
+    if (used && *used == 0) {
+        candidates.push_back({0, parameterAt("ANALOG:USED")});
+    } else if (used && analogRate && pointRate > 0 && std::isfinite(*analogRate) && *analogRate > 0) {
+        const double ratio = *analogRate / pointRate;
+        const double rounded = std::round(ratio);
+        if (rounded >= 1 && rounded <= 65535 && std::abs(ratio - rounded) < 1e-3 * rounded)
+            candidates.push_back({*used * std::size_t(rounded), parameterAt("ANALOG:USED")});
+    }
+    candidates.push_back({header.analogPerFrame, byteAt(4)});
+    return candidates;
+}
+
+double resolveScale(const Header &header, const Parameters &parameters, std::string &where)
+{
+    where = byteAt(12);
+    double scale = header.scale;
+    if (const auto value = parameters.number("POINT:SCALE"); value && std::isfinite(*value) && *value != 0) {
+        scale = *value;
+        where = parameterAt("POINT:SCALE");
+    }
+    return scale;
+}
+
+std::size_t resolveDataOffset(const Header &header, const Parameters &parameters, std::size_t fileSize,
+                              const std::string &fileName)
+{
+    // The data must start after the parameter block (sample13 has POINT:DATA_START = 0).
+    const auto usable = [&](std::size_t block) {
+        return block > header.parameterBlock && (block - 1) * blockSize < fileSize;
+    };
+    if (const auto block = parameters.count("POINT:DATA_START"); block && usable(*block))
+        return (*block - 1) * blockSize;
+    if (usable(header.dataStartBlock))
+        return (header.dataStartBlock - 1) * blockSize;
+    throw InputError(fileName, byteAt(16), "the 3D data section pointer (block " + std::to_string(header.dataStartBlock)
+                                               + ") does not point past the parameter section into the file");
+}
+
+Layout resolveLayout(const Header &header, const Parameters &parameters, std::size_t fileSize, const std::string &fileName)
+{
+    Layout layout;
+    const auto used = parameters.count("POINT:USED");
+    layout.pointCount = used ? *used : header.pointCount;
+    if (layout.pointCount == 0)
+        throw InputError(fileName, used ? parameterAt("POINT:USED") : byteAt(2), "the file declares no 3D points");
+
+    std::string scaleWhere;
+    layout.scale = resolveScale(header, parameters, scaleWhere);
+    if (!std::isfinite(layout.scale) || layout.scale == 0)
+        throw InputError(fileName, scaleWhere, "the point scale factor is zero or not finite, so the data form is unknown");
+    layout.floatForm = layout.scale < 0;
+    layout.wordSize = layout.floatForm ? 4 : 2;
+
+    const auto rate = parameters.number("POINT:RATE");
+    layout.frameRate = rate ? *rate : header.frameRate;
+    if (!std::isfinite(layout.frameRate) || layout.frameRate < 0)
+        throw InputError(fileName, rate ? parameterAt("POINT:RATE") : byteAt(20), "the frame rate is negative or not finite");
+
+    layout.dataOffset = resolveDataOffset(header, parameters, fileSize, fileName);
+
+    const std::vector<Candidate> frames = frameCandidates(header, parameters);
+    if (frames.empty())
+        throw InputError(fileName, byteAt(6), "the header's frame range " + std::to_string(header.firstFrame) + "–"
+                                                  + std::to_string(header.lastFrame) + " is empty");
+    const std::vector<Candidate> analog = analogCandidates(header, parameters, layout.frameRate);
+    const std::size_t available = fileSize - layout.dataOffset;
+    for (const Candidate &frameCount : frames) {
+        for (const Candidate &analogCount : analog) {
+            layout.frameCount = frameCount.value;
+            layout.analogPerFrame = analogCount.value;
+            // At most 65535 frames of (65535 × 4 + 65535 × 65535) × 4 bytes: no overflow.
+            if (std::uint64_t(layout.frameCount) * layout.frameBytes() <= available)
+                return layout;
+        }
+    }
+    layout.frameCount = frames.front().value;
+    layout.analogPerFrame = analog.front().value;
+    throw InputError(fileName, frames.front().where,
+                     "declares " + std::to_string(layout.frameCount) + " frames × " + std::to_string(layout.pointCount)
+                         + " points (+ " + std::to_string(layout.analogPerFrame) + " analog samples a frame) of "
+                         + std::to_string(layout.wordSize) + "-byte words from byte " + std::to_string(layout.dataOffset)
+                         + ", " + std::to_string(std::uint64_t(layout.frameCount) * layout.frameBytes())
+                         + " bytes, but the file has only " + std::to_string(fileSize) + " bytes");
+}
+
+// Point samples, frame-major; invalid samples are NaN until gaps are handled.
+struct MarkerData
+{
+    std::size_t frameCount = 0;
+    std::size_t pointCount = 0;
+    std::vector<double> xyz;          // ((frame * pointCount) + point) * 3 + axis
+    std::vector<std::uint8_t> valid;  // frame * pointCount + point
+
+    double &at(std::size_t frame, std::size_t point, std::size_t axis) { return xyz[(frame * pointCount + point) * 3 + axis]; }
+    bool isValid(std::size_t frame, std::size_t point) const { return valid[frame * pointCount + point] != 0; }
+};
+
+MarkerData readPoints(const Decoder &decoder, const Layout &layout)
+{
+    MarkerData data;
+    data.frameCount = layout.frameCount;
+    data.pointCount = layout.pointCount;
+    data.xyz.assign(layout.frameCount * layout.pointCount * 3, std::numeric_limits<double>::quiet_NaN());
+    data.valid.assign(layout.frameCount * layout.pointCount, 0);
+    const std::size_t word = layout.wordSize;
+    for (std::size_t frame = 0; frame < layout.frameCount; ++frame) {
+        // Analog samples fill the rest of each frame; the stride steps over them.
+        const std::size_t frameStart = layout.dataOffset + frame * layout.frameBytes();
+        for (std::size_t point = 0; point < layout.pointCount; ++point) {
+            const std::size_t at = frameStart + point * 4 * word;
+            double xyz[3];
+            bool valid = false;
+            if (layout.floatForm) {
+                for (std::size_t axis = 0; axis < 3; ++axis)
+                    xyz[axis] = decoder.f32(at + axis * word);
+                const double residual = decoder.f32(at + 3 * word);
+                valid = residual >= 0 && std::isfinite(xyz[0]) && std::isfinite(xyz[1]) && std::isfinite(xyz[2]);
+            } else {
+                for (std::size_t axis = 0; axis < 3; ++axis)
+                    xyz[axis] = decoder.i16(at + axis * word) * layout.scale;
+                valid = decoder.i16(at + 3 * word) >= 0; // a set sign bit (high byte) marks an invalid point
+            }
+            if (!valid)
+                continue;
+            data.valid[frame * layout.pointCount + point] = 1;
+            for (std::size_t axis = 0; axis < 3; ++axis)
+                data.at(frame, point, axis) = xyz[axis];
+        }
+    }
+    return data;
+}
+
+// Linear interpolation inside the gaps, the nearest valid sample before the
+// first and after the last. Returns false when the point is never valid.
+bool fillPointGaps(MarkerData &data, std::size_t point)
+{
+    std::optional<std::size_t> previous;
+    for (std::size_t frame = 0; frame < data.frameCount; ++frame) {
+        if (!data.isValid(frame, point))
+            continue;
+        const std::size_t gapStart = previous ? *previous + 1 : 0;
+        for (std::size_t missing = gapStart; missing < frame; ++missing) {
+            for (std::size_t axis = 0; axis < 3; ++axis) {
+                if (!previous) {
+                    data.at(missing, point, axis) = data.at(frame, point, axis);
+                } else {
+                    const double t = double(missing - *previous) / double(frame - *previous);
+                    const double from = data.at(*previous, point, axis);
+                    data.at(missing, point, axis) = from + t * (data.at(frame, point, axis) - from);
+                }
+            }
+        }
+        previous = frame;
+    }
+    if (!previous)
+        return false;
+    for (std::size_t missing = *previous + 1; missing < data.frameCount; ++missing)
+        for (std::size_t axis = 0; axis < 3; ++axis)
+            data.at(missing, point, axis) = data.at(*previous, point, axis);
+    return true;
+}
+
+std::vector<std::string> pointLabels(const Parameters &parameters, std::size_t pointCount)
+{
+    // Files with more than 255 points continue the list in LABELS2, LABELS3, ...
+    std::vector<std::string> labels = parameters.strings("POINT:LABELS");
+    for (int part = 2; labels.size() < pointCount && parameters.has("POINT:LABELS" + std::to_string(part)); ++part) {
+        const auto more = parameters.strings("POINT:LABELS" + std::to_string(part));
+        labels.insert(labels.end(), more.begin(), more.end());
+    }
+    labels.resize(pointCount);
+    for (std::size_t i = 0; i < pointCount; ++i) {
+        if (labels[i].empty())
+            labels[i] = "POINT" + std::to_string(i + 1);
+    }
+    // Channel names must tell the columns apart; some writers repeat labels (sample28).
+    for (std::size_t i = 0; i < pointCount; ++i) {
+        int copy = 1;
+        std::string unique = labels[i];
+        while (std::find(labels.begin(), labels.begin() + std::ptrdiff_t(i), unique) != labels.begin() + std::ptrdiff_t(i))
+            unique = labels[i] + "_" + std::to_string(++copy);
+        labels[i] = unique;
+    }
+    return labels;
+}
+
+std::vector<std::size_t> visiblePoints(MarkerData &data, const ReadOptions &options, const std::vector<std::string> &labels,
+                                       const std::string &fileName)
+{
+    std::vector<std::size_t> kept;
+    for (std::size_t point = 0; point < data.pointCount; ++point) {
+        if (fillPointGaps(data, point))
+            kept.push_back(point);
+    }
+    if (kept.empty())
+        throw InputError(fileName, {}, "no marker is valid in any frame: every residual marks the points invalid");
+    if (!options.fillGaps) {
+        for (std::size_t point : kept) {
+            for (std::size_t frame = 0; frame < data.frameCount; ++frame) {
+                if (!data.isValid(frame, point))
+                    throw InputError(fileName, "frame " + std::to_string(frame + 1) + ", point " + labels[point],
+                                     "the marker is missing and gap filling is off");
+            }
+        }
+    }
+    return kept;
+}
+
+// Centroid of the points visible in each frame (all kept points when none is).
+void subtractCentroid(Eigen::MatrixXd &frames, const MarkerData &data, const std::vector<std::size_t> &kept)
+{
+    for (Eigen::Index row = 0; row < frames.rows(); ++row) {
+        const std::size_t frame = std::size_t(row);
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        int visible = 0;
+        for (std::size_t k = 0; k < kept.size(); ++k) {
+            if (data.isValid(frame, kept[k])) {
+                sum += frames.block<1, 3>(row, Eigen::Index(3 * k)).transpose();
+                ++visible;
+            }
+        }
+        if (visible == 0) {
+            for (std::size_t k = 0; k < kept.size(); ++k)
+                sum += frames.block<1, 3>(row, Eigen::Index(3 * k)).transpose();
+            visible = int(kept.size());
+        }
+        const Eigen::RowVector3d centroid = (sum / double(visible)).transpose();
+        for (std::size_t k = 0; k < kept.size(); ++k)
+            frames.block<1, 3>(row, Eigen::Index(3 * k)) -= centroid;
+    }
+}
+
+Eigen::MatrixXd resampled(const Eigen::MatrixXd &frames, double fromRate, double toRate, const std::string &fileName)
+{
+    if (!(fromRate > 0))
+        throw InputError(fileName, parameterAt("POINT:RATE"), "the file gives no frame rate, so it cannot be resampled");
+    const double span = double(frames.rows() - 1) * toRate / fromRate;
+    if (!std::isfinite(span) || (span + 1) * double(frames.cols()) > maxResampledValues)
+        throw InputError(fileName, parameterAt("POINT:RATE"), "resampling from " + std::to_string(fromRate) + " to "
+                                                                  + std::to_string(toRate) + " frames/s would make too many frames");
+    // A hair of tolerance keeps the last frame when the span is a whole number.
+    const Eigen::Index count = Eigen::Index(std::floor(span + 1e-9)) + 1;
+    Eigen::MatrixXd result(count, frames.cols());
+    for (Eigen::Index row = 0; row < count; ++row) {
+        const double source = double(row) * fromRate / toRate;
+        const Eigen::Index before = std::min(Eigen::Index(source), frames.rows() - 1);
+        const Eigen::Index after = std::min(before + 1, frames.rows() - 1);
+        const double t = source - double(before);
+        result.row(row) = frames.row(before) + t * (frames.row(after) - frames.row(before));
+    }
+    return result;
+}
+
+} // namespace
+
+bool C3dReader::recognises(std::string_view head) const
+{
+    return head.size() >= 2 && std::uint8_t(head[1]) == pointDataKey;
+}
+
+Take C3dReader::read(const std::filesystem::path &file, const ReadOptions &options) const
+{
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+        throw InputError(file.string(), {}, "cannot open the file for reading");
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad())
+        throw InputError(file.string(), {}, "reading the file failed");
+    return parse(buffer.str(), file.string(), options);
+}
+
+Take C3dReader::parse(std::string_view bytes, const std::string &fileName, const ReadOptions &options)
+{
+    const Header header = readHeader(bytes, fileName);
+    const Decoder decoder(bytes, header.processor);
+    const Parameters parameters(ParameterSectionReader(bytes, decoder, fileName).read(header), bytes, decoder);
+    const Layout layout = resolveLayout(header, parameters, bytes.size(), fileName);
+
+    MarkerData data = readPoints(decoder, layout);
+    const std::vector<std::string> labels = pointLabels(parameters, layout.pointCount);
+    const std::vector<std::size_t> kept = visiblePoints(data, options, labels, fileName);
+
+    Take take;
+    take.source = fileName;
+    take.frameRate = layout.frameRate;
+    take.frames.resize(Eigen::Index(data.frameCount), Eigen::Index(3 * kept.size()));
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+        for (std::size_t frame = 0; frame < data.frameCount; ++frame)
+            for (std::size_t axis = 0; axis < 3; ++axis)
+                take.frames(Eigen::Index(frame), Eigen::Index(3 * k + axis)) = data.at(frame, kept[k], axis);
+        for (const char *axis : {".x", ".y", ".z"})
+            take.channelNames.push_back(labels[kept[k]] + axis);
+    }
+    if (options.rootRelative)
+        subtractCentroid(take.frames, data, kept);
+    if (options.resampleRate > 0 && take.frames.rows() > 1) {
+        take.frames = resampled(take.frames, layout.frameRate, options.resampleRate, fileName);
+        take.frameRate = options.resampleRate;
+    }
+    validateTake(take);
+    return take;
+}
+
+} // namespace motiondex
