@@ -13,6 +13,8 @@ endif()
 option(MOTIONDEX_CORE_ONLY "Build only core/ (and the fuzz harnesses if enabled)" OFF)
 option(MOTIONDEX_BUILD_TESTS "Build the QTest suites" ON)
 option(MOTIONDEX_FUZZ "Build libFuzzer harnesses for the readers (clang only)" OFF)
+option(MOTIONDEX_BUILD_DEVICES "Build devices/ (hidapi gloves, replay source)" ON)
+option(MOTIONDEX_BUILD_GUI "Build ui/ and the desktop application" ON)
 
 # The shared recordings sit beside the checkout; tests and benchmarks read them from there.
 set(MOTIONDEX_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folder of the shared public recordings")
@@ -38,10 +40,10 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Sql Concurrent 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 
-if(EXISTS "${CMAKE_SOURCE_DIR}/devices/CMakeLists.txt")
+if(MOTIONDEX_BUILD_DEVICES AND EXISTS "${CMAKE_SOURCE_DIR}/devices/CMakeLists.txt")
     add_subdirectory(devices)
 endif()
-if(EXISTS "${CMAKE_SOURCE_DIR}/ui/CMakeLists.txt")
+if(MOTIONDEX_BUILD_GUI AND MOTIONDEX_BUILD_DEVICES AND EXISTS "${CMAKE_SOURCE_DIR}/ui/CMakeLists.txt")
     add_subdirectory(ui)
 endif()
 add_subdirectory(app)

@@ -1,4 +1,4 @@
 add_subdirectory(cli)
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt")
+if(TARGET motiondex-ui AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt")
     add_subdirectory(gui)
 endif()

@@ -1,3 +1,11 @@
-add_executable(motiondex-cli main.cpp)
+add_executable(motiondex-cli
+    main.cpp
+    cli_common.cpp
+    bench_command.cpp
+    eval_command.cpp
+    info_command.cpp
+    query_command.cpp
+)
 target_link_libraries(motiondex-cli PRIVATE motiondex-core Qt6::Core)
+target_compile_definitions(motiondex-cli PRIVATE MOTIONDEX_SHARED_DATA="${MOTIONDEX_SHARED_DATA}")
 install(TARGETS motiondex-cli RUNTIME DESTINATION bin)

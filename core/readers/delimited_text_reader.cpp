@@ -22,33 +22,44 @@ bool isSeparator(char c)
     return c == ' ' || c == '\t' || c == ',' || c == ';' || c == '\r';
 }
 
+std::string_view trimmed(std::string_view field)
+{
+    while (!field.empty() && (field.front() == ' ' || field.front() == '\t' || field.front() == '\r'))
+        field.remove_prefix(1);
+    while (!field.empty() && (field.back() == ' ' || field.back() == '\t' || field.back() == '\r'))
+        field.remove_suffix(1);
+    return field;
+}
+
+// A line with a comma or semicolon is split on those (an empty field is a
+// missing value); any other line on runs of white space.
 std::vector<std::string_view> splitFields(std::string_view line)
 {
     std::vector<std::string_view> fields;
+    line = trimmed(line);
+    if (line.empty())
+        return fields;
+    if (line.find_first_of(",;") != std::string_view::npos) {
+        std::size_t start = 0;
+        while (true) {
+            const std::size_t end = line.find_first_of(",;", start);
+            fields.push_back(trimmed(line.substr(start, end == std::string_view::npos ? end : end - start)));
+            if (end == std::string_view::npos)
+                break;
+            start = end + 1;
+        }
+        return fields;
+    }
     std::size_t i = 0;
-    const bool commaSeparated = line.find(',') != std::string_view::npos
-                                || line.find(';') != std::string_view::npos;
     while (i < line.size()) {
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+        while (i < line.size() && isSeparator(line[i]))
             ++i;
-        if (i >= line.size())
-            break;
         std::size_t end = i;
         while (end < line.size() && !isSeparator(line[end]))
             ++end;
-        fields.push_back(line.substr(i, end - i));
+        if (end > i)
+            fields.push_back(line.substr(i, end - i));
         i = end;
-        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
-            ++i;
-        if (commaSeparated && i < line.size() && (line[i] == ',' || line[i] == ';')) {
-            ++i;
-            // An empty field between two commas is a missing value, not nothing.
-            std::size_t next = i;
-            while (next < line.size() && (line[next] == ' ' || line[next] == '\t'))
-                ++next;
-            if (next >= line.size() || line[next] == ',' || line[next] == ';' || line[next] == '\r')
-                fields.push_back(std::string_view());
-        }
     }
     return fields;
 }

@@ -1,0 +1,187 @@
+#include "cli_common.h"
+
+#include <QTextStream>
+
+#include <map>
+
+namespace motiondex::cli {
+
+QTextStream &out()
+{
+    static QTextStream stream(stdout);
+    return stream;
+}
+
+QTextStream &err()
+{
+    static QTextStream stream(stderr);
+    return stream;
+}
+
+void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
+{
+    const QString list = listsAllowed ? QStringLiteral(" (a comma list runs a sweep)") : QString();
+    parser.addOption({"levels", "Tree levels = feature components" + list + " [9].", "N", "9"});
+    parser.addOption({"epsilon", "Entry interval factor ε" + list + " [1.0].", "E", "1.0"});
+    parser.addOption({"delta", "δ estimator: max (the paper's largest same-label spread) or quantile:Q [max].",
+                      "max|quantile:Q", "max"});
+    parser.addOption({"max-entries", "Maximum entries per tree node [256].", "M", "256"});
+    parser.addOption({"k", "Singular vectors Psi compares [6].", "K", "6"});
+}
+
+void addLoadOptions(QCommandLineParser &parser)
+{
+    parser.addOption({"label-from", "Where a take's label comes from: name (file name without its take number) "
+                                    "or folder (the parent folder) [name].",
+                      "name|folder", "name"});
+    parser.addOption({"alias", "Treat label FROM as TO (repeatable), e.g. her=his_hers for Auslan tctodd1.",
+                      "FROM=TO"});
+    parser.addOption({"rate", "Frame rate of formats that carry none (delimited text) [100].", "HZ", "100"});
+}
+
+std::optional<std::vector<int>> intList(const QString &text, const char *what)
+{
+    std::vector<int> values;
+    for (const QString &part : text.split(',', Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int v = part.trimmed().toInt(&ok);
+        if (!ok || v < 1) {
+            err() << "error: --" << what << " wants whole numbers ≥ 1, got '" << part << "'\n";
+            return std::nullopt;
+        }
+        values.push_back(v);
+    }
+    if (values.empty()) {
+        err() << "error: --" << what << " is empty\n";
+        return std::nullopt;
+    }
+    return values;
+}
+
+std::optional<std::vector<double>> doubleList(const QString &text, const char *what)
+{
+    std::vector<double> values;
+    for (const QString &part : text.split(',', Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const double v = part.trimmed().toDouble(&ok);
+        if (!ok || !(v > 0) || !std::isfinite(v)) {
+            err() << "error: --" << what << " wants positive numbers, got '" << part << "'\n";
+            return std::nullopt;
+        }
+        values.push_back(v);
+    }
+    if (values.empty()) {
+        err() << "error: --" << what << " is empty\n";
+        return std::nullopt;
+    }
+    return values;
+}
+
+std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
+{
+    IndexParams params;
+    const auto levels = intList(parser.value("levels"), "levels");
+    const auto epsilon = doubleList(parser.value("epsilon"), "epsilon");
+    const auto entries = intList(parser.value("max-entries"), "max-entries");
+    const auto k = intList(parser.value("k"), "k");
+    if (!levels || !epsilon || !entries || !k)
+        return std::nullopt;
+    params.levels = levels->front();
+    params.epsilon = epsilon->front();
+    params.maxEntriesPerNode = std::min(entries->front(), 65535);
+    params.psiK = k->front();
+    const QString delta = parser.value("delta");
+    if (delta == "max") {
+        params.delta.estimator = DeltaEstimator::LargestSpread;
+    } else if (delta.startsWith("quantile:")) {
+        bool ok = false;
+        params.delta.estimator = DeltaEstimator::Quantile;
+        params.delta.quantile = delta.mid(9).toDouble(&ok);
+        if (!ok || params.delta.quantile < 0 || params.delta.quantile > 1) {
+            err() << "error: --delta quantile:Q wants Q in [0,1], got '" << delta.mid(9) << "'\n";
+            return std::nullopt;
+        }
+    } else {
+        err() << "error: --delta is max or quantile:Q, got '" << delta << "'\n";
+        return std::nullopt;
+    }
+    return params;
+}
+
+std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser)
+{
+    LoadOptions options;
+    const QString from = parser.value("label-from");
+    if (from == "name") {
+        options.labelSource = LabelSource::FileName;
+    } else if (from == "folder") {
+        options.labelSource = LabelSource::Folder;
+    } else {
+        err() << "error: --label-from is name or folder, got '" << from << "'\n";
+        return std::nullopt;
+    }
+    for (const QString &alias : parser.values("alias")) {
+        const auto parts = alias.split('=');
+        if (parts.size() != 2 || parts[0].isEmpty() || parts[1].isEmpty()) {
+            err() << "error: --alias wants FROM=TO, got '" << alias << "'\n";
+            return std::nullopt;
+        }
+        options.labelAliases[parts[0].toStdString()] = parts[1].toStdString();
+    }
+    bool ok = false;
+    options.read.defaultFrameRate = parser.value("rate").toDouble(&ok);
+    if (!ok || !(options.read.defaultFrameRate > 0)) {
+        err() << "error: --rate wants a positive number, got '" << parser.value("rate") << "'\n";
+        return std::nullopt;
+    }
+    return options;
+}
+
+LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &options)
+{
+    LoadedLibrary library = loadTakes(folder.toStdString(), options);
+    // One library shares one attribute count: keep the most common one.
+    std::map<Eigen::Index, std::size_t> counts;
+    for (const auto &take : library.takes)
+        ++counts[take.attributeCount()];
+    if (counts.size() > 1) {
+        const auto majority = std::max_element(counts.begin(), counts.end(),
+                                               [](const auto &a, const auto &b) { return a.second < b.second; })->first;
+        std::vector<Take> kept;
+        for (auto &take : library.takes) {
+            if (take.attributeCount() == majority)
+                kept.push_back(std::move(take));
+            else
+                library.failures.push_back({take.source, take.source + ": has " + std::to_string(take.attributeCount())
+                                                             + " attributes; the library's takes have "
+                                                             + std::to_string(majority)});
+        }
+        library.takes = std::move(kept);
+    }
+    if (!library.failures.empty()) {
+        err() << "skipped " << library.failures.size() << " file(s):\n";
+        for (const auto &failure : library.failures)
+            err() << "  " << QString::fromStdString(failure.reason) << "\n";
+    }
+    err().flush();
+    return library;
+}
+
+bool parseSubcommand(QCommandLineParser &parser, const QStringList &arguments, const QString &description)
+{
+    parser.setApplicationDescription(description);
+    const QCommandLineOption help({"h", "help"}, "Show this help.");
+    parser.addOption(help);
+    if (!parser.parse(arguments)) {
+        err() << "error: " << parser.errorText() << "\n\n" << parser.helpText();
+        return false;
+    }
+    if (parser.isSet(help)) {
+        out() << parser.helpText();
+        out().flush();
+        return false;
+    }
+    return true;
+}
+
+} // namespace motiondex::cli

@@ -1,0 +1,40 @@
+#pragma once
+
+#include "motion_index.h"
+#include "take_loader.h"
+
+#include <QCommandLineParser>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+namespace motiondex::cli {
+
+// Options shared by the subcommands that build an index or load takes.
+void addIndexOptions(QCommandLineParser &parser, bool listsAllowed);
+void addLoadOptions(QCommandLineParser &parser);
+
+// Parses what addIndexOptions added; on a bad value prints why and returns nullopt.
+std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser);
+std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser);
+std::optional<std::vector<int>> intList(const QString &text, const char *what);
+std::optional<std::vector<double>> doubleList(const QString &text, const char *what);
+
+// Loads a folder, prints what was skipped and why (to stderr), and keeps only
+// the takes with the majority attribute count (a library shares one).
+LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &options);
+
+// Subcommand parsing with --help, as QCommandLineParser does for a program.
+bool parseSubcommand(QCommandLineParser &parser, const QStringList &arguments, const QString &description);
+
+int runEval(const QStringList &arguments);
+int runQuery(const QStringList &arguments);
+int runBench(const QStringList &arguments);
+int runInfo(const QStringList &arguments);
+
+QTextStream &out();
+QTextStream &err();
+
+} // namespace motiondex::cli

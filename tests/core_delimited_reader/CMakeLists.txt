@@ -1,0 +1,1 @@
+motiondex_add_test(core_delimited_reader SOURCES tst_core_delimited_reader.cpp LIBRARIES motiondex-core)

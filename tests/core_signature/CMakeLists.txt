@@ -1,0 +1,1 @@
+motiondex_add_test(core_signature SOURCES tst_core_signature.cpp LIBRARIES motiondex-core)
