@@ -2,15 +2,24 @@
 # Plain C++20 + Eigen: no Qt, so the GUI, the CLI and the fuzzers all link it.
 
 set(MOTIONDEX_READER_SOURCES
+    readers/asf_amc_reader.cpp
     readers/builtin_readers.cpp
+    readers/bvh_reader.cpp
     readers/c3d_reader.cpp
     readers/delimited_text_reader.cpp
     readers/reader_registry.cpp
 )
 
+# Joint hierarchies, forward kinematics and body normalisation (BVH, ASF/AMC).
+set(MOTIONDEX_SKELETON_SOURCES
+    skeleton/body_normalisation.cpp
+    skeleton/skeleton.cpp
+)
+
 add_library(motiondex-core STATIC
     candidate_filter.cpp
     delta_estimation.cpp
+    evaluation.cpp
     feature_space.cpp
     input_error.cpp
     interval_tree.cpp
@@ -21,6 +30,7 @@ add_library(motiondex-core STATIC
     take_loader.cpp
     take_validation.cpp
     ${MOTIONDEX_READER_SOURCES}
+    ${MOTIONDEX_SKELETON_SOURCES}
 )
 target_include_directories(motiondex-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/readers)
 target_link_libraries(motiondex-core PUBLIC Eigen3::Eigen)

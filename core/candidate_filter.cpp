@@ -5,9 +5,10 @@
 
 namespace motiondex {
 
-CandidateFilter::CandidateFilter(std::vector<LevelPartition> levels)
+CandidateFilter::CandidateFilter(std::vector<LevelPartition> levels, int firstComponent)
     : m_partitions(std::move(levels))
     , m_bits(m_partitions.size())
+    , m_offset(firstComponent)
 {
     if (m_partitions.empty())
         throw std::invalid_argument("a candidate filter needs at least one level");
@@ -42,12 +43,12 @@ void CandidateFilter::reserveSlot(Slot slot)
 
 void CandidateFilter::insert(Slot slot, const Eigen::VectorXd &feature)
 {
-    if (feature.size() < levels())
+    if (feature.size() < m_offset + levels())
         throw std::invalid_argument("the feature vector is shorter than the filter is deep");
     reserveSlot(slot);
     const std::uint64_t mask = std::uint64_t(1) << (slot % 64);
     for (int level = 0; level < levels(); ++level) {
-        const auto [lo, hi] = m_partitions[std::size_t(level)].insertionRange(feature(level));
+        const auto [lo, hi] = m_partitions[std::size_t(level)].insertionRange(feature(m_offset + level));
         for (int k = lo; k <= hi; ++k)
             bits(level, k)[slot / 64] |= mask;
     }
@@ -59,7 +60,7 @@ void CandidateFilter::remove(Slot slot, const Eigen::VectorXd &feature)
         return;
     const std::uint64_t mask = ~(std::uint64_t(1) << (slot % 64));
     for (int level = 0; level < levels(); ++level) {
-        const auto [lo, hi] = m_partitions[std::size_t(level)].insertionRange(feature(level));
+        const auto [lo, hi] = m_partitions[std::size_t(level)].insertionRange(feature(m_offset + level));
         for (int k = lo; k <= hi; ++k)
             bits(level, k)[slot / 64] &= mask;
     }
@@ -72,7 +73,7 @@ std::vector<CandidateFilter::Slot> CandidateFilter::candidates(const Eigen::Vect
         return result;
     std::vector<const std::uint64_t *> rows(static_cast<std::size_t>(levels()));
     for (int level = 0; level < levels(); ++level)
-        rows[std::size_t(level)] = bits(level, m_partitions[std::size_t(level)].entryCovering(feature(level)));
+        rows[std::size_t(level)] = bits(level, m_partitions[std::size_t(level)].entryCovering(feature(m_offset + level)));
     for (std::size_t w = 0; w < m_words; ++w) {
         std::uint64_t word = rows[0][w];
         for (std::size_t level = 1; level < rows.size() && word; ++level)
@@ -85,12 +86,31 @@ std::vector<CandidateFilter::Slot> CandidateFilter::candidates(const Eigen::Vect
     return result;
 }
 
+std::size_t CandidateFilter::candidateCount(const Eigen::VectorXd &feature) const
+{
+    std::size_t count = 0;
+    const int last = levels() - 1;
+    if (m_words == 0 || last < 0)
+        return 0;
+    const std::uint64_t *rows[64];
+    const int used = std::min(levels(), 64);
+    for (int level = 0; level < used; ++level)
+        rows[level] = bits(level, m_partitions[std::size_t(level)].entryCovering(feature(m_offset + level)));
+    for (std::size_t w = 0; w < m_words; ++w) {
+        std::uint64_t word = rows[0][w];
+        for (int level = 1; level < used && word; ++level)
+            word &= rows[level][w];
+        count += std::size_t(std::popcount(word));
+    }
+    return count;
+}
+
 std::vector<std::size_t> CandidateFilter::reachablePerLevel(const Eigen::VectorXd &feature) const
 {
     std::vector<std::size_t> counts(std::size_t(levels()), 0);
     std::vector<std::uint64_t> running(m_words, ~std::uint64_t(0));
     for (int level = 0; level < levels(); ++level) {
-        const std::uint64_t *row = bits(level, m_partitions[std::size_t(level)].entryCovering(feature(level)));
+        const std::uint64_t *row = bits(level, m_partitions[std::size_t(level)].entryCovering(feature(m_offset + level)));
         std::size_t count = 0;
         for (std::size_t w = 0; w < m_words; ++w) {
             running[w] &= row[w];
@@ -107,7 +127,7 @@ int CandidateFilter::pruningLevel(Slot slot, const Eigen::VectorXd &feature) con
         return 0;
     const std::uint64_t mask = std::uint64_t(1) << (slot % 64);
     for (int level = 0; level < levels(); ++level) {
-        const int entry = m_partitions[std::size_t(level)].entryCovering(feature(level));
+        const int entry = m_partitions[std::size_t(level)].entryCovering(feature(m_offset + level));
         if (!(bits(level, entry)[slot / 64] & mask))
             return level;
     }

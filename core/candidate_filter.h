@@ -23,7 +23,8 @@ public:
     using Slot = std::uint32_t;
 
     CandidateFilter() = default;
-    explicit CandidateFilter(std::vector<LevelPartition> levels);
+    // `levels` filter feature components firstComponent, firstComponent + 1, ...
+    explicit CandidateFilter(std::vector<LevelPartition> levels, int firstComponent = 0);
 
     int levels() const { return int(m_partitions.size()); }
     void insert(Slot slot, const Eigen::VectorXd &feature);
@@ -31,6 +32,7 @@ public:
 
     // Ascending slots.
     std::vector<Slot> candidates(const Eigen::VectorXd &feature) const;
+    std::size_t candidateCount(const Eigen::VectorXd &feature) const;
     // After each level: how many takes are still candidates (the trace's column).
     std::vector<std::size_t> reachablePerLevel(const Eigen::VectorXd &feature) const;
     // The first level (0-based) at which `slot` is not in the query's entry, or -1 if it survives.
@@ -46,6 +48,7 @@ private:
     std::vector<LevelPartition> m_partitions;
     std::vector<std::vector<std::uint64_t>> m_bits; // [level][entry * m_words + word]
     std::size_t m_words = 0;
+    int m_offset = 0;
 };
 
 } // namespace motiondex

@@ -5,51 +5,74 @@
 
 namespace motiondex {
 
-IntervalTree::IntervalTree(std::vector<LevelPartition> levels)
-    : m_partitions(std::move(levels))
+namespace {
+
+bool entryLess(const auto &edge, std::uint32_t entry)
+{
+    return edge.entry < entry;
+}
+
+} // namespace
+
+IntervalTree::IntervalTree(std::vector<LevelPartition> partitions, int materialisedLevels)
+    : m_partitions(std::move(partitions))
 {
     if (m_partitions.empty())
         throw std::invalid_argument("an index tree needs at least one level");
-    m_nodes.resize(m_partitions.size());
-    m_nodes[0].emplace_back();
+    m_materialised = materialisedLevels < 0 ? levels() : std::min(materialisedLevels, levels());
+    m_nodes.resize(std::size_t(m_materialised));
+    if (m_materialised > 0)
+        m_nodes[0].emplace_back();
+    else
+        newBucket();
 }
 
-std::uint64_t IntervalTree::replicationOf(const Eigen::VectorXd &feature) const
+std::uint64_t IntervalTree::replicationOf(const Eigen::VectorXd &feature, int depth) const
 {
-    std::uint64_t leaves = 1;
-    for (int i = 0; i < levels(); ++i) {
+    const int levelsCounted = depth < 0 ? m_materialised : std::min(depth, levels());
+    std::uint64_t copies = 1;
+    for (int i = 0; i < levelsCounted; ++i) {
         const auto [lo, hi] = m_partitions[std::size_t(i)].insertionRange(feature(i));
-        leaves *= std::uint64_t(hi - lo + 1);
+        copies *= std::uint64_t(hi - lo + 1);
     }
-    return leaves;
+    return copies;
 }
 
 const IntervalTree::Edge *IntervalTree::findEdge(const Node &node, std::uint32_t entry) const
 {
-    const auto it = std::lower_bound(node.edges.begin(), node.edges.end(), entry,
-                                     [](const Edge &e, std::uint32_t value) { return e.entry < value; });
+    const auto it = std::lower_bound(node.edges.begin(), node.edges.end(), entry, entryLess<Edge>);
     return it != node.edges.end() && it->entry == entry ? &*it : nullptr;
+}
+
+std::uint32_t IntervalTree::newBucket()
+{
+    Bucket bucket;
+    if (m_materialised < levels()) {
+        bucket.filter = CandidateFilter(std::vector<LevelPartition>(m_partitions.begin() + m_materialised,
+                                                                    m_partitions.end()),
+                                        m_materialised);
+    }
+    m_buckets.push_back(std::move(bucket));
+    return std::uint32_t(m_buckets.size() - 1);
 }
 
 std::uint32_t IntervalTree::childFor(int level, std::uint32_t node, std::uint32_t entry)
 {
-    auto &edges = m_nodes[std::size_t(level)][node].edges;
-    auto it = std::lower_bound(edges.begin(), edges.end(), entry,
-                               [](const Edge &e, std::uint32_t value) { return e.entry < value; });
-    if (it != edges.end() && it->entry == entry)
-        return it->child;
-    std::uint32_t child = 0;
-    if (level + 1 < levels()) {
-        child = std::uint32_t(m_nodes[std::size_t(level) + 1].size());
-        m_nodes[std::size_t(level) + 1].emplace_back(); // may reallocate: `edges` is re-fetched below
-    } else {
-        child = std::uint32_t(m_leaves.size());
-        m_leaves.emplace_back();
+    {
+        const auto &edges = m_nodes[std::size_t(level)][node].edges;
+        const auto it = std::lower_bound(edges.begin(), edges.end(), entry, entryLess<Edge>);
+        if (it != edges.end() && it->entry == entry)
+            return it->child;
     }
-    auto &fresh = m_nodes[std::size_t(level)][node].edges;
-    fresh.insert(std::lower_bound(fresh.begin(), fresh.end(), entry,
-                                  [](const Edge &e, std::uint32_t value) { return e.entry < value; }),
-                 Edge{entry, child});
+    std::uint32_t child = 0;
+    if (level + 1 < m_materialised) {
+        child = std::uint32_t(m_nodes[std::size_t(level) + 1].size());
+        m_nodes[std::size_t(level) + 1].emplace_back();
+    } else {
+        child = newBucket();
+    }
+    auto &edges = m_nodes[std::size_t(level)][node].edges; // re-fetched: the level may have grown
+    edges.insert(std::lower_bound(edges.begin(), edges.end(), entry, entryLess<Edge>), Edge{entry, child});
     return child;
 }
 
@@ -57,7 +80,23 @@ void IntervalTree::insert(Slot slot, const Eigen::VectorXd &feature)
 {
     if (feature.size() < levels())
         throw std::invalid_argument("the feature vector is shorter than the tree is deep");
-    insertBelow(0, 0, slot, feature);
+    if (m_materialised == 0)
+        insertIntoBucket(0, slot, feature);
+    else
+        insertBelow(0, 0, slot, feature);
+}
+
+void IntervalTree::insertIntoBucket(std::uint32_t bucket, Slot slot, const Eigen::VectorXd &feature)
+{
+    Bucket &b = m_buckets[bucket];
+    if (!b.slots.empty() && b.slots.back() != kFree && b.slots.back() >= slot)
+        throw std::invalid_argument("tree slots must be inserted in ascending order");
+    const auto local = CandidateFilter::Slot(b.slots.size());
+    b.slots.push_back(slot);
+    if (m_materialised < levels())
+        b.filter.insert(local, feature);
+    ++b.reach;
+    ++m_bucketSlots;
 }
 
 void IntervalTree::insertBelow(int level, std::uint32_t node, Slot slot, const Eigen::VectorXd &feature)
@@ -66,18 +105,37 @@ void IntervalTree::insertBelow(int level, std::uint32_t node, Slot slot, const E
     const auto [lo, hi] = m_partitions[std::size_t(level)].insertionRange(feature(level));
     for (int k = lo; k <= hi; ++k) {
         const std::uint32_t child = childFor(level, node, std::uint32_t(k));
-        if (level + 1 < levels()) {
+        if (level + 1 < m_materialised)
             insertBelow(level + 1, child, slot, feature);
-        } else {
-            m_leaves[child].push_back(slot);
-            ++m_leafSlots;
-        }
+        else
+            insertIntoBucket(child, slot, feature);
     }
+}
+
+bool IntervalTree::removeFromBucket(std::uint32_t bucket, Slot slot, const Eigen::VectorXd &feature)
+{
+    Bucket &b = m_buckets[bucket];
+    const auto it = std::find(b.slots.begin(), b.slots.end(), slot);
+    if (it == b.slots.end())
+        return b.reach == 0;
+    if (m_materialised < levels()) {
+        // Local indices are bit positions: keep the place, clear the bits.
+        b.filter.remove(CandidateFilter::Slot(it - b.slots.begin()), feature);
+        *it = kFree;
+    } else {
+        b.slots.erase(it);
+    }
+    --b.reach;
+    --m_bucketSlots;
+    return b.reach == 0;
 }
 
 void IntervalTree::remove(Slot slot, const Eigen::VectorXd &feature)
 {
-    removeBelow(0, 0, slot, feature);
+    if (m_materialised == 0)
+        removeFromBucket(0, slot, feature);
+    else
+        removeBelow(0, 0, slot, feature);
 }
 
 void IntervalTree::removeBelow(int level, std::uint32_t node, Slot slot, const Eigen::VectorXd &feature)
@@ -91,48 +149,63 @@ void IntervalTree::removeBelow(int level, std::uint32_t node, Slot slot, const E
         if (!edge)
             continue;
         const std::uint32_t child = edge->child;
-        bool empty = false;
-        if (level + 1 < levels()) {
+        bool emptied = false;
+        if (level + 1 < m_materialised) {
             removeBelow(level + 1, child, slot, feature);
-            empty = m_nodes[std::size_t(level) + 1][child].reach == 0;
+            emptied = m_nodes[std::size_t(level) + 1][child].reach == 0;
         } else {
-            auto &leaf = m_leaves[child];
-            const auto it = std::find(leaf.begin(), leaf.end(), slot);
-            if (it != leaf.end()) {
-                leaf.erase(it);
-                --m_leafSlots;
-            }
-            empty = leaf.empty();
+            emptied = removeFromBucket(child, slot, feature);
         }
         // An emptied child is unlinked so searches end there; its storage is
         // reclaimed by the next rebuild.
-        if (empty) {
+        if (emptied) {
             auto &edges = m_nodes[std::size_t(level)][node].edges;
             edges.erase(std::find_if(edges.begin(), edges.end(), [&](const Edge &e) { return e.entry == std::uint32_t(k); }));
         }
     }
 }
 
-std::span<const IntervalTree::Slot> IntervalTree::search(const Eigen::VectorXd &feature) const
+long IntervalTree::bucketFor(const Eigen::VectorXd &feature) const
 {
     std::uint32_t node = 0;
-    for (int level = 0; level < levels(); ++level) {
+    for (int level = 0; level < m_materialised; ++level) {
         const int entry = m_partitions[std::size_t(level)].entryCovering(feature(level));
         const Edge *edge = findEdge(m_nodes[std::size_t(level)][node], std::uint32_t(entry));
         if (!edge)
-            return {};
+            return -1;
         node = edge->child;
     }
-    return m_leaves[node];
+    return long(node);
+}
+
+std::vector<IntervalTree::Slot> IntervalTree::search(const Eigen::VectorXd &feature) const
+{
+    const long bucket = bucketFor(feature);
+    if (bucket < 0)
+        return {};
+    const Bucket &b = m_buckets[std::size_t(bucket)];
+    if (m_materialised == levels())
+        return b.slots;
+    std::vector<Slot> result = b.filter.candidates(feature);
+    for (auto &local : result)
+        local = b.slots[local];
+    return result;
+}
+
+std::size_t IntervalTree::candidateCount(const Eigen::VectorXd &feature) const
+{
+    const long bucket = bucketFor(feature);
+    if (bucket < 0)
+        return 0;
+    const Bucket &b = m_buckets[std::size_t(bucket)];
+    return m_materialised == levels() ? b.slots.size() : b.filter.candidateCount(feature);
 }
 
 std::vector<IntervalTree::TraceStep> IntervalTree::trace(const Eigen::VectorXd &feature) const
 {
     std::vector<TraceStep> steps;
-    std::uint32_t node = 0;
-    for (int level = 0; level < levels(); ++level) {
+    auto stepAt = [&](int level) {
         const LevelPartition &p = m_partitions[std::size_t(level)];
-        const Node &current = m_nodes[std::size_t(level)][node];
         TraceStep step;
         step.level = level + 1;
         step.value = feature(level);
@@ -140,16 +213,31 @@ std::vector<IntervalTree::TraceStep> IntervalTree::trace(const Eigen::VectorXd &
         step.lower = p.lowerBound(step.entry);
         step.upper = p.upperBound(step.entry);
         step.nodeEntries = p.entries;
+        return step;
+    };
+    std::uint32_t node = 0;
+    for (int level = 0; level < m_materialised; ++level) {
+        const Node &current = m_nodes[std::size_t(level)][node];
+        TraceStep step = stepAt(level);
         step.occupiedEntries = int(current.edges.size());
         const Edge *edge = findEdge(current, std::uint32_t(step.entry));
-        if (edge) {
-            step.reachable = level + 1 < levels() ? m_nodes[std::size_t(level) + 1][edge->child].reach
-                                                  : m_leaves[edge->child].size();
-        }
+        if (edge)
+            step.reachable = level + 1 < m_materialised ? m_nodes[std::size_t(level) + 1][edge->child].reach
+                                                        : m_buckets[edge->child].reach;
         steps.push_back(step);
         if (!edge)
-            break;
+            return steps;
         node = edge->child;
+    }
+    if (m_materialised == levels())
+        return steps;
+    const auto counts = m_buckets[node].filter.reachablePerLevel(feature);
+    for (int level = m_materialised; level < levels(); ++level) {
+        TraceStep step = stepAt(level);
+        step.reachable = counts[std::size_t(level - m_materialised)];
+        steps.push_back(step);
+        if (step.reachable == 0)
+            break;
     }
     return steps;
 }
@@ -170,9 +258,9 @@ std::size_t IntervalTree::memoryBytes() const
         for (const auto &node : level)
             bytes += node.edges.capacity() * sizeof(Edge);
     }
-    bytes += m_leaves.capacity() * sizeof(std::vector<Slot>);
-    for (const auto &leaf : m_leaves)
-        bytes += leaf.capacity() * sizeof(Slot);
+    bytes += m_buckets.capacity() * sizeof(Bucket);
+    for (const auto &bucket : m_buckets)
+        bytes += bucket.slots.capacity() * sizeof(Slot) + bucket.filter.memoryBytes() - sizeof(CandidateFilter);
     return bytes;
 }
 

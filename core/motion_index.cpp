@@ -69,9 +69,7 @@ MotionIndex MotionIndex::build(const std::vector<Input> &takes, const IndexParam
     const auto insertStart = std::chrono::steady_clock::now();
     for (std::size_t t = 0; t < takes.size(); ++t) {
         const Slot slot = index.appendSlot(takes[t], features[t]);
-        index.m_filter.insert(slot, features[t]);
-        if (index.m_tree)
-            index.m_tree->insert(slot, features[t]);
+        index.m_tree.insert(slot, features[t]);
     }
     index.m_insertMs = millisecondsSince(insertStart);
     return index;
@@ -92,16 +90,46 @@ void MotionIndex::configure(const std::vector<Eigen::VectorXd> &features, const 
         m_partitions.push_back(LevelPartition::make(low, high, m_params.epsilon, m_delta[std::size_t(i)],
                                                     m_params.maxEntriesPerNode));
     }
-    m_filter = CandidateFilter(m_partitions);
-    m_tree.emplace(m_partitions);
-    std::uint64_t slots = 0;
+    m_tree = IntervalTree(m_partitions, levelsWithinBudget(features));
+    for (const auto &f : features)
+        m_maxReplication = std::max(m_maxReplication, m_tree.replicationOf(f, levels));
+}
+
+int MotionIndex::levelsWithinBudget(const std::vector<Eigen::VectorXd> &features) const
+{
+    // An upper estimate of the tree's bytes with L materialised levels: nodes
+    // (one per replicated path prefix at worst), buckets (a bitset row per entry
+    // of every remaining level), and per bucket slot its index and its bits.
+    const int levels = int(m_partitions.size());
+    std::vector<double> slotsAtDepth(std::size_t(levels) + 1, 0.0); // Σ replication over the first d levels
     for (const auto &f : features) {
-        const std::uint64_t r = m_tree->replicationOf(f);
-        m_maxReplication = std::max(m_maxReplication, r);
-        slots += r;
+        double copies = 1.0;
+        slotsAtDepth[0] += 1.0;
+        for (int i = 0; i < levels; ++i) {
+            const auto [lo, hi] = m_partitions[std::size_t(i)].insertionRange(f(i));
+            copies *= double(hi - lo + 1);
+            slotsAtDepth[std::size_t(i) + 1] += copies;
+        }
     }
-    if (slots > m_params.treeSlotBudget)
-        m_tree.reset();
+    const double budget = double(m_params.memoryBudgetPerTake) * double(std::max<std::size_t>(features.size(), 1));
+    double nodeBytes = 0.0;
+    double entryProduct = 1.0;
+    for (int depth = 0; depth <= levels; ++depth) {
+        double remainingEntries = 0.0;
+        for (int i = depth; i < levels; ++i)
+            remainingEntries += m_partitions[std::size_t(i)].entries;
+        const double buckets = std::min(slotsAtDepth[std::size_t(depth)], entryProduct);
+        const double bytes = nodeBytes + buckets * (96.0 + 8.0 * remainingEntries)
+                             + slotsAtDepth[std::size_t(depth)] * (4.0 + remainingEntries / 4.0);
+        if (bytes > budget)
+            return std::max(0, depth - 1);
+        if (depth < levels) {
+            nodeBytes += std::min(slotsAtDepth[std::size_t(depth)], entryProduct) * 48.0
+                         + slotsAtDepth[std::size_t(depth) + 1] * 8.0;
+            entryProduct *= m_partitions[std::size_t(depth)].entries;
+        }
+    }
+    return levels;
 }
 
 MotionIndex::Slot MotionIndex::appendSlot(const Input &take, Eigen::VectorXd feature)
@@ -122,12 +150,6 @@ MotionIndex::Slot MotionIndex::appendSlot(const Input &take, Eigen::VectorXd fea
     return slot;
 }
 
-void MotionIndex::dropTreeIfOverBudget(std::uint64_t extraSlots)
-{
-    if (m_tree && m_tree->leafSlotCount() + extraSlots > m_params.treeSlotBudget)
-        m_tree.reset();
-}
-
 void MotionIndex::insert(const Input &take)
 {
     if (m_space.isEmpty() || m_alive == 0) {
@@ -141,15 +163,9 @@ void MotionIndex::insert(const Input &take)
     remove(take.id);
     Eigen::VectorXd feature = m_space.project(take.signature.firstVector());
     const auto start = std::chrono::steady_clock::now();
-    if (m_tree) {
-        const std::uint64_t replication = m_tree->replicationOf(feature);
-        m_maxReplication = std::max(m_maxReplication, replication);
-        dropTreeIfOverBudget(replication);
-    }
+    m_maxReplication = std::max(m_maxReplication, m_tree.replicationOf(feature, m_tree.levels()));
     const Slot slot = appendSlot(take, feature);
-    m_filter.insert(slot, feature);
-    if (m_tree)
-        m_tree->insert(slot, feature);
+    m_tree.insert(slot, feature);
     m_insertMs += millisecondsSince(start);
 }
 
@@ -160,9 +176,7 @@ bool MotionIndex::remove(std::int64_t id)
         return false;
     const Slot slot = it->second;
     m_slotById.erase(it);
-    m_filter.remove(slot, m_features[slot]);
-    if (m_tree)
-        m_tree->remove(slot, m_features[slot]);
+    m_tree.remove(slot, m_features[slot]);
     m_aliveFlags[slot] = 0;
     --m_alive;
     return true;
@@ -187,18 +201,12 @@ std::vector<MotionIndex::Slot> MotionIndex::candidateSlots(const Eigen::VectorXd
 {
     if (m_space.isEmpty())
         return {};
-    if (m_tree) {
-        const auto leaf = m_tree->search(feature);
-        std::vector<Slot> slots(leaf.begin(), leaf.end());
-        std::sort(slots.begin(), slots.end());
-        return slots;
-    }
-    return m_filter.candidates(feature);
+    return m_tree.search(feature);
 }
 
 std::size_t MotionIndex::treeSearch(const Eigen::VectorXd &feature) const
 {
-    return m_tree ? m_tree->search(feature).size() : m_filter.candidates(feature).size();
+    return m_space.isEmpty() ? 0 : m_tree.candidateCount(feature);
 }
 
 PsiProfile MotionIndex::psiProfile(const MotionSignature &signature) const
@@ -271,27 +279,7 @@ std::vector<TraceStep> MotionIndex::trace(const Eigen::VectorXd &feature) const
 {
     if (m_space.isEmpty())
         return {};
-    if (m_tree)
-        return m_tree->trace(feature);
-    // Same figures from the compact filter (it does not know which entries are occupied).
-    std::vector<TraceStep> steps;
-    const auto reachable = m_filter.reachablePerLevel(feature);
-    for (int level = 0; level < int(m_partitions.size()); ++level) {
-        const LevelPartition &p = m_partitions[std::size_t(level)];
-        TraceStep step;
-        step.level = level + 1;
-        step.value = feature(level);
-        step.entry = p.entryCovering(step.value);
-        step.lower = p.lowerBound(step.entry);
-        step.upper = p.upperBound(step.entry);
-        step.nodeEntries = p.entries;
-        step.occupiedEntries = -1;
-        step.reachable = reachable[std::size_t(level)];
-        steps.push_back(step);
-        if (step.reachable == 0)
-            break;
-    }
-    return steps;
+    return m_tree.trace(feature);
 }
 
 std::optional<PruneExplanation> MotionIndex::explain(std::int64_t id, const Eigen::VectorXd &queryFeature) const
@@ -299,9 +287,16 @@ std::optional<PruneExplanation> MotionIndex::explain(std::int64_t id, const Eige
     const auto slot = slotOf(id);
     if (!slot)
         return std::nullopt;
+    // Pruned at the first level whose query entry lies outside the take's insertion range.
     PruneExplanation why;
-    const int level = m_filter.pruningLevel(*slot, queryFeature);
-    if (level < 0)
+    int level = 0;
+    for (; level < int(m_partitions.size()); ++level) {
+        const auto [first, last] = m_partitions[std::size_t(level)].insertionRange(m_features[*slot](level));
+        const int entry = m_partitions[std::size_t(level)].entryCovering(queryFeature(level));
+        if (entry < first || entry > last)
+            break;
+    }
+    if (level == int(m_partitions.size()))
         return why;
     const LevelPartition &p = m_partitions[std::size_t(level)];
     const double c = m_features[*slot](level);
@@ -327,15 +322,13 @@ IndexStats MotionIndex::stats() const
     for (const auto &p : m_partitions)
         s.entriesPerLevel.push_back(p.entries);
     s.delta = m_delta;
-    s.treeMaterialised = m_tree.has_value();
-    if (m_tree) {
-        s.treeNodes = m_tree->nodeCount();
-        s.treeLeaves = m_tree->leafCount();
-        s.treeLeafSlots = m_tree->leafSlotCount();
-        s.treeBytes = m_tree->memoryBytes();
-        s.meanReplication = m_alive ? double(s.treeLeafSlots) / double(m_alive) : 0.0;
-    }
-    s.filterBytes = m_filter.memoryBytes();
+    s.materialisedLevels = m_tree.materialisedLevels();
+    s.treeMaterialised = s.levels > 0 && s.materialisedLevels == s.levels;
+    s.treeNodes = m_tree.nodeCount();
+    s.treeLeaves = m_tree.bucketCount();
+    s.treeLeafSlots = m_tree.bucketSlotCount();
+    s.treeBytes = m_tree.memoryBytes();
+    s.meanReplication = m_alive ? double(s.treeLeafSlots) / double(m_alive) : 0.0;
     s.signatureBytes = (m_psiVectors.capacity() + m_psiWeights.capacity()) * sizeof(double);
     s.maxReplication = m_maxReplication;
     s.featureSpaceMs = m_featureSpaceMs;

@@ -1,6 +1,5 @@
 #pragma once
 
-#include "candidate_filter.h"
 #include "delta_estimation.h"
 #include "feature_space.h"
 #include "interval_tree.h"
@@ -22,10 +21,11 @@ struct IndexParams
     int maxEntriesPerNode = 256;  // cap on ⌈(yᵢ−xᵢ)/(εδᵢ)⌉
     DeltaOptions delta;           // how δᵢ is estimated from the labels
     int psiK = 6;                 // k of Psi
-    // The real tree replicates a take into up to 3ʳ leaves. Beyond this many
-    // leaf slots (4 bytes each) it is not materialised and searches run on the
-    // CandidateFilter, which returns the same candidates in linear memory.
-    std::size_t treeSlotBudget = 32u << 20;
+    // The paper's tree replicates a take into up to 3ʳ leaves. The index
+    // materialises as many levels as fit in this many bytes per take and
+    // filters the rest inside the buckets (same candidates, see IntervalTree),
+    // so its memory stays linear in the number of takes.
+    std::size_t memoryBudgetPerTake = 8192;
 };
 
 struct Match
@@ -66,12 +66,12 @@ struct IndexStats
     int levels = 0;
     std::vector<int> entriesPerLevel;
     std::vector<double> delta;
-    bool treeMaterialised = false;
+    int materialisedLevels = 0;     // tree levels built as nodes (= levels: the paper's tree exactly)
+    bool treeMaterialised = false;  // materialisedLevels == levels
     std::size_t treeNodes = 0;
-    std::size_t treeLeaves = 0;
-    std::size_t treeLeafSlots = 0;  // Σ replication
+    std::size_t treeLeaves = 0;     // buckets (the paper's leaves when fully materialised)
+    std::size_t treeLeafSlots = 0;  // Σ replication over the materialised levels
     std::size_t treeBytes = 0;
-    std::size_t filterBytes = 0;
     std::size_t signatureBytes = 0; // what Psi keeps per take
     double meanReplication = 0.0;
     std::uint64_t maxReplication = 0;
@@ -116,8 +116,9 @@ public:
     Eigen::VectorXd featureOf(const MotionSignature &signature) const;
     // Slots the tree keeps for a feature vector (ascending; dead slots never appear).
     std::vector<Slot> candidateSlots(const Eigen::VectorXd &feature) const;
-    // Only the tree descent: the leaf's size, or 0. What the paper times as a search.
+    // A tree search alone (what the paper times): the number of candidates.
     std::size_t treeSearch(const Eigen::VectorXd &feature) const;
+    const IntervalTree &tree() const { return m_tree; }
 
     QueryResult query(const MotionSignature &signature, int topK, bool withTrace = true) const;
     std::vector<Match> fullScan(const MotionSignature &signature, int topK) const;
@@ -139,15 +140,14 @@ public:
 private:
     void configure(const std::vector<Eigen::VectorXd> &features, const std::vector<std::string> &labels);
     Slot appendSlot(const Input &take, Eigen::VectorXd feature);
-    void dropTreeIfOverBudget(std::uint64_t extraSlots);
+    int levelsWithinBudget(const std::vector<Eigen::VectorXd> &features) const;
     std::vector<Match> rankSlots(const PsiProfile &query, const std::vector<Slot> &slots, int topK) const;
 
     IndexParams m_params;
     FeatureSpace m_space;
     std::vector<LevelPartition> m_partitions;
     std::vector<double> m_delta;
-    std::optional<IntervalTree> m_tree; // empty when over budget: m_filter answers alone
-    CandidateFilter m_filter;
+    IntervalTree m_tree;
     Eigen::Index m_attributes = 0;
     int m_k = 0;
 

@@ -14,6 +14,9 @@ file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} $
 foreach(dir ${test_dirs})
     if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt
        AND NOT dir STREQUAL "fuzz")
+        if((dir MATCHES "^ui_" AND NOT TARGET motiondex-ui) OR (dir MATCHES "^devices_" AND NOT TARGET motiondex-devices))
+            continue()
+        endif()
         add_subdirectory(${dir})
     endif()
 endforeach()

@@ -146,11 +146,10 @@ QJsonObject toJson(const BenchRow &row, const IndexParams &params)
     o["full_scan_query_us"] = row.fullScanUs;
     o["topk_speedup"] = row.fullScanUs / row.topkUs;
     o["mean_candidates"] = row.meanCandidates;
-    o["tree_materialised"] = row.stats.treeMaterialised;
-    o["tree_bytes"] = qint64(row.stats.treeBytes);
-    o["filter_bytes"] = qint64(row.stats.filterBytes);
-    o["index_bytes"] = qint64(row.stats.treeBytes + row.stats.filterBytes);
-    o["index_bytes_per_take"] = double(row.stats.treeBytes + row.stats.filterBytes) / double(row.takes);
+    o["materialised_levels"] = row.stats.materialisedLevels;
+    o["tree_buckets"] = qint64(row.stats.treeLeaves);
+    o["index_bytes"] = qint64(row.stats.treeBytes);
+    o["index_bytes_per_take"] = double(row.stats.treeBytes) / double(row.takes);
     o["signature_bytes"] = qint64(row.stats.signatureBytes);
     o["mean_replication"] = row.stats.meanReplication;
     return o;
@@ -181,7 +180,8 @@ int runBench(const QStringList &arguments)
 
     out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
                  .arg("library", -18).arg("takes", 7).arg("search-ns", 10).arg("insert-µs", 10).arg("features-µs", 11)
-                 .arg("topk-µs", 9).arg("scan-µs", 9).arg("speedup", 8).arg("cands", 8).arg("index-bytes/take", 17);
+                 .arg("topk-µs", 9).arg("scan-µs", 9).arg("speedup", 8).arg("cands", 8).arg("index-bytes/take", 17)
+                 + QStringLiteral("  node levels");
     out().flush();
     QJsonArray rows;
     auto report = [&](const BenchLibrary &library) {
@@ -196,8 +196,8 @@ int runBench(const QStringList &arguments)
                      .arg(row.fullScanUs, 9, 'f', 1)
                      .arg(row.fullScanUs / row.topkUs, 8, 'f', 1)
                      .arg(row.meanCandidates, 8, 'f', 1)
-                     .arg(double(row.stats.treeBytes + row.stats.filterBytes) / double(row.takes), 17, 'f', 1)
-                     .arg(row.stats.treeMaterialised ? "" : "  (tree over budget: compact filter)");
+                     .arg(double(row.stats.treeBytes) / double(row.takes), 17, 'f', 1)
+                     .arg(QStringLiteral("  %1/%2").arg(row.stats.materialisedLevels).arg(row.stats.levels));
         out().flush();
         rows.append(toJson(row, *params));
     };

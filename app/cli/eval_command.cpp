@@ -39,10 +39,11 @@ static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, d
     o["entries_per_level"] = entries;
     o["delta"] = delta;
     o["tree_materialised"] = row.index.treeMaterialised;
+    o["materialised_levels"] = row.index.materialisedLevels;
     o["tree_leaves"] = qint64(row.index.treeLeaves);
     o["tree_leaf_slots"] = qint64(row.index.treeLeafSlots);
     o["mean_replication"] = row.index.meanReplication;
-    o["index_bytes"] = qint64(row.index.treeBytes + row.index.filterBytes);
+    o["index_bytes"] = qint64(row.index.treeBytes);
     return o;
 }
 

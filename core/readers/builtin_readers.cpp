@@ -1,5 +1,7 @@
 #include "builtin_readers.h"
 
+#include "asf_amc_reader.h"
+#include "bvh_reader.h"
 #include "c3d_reader.h"
 #include "delimited_text_reader.h"
 #include "reader_registry.h"
@@ -10,6 +12,8 @@ void registerBuiltinReaders(ReaderRegistry &registry)
 {
     registry.add(std::make_unique<DelimitedTextReader>());
     registry.add(std::make_unique<C3dReader>());
+    registry.add(std::make_unique<BvhReader>());
+    registry.add(std::make_unique<AsfAmcReader>());
 }
 
 } // namespace motiondex

@@ -11,7 +11,7 @@
 #include <limits>
 #include <map>
 #include <optional>
-#include <sstream>
+#include <set>
 
 namespace motiondex {
 
@@ -164,11 +164,12 @@ std::string upperCase(std::string_view text)
     return upper;
 }
 
-// Legal names are letters, digits and underscores; anything unprintable means
-// the chain has wandered into bytes that are not an entry (sample18).
+// The standard wants letters, digits and underscores, but writers use spaces
+// and lower case (sample28); anything unprintable means the chain has wandered
+// into bytes that are not an entry (sample18).
 bool isPrintableName(std::string_view name)
 {
-    return std::all_of(name.begin(), name.end(), [](unsigned char c) { return c > 0x20 && c < 0x7f; });
+    return std::all_of(name.begin(), name.end(), [](unsigned char c) { return c >= 0x20 && c < 0x7f; });
 }
 
 class ParameterSectionReader
@@ -182,10 +183,16 @@ public:
 
     ParameterMap read(const Header &header)
     {
+        // The declared block count is too small in some files (sample13 says 3 blocks
+        // and uses 6), so the section may reach up to the header's data pointer; a zero
+        // count leaves only the file end as the bound.
         const std::size_t declaredBlocks = m_decoder.u8(header.parameterStart + 2);
-        // A zero block count is wrong but harmless: the file end still bounds the walk.
-        m_end = declaredBlocks == 0 ? m_bytes.size()
-                                    : std::min(m_bytes.size(), header.parameterStart + declaredBlocks * blockSize);
+        const std::size_t dataStart = header.dataStartBlock > header.parameterBlock
+                                          ? (std::size_t(header.dataStartBlock) - 1) * blockSize
+                                          : 0;
+        m_end = declaredBlocks == 0
+                    ? m_bytes.size()
+                    : std::min(m_bytes.size(), std::max(header.parameterStart + declaredBlocks * blockSize, dataStart));
         std::size_t at = header.parameterStart + 4;
         while (at + 2 <= m_end) {
             const std::optional<std::size_t> next = readEntry(at);
@@ -591,12 +598,18 @@ std::vector<std::string> pointLabels(const Parameters &parameters, std::size_t p
             labels[i] = "POINT" + std::to_string(i + 1);
     }
     // Channel names must tell the columns apart; some writers repeat labels (sample28).
-    for (std::size_t i = 0; i < pointCount; ++i) {
-        int copy = 1;
-        std::string unique = labels[i];
-        while (std::find(labels.begin(), labels.begin() + std::ptrdiff_t(i), unique) != labels.begin() + std::ptrdiff_t(i))
-            unique = labels[i] + "_" + std::to_string(++copy);
-        labels[i] = unique;
+    // Remembering the last suffix per label keeps this linear for 65535 equal labels.
+    std::set<std::string> taken;
+    std::map<std::string, int> lastCopy;
+    for (std::string &label : labels) {
+        if (taken.insert(label).second)
+            continue;
+        int &copy = lastCopy.try_emplace(label, 1).first->second;
+        std::string unique;
+        do {
+            unique = label + "_" + std::to_string(++copy);
+        } while (!taken.insert(unique).second);
+        label = std::move(unique);
     }
     return labels;
 }
@@ -677,14 +690,18 @@ bool C3dReader::recognises(std::string_view head) const
 
 Take C3dReader::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
-    std::ifstream in(file, std::ios::binary);
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
     if (!in)
         throw InputError(file.string(), {}, "cannot open the file for reading");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad())
+    // One read of the whole file: a stringstream copy costs more than the parse.
+    const std::streamoff size = in.tellg();
+    if (size < 0)
+        throw InputError(file.string(), {}, "cannot tell the file's size");
+    std::string bytes(std::size_t(size), '\0');
+    in.seekg(0);
+    if (!in.read(bytes.data(), size))
         throw InputError(file.string(), {}, "reading the file failed");
-    return parse(buffer.str(), file.string(), options);
+    return parse(bytes, file.string(), options);
 }
 
 Take C3dReader::parse(std::string_view bytes, const std::string &fileName, const ReadOptions &options)

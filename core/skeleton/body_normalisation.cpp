@@ -86,6 +86,8 @@ Take takeFromSkeleton(const Skeleton &skeleton, const Eigen::MatrixXd &channels,
     take.source = fileName;
     take.frameRate = frameRate;
     const auto &joints = skeleton.joints();
+    if (channels.rows() == 0)
+        throw InputError(fileName, {}, "the take has no frames");
 
     if (options.skeletal == SkeletalAttributes::JointAngles) {
         std::vector<Eigen::Index> columns;

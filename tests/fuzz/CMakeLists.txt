@@ -14,3 +14,6 @@ function(motiondex_add_fuzzer name)
 endfunction()
 
 motiondex_add_fuzzer(fuzz_delimited_text fuzz_delimited_text.cpp)
+motiondex_add_fuzzer(fuzz_c3d fuzz_c3d.cpp)
+motiondex_add_fuzzer(fuzz_bvh fuzz_bvh.cpp)
+motiondex_add_fuzzer(fuzz_asf_amc fuzz_asf_amc.cpp)

@@ -1,0 +1,13 @@
+#include "timed_frame.h"
+
+#include <chrono>
+
+namespace motiondex {
+
+qint64 monotonicNowNs()
+{
+    using namespace std::chrono;
+    return duration_cast<nanoseconds>(steady_clock::now().time_since_epoch()).count();
+}
+
+} // namespace motiondex

@@ -1,0 +1,1 @@
+motiondex_add_test(asf_amc_reader SOURCES tst_asf_amc_reader.cpp LIBRARIES motiondex-core)

@@ -1,0 +1,1 @@
+motiondex_add_test(bvh_reader SOURCES tst_bvh_reader.cpp LIBRARIES motiondex-core)

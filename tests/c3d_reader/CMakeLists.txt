@@ -1,0 +1,1 @@
+motiondex_add_test(c3d_reader SOURCES tst_c3d_reader.cpp LIBRARIES motiondex-core)
