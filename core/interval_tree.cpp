@@ -89,10 +89,10 @@ void IntervalTree::insert(Slot slot, const Eigen::VectorXd &feature)
 void IntervalTree::insertIntoBucket(std::uint32_t bucket, Slot slot, const Eigen::VectorXd &feature)
 {
     Bucket &b = m_buckets[bucket];
-    if (!b.slots.empty() && b.slots.back() != kFree && b.slots.back() >= slot)
+    if (!b.members.empty() && b.members.back() != kFree && b.members.back() >= slot)
         throw std::invalid_argument("tree slots must be inserted in ascending order");
-    const auto local = CandidateFilter::Slot(b.slots.size());
-    b.slots.push_back(slot);
+    const auto local = CandidateFilter::Slot(b.members.size());
+    b.members.push_back(slot);
     if (m_materialised < levels())
         b.filter.insert(local, feature);
     ++b.reach;
@@ -115,15 +115,15 @@ void IntervalTree::insertBelow(int level, std::uint32_t node, Slot slot, const E
 bool IntervalTree::removeFromBucket(std::uint32_t bucket, Slot slot, const Eigen::VectorXd &feature)
 {
     Bucket &b = m_buckets[bucket];
-    const auto it = std::find(b.slots.begin(), b.slots.end(), slot);
-    if (it == b.slots.end())
+    const auto it = std::find(b.members.begin(), b.members.end(), slot);
+    if (it == b.members.end())
         return b.reach == 0;
     if (m_materialised < levels()) {
         // Local indices are bit positions: keep the place, clear the bits.
-        b.filter.remove(CandidateFilter::Slot(it - b.slots.begin()), feature);
+        b.filter.remove(CandidateFilter::Slot(it - b.members.begin()), feature);
         *it = kFree;
     } else {
-        b.slots.erase(it);
+        b.members.erase(it);
     }
     --b.reach;
     --m_bucketSlots;
@@ -185,10 +185,10 @@ std::vector<IntervalTree::Slot> IntervalTree::search(const Eigen::VectorXd &feat
         return {};
     const Bucket &b = m_buckets[std::size_t(bucket)];
     if (m_materialised == levels())
-        return b.slots;
+        return b.members;
     std::vector<Slot> result = b.filter.candidates(feature);
     for (auto &local : result)
-        local = b.slots[local];
+        local = b.members[local];
     return result;
 }
 
@@ -198,7 +198,7 @@ std::size_t IntervalTree::candidateCount(const Eigen::VectorXd &feature) const
     if (bucket < 0)
         return 0;
     const Bucket &b = m_buckets[std::size_t(bucket)];
-    return m_materialised == levels() ? b.slots.size() : b.filter.candidateCount(feature);
+    return m_materialised == levels() ? b.members.size() : b.filter.candidateCount(feature);
 }
 
 std::vector<IntervalTree::TraceStep> IntervalTree::trace(const Eigen::VectorXd &feature) const
@@ -260,7 +260,7 @@ std::size_t IntervalTree::memoryBytes() const
     }
     bytes += m_buckets.capacity() * sizeof(Bucket);
     for (const auto &bucket : m_buckets)
-        bytes += bucket.slots.capacity() * sizeof(Slot) + bucket.filter.memoryBytes() - sizeof(CandidateFilter);
+        bytes += bucket.members.capacity() * sizeof(Slot) + bucket.filter.memoryBytes() - sizeof(CandidateFilter);
     return bytes;
 }
 

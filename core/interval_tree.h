@@ -82,7 +82,7 @@ private:
     };
     struct Bucket
     {
-        std::vector<Slot> slots; // local index -> slot; kFree where removed
+        std::vector<Slot> members; // local index -> slot; kFree where removed
         CandidateFilter filter;  // over levels L..r-1 (none when L = r)
         std::uint32_t reach = 0;
     };

@@ -30,11 +30,10 @@ std::vector<LevelPartition> figureFivePartitions()
     return {level(0.4, 0.1, 4, 0.04), level(-0.2, 0.2, 3, 0.08), level(-0.4, 0.2, 3, 0.08)};
 }
 
-std::vector<IntervalTree::Slot> sorted(std::span<const IntervalTree::Slot> found)
+std::vector<IntervalTree::Slot> sorted(std::vector<IntervalTree::Slot> found)
 {
-    std::vector<IntervalTree::Slot> v(found.begin(), found.end());
-    std::sort(v.begin(), v.end());
-    return v;
+    std::sort(found.begin(), found.end());
+    return found;
 }
 
 std::vector<LevelPartition> randomPartitions(std::mt19937 &random, int levels)
@@ -110,7 +109,7 @@ void tst_CoreIndex::figureFiveInsertion()
     QCOMPARE(p[2].insertionRange(-0.1), std::make_pair(1, 1));
     QCOMPARE(tree.replicationOf(f), std::uint64_t(2));
     tree.insert(7, f);
-    QCOMPARE(tree.leafCount(), std::size_t(2));
+    QCOMPARE(tree.bucketCount(), std::size_t(2));
     QCOMPARE(tree.nodeCount(), std::size_t(1 + 1 + 2)); // root, n3, n5, n6
     QCOMPARE(sorted(tree.search(f)), std::vector<IntervalTree::Slot>{7});
     // A query in the third entry of level 2 reaches the other copy.
@@ -127,7 +126,7 @@ void tst_CoreIndex::multiInsertionReplicates()
     const Eigen::Vector3d middle(0.55, 0.55, 0.55); // [0.45,0.65] meets entries 4,5,6
     QCOMPARE(tree.replicationOf(middle), std::uint64_t(27));
     tree.insert(0, middle);
-    QCOMPARE(tree.leafSlotCount(), std::size_t(27));
+    QCOMPARE(tree.bucketSlotCount(), std::size_t(27));
     // Near the ends the range is clipped: [-0.08,0.12] meets entries 0,1 and
     // [0.88,1.08] entries 8,9 (no entry lies beyond y), so 2·3·2.
     const Eigen::Vector3d edge(0.02, 0.55, 0.98);
@@ -157,10 +156,10 @@ void tst_CoreIndex::removeUndoesInsert()
     tree.insert(1, b);
     tree.remove(0, a);
     QCOMPARE(sorted(tree.search(a)), std::vector<IntervalTree::Slot>{1});
-    QCOMPARE(tree.leafSlotCount(), std::size_t(tree.replicationOf(b)));
+    QCOMPARE(tree.bucketSlotCount(), std::size_t(tree.replicationOf(b)));
     tree.remove(1, b);
     QVERIFY(tree.search(a).empty());
-    QCOMPARE(tree.leafSlotCount(), std::size_t(0));
+    QCOMPARE(tree.bucketSlotCount(), std::size_t(0));
 }
 
 void tst_CoreIndex::everyTakeWithinEpsilonDeltaIsACandidate()
@@ -203,7 +202,11 @@ void tst_CoreIndex::filterEqualsTreeOnRandomData()
     for (int trial = 0; trial < 20; ++trial) {
         const int levels = 1 + trial % 7;
         const auto partitions = randomPartitions(random, levels);
-        IntervalTree tree(partitions);
+        // The paper's tree (all levels materialised) against every shallower
+        // tree with bucket filters, and against the flat filter.
+        std::vector<IntervalTree> trees;
+        for (int depth = levels; depth >= 0; --depth)
+            trees.emplace_back(partitions, depth);
         CandidateFilter filter(partitions);
         std::vector<Eigen::VectorXd> stored;
         for (int t = 0; t < 300; ++t) {
@@ -211,18 +214,30 @@ void tst_CoreIndex::filterEqualsTreeOnRandomData()
             for (int i = 0; i < levels; ++i)
                 f(i) = value(random);
             stored.push_back(f);
-            tree.insert(IntervalTree::Slot(t), f);
+            for (auto &tree : trees)
+                tree.insert(IntervalTree::Slot(t), f);
             filter.insert(CandidateFilter::Slot(t), f);
         }
         for (int t = 0; t < 300; t += 7) { // removals must agree too
-            tree.remove(IntervalTree::Slot(t), stored[std::size_t(t)]);
+            for (auto &tree : trees)
+                tree.remove(IntervalTree::Slot(t), stored[std::size_t(t)]);
             filter.remove(CandidateFilter::Slot(t), stored[std::size_t(t)]);
         }
+        QCOMPARE(trees.front().materialisedLevels(), levels);
         for (int q = 0; q < 300; ++q) {
             Eigen::VectorXd query(levels);
             for (int i = 0; i < levels; ++i)
                 query(i) = value(random) * 1.1;
-            QCOMPARE(filter.candidates(query), sorted(tree.search(query)));
+            const auto expected = trees.front().search(query);
+            QCOMPARE(filter.candidates(query), expected);
+            const auto expectedTrace = trees.front().trace(query);
+            for (std::size_t d = 1; d < trees.size(); ++d) {
+                QCOMPARE(trees[d].search(query), expected);
+                const auto trace = trees[d].trace(query);
+                QCOMPARE(trace.size(), expectedTrace.size());
+                for (std::size_t i = 0; i < trace.size(); ++i)
+                    QCOMPARE(trace[i].reachable, expectedTrace[i].reachable);
+            }
         }
     }
 }
@@ -240,11 +255,12 @@ void tst_CoreIndex::filterEqualsTreeOnAuslan()
         params.epsilon = epsilon;
         params.delta.estimator = DeltaEstimator::Quantile; // finer partitions: more entries to disagree on
         params.delta.quantile = 0.5;
+        params.memoryBudgetPerTake = std::size_t(1) << 30;
         const MotionIndex withTree = MotionIndex::build(inputs, params);
-        params.treeSlotBudget = 0;
+        params.memoryBudgetPerTake = 0;
         const MotionIndex compact = MotionIndex::build(inputs, params);
         QVERIFY(withTree.stats().treeMaterialised);
-        QVERIFY(!compact.stats().treeMaterialised);
+        QCOMPARE(compact.stats().materialisedLevels, 0);
         for (std::size_t t = 0; t < inputs.size(); ++t) {
             const Eigen::VectorXd f = withTree.featureOfSlot(MotionIndex::Slot(t));
             QCOMPARE(compact.candidateSlots(f), withTree.candidateSlots(f));
@@ -374,12 +390,13 @@ void tst_CoreIndex::indexOverBudgetGivesSameCandidates()
     IndexParams params;
     params.levels = 6;
     params.epsilon = 0.5;
+    params.memoryBudgetPerTake = std::size_t(1) << 30;
     const MotionIndex full = MotionIndex::build(inputs, params);
-    params.treeSlotBudget = 10;
+    params.memoryBudgetPerTake = 64;
     const MotionIndex compact = MotionIndex::build(inputs, params);
     QVERIFY(full.stats().treeMaterialised);
-    QVERIFY(!compact.stats().treeMaterialised);
-    QVERIFY(compact.stats().filterBytes < 200 * 1024);
+    QVERIFY(compact.stats().materialisedLevels < 6);
+    QVERIFY2(compact.stats().treeBytes < 200 * 64 * 4, qPrintable(QString::number(compact.stats().treeBytes)));
     for (const auto &input : inputs) {
         const QueryResult a = full.query(input.signature, 5);
         const QueryResult b = compact.query(input.signature, 5);

@@ -29,9 +29,10 @@ for harness in "${!seeds[@]}"; do
     if [ -d "$data" ]; then
         # Small seeds keep each run fast; cap their size and count.
         # shellcheck disable=SC2086
-        find "$data" \( ${seeds[$harness]} \) -size -200k -type f 2>/dev/null | head -40 | while read -r f; do
+        # (head closes the pipe early: that is not a failure)
+        { find "$data" \( ${seeds[$harness]} \) -size -200k -type f 2>/dev/null || true; } | head -40 | while read -r f; do
             cp "$f" "$corpus/$(basename "$f")"
-        done
+        done || true
     fi
     regressions="$here/regressions/$harness"
     if [ -d "$regressions" ] && [ -n "$(ls -A "$regressions")" ]; then

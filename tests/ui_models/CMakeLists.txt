@@ -1,0 +1,1 @@
+motiondex_add_test(ui_models SOURCES tst_ui_models.cpp LIBRARIES motiondex-ui)

@@ -1,0 +1,13 @@
+#pragma once
+
+#include <QString>
+
+class QWidget;
+
+namespace motiondex {
+
+// Credits what the application bundles and the method it implements.
+void showAboutDialog(QWidget *parent);
+QString aboutText();
+
+} // namespace motiondex

@@ -1,0 +1,189 @@
+#include "benchmark.h"
+
+#include "index_worker.h"
+#include "main_window.h"
+#include "synthetic_motion.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QEventLoop>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTextStream>
+#include <QTimer>
+#include <QtConcurrent>
+
+#include <cstdio>
+#include <functional>
+
+namespace motiondex {
+
+namespace {
+
+// The longest time the GUI thread did not get back to its event loop, measured
+// by a 1 ms timer: every gap beyond its interval is time the loop was blocked.
+class GapMeter : public QObject
+{
+public:
+    GapMeter()
+    {
+        m_timer.setTimerType(Qt::PreciseTimer);
+        m_timer.setInterval(1);
+        connect(&m_timer, &QTimer::timeout, this, [this] {
+            const qint64 now = m_clock.nsecsElapsed();
+            if (m_last > 0)
+                m_maxGapMs = std::max(m_maxGapMs, (now - m_last) / 1e6);
+            m_last = now;
+        });
+    }
+    void start()
+    {
+        m_maxGapMs = 0;
+        m_last = 0;
+        m_clock.start();
+        m_timer.start();
+    }
+    double stop()
+    {
+        m_timer.stop();
+        return m_maxGapMs;
+    }
+
+private:
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+    qint64 m_last = 0;
+    double m_maxGapMs = 0;
+};
+
+bool waitFor(const std::function<bool()> &done, int timeoutMs)
+{
+    QElapsedTimer t;
+    t.start();
+    while (!done()) {
+        if (t.elapsed() > timeoutMs)
+            return false;
+        QApplication::processEvents(QEventLoop::AllEvents, 5);
+    }
+    return true;
+}
+
+} // namespace
+
+int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile, int takeCount)
+{
+    QTemporaryDir dir;
+    MainWindowOptions options;
+    options.libraryPath = dir.filePath(QStringLiteral("benchmark.motiondex"));
+    options.seedDemoLibrary = false;
+    options.useSettings = false;
+    MainWindow window(options);
+    window.show();
+    waitFor([&] { return window.isLibraryReady(); }, 10000);
+    QApplication::processEvents();
+    const double startupMs = sinceProcessStart.nsecsElapsed() / 1e6;
+
+    // Generated off the GUI thread: making the takes is not what is measured.
+    SyntheticGestureOptions synth;
+    synth.classes = std::max(1, takeCount / 100);
+    synth.takesPerClass = std::max(1, takeCount / synth.classes);
+    auto future = QtConcurrent::run([synth] { return makeSyntheticGestureLibrary(synth); });
+    waitFor([&] { return future.isFinished(); }, 600000);
+    std::vector<Take> takes = future.result();
+
+    GapMeter gaps;
+    int indexUpdates = 0;
+    QObject::connect(&window, &MainWindow::indexUpdated, &window, [&] { ++indexUpdates; });
+
+    // Bulk enroll of the whole library (store + signatures + first build).
+    QElapsedTimer t;
+    t.start();
+    gaps.start();
+    window.enrollTakes(takes);
+    waitFor([&] { return window.indexSummary().stats.takes >= takes.size(); }, 900000);
+    const double enrollGap = gaps.stop();
+    const double enrollMs = t.nsecsElapsed() / 1e6;
+
+    // Single enrolls into the big index (the recording workflow).
+    t.restart();
+    gaps.start();
+    const std::size_t before = window.indexSummary().stats.takes;
+    for (int i = 0; i < 20; ++i)
+        window.enrollTakes({makeSyntheticGesture(i % synth.classes, 500 + i, synth)});
+    waitFor([&] { return window.indexSummary().stats.takes >= before + 20; }, 120000);
+    const double singleGap = gaps.stop();
+    const double singleMs = t.nsecsElapsed() / 1e6 / 20;
+
+    // Re-parameterise: a full rebuild in the worker.
+    IndexParams params = window.indexSummary().params;
+    params.epsilon = params.epsilon * 0.8;
+    const int updatesBefore = indexUpdates;
+    t.restart();
+    gaps.start();
+    window.applyParams(params);
+    waitFor([&] { return indexUpdates > updatesBefore; }, 600000);
+    const double rebuildGap = gaps.stop();
+    const double rebuildMs = window.indexSummary().buildMs;
+
+    // Live matching of a 100 Hz, 22-channel replay.
+    Take stream = makeSyntheticGesture(3, 900, synth);
+    window.showTab(MainWindow::RecordTab);
+    window.startReplay(stream, true);
+    waitFor([&] { return window.rankingUpdates() > 0; }, 5000);
+    const quint64 rankingsBefore = window.rankingUpdates();
+    double worstLatency = 0, sumLatency = 0;
+    int latencySamples = 0;
+    QObject::connect(&window, &MainWindow::matchesUpdated, &window, [&] {
+        worstLatency = std::max(worstLatency, window.lastLatencyMs());
+        sumLatency += window.lastLatencyMs();
+        ++latencySamples;
+    });
+    gaps.start();
+    t.restart();
+    const int streamMs = 4000;
+    waitFor([&] { return t.elapsed() >= streamMs; }, streamMs + 1000);
+    const double streamGap = gaps.stop();
+    const double rankingsPerSecond = (window.rankingUpdates() - rankingsBefore) / (t.nsecsElapsed() / 1e9);
+    window.stopSource();
+    const double meanLatency = latencySamples ? sumLatency / latencySamples : 0;
+
+    struct Row { const char *name; double value; const char *unit; const char *goal; bool ok; };
+    const Row rows[] = {
+        {"start-up to usable window", startupMs, "ms", "< 1000", startupMs < 1000},
+        {"bulk enroll (store+index) wall time", enrollMs, "ms", "-", true},
+        {"longest GUI gap during bulk enroll", enrollGap, "ms", "< 16", enrollGap < 16},
+        {"single enroll into index", singleMs, "ms", "-", true},
+        {"longest GUI gap during single enrolls", singleGap, "ms", "< 16", singleGap < 16},
+        {"rebuild (worker build time)", rebuildMs, "ms", "-", true},
+        {"longest GUI gap during rebuild", rebuildGap, "ms", "< 16", rebuildGap < 16},
+        {"ranking updates per second", rankingsPerSecond, "/s", ">= 20", rankingsPerSecond >= 20},
+        {"last sample -> ranking, mean", meanLatency, "ms", "< 50", meanLatency < 50},
+        {"last sample -> ranking, worst", worstLatency, "ms", "< 50", worstLatency < 50},
+        {"longest GUI gap while streaming", streamGap, "ms", "< 16", streamGap < 16},
+    };
+    std::printf("MotionDex GUI benchmark: %zu takes, %d channels, stream %.0f Hz\n", window.indexSummary().stats.takes,
+                synth.attributes, synth.frameRate);
+    std::printf("%-40s %12s %-4s %-8s %s\n", "measure", "value", "", "goal", "");
+    QJsonObject object;
+    object[QStringLiteral("takes")] = qint64(window.indexSummary().stats.takes);
+    bool allOk = true;
+    for (const Row &r : rows) {
+        std::printf("%-40s %12.2f %-4s %-8s %s\n", r.name, r.value, r.unit, r.goal, r.ok ? "ok" : "MISSED");
+        object[QString::fromLatin1(r.name)] = r.value;
+        allOk = allOk && r.ok;
+    }
+    object[QStringLiteral("allGoalsMet")] = allOk;
+    const QByteArray json = QJsonDocument(object).toJson(QJsonDocument::Indented);
+    std::printf("%s\n", json.constData());
+    if (!jsonFile.isEmpty()) {
+        QFile out(jsonFile);
+        if (out.open(QIODevice::WriteOnly))
+            out.write(json);
+    }
+    std::fflush(stdout);
+    return 0;
+}
+
+} // namespace motiondex

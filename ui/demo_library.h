@@ -1,0 +1,18 @@
+#pragma once
+
+#include "synthetic_motion.h"
+
+#include <vector>
+
+namespace motiondex {
+
+// The embedded default: a library the application generates itself on first
+// start (synthetic 22-channel glove gestures), and repetitions that are not in
+// it to replay, so replay -> live matching works without any file.
+SyntheticGestureOptions demoOptions();
+std::vector<Take> demoLibraryTakes();
+int demoClassCount();
+// A repetition of class `classIndex` that the demo library does not contain.
+Take demoReplayTake(int classIndex);
+
+} // namespace motiondex

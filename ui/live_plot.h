@@ -1,0 +1,67 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <QWidget>
+
+#include <deque>
+#include <vector>
+
+class QChart;
+class QChartView;
+class QLineSeries;
+class QListWidget;
+class QListWidgetItem;
+class QTimer;
+class QValueAxis;
+
+namespace motiondex {
+
+// Every channel of a stream over a scrolling window, or one whole take with
+// trim markers. Frames are only stored when they arrive; a coalescing timer
+// redraws at most 30 times a second with QLineSeries::replace() of the whole
+// window, because appending point by point repaints per sample.
+class LivePlot : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit LivePlot(QWidget *parent = nullptr);
+
+    void setChannels(const QStringList &names, double rate);
+    void setWindowSeconds(double seconds);
+    void appendFrame(const double *values, int count);
+    void clear();
+    // Review mode: the whole take, with the trim range [first, last] marked.
+    void showTake(const Eigen::MatrixXd &frames, double rate);
+    void setTrim(int firstFrame, int lastFrame);
+    void setTitle(const QString &title);
+
+    int visibleChannelCount() const;
+    quint64 redrawCount() const { return m_redraws; }
+
+private:
+    void redraw();
+    void onItemChanged(QListWidgetItem *item);
+
+    QChart *m_chart = nullptr;
+    QChartView *m_view = nullptr;
+    QValueAxis *m_x = nullptr;
+    QValueAxis *m_y = nullptr;
+    QListWidget *m_channelList = nullptr;
+    QTimer *m_timer = nullptr;
+    std::vector<QLineSeries *> m_series;
+    QLineSeries *m_trimStart = nullptr;
+    QLineSeries *m_trimEnd = nullptr;
+    std::deque<std::vector<double>> m_window;
+    quint64 m_totalFrames = 0;
+    double m_rate = 100.0;
+    double m_windowSeconds = 5.0;
+    bool m_dirty = false;
+    bool m_review = false;
+    quint64 m_redraws = 0;
+    double m_minY = 0.0;
+    double m_maxY = 1.0;
+};
+
+} // namespace motiondex

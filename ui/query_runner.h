@@ -1,0 +1,64 @@
+#pragma once
+
+#include "motion_index.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace motiondex {
+
+struct QueryOutcome
+{
+    std::shared_ptr<const MotionIndex> index; // the snapshot that answered (for explain())
+    QueryResult result;
+    QString error;         // the window had no usable signature, or similar
+    qint64 newestSampleNs = 0; // timestamp of the last frame in the queried window
+    double elapsedMs = 0.0;
+    quint64 serial = 0;
+};
+
+// Runs queries on a thread-pool thread against the current index snapshot.
+// At most one query is in flight; a newer request replaces a waiting one, so
+// a 100 Hz stream yields as many rankings as the machine can produce and never
+// a backlog.
+class QueryRunner : public QObject
+{
+    Q_OBJECT
+
+public:
+    using SnapshotProvider = std::function<std::shared_ptr<const MotionIndex>()>;
+
+    explicit QueryRunner(SnapshotProvider provider, QObject *parent = nullptr);
+    ~QueryRunner() override;
+
+    void submit(Eigen::MatrixXd window, int topK, qint64 newestSampleNs = 0);
+    bool isBusy() const { return m_watcher.isRunning(); }
+    quint64 completed() const { return m_completed; }
+
+signals:
+    void finished(const motiondex::QueryOutcome &outcome);
+
+private:
+    struct Request
+    {
+        Eigen::MatrixXd window;
+        int topK = 10;
+        qint64 newestSampleNs = 0;
+    };
+    void launch(Request request);
+    void onFinished();
+
+    SnapshotProvider m_provider;
+    QFutureWatcher<QueryOutcome> m_watcher;
+    std::optional<Request> m_pending;
+    quint64 m_serial = 0;
+    quint64 m_completed = 0;
+};
+
+} // namespace motiondex
+
+Q_DECLARE_METATYPE(motiondex::QueryOutcome)

@@ -1,0 +1,281 @@
+#include "tuning_panel.h"
+
+#include <QBarCategoryAxis>
+#include <QBarSeries>
+#include <QBarSet>
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineSeries>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace motiondex {
+
+namespace {
+
+QChart *makeChart(const QString &title)
+{
+    auto *chart = new QChart;
+    chart->setTitle(title);
+    chart->setMargins(QMargins(2, 2, 2, 2));
+    return chart;
+}
+
+void resetChart(QChart *chart)
+{
+    chart->removeAllSeries();
+    for (QAbstractAxis *axis : chart->axes()) {
+        chart->removeAxis(axis);
+        delete axis;
+    }
+}
+
+void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QString &xTitle)
+{
+    resetChart(chart);
+    auto *pruning = new QLineSeries;
+    pruning->setName(QObject::tr("pruning rate"));
+    auto *recall = new QLineSeries;
+    recall->setName(QObject::tr("recall"));
+    for (const SweepPoint &p : points) {
+        pruning->append(p.x, p.pruningRate);
+        recall->append(p.x, p.recall);
+    }
+    chart->addSeries(pruning);
+    chart->addSeries(recall);
+    auto *x = new QValueAxis;
+    x->setTitleText(xTitle);
+    auto *y = new QValueAxis;
+    y->setRange(0, 1);
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (auto *s : {pruning, recall}) {
+        s->setPointsVisible(true);
+        s->attachAxis(x);
+        s->attachAxis(y);
+    }
+}
+
+// A histogram as a line per series (bars for several series overlap unreadably).
+void plotHistograms(QChart *chart, const std::vector<std::vector<double>> &samples, const QStringList &names, int bins)
+{
+    resetChart(chart);
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto &s : samples)
+        for (double v : s) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+    if (!(hi > lo))
+        return;
+    auto *x = new QValueAxis;
+    auto *y = new QValueAxis;
+    y->setTitleText(QObject::tr("takes"));
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    double top = 1;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        std::vector<int> counts(bins, 0);
+        for (double v : samples[i])
+            ++counts[std::min(bins - 1, int((v - lo) / (hi - lo) * bins))];
+        auto *series = new QLineSeries;
+        series->setName(names.value(int(i)));
+        for (int b = 0; b < bins; ++b) {
+            series->append(lo + (b + 0.5) * (hi - lo) / bins, counts[b]);
+            top = std::max<double>(top, counts[b]);
+        }
+        chart->addSeries(series);
+        series->attachAxis(x);
+        series->attachAxis(y);
+    }
+    x->setRange(lo, hi);
+    y->setRange(0, top * 1.05);
+}
+
+} // namespace
+
+TuningPanel::TuningPanel(QWidget *parent)
+    : QWidget(parent)
+{
+    auto *paramsBox = new QGroupBox(tr("Index parameters"), this);
+    auto *form = new QFormLayout(paramsBox);
+
+    m_epsilonSlider = new QSlider(Qt::Horizontal);
+    m_epsilonSlider->setObjectName(QStringLiteral("epsilonSlider"));
+    m_epsilonSlider->setRange(1, 100); // ε = value / 20
+    m_epsilon = new QDoubleSpinBox;
+    m_epsilon->setObjectName(QStringLiteral("epsilonSpin"));
+    m_epsilon->setRange(0.05, 5.0);
+    m_epsilon->setSingleStep(0.05);
+    m_epsilon->setDecimals(2);
+    connect(m_epsilonSlider, &QSlider::valueChanged, this, [this](int v) {
+        if (std::lround(m_epsilon->value() * 20) != v)
+            m_epsilon->setValue(v / 20.0);
+    });
+    connect(m_epsilon, &QDoubleSpinBox::valueChanged, this, [this](double e) {
+        const QSignalBlocker block(m_epsilonSlider);
+        m_epsilonSlider->setValue(int(std::lround(e * 20)));
+    });
+    auto *epsilonRow = new QHBoxLayout;
+    epsilonRow->addWidget(m_epsilonSlider, 1);
+    epsilonRow->addWidget(m_epsilon);
+    form->addRow(tr("ε (entry interval factor)"), epsilonRow);
+
+    m_levels = new QSpinBox;
+    m_levels->setObjectName(QStringLiteral("levelsSpin"));
+    m_levels->setRange(1, 30);
+    form->addRow(tr("Tree levels"), m_levels);
+    m_maxEntries = new QSpinBox;
+    m_maxEntries->setRange(1, 4096);
+    form->addRow(tr("Max entries per node"), m_maxEntries);
+    m_psiK = new QSpinBox;
+    m_psiK->setRange(1, 30);
+    form->addRow(tr("k for Psi"), m_psiK);
+    m_estimator = new QComboBox;
+    m_estimator->addItem(tr("Largest spread (paper)"));
+    m_estimator->addItem(tr("Quantile of label spreads"));
+    m_quantile = new QDoubleSpinBox;
+    m_quantile->setRange(0.0, 1.0);
+    m_quantile->setSingleStep(0.05);
+    auto *deltaRow = new QHBoxLayout;
+    deltaRow->addWidget(m_estimator, 1);
+    deltaRow->addWidget(new QLabel(tr("q")));
+    deltaRow->addWidget(m_quantile);
+    form->addRow(tr("δ estimator"), deltaRow);
+    connect(m_estimator, &QComboBox::currentIndexChanged, this, [this](int i) { m_quantile->setEnabled(i == 1); });
+    connect(m_levels, &QSpinBox::valueChanged, this, &TuningPanel::syncDeltaRows);
+
+    m_deltaTable = new QTableWidget(0, 3);
+    m_deltaTable->setObjectName(QStringLiteral("deltaTable"));
+    m_deltaTable->setHorizontalHeaderLabels({tr("Level"), tr("Estimated δ"), tr("Override δ")});
+    m_deltaTable->horizontalHeader()->setStretchLastSection(true);
+    m_deltaTable->verticalHeader()->hide();
+    m_deltaTable->setToolTip(tr("Type a value in Override δ to replace the estimate for that level; clear it to use the estimate."));
+    form->addRow(tr("Per-level δ"), m_deltaTable);
+
+    auto *apply = new QPushButton(tr("Apply and rebuild"));
+    apply->setObjectName(QStringLiteral("applyParams"));
+    connect(apply, &QPushButton::clicked, this, [this] { emit applyRequested(params()); });
+    auto *sweep = new QPushButton(tr("Run sweep…"));
+    sweep->setObjectName(QStringLiteral("runSweep"));
+    sweep->setToolTip(tr("Rebuild the index for a range of ε and of levels and chart pruning and recall"));
+    connect(sweep, &QPushButton::clicked, this, &TuningPanel::sweepRequested);
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(apply);
+    buttons->addWidget(sweep);
+    form->addRow(buttons);
+    m_status = new QLabel;
+    m_status->setWordWrap(true);
+    form->addRow(m_status);
+
+    m_epsilonChart = makeChart(tr("Pruning and recall against ε (Fig. 6)"));
+    m_levelsChart = makeChart(tr("Pruning and recall against levels (Fig. 7)"));
+    m_shareChart = makeChart(tr("Share of the first singular value (Fig. 2)"));
+    m_componentChart = makeChart(tr("Feature components (Fig. 4)"));
+    auto *charts = new QGridLayout;
+    int i = 0;
+    for (QChart *c : {m_epsilonChart, m_levelsChart, m_shareChart, m_componentChart}) {
+        auto *view = new QChartView(c);
+        view->setMinimumSize(280, 200);
+        view->setRenderHint(QPainter::Antialiasing);
+        charts->addWidget(view, i / 2, i % 2);
+        ++i;
+    }
+
+    auto *layout = new QHBoxLayout(this);
+    paramsBox->setMaximumWidth(440);
+    layout->addWidget(paramsBox);
+    layout->addLayout(charts, 1);
+    setParams(IndexParams{});
+}
+
+IndexParams TuningPanel::params() const
+{
+    IndexParams p;
+    p.epsilon = m_epsilon->value();
+    p.levels = m_levels->value();
+    p.maxEntriesPerNode = m_maxEntries->value();
+    p.psiK = m_psiK->value();
+    p.delta.estimator = m_estimator->currentIndex() == 1 ? DeltaEstimator::Quantile : DeltaEstimator::LargestSpread;
+    p.delta.quantile = m_quantile->value();
+    for (int row = 0; row < m_deltaTable->rowCount(); ++row) {
+        const QTableWidgetItem *item = m_deltaTable->item(row, 2);
+        bool ok = false;
+        const double v = item ? item->text().toDouble(&ok) : 0.0;
+        if (ok && v >= 0)
+            p.delta.overrides[row] = v;
+    }
+    return p;
+}
+
+void TuningPanel::setParams(const IndexParams &p)
+{
+    m_epsilon->setValue(p.epsilon);
+    m_levels->setValue(p.levels);
+    m_maxEntries->setValue(p.maxEntriesPerNode);
+    m_psiK->setValue(p.psiK);
+    m_estimator->setCurrentIndex(p.delta.estimator == DeltaEstimator::Quantile ? 1 : 0);
+    m_quantile->setValue(p.delta.quantile);
+    m_quantile->setEnabled(p.delta.estimator == DeltaEstimator::Quantile);
+    syncDeltaRows();
+    for (int row = 0; row < m_deltaTable->rowCount(); ++row) {
+        const auto it = p.delta.overrides.find(row);
+        m_deltaTable->item(row, 2)->setText(it == p.delta.overrides.end() ? QString() : QString::number(it->second));
+    }
+}
+
+void TuningPanel::syncDeltaRows()
+{
+    const int levels = m_levels->value();
+    const int old = m_deltaTable->rowCount();
+    m_deltaTable->setRowCount(levels);
+    for (int row = old; row < levels; ++row) {
+        auto *level = new QTableWidgetItem(QString::number(row + 1));
+        level->setFlags(Qt::ItemIsEnabled);
+        m_deltaTable->setItem(row, 0, level);
+        auto *estimate = new QTableWidgetItem;
+        estimate->setFlags(Qt::ItemIsEnabled);
+        m_deltaTable->setItem(row, 1, estimate);
+        m_deltaTable->setItem(row, 2, new QTableWidgetItem);
+    }
+    for (int row = 0; row < levels; ++row)
+        m_deltaTable->item(row, 1)->setText(row < int(m_estimatedDelta.size()) ? QString::number(m_estimatedDelta[row], 'g', 4) : tr("–"));
+}
+
+void TuningPanel::setSummary(const IndexSummary &summary)
+{
+    m_estimatedDelta = summary.stats.delta;
+    syncDeltaRows();
+    m_status->setText(summary.error.isEmpty()
+                          ? tr("Index: ε = %1, %2 levels, %3 takes.").arg(summary.params.epsilon).arg(summary.stats.levels).arg(summary.stats.takes)
+                          : tr("The last rebuild failed: %1").arg(summary.error));
+}
+
+void TuningPanel::showSweep(const SweepResult &result)
+{
+    plotSweep(m_epsilonChart, result.byEpsilon, tr("ε"));
+    plotSweep(m_levelsChart, result.byLevels, tr("levels"));
+    plotHistograms(m_shareChart, {result.firstShare}, {tr("σ₁/Σσ")}, 20);
+    QStringList names;
+    for (std::size_t c = 0; c < result.components.size(); ++c)
+        names << tr("component %1").arg(c + 1);
+    plotHistograms(m_componentChart, result.components, names, 24);
+    if (result.cancelled)
+        m_status->setText(tr("Sweep cancelled: the charts show what was measured."));
+}
+
+} // namespace motiondex
