@@ -111,7 +111,8 @@ int MotionIndex::levelsWithinBudget(const std::vector<Eigen::VectorXd> &features
             slotsAtDepth[std::size_t(i) + 1] += copies;
         }
     }
-    const double budget = double(m_params.memoryBudgetPerTake) * double(std::max<std::size_t>(features.size(), 1));
+    const double budget = double(m_params.memoryBudgetBase)
+                          + double(m_params.memoryBudgetPerTake) * double(std::max<std::size_t>(features.size(), 1));
     double nodeBytes = 0.0;
     double entryProduct = 1.0;
     for (int depth = 0; depth <= levels; ++depth) {
@@ -121,7 +122,8 @@ int MotionIndex::levelsWithinBudget(const std::vector<Eigen::VectorXd> &features
         const double buckets = std::min(slotsAtDepth[std::size_t(depth)], entryProduct);
         const double bytes = nodeBytes + buckets * (96.0 + 8.0 * remainingEntries)
                              + slotsAtDepth[std::size_t(depth)] * (4.0 + remainingEntries / 4.0);
-        if (bytes > budget)
+        const double meanReplication = slotsAtDepth[std::size_t(depth)] / double(std::max<std::size_t>(features.size(), 1));
+        if (bytes > budget || meanReplication > m_params.maxMeanReplication)
             return std::max(0, depth - 1);
         if (depth < levels) {
             nodeBytes += std::min(slotsAtDepth[std::size_t(depth)], entryProduct) * 48.0

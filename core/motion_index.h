@@ -25,7 +25,15 @@ struct IndexParams
     // materialises as many levels as fit in this many bytes per take and
     // filters the rest inside the buckets (same candidates, see IntervalTree),
     // so its memory stays linear in the number of takes.
+    // A small library also gets a fixed allowance, so that up to a few thousand
+    // takes keep the paper's fully materialised tree.
     std::size_t memoryBudgetPerTake = 8192;
+    std::size_t memoryBudgetBase = 32u << 20;
+    // Levels stop being materialised once a take would be copied into more
+    // than this many buckets on average: past that, nodes cost insertion time
+    // and memory while the bucket filters already answer in a few words.
+    // Set it huge to get the paper's fully materialised tree whenever it fits.
+    double maxMeanReplication = 256.0;
 };
 
 struct Match

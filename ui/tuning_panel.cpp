@@ -44,7 +44,7 @@ void resetChart(QChart *chart)
     }
 }
 
-void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QString &xTitle)
+void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QString &xTitle, bool integerX)
 {
     resetChart(chart);
     auto *pruning = new QLineSeries;
@@ -67,6 +67,17 @@ void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QStri
         s->setPointsVisible(true);
         s->attachAxis(x);
         s->attachAxis(y);
+    }
+    if (points.empty())
+        return;
+    if (integerX) {
+        // One tick per tree level: fractional levels mean nothing.
+        const double first = points.front().x, last = points.back().x;
+        x->setRange(first, last);
+        x->setTickCount(std::clamp(int(last - first) + 1, 2, 12));
+        x->setLabelFormat(QStringLiteral("%d"));
+    } else {
+        x->applyNiceNumbers();
     }
 }
 
@@ -103,7 +114,10 @@ void plotHistograms(QChart *chart, const std::vector<std::vector<double>> &sampl
         series->attachAxis(y);
     }
     x->setRange(lo, hi);
-    y->setRange(0, top * 1.05);
+    x->applyNiceNumbers();
+    y->setRange(0, top);
+    y->applyNiceNumbers();
+    y->setLabelFormat(QStringLiteral("%d"));
 }
 
 } // namespace
@@ -162,7 +176,7 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_deltaTable = new QTableWidget(0, 3);
     m_deltaTable->setObjectName(QStringLiteral("deltaTable"));
     m_deltaTable->setHorizontalHeaderLabels({tr("Level"), tr("Estimated δ"), tr("Override δ")});
-    m_deltaTable->horizontalHeader()->setStretchLastSection(true);
+    m_deltaTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_deltaTable->verticalHeader()->hide();
     m_deltaTable->setToolTip(tr("Type a value in Override δ to replace the estimate for that level; clear it to use the estimate."));
     form->addRow(tr("Per-level δ"), m_deltaTable);
@@ -182,8 +196,8 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_status->setWordWrap(true);
     form->addRow(m_status);
 
-    m_epsilonChart = makeChart(tr("Pruning and recall against ε (Fig. 6)"));
-    m_levelsChart = makeChart(tr("Pruning and recall against levels (Fig. 7)"));
+    m_epsilonChart = makeChart(tr("Pruning and recall against ε (Fig. 7)"));
+    m_levelsChart = makeChart(tr("Pruning and recall against levels (Fig. 6)"));
     m_shareChart = makeChart(tr("Share of the first singular value (Fig. 2)"));
     m_componentChart = makeChart(tr("Feature components (Fig. 4)"));
     auto *charts = new QGridLayout;
@@ -267,12 +281,12 @@ void TuningPanel::setSummary(const IndexSummary &summary)
 
 void TuningPanel::showSweep(const SweepResult &result)
 {
-    plotSweep(m_epsilonChart, result.byEpsilon, tr("ε"));
-    plotSweep(m_levelsChart, result.byLevels, tr("levels"));
+    plotSweep(m_epsilonChart, result.byEpsilon, tr("ε"), false);
+    plotSweep(m_levelsChart, result.byLevels, tr("levels"), true);
     plotHistograms(m_shareChart, {result.firstShare}, {tr("σ₁/Σσ")}, 20);
     QStringList names;
     for (std::size_t c = 0; c < result.components.size(); ++c)
-        names << tr("component %1").arg(c + 1);
+        names << tr("z%1").arg(c + 1); // component i lies along z_i of the library's SVD
     plotHistograms(m_componentChart, result.components, names, 24);
     if (result.cancelled)
         m_status->setText(tr("Sweep cancelled: the charts show what was measured."));

@@ -178,10 +178,9 @@ int runBench(const QStringList &arguments)
     if (!params || !sizes || !perClass || !queries || !top)
         return 2;
 
-    out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10\n")
+    out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10  node-levels\n")
                  .arg("library", -18).arg("takes", 7).arg("search-ns", 10).arg("insert-µs", 10).arg("features-µs", 11)
-                 .arg("topk-µs", 9).arg("scan-µs", 9).arg("speedup", 8).arg("cands", 8).arg("index-bytes/take", 17)
-                 + QStringLiteral("  node levels");
+                 .arg("topk-µs", 9).arg("scan-µs", 9).arg("speedup", 8).arg("cands", 8).arg("index-bytes/take", 17);
     out().flush();
     QJsonArray rows;
     auto report = [&](const BenchLibrary &library) {

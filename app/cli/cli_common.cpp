@@ -27,6 +27,9 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
                       "max|quantile:Q", "max"});
     parser.addOption({"max-entries", "Maximum entries per tree node [256].", "M", "256"});
     parser.addOption({"k", "Singular vectors Psi compares [6].", "K", "6"});
+    parser.addOption({"replication-cap", "Materialise tree levels while a take is copied into at most R buckets on "
+                                         "average [256]; a huge R gives the paper's full tree where memory allows.",
+                      "R", "256"});
 }
 
 void addLoadOptions(QCommandLineParser &parser)
@@ -90,6 +93,10 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
     params.epsilon = epsilon->front();
     params.maxEntriesPerNode = std::min(entries->front(), 65535);
     params.psiK = k->front();
+    const auto cap = doubleList(parser.value("replication-cap"), "replication-cap");
+    if (!cap)
+        return std::nullopt;
+    params.maxMeanReplication = cap->front();
     const QString delta = parser.value("delta");
     if (delta == "max") {
         params.delta.estimator = DeltaEstimator::LargestSpread;

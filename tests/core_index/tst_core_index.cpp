@@ -256,8 +256,10 @@ void tst_CoreIndex::filterEqualsTreeOnAuslan()
         params.delta.estimator = DeltaEstimator::Quantile; // finer partitions: more entries to disagree on
         params.delta.quantile = 0.5;
         params.memoryBudgetPerTake = std::size_t(1) << 30;
+        params.maxMeanReplication = 1e18; // the paper's tree, fully materialised
         const MotionIndex withTree = MotionIndex::build(inputs, params);
         params.memoryBudgetPerTake = 0;
+        params.memoryBudgetBase = 0;
         const MotionIndex compact = MotionIndex::build(inputs, params);
         QVERIFY(withTree.stats().treeMaterialised);
         QCOMPARE(compact.stats().materialisedLevels, 0);
@@ -391,8 +393,10 @@ void tst_CoreIndex::indexOverBudgetGivesSameCandidates()
     params.levels = 6;
     params.epsilon = 0.5;
     params.memoryBudgetPerTake = std::size_t(1) << 30;
+    params.maxMeanReplication = 1e18; // the paper's tree, fully materialised
     const MotionIndex full = MotionIndex::build(inputs, params);
     params.memoryBudgetPerTake = 64;
+    params.memoryBudgetBase = 0;
     const MotionIndex compact = MotionIndex::build(inputs, params);
     QVERIFY(full.stats().treeMaterialised);
     QVERIFY(compact.stats().materialisedLevels < 6);
