@@ -18,6 +18,7 @@ set(MOTIONDEX_SKELETON_SOURCES
 
 add_library(motiondex-core STATIC
     candidate_filter.cpp
+    channel_normalisation.cpp
     delta_estimation.cpp
     evaluation.cpp
     feature_space.cpp

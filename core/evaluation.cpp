@@ -8,10 +8,12 @@
 
 namespace motiondex {
 
-Evaluation::Evaluation(const std::vector<Take> &takes, int psiK)
+Evaluation::Evaluation(const std::vector<Take> &takes, int psiK, std::vector<std::string> groups)
 {
     if (takes.empty())
         throw std::invalid_argument("the evaluation needs at least one take");
+    if (!groups.empty() && groups.size() != takes.size())
+        throw std::invalid_argument("the evaluation needs one group per take");
     const auto start = std::chrono::steady_clock::now();
     for (std::size_t t = 0; t < takes.size(); ++t)
         m_inputs.push_back({std::int64_t(t), takes[t].label, computeSignature(takes[t].frames)});
@@ -21,11 +23,23 @@ Evaluation::Evaluation(const std::vector<Take> &takes, int psiK)
     std::map<std::string, int> ids;
     for (const auto &input : m_inputs)
         m_labelIds.push_back(ids.try_emplace(input.label, int(ids.size())).first->second);
+    std::map<std::string, int> groupIds;
+    for (std::size_t t = 0; t < takes.size(); ++t)
+        m_groupIds.push_back(groups.empty() ? int(t) : groupIds.try_emplace(groups[t], int(groupIds.size())).first->second);
+    // Relevant = same label, other group; the query's own group does not count.
+    std::map<std::pair<int, int>, std::size_t> perLabelAndGroup;
     std::vector<std::size_t> perLabel(ids.size(), 0);
-    for (int id : m_labelIds)
-        ++perLabel[std::size_t(id)];
-    for (int id : m_labelIds)
-        m_labelCounts.push_back(perLabel[std::size_t(id)]);
+    for (std::size_t t = 0; t < takes.size(); ++t) {
+        ++perLabel[std::size_t(m_labelIds[t])];
+        ++perLabelAndGroup[{m_labelIds[t], m_groupIds[t]}];
+    }
+    std::map<int, std::size_t> perGroup;
+    for (int g : m_groupIds)
+        ++perGroup[g];
+    for (std::size_t t = 0; t < takes.size(); ++t) {
+        m_labelCounts.push_back(perLabel[std::size_t(m_labelIds[t])] - perLabelAndGroup[{m_labelIds[t], m_groupIds[t]}]);
+        m_countedTakes.push_back(takes.size() - perGroup[m_groupIds[t]]);
+    }
     computeFullScan(psiK);
 }
 
@@ -38,7 +52,7 @@ void Evaluation::computeFullScan(int psiK)
     for (std::size_t q = 0; q < n; ++q) {
         double best = -1.0;
         for (std::size_t p = 0; p < n; ++p) {
-            if (p == q)
+            if (m_groupIds[p] == m_groupIds[q])
                 continue;
             const double score = psiSimilarity(m_profiles[q], m_profiles[p]);
             if (score > best) {
@@ -73,7 +87,7 @@ EvaluationRow Evaluation::run(const IndexParams &params) const
         double bestScore = -1.0;
         for (auto c : candidates) {
             kept[c] = 1;
-            if (c == slot)
+            if (m_groupIds[c] == m_groupIds[q])
                 continue;
             (m_labelIds[c] == m_labelIds[q] ? relevantKept : irrelevantKept)++;
             const double score = index.psi(m_profiles[q], c);
@@ -82,8 +96,8 @@ EvaluationRow Evaluation::run(const IndexParams &params) const
                 bestSlot = int(c);
             }
         }
-        const std::size_t relevant = m_labelCounts[q] - 1;
-        const std::size_t irrelevant = n - m_labelCounts[q];
+        const std::size_t relevant = m_labelCounts[q];
+        const std::size_t irrelevant = m_countedTakes[q] - relevant;
         if (relevant > 0) {
             ++queriesWithRelevant;
             row.recall += double(relevantKept) / double(relevant);

@@ -31,8 +31,12 @@ struct EvaluationRow
 class Evaluation
 {
 public:
-    // Computes every take's signature once; all takes must share an attribute count.
-    Evaluation(const std::vector<Take> &takes, int psiK);
+    // Computes every take's signature once; all takes must share an attribute
+    // count. `groups` (one per take, or empty) names where a take came from:
+    // windows cut from one recording share a group, and a query ignores the
+    // other takes of its group in every count, so that a window is not
+    // "found" by its overlapping neighbours.
+    Evaluation(const std::vector<Take> &takes, int psiK, std::vector<std::string> groups = {});
 
     std::size_t takeCount() const { return m_inputs.size(); }
     double featureMicrosecondsPerTake() const { return m_signatureUs; }
@@ -45,8 +49,10 @@ private:
 
     std::vector<MotionIndex::Input> m_inputs;
     std::vector<PsiProfile> m_profiles;
-    std::vector<std::size_t> m_labelCounts; // per take: how many takes share its label (itself included)
+    std::vector<std::size_t> m_labelCounts;  // per take: same-label takes outside its group
+    std::vector<std::size_t> m_countedTakes; // per take: takes outside its group
     std::vector<int> m_labelIds;
+    std::vector<int> m_groupIds;             // per take; takes of one group do not count for each other
     std::vector<int> m_fullScanTop1;         // per take: its Psi nearest neighbour over the library
     double m_signatureUs = 0.0;
 };

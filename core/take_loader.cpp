@@ -39,6 +39,20 @@ Take loadTake(const std::filesystem::path &file, const LoadOptions &options)
     return take;
 }
 
+std::vector<Take> cutIntoWindows(const Take &take, int window, int hop)
+{
+    std::vector<Take> windows;
+    if (window < 2 || hop < 1)
+        return windows;
+    for (Eigen::Index start = 0; start + window <= take.frameCount(); start += hop) {
+        Take piece = take;
+        piece.frames = take.frames.middleRows(start, window);
+        piece.source = take.source + " [frames " + std::to_string(start + 1) + "–" + std::to_string(start + window) + "]";
+        windows.push_back(std::move(piece));
+    }
+    return windows;
+}
+
 LoadedLibrary loadTakes(const std::filesystem::path &root, const LoadOptions &options)
 {
     LoadedLibrary library;

@@ -44,4 +44,9 @@ LoadedLibrary loadTakes(const std::filesystem::path &root, const LoadOptions &op
 // One file, labelled as loadTakes would; throws InputError.
 Take loadTake(const std::filesystem::path &file, const LoadOptions &options = {});
 
+// Cuts a long recording (a HuGaDB walk) into takes of `window` frames every
+// `hop` frames; a shorter tail is dropped. Each window keeps the label and
+// performer, and its source names the frames ("walk.txt [frames 129–256]").
+std::vector<Take> cutIntoWindows(const Take &take, int window, int hop);
+
 } // namespace motiondex

@@ -1,5 +1,6 @@
 // eval DIR: the section-6 experiment (every take queries the whole library).
 #include "cli_common.h"
+#include "channel_normalisation.h"
 #include "evaluation.h"
 
 #include <QFile>
@@ -8,9 +9,11 @@
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <set>
+
 namespace motiondex::cli {
 
-static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, double featuresUs)
+static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, double featuresUs, int labels)
 {
     QJsonObject o;
     o["levels"] = row.levels;
@@ -21,6 +24,7 @@ static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, d
     o["max_entries"] = params.maxEntriesPerNode;
     o["k"] = params.psiK;
     o["takes"] = qint64(row.takes);
+    o["labels"] = labels;
     o["pruning_rate"] = row.pruningRate;
     o["recall"] = row.recall;
     o["full_recall_share"] = row.fullRecallShare;
@@ -54,6 +58,13 @@ int runEval(const QStringList &arguments)
     addIndexOptions(parser, true);
     addLoadOptions(parser);
     parser.addOption({"json", "Also write the rows as a JSON array to FILE.", "FILE"});
+    parser.addOption({"window", "Cut each recording into takes of N frames (long walks such as HuGaDB); windows of "
+                                "one recording never count as relevant or irrelevant for each other.",
+                      "N"});
+    parser.addOption({"hop", "Frames between window starts [the window length].", "H"});
+    parser.addOption({"normalise", "none (the paper: raw values) or channels (standardise each channel with the "
+                                   "library's mean and spread before the SVDs) [none].",
+                      "none|channels", "none"});
     if (!parseSubcommand(parser, arguments,
                          "Runs the paper's section-6 experiment: every take queries the library of all takes "
                          "(itself excluded from the counts)."))
@@ -69,15 +80,46 @@ int runEval(const QStringList &arguments)
     if (!params || !load || !levelsList || !epsilonList)
         return 2;
 
-    const LoadedLibrary library = loadLibraryReporting(parser.positionalArguments().front(), *load);
+    LoadedLibrary library = loadLibraryReporting(parser.positionalArguments().front(), *load);
+    std::vector<std::string> groups;
+    if (parser.isSet("window")) {
+        const auto window = intList(parser.value("window"), "window");
+        const auto hop = intList(parser.isSet("hop") ? parser.value("hop") : parser.value("window"), "hop");
+        if (!window || !hop || window->front() < 2)
+            return 2;
+        std::vector<Take> windows;
+        for (const Take &take : library.takes) {
+            for (Take &piece : cutIntoWindows(take, window->front(), hop->front())) {
+                groups.push_back(take.source);
+                windows.push_back(std::move(piece));
+            }
+        }
+        out() << "windows: " << windows.size() << " of " << window->front() << " frames every " << hop->front()
+              << " from " << library.takes.size() << " recordings\n";
+        library.takes = std::move(windows);
+    }
+    const QString normalise = parser.value("normalise");
+    if (normalise != "none" && normalise != "channels") {
+        err() << "error: --normalise is none or channels, got '" << normalise << "'\n";
+        return 2;
+    }
+    if (normalise == "channels" && !library.takes.empty()) {
+        const auto normalisation = ChannelNormalisation::fit(library.takes);
+        for (Take &take : library.takes)
+            take.frames = normalisation.apply(take.frames);
+    }
     if (library.takes.size() < 2) {
         err() << "error: " << parser.positionalArguments().front() << " holds " << library.takes.size()
               << " readable take(s); the experiment needs at least two\n";
         return 1;
     }
-    const Evaluation evaluation(library.takes, params->psiK);
+    const Evaluation evaluation(library.takes, params->psiK, groups);
+    std::set<std::string> labelSet;
+    for (const Take &take : library.takes)
+        labelSet.insert(take.label);
+    const int labelCount = int(labelSet.size());
     out() << "takes: " << library.takes.size() << "   skipped files: " << library.failures.size()
-          << "   attributes: " << library.takes.front().attributeCount()
+          << "   labels: " << labelCount << "   attributes: " << library.takes.front().attributeCount()
           << "   features: " << QString::number(evaluation.featureMicrosecondsPerTake(), 'f', 1) << " µs/take\n\n";
     out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11 %12\n")
                  .arg("levels", 6).arg("ε", 5).arg("prune%", 7).arg("recall%", 8).arg("full-rec%", 9)
@@ -108,7 +150,7 @@ int runEval(const QStringList &arguments)
                          .arg(row.insertUs, 9, 'f', 2)
                          .arg(entries.join(','));
             out().flush();
-            rows.append(toJson(row, p, evaluation.featureMicrosecondsPerTake()));
+            rows.append(toJson(row, p, evaluation.featureMicrosecondsPerTake(), labelCount));
         }
     }
     if (parser.isSet("json")) {

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Re-measures every figure in docs/results.md: runs motiondex-cli eval/bench on
+# ../shared/data, writes docs/results/*.json, draws docs/results/*.png with
+# gnuplot and prints the markdown tables (docs/results/tables.md).
+# Usage: docs/make-results.sh [build-dir]      (build first: cmake --build --preset default)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+data=${MOTIONDEX_SHARED_DATA:-$root/../shared/data}
+out=$root/docs/results
+cli=$build/app/cli/motiondex-cli
+mkdir -p "$out"
+command -v gnuplot >/dev/null || { [ "$(id -u)" -eq 0 ] && apt-get install -y -q --no-install-recommends gnuplot-nox >/dev/null; }
+
+auslan=(--alias her=his_hers)
+levels=5,6,7,8,9,10,11,12
+eps=1.5,1.2,1.0,0.9,0.8,0.7,0.6,0.5
+
+run() { local name=$1; shift; echo "== $name: motiondex-cli eval $*" >&2; "$cli" eval "$@" --json "$out/$name.json" >"$out/$name.txt"; }
+
+# Figure 6 (pruning at full recall against levels) and Figure 7 (ε at 7 levels).
+run auslan-levels  "$data/auslan-hq" "${auslan[@]}" --levels $levels --epsilon 1.0
+run auslan-epsilon "$data/auslan-hq" "${auslan[@]}" --levels 7 --epsilon $eps
+run auslan-epsilon-q90 "$data/auslan-hq" "${auslan[@]}" --levels 7 --epsilon $eps --delta quantile:0.9
+run auslan-epsilon-q50 "$data/auslan-hq" "${auslan[@]}" --levels 7 --epsilon $eps --delta quantile:0.5
+run auslan-channels "$data/auslan-hq" "${auslan[@]}" --levels 9 --epsilon 1.0 --normalise channels
+for s in 1 2 3 4 5 6; do
+    run "session$s-levels"  "$data/auslan-hq/tctodd$s" "${auslan[@]}" --levels $levels --epsilon 1.0
+    run "session$s-epsilon" "$data/auslan-hq/tctodd$s" "${auslan[@]}" --levels 7 --epsilon $eps
+    run "session$s-epsilon-q90" "$data/auslan-hq/tctodd$s" "${auslan[@]}" --levels 7 --epsilon $eps --delta quantile:0.9
+    run "session$s-channels" "$data/auslan-hq/tctodd$s" "${auslan[@]}" --levels 9 --epsilon 1.0 --normalise channels
+done
+run hdm05-levels  "$data/hdm05" --label-from folder --levels $levels --epsilon 0.8
+run hdm05-epsilon "$data/hdm05" --label-from folder --levels 7 --epsilon $eps
+run bandai-levels  "$data/bandai-namco-ds2" --levels $levels --epsilon 0.8
+run bandai-epsilon "$data/bandai-namco-ds2" --levels 7 --epsilon $eps
+run bandai-epsilon-q90 "$data/bandai-namco-ds2" --levels 7 --epsilon $eps --delta quantile:0.9
+run hugadb-levels  "$data/hugadb" --window 128 --levels $levels --epsilon 0.8
+run hugadb-epsilon "$data/hugadb" --window 128 --levels 7 --epsilon $eps
+
+echo "== bench: motiondex-cli bench" >&2
+"$cli" bench --json "$out/bench.json" >"$out/bench.txt"
+
+python3 "$root/docs/results-tables.py" "$out" >"$out/tables.md"
+
+if command -v gnuplot >/dev/null; then
+    python3 "$root/docs/results-tables.py" "$out" --dat
+    gnuplot -e "dir='$out'" "$root/docs/results.gp"
+fi
+echo "wrote $out" >&2
