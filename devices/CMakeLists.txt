@@ -33,6 +33,4 @@ install(FILES
     ${CMAKE_SOURCE_DIR}/resources/devices/p5-glove.json
     ${CMAKE_SOURCE_DIR}/resources/devices/generic-hid-joystick.json
     DESTINATION share/motiondex/devices)
-# Lets the session user open hidraw devices without root.
-install(FILES ${CMAKE_SOURCE_DIR}/packaging/udev/70-motiondex-hid.rules
-    DESTINATION lib/udev/rules.d)
+# The udev rule is installed by packaging/CMakeLists.txt.

@@ -39,7 +39,7 @@ run hugadb-levels  "$data/hugadb" --window 128 --levels $levels --epsilon 0.8
 run hugadb-epsilon "$data/hugadb" --window 128 --levels 7 --epsilon $eps
 
 echo "== bench: motiondex-cli bench" >&2
-"$cli" bench --json "$out/bench.json" >"$out/bench.txt"
+"$cli" bench --json "$out/bench.json" --formats-json "$out/formats.json" >"$out/bench.txt"
 
 python3 "$root/docs/results-tables.py" "$out" >"$out/tables.md"
 

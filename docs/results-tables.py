@@ -104,3 +104,10 @@ for r in rows["bench"]:
           f"{r['features_us_per_take']:.1f} | {r['topk_query_us']:.1f} | {r['full_scan_query_us']:.1f} | "
           f"{r['topk_speedup']:.1f}× | {r['mean_candidates']:.1f} | {r['index_bytes_per_take']:.0f} | "
           f"{r['materialised_levels']}/{r['levels']} |")
+
+print("\n### Load throughput per reader (`motiondex-cli bench --formats`)\n")
+print("| format | files | MB | frames | MB/s | frames/s |")
+print("|---|---:|---:|---:|---:|---:|")
+for r in rows.get("formats", []):
+    print(f"| {r['format']} | {r['files']} | {r['bytes'] / 1e6:.1f} | {int(r['frames'])} | {r['mb_per_s']:.1f} | "
+          f"{r['frames_per_s']:.0f} |")

@@ -1,6 +1,8 @@
 // bench: search, insertion, features and top-k against a full Psi scan, measured
 // in one run on one machine, on the Auslan takes and on synthetic libraries.
 #include "cli_common.h"
+#include "input_error.h"
+#include "reader_registry.h"
 #include "keep_alive.h"
 #include "synthetic_motion.h"
 
@@ -11,7 +13,9 @@
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <random>
 
 namespace motiondex::cli {
@@ -155,6 +159,69 @@ QJsonObject toJson(const BenchRow &row, const IndexParams &params)
     return o;
 }
 
+// Load throughput of each reader on the shared recordings (issue: MB/s and frames/s per format).
+QJsonArray measureFormats(const QString &dataRoot)
+{
+    struct FormatSet { const char *name; const char *folder; const char *extension; };
+    const FormatSet sets[] = {
+        {"Auslan .tsd (delimited text)", "auslan-hq", ".tsd"},
+        {"HuGaDB .txt (delimited text)", "hugadb", ".txt"},
+        {"BVH (Bandai-Namco)", "bandai-namco-ds2", ".bvh"},
+        {"ASF/AMC (HDM05)", "hdm05", ".amc"},
+        {"C3D", "c3d", ".c3d"},
+    };
+    out() << QStringLiteral("\n%1 %2 %3 %4 %5 %6\n").arg("format", -30).arg("files", 6).arg("MB", 8).arg("frames", 9)
+                 .arg("MB/s", 8).arg("frames/s", 10);
+    QJsonArray rows;
+    for (const FormatSet &set : sets) {
+        const std::filesystem::path folder = std::filesystem::path(dataRoot.toStdString()) / set.folder;
+        std::error_code ec;
+        if (!std::filesystem::is_directory(folder, ec))
+            continue;
+        std::vector<std::filesystem::path> files;
+        for (auto it = std::filesystem::recursive_directory_iterator(folder, ec);
+             !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
+            std::string ext = it->path().extension().string();
+            std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+            if (it->is_regular_file() && ext == set.extension)
+                files.push_back(it->path());
+        }
+        double bytes = 0, frames = 0, seconds = 0;
+        int read = 0;
+        for (const auto &file : files) {
+            const auto start = Clock::now();
+            try {
+                const Take take = ReaderRegistry::instance().read(file);
+                seconds += microsecondsSince(start) / 1e6;
+                bytes += double(std::filesystem::file_size(file));
+                frames += double(take.frameCount());
+                ++read;
+            } catch (const InputError &) {
+                // Damaged samples (and HuGaDB's ReadMe.txt) are not load throughput.
+            }
+        }
+        if (read == 0 || seconds <= 0)
+            continue;
+        out() << QStringLiteral("%1 %2 %3 %4 %5 %6\n")
+                     .arg(set.name, -30)
+                     .arg(read, 6)
+                     .arg(bytes / 1e6, 8, 'f', 1)
+                     .arg(qint64(frames), 9)
+                     .arg(bytes / 1e6 / seconds, 8, 'f', 1)
+                     .arg(frames / seconds, 10, 'f', 0);
+        QJsonObject o;
+        o["format"] = QString::fromUtf8(set.name);
+        o["files"] = read;
+        o["bytes"] = bytes;
+        o["frames"] = frames;
+        o["mb_per_s"] = bytes / 1e6 / seconds;
+        o["frames_per_s"] = frames / seconds;
+        rows.append(o);
+    }
+    out().flush();
+    return rows;
+}
+
 } // namespace
 
 int runBench(const QStringList &arguments)
@@ -168,6 +235,8 @@ int runBench(const QStringList &arguments)
     parser.addOption({"queries", "Query takes per library [200].", "N", "200"});
     parser.addOption({"top", "k of the top-k query [10].", "K", "10"});
     parser.addOption({"json", "Also write one JSON object per library to FILE.", "FILE"});
+    parser.addOption({"formats", "Also measure each reader's load throughput on the shared recordings."});
+    parser.addOption({"formats-json", "Write the load throughput rows to FILE (implies --formats).", "FILE"});
     if (!parseSubcommand(parser, arguments, "Measures search, insertion, feature extraction and top-k queries."))
         return parser.isSet("help") ? 0 : 2;
     const auto params = indexParamsFrom(parser);
@@ -216,13 +285,12 @@ int runBench(const QStringList &arguments)
     for (int size : *sizes)
         report(syntheticLibrary(std::size_t(size), perClass->front(), std::size_t(queries->front())));
 
-    if (parser.isSet("json")) {
-        QFile file(parser.value("json"));
-        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-            err() << "error: cannot write " << parser.value("json") << ": " << file.errorString() << "\n";
+    if (parser.isSet("json") && !writeJson(parser.value("json"), rows))
+        return 1;
+    if (parser.isSet("formats") || parser.isSet("formats-json")) {
+        const QJsonArray formats = measureFormats(QStringLiteral(MOTIONDEX_SHARED_DATA));
+        if (parser.isSet("formats-json") && !writeJson(parser.value("formats-json"), formats))
             return 1;
-        }
-        file.write(QJsonDocument(rows).toJson());
     }
     return 0;
 }

@@ -1,5 +1,7 @@
 #include "cli_common.h"
 
+#include <QFile>
+#include <QJsonDocument>
 #include <QTextStream>
 
 #include <map>
@@ -172,6 +174,16 @@ LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &opt
     }
     err().flush();
     return library;
+}
+
+bool writeJson(const QString &path, const QJsonArray &rows)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(QJsonDocument(rows).toJson()) < 0) {
+        err() << "error: cannot write " << path << ": " << file.errorString() << "\n";
+        return false;
+    }
+    return true;
 }
 
 bool parseSubcommand(QCommandLineParser &parser, const QStringList &arguments, const QString &description)

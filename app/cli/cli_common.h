@@ -4,6 +4,7 @@
 #include "take_loader.h"
 
 #include <QCommandLineParser>
+#include <QJsonArray>
 #include <QString>
 #include <QStringList>
 
@@ -25,6 +26,9 @@ std::optional<std::vector<double>> doubleList(const QString &text, const char *w
 // Loads a folder, prints what was skipped and why (to stderr), and keeps only
 // the takes with the majority attribute count (a library shares one).
 LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &options);
+
+// Writes a JSON array to a file; prints why and returns false when it cannot.
+bool writeJson(const QString &path, const QJsonArray &rows);
 
 // Subcommand parsing with --help, as QCommandLineParser does for a program.
 bool parseSubcommand(QCommandLineParser &parser, const QStringList &arguments, const QString &description);

@@ -153,14 +153,8 @@ int runEval(const QStringList &arguments)
             rows.append(toJson(row, p, evaluation.featureMicrosecondsPerTake(), labelCount));
         }
     }
-    if (parser.isSet("json")) {
-        QFile file(parser.value("json"));
-        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-            err() << "error: cannot write " << parser.value("json") << ": " << file.errorString() << "\n";
-            return 1;
-        }
-        file.write(QJsonDocument(rows).toJson());
-    }
+    if (parser.isSet("json") && !writeJson(parser.value("json"), rows))
+        return 1;
     return 0;
 }
 
