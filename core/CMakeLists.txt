@@ -8,6 +8,7 @@ set(MOTIONDEX_READER_SOURCES
     readers/c3d_reader.cpp
     readers/delimited_text_reader.cpp
     readers/reader_registry.cpp
+    readers/reader_support.cpp
 )
 
 # Joint hierarchies, forward kinematics and body normalisation (BVH, ASF/AMC).

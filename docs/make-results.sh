@@ -48,3 +48,11 @@ if command -v gnuplot >/dev/null; then
     gnuplot -e "dir='$out'" "$root/docs/results.gp"
 fi
 echo "wrote $out" >&2
+
+# Splice the fresh tables into docs/results.md between its markers.
+python3 - "$root/docs/results.md" "$out/tables.md" <<'PY'
+import re, sys
+doc, tables = open(sys.argv[1]).read(), open(sys.argv[2]).read()
+new = re.sub(r"(<!-- tables:begin -->\n).*?(<!-- tables:end -->)", lambda m: m.group(1) + tables + "\n" + m.group(2), doc, flags=re.S)
+open(sys.argv[1], "w").write(new)
+PY

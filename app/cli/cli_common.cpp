@@ -32,6 +32,8 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
     parser.addOption({"replication-cap", "Materialise tree levels while a take is copied into at most R buckets on "
                                          "average [256]; a huge R gives the paper's full tree where memory allows.",
                       "R", "256"});
+    parser.addOption({"memory-per-take", "Index memory budget in bytes per take, on top of 32 MiB [8192].", "BYTES",
+                      "8192"});
 }
 
 void addLoadOptions(QCommandLineParser &parser)
@@ -99,6 +101,10 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
     if (!cap)
         return std::nullopt;
     params.maxMeanReplication = cap->front();
+    const auto budget = doubleList(parser.value("memory-per-take"), "memory-per-take");
+    if (!budget)
+        return std::nullopt;
+    params.memoryBudgetPerTake = std::size_t(std::min(budget->front(), 1e15));
     const QString delta = parser.value("delta");
     if (delta == "max") {
         params.delta.estimator = DeltaEstimator::LargestSpread;

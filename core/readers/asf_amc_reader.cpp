@@ -1,16 +1,15 @@
 #include "asf_amc_reader.h"
 
 #include "input_error.h"
+#include "reader_support.h"
 #include "skeleton/body_normalisation.h"
 #include "skeleton/skeleton.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <unordered_map>
 
 namespace motiondex {
@@ -27,13 +26,6 @@ std::string lineRef(std::size_t line)
 std::string excerpt(std::string_view text)
 {
     return "'" + std::string(text.substr(0, 40)) + (text.size() > 40 ? "...'" : "'");
-}
-
-std::string lowerCase(std::string_view text)
-{
-    std::string lower(text);
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return lower;
 }
 
 // Acclaim treats commas and parentheses as white space and '#' as the start
@@ -57,18 +49,6 @@ std::vector<std::string_view> splitFields(std::string_view line)
             fields.push_back(line.substr(start, i - start));
     }
     return fields;
-}
-
-std::optional<double> toNumber(std::string_view field)
-{
-    if (!field.empty() && field.front() == '+')
-        field.remove_prefix(1);
-    double value = 0;
-    const char *end = field.data() + field.size();
-    const auto result = std::from_chars(field.data(), end, value);
-    if (field.empty() || result.ec != std::errc() || result.ptr != end)
-        return std::nullopt;
-    return value;
 }
 
 std::optional<long long> toInteger(std::string_view field)
@@ -495,18 +475,6 @@ Eigen::MatrixXd parseAmc(std::string_view text, const std::string &fileName, con
         throw InputError(fileName, {}, "the motion file holds no frames");
     return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
         values.data(), Eigen::Index(frames), Eigen::Index(channelCount));
-}
-
-std::string readWholeFile(const std::filesystem::path &file)
-{
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw InputError(file.string(), {}, "cannot open the file for reading");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad())
-        throw InputError(file.string(), {}, "reading the file failed");
-    return buffer.str();
 }
 
 } // namespace

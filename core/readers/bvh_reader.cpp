@@ -1,14 +1,13 @@
 #include "bvh_reader.h"
 
 #include "input_error.h"
+#include "reader_support.h"
 #include "skeleton/body_normalisation.h"
 #include "skeleton/skeleton.h"
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 namespace motiondex {
 
@@ -39,18 +38,6 @@ std::vector<std::string_view> splitFields(std::string_view line)
             fields.push_back(line.substr(start, i - start));
     }
     return fields;
-}
-
-std::optional<double> toNumber(std::string_view field)
-{
-    if (!field.empty() && field.front() == '+')
-        field.remove_prefix(1);
-    double value = 0;
-    const char *end = field.data() + field.size();
-    const auto result = std::from_chars(field.data(), end, value);
-    if (field.empty() || result.ec != std::errc() || result.ptr != end)
-        return std::nullopt;
-    return value;
 }
 
 std::string excerpt(std::string_view text)
@@ -298,14 +285,7 @@ bool BvhReader::recognises(std::string_view head) const
 
 Take BvhReader::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw InputError(file.string(), {}, "cannot open the file for reading");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad())
-        throw InputError(file.string(), {}, "reading the file failed");
-    return parse(buffer.str(), file.string(), options);
+    return parse(readWholeFile(file), file.string(), options);
 }
 
 Take BvhReader::parse(std::string_view text, const std::string &fileName, const ReadOptions &options)

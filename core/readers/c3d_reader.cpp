@@ -1,13 +1,13 @@
 #include "c3d_reader.h"
 
 #include "input_error.h"
+#include "reader_support.h"
 #include "take_validation.h"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <optional>
@@ -690,18 +690,7 @@ bool C3dReader::recognises(std::string_view head) const
 
 Take C3dReader::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
-    std::ifstream in(file, std::ios::binary | std::ios::ate);
-    if (!in)
-        throw InputError(file.string(), {}, "cannot open the file for reading");
-    // One read of the whole file: a stringstream copy costs more than the parse.
-    const std::streamoff size = in.tellg();
-    if (size < 0)
-        throw InputError(file.string(), {}, "cannot tell the file's size");
-    std::string bytes(std::size_t(size), '\0');
-    in.seekg(0);
-    if (!in.read(bytes.data(), size))
-        throw InputError(file.string(), {}, "reading the file failed");
-    return parse(bytes, file.string(), options);
+    return parse(readWholeFile(file), file.string(), options);
 }
 
 Take C3dReader::parse(std::string_view bytes, const std::string &fileName, const ReadOptions &options)

@@ -1,14 +1,13 @@
 #include "delimited_text_reader.h"
 
 #include "input_error.h"
+#include "reader_support.h"
 #include "take_validation.h"
 
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace motiondex {
 
@@ -66,26 +65,15 @@ std::vector<std::string_view> splitFields(std::string_view line)
 
 bool parseNumber(std::string_view field, double &value)
 {
-    if (field.empty())
-        return false;
-    if (field.front() == '+')
-        field.remove_prefix(1);
-    const char *end = field.data() + field.size();
-    const auto result = std::from_chars(field.data(), end, value);
-    return result.ec == std::errc() && result.ptr == end;
+    const auto number = toNumber(field);
+    value = number.value_or(0.0);
+    return number.has_value();
 }
 
 bool looksNumeric(std::string_view field)
 {
     double ignored = 0;
     return parseNumber(field, ignored);
-}
-
-std::string lowerCase(std::string_view text)
-{
-    std::string lower(text);
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return lower;
 }
 
 } // namespace
@@ -110,14 +98,7 @@ bool DelimitedTextReader::recognises(std::string_view head) const
 
 Take DelimitedTextReader::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        throw InputError(file.string(), {}, "cannot open the file for reading");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad())
-        throw InputError(file.string(), {}, "reading the file failed");
-    return parse(buffer.str(), file.string(), options);
+    return parse(readWholeFile(file), file.string(), options);
 }
 
 Take DelimitedTextReader::parse(std::string_view text, const std::string &fileName, const ReadOptions &options)

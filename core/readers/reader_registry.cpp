@@ -2,6 +2,7 @@
 
 #include "builtin_readers.h"
 #include "input_error.h"
+#include "reader_support.h"
 
 #include <algorithm>
 #include <fstream>
@@ -10,9 +11,7 @@ namespace motiondex {
 
 static std::string lowerExtension(const std::filesystem::path &file)
 {
-    std::string ext = file.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
+    return lowerCase(file.extension().string());
 }
 
 const ReaderRegistry &ReaderRegistry::instance()
