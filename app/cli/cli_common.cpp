@@ -44,6 +44,15 @@ void addLoadOptions(QCommandLineParser &parser)
     parser.addOption({"alias", "Treat label FROM as TO (repeatable), e.g. her=his_hers for Auslan tctodd1.",
                       "FROM=TO"});
     parser.addOption({"rate", "Frame rate of formats that carry none (delimited text) [100].", "HZ", "100"});
+    parser.addOption({"columns", "Delimited text: the zero-based columns to keep, e.g. 0,1,5 [all but a label column].",
+                      "LIST"});
+    parser.addOption({"attributes", "Skeletal formats (BVH, ASF/AMC): joint positions or joint angles [positions].",
+                      "positions|angles", "positions"});
+    parser.addOption({"no-root-relative", "Skeletal formats and C3D: keep world positions instead of root-relative ones."});
+    parser.addOption({"no-align-heading", "Skeletal formats: do not turn the first frame's heading to zero."});
+    parser.addOption({"no-scale-height", "Skeletal formats: do not divide positions by the body's height."});
+    parser.addOption({"resample", "Resample every take to HZ frames per second [keep the file's rate].", "HZ"});
+    parser.addOption({"no-fill-gaps", "C3D: a missing marker is an error instead of being interpolated."});
 }
 
 std::optional<std::vector<int>> intList(const QString &text, const char *what)
@@ -143,11 +152,36 @@ std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser)
         }
         options.labelAliases[parts[0].toStdString()] = parts[1].toStdString();
     }
-    bool ok = false;
-    options.read.defaultFrameRate = parser.value("rate").toDouble(&ok);
-    if (!ok || !(options.read.defaultFrameRate > 0)) {
-        err() << "error: --rate wants a positive number, got '" << parser.value("rate") << "'\n";
+    const auto rate = doubleList(parser.value("rate"), "rate");
+    if (!rate)
         return std::nullopt;
+    options.read.defaultFrameRate = rate->front();
+    if (parser.isSet("columns")) {
+        for (const QString &part : parser.value("columns").split(',', Qt::SkipEmptyParts)) {
+            bool ok = false;
+            const int column = part.trimmed().toInt(&ok);
+            if (!ok || column < 0) {
+                err() << "error: --columns wants zero-based column numbers, got '" << part << "'\n";
+                return std::nullopt;
+            }
+            options.read.columns.push_back(column);
+        }
+    }
+    const QString attributes = parser.value("attributes");
+    if (attributes != "positions" && attributes != "angles") {
+        err() << "error: --attributes is positions or angles, got '" << attributes << "'\n";
+        return std::nullopt;
+    }
+    options.read.skeletal = attributes == "angles" ? SkeletalAttributes::JointAngles : SkeletalAttributes::JointPositions;
+    options.read.rootRelative = !parser.isSet("no-root-relative");
+    options.read.alignHeading = !parser.isSet("no-align-heading");
+    options.read.scaleByHeight = !parser.isSet("no-scale-height");
+    options.read.fillGaps = !parser.isSet("no-fill-gaps");
+    if (parser.isSet("resample")) {
+        const auto resample = doubleList(parser.value("resample"), "resample");
+        if (!resample)
+            return std::nullopt;
+        options.read.resampleRate = resample->front();
     }
     return options;
 }

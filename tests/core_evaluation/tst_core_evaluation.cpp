@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -23,6 +24,8 @@ private slots:
     void syntheticGesturesAreRecognised();
     void cliEvalWritesJson();
     void cliReportsSkippedFiles();
+    void cliQueryListsMatchesAndTrace();
+    void cliInfoNamesTheBadPlace();
 };
 
 static LoadOptions auslanOptions()
@@ -143,6 +146,34 @@ void tst_CoreEvaluation::cliReportsSkippedFiles()
     QVERIFY2(errors.contains("a-1.tsd: the file is empty"), qPrintable(errors));
     QVERIFY2(errors.contains("b-1.tsd: line 2, column 2: value is not finite"), qPrintable(errors));
     QVERIFY(QString::fromUtf8(cli.readAllStandardOutput()).contains("takes: 3"));
+}
+
+void tst_CoreEvaluation::cliQueryListsMatchesAndTrace()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
+    QProcess cli;
+    // The query file lies inside the library folder: it must be left out of the library.
+    cli.start(MOTIONDEX_CLI, {"query", sharedDataPath("auslan-hq/tctodd5/hello-1.tsd"), sharedDataPath("auslan-hq/tctodd5"),
+                              "--top", "3", "--levels", "6"});
+    QVERIFY(cli.waitForFinished(60000));
+    QCOMPARE(cli.exitCode(), 0);
+    const QStringList lines = QString::fromUtf8(cli.readAllStandardOutput()).split('\n');
+    QVERIFY(lines.filter("library: 284 takes").size() == 1);
+    QCOMPARE(lines.filter(QRegularExpression("^\\s+[1-3]\\s+0\\.\\d{5}\\s+\\S+\\s+\\S+\\.tsd$")).size(), 3);
+    QVERIFY(lines.filter("hello-1.tsd").size() == 1); // named once, as the query, never as a match
+    // One trace row per level: level, value, entry, interval, entries, reachable.
+    QCOMPARE(lines.filter(QRegularExpression("^\\s+[1-6]\\s+-?\\d\\.\\d{5}\\s+\\d+\\s+\\[")).size(), 6);
+}
+
+void tst_CoreEvaluation::cliInfoNamesTheBadPlace()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("c3d/c3d.org/sample18/bad_parameter_section.c3d");
+    QProcess cli;
+    cli.start(MOTIONDEX_CLI, {"info", sharedDataPath("c3d/c3d.org/sample18/bad_parameter_section.c3d")});
+    QVERIFY(cli.waitForFinished(30000));
+    QCOMPARE(cli.exitCode(), 1);
+    const QString error = QString::fromUtf8(cli.readAllStandardError());
+    QVERIFY2(error.contains("bad_parameter_section.c3d: byte "), qPrintable(error));
 }
 
 QTEST_GUILESS_MAIN(tst_CoreEvaluation)
