@@ -15,7 +15,8 @@ struct EvaluationRow
 {
     int levels = 0;
     double epsilon = 0.0;
-    std::size_t takes = 0;
+    std::size_t takes = 0;         // in the library
+    std::size_t queries = 0;       // = takes unless some are held out
     double pruningRate = 0.0;      // mean over queries of N_pr / N_ir
     double recall = 0.0;           // mean over queries of same-label takes kept / same-label takes
     double fullRecallShare = 0.0;  // queries that kept every same-label take
@@ -36,9 +37,16 @@ public:
     // windows cut from one recording share a group, and a query ignores the
     // other takes of its group in every count, so that a window is not
     // "found" by its overlapping neighbours.
-    Evaluation(const std::vector<Take> &takes, int psiK, std::vector<std::string> groups = {});
+    //
+    // `heldOut` (one flag per take, or empty) turns the experiment into a
+    // held-out one: flagged takes only query, the others form the library
+    // (and give Z, the ranges and δ), as when a student's attempt meets a
+    // teacher's enrolled references.
+    Evaluation(const std::vector<Take> &takes, int psiK, std::vector<std::string> groups = {},
+               std::vector<char> heldOut = {});
 
     std::size_t takeCount() const { return m_inputs.size(); }
+    std::size_t queryCount() const { return m_queries.size(); }
     double featureMicrosecondsPerTake() const { return m_signatureUs; }
     const std::vector<MotionIndex::Input> &inputs() const { return m_inputs; }
 
@@ -47,13 +55,16 @@ public:
 private:
     void computeFullScan(int psiK);
 
-    std::vector<MotionIndex::Input> m_inputs;
+    std::vector<MotionIndex::Input> m_inputs;  // every take; Input::id is its index here
+    std::vector<MotionIndex::Input> m_library; // the takes the index holds
+    std::vector<std::size_t> m_queries;        // takes that query
+    bool m_queriesInLibrary = true;
     std::vector<PsiProfile> m_profiles;
-    std::vector<std::size_t> m_labelCounts;  // per take: same-label takes outside its group
-    std::vector<std::size_t> m_countedTakes; // per take: takes outside its group
+    std::vector<std::size_t> m_labelCounts;  // per take: same-label library takes outside its group
+    std::vector<std::size_t> m_countedTakes; // per take: library takes outside its group
     std::vector<int> m_labelIds;
     std::vector<int> m_groupIds;             // per take; takes of one group do not count for each other
-    std::vector<int> m_fullScanTop1;         // per take: its Psi nearest neighbour over the library
+    std::vector<int> m_fullScanTop1;         // per take: its Psi nearest neighbour in the library (take index)
     double m_signatureUs = 0.0;
 };
 

@@ -29,6 +29,9 @@ for s in 1 2 3 4 5 6; do
     run "session$s-epsilon" "$data/auslan-hq/tctodd$s" "${auslan[@]}" --levels 7 --epsilon $eps
     run "session$s-epsilon-q90" "$data/auslan-hq/tctodd$s" "${auslan[@]}" --levels 7 --epsilon $eps --delta quantile:0.9
     run "session$s-channels" "$data/auslan-hq/tctodd$s" "${auslan[@]}" --levels 9 --epsilon 1.0 --normalise channels
+    # Held out: the other five sessions are the library (Z, ranges, δ); this one only queries.
+    run "holdout$s" "$data/auslan-hq" "${auslan[@]}" --holdout tctodd$s --levels 9 --epsilon 1.0,0.8
+    run "holdout$s-q50" "$data/auslan-hq" "${auslan[@]}" --holdout tctodd$s --levels 9 --epsilon 1.2,1.0 --delta quantile:0.5
 done
 run hdm05-levels  "$data/hdm05" --label-from folder --levels $levels --epsilon 0.8
 run hdm05-epsilon "$data/hdm05" --label-from folder --levels 7 --epsilon $eps

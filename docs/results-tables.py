@@ -86,6 +86,17 @@ for name, r in table:
           f"{pct(r['top1_indexed'])} | {pct(r['top1_full_scan'])} | {pct(r['full_scan_top1_kept'])} | "
           f"{r['search_us']:.3f} | {r['insert_us']:.1f} | {r['features_us']:.1f} |")
 
+print("\n### One Auslan session held out (9 levels): the other five are the library, this one queries\n")
+print("Pruning % / recall % / Psi top-1 over the candidates %. The library (1,425 takes) alone gives Z, the ranges and δ.\n")
+print("| held-out session | δ max, ε 1.0 | δ max, ε 0.8 | δ q0.5, ε 1.2 | δ q0.5, ε 1.0 |")
+print("|---|---:|---:|---:|---:|")
+for s_ in range(1, 7):
+    if f"holdout{s_}" not in rows:
+        continue
+    cells = [f"{pct(r['pruning_rate'])} / {pct(r['recall'])} / {pct(r['top1_indexed'])}"
+             for r in rows[f"holdout{s_}"] + rows[f"holdout{s_}-q50"]]
+    print(f"| tctodd{s_} | " + " | ".join(cells) + " |")
+
 print("\n### Channel standardisation (an extension; 9 levels, ε = 1.0, δ max)\n")
 print("| library | top-1 full scan, raw % | top-1 full scan, standardised % | pruning raw % | pruning standardised % |")
 print("|---|---:|---:|---:|---:|")

@@ -9,6 +9,8 @@
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <algorithm>
+#include <filesystem>
 #include <set>
 
 namespace motiondex::cli {
@@ -24,6 +26,7 @@ static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, d
     o["max_entries"] = params.maxEntriesPerNode;
     o["k"] = params.psiK;
     o["takes"] = qint64(row.takes);
+    o["queries"] = qint64(row.queries);
     o["labels"] = labels;
     o["pruning_rate"] = row.pruningRate;
     o["recall"] = row.recall;
@@ -62,6 +65,9 @@ int runEval(const QStringList &arguments)
                                 "one recording never count as relevant or irrelevant for each other.",
                       "N"});
     parser.addOption({"hop", "Frames between window starts [the window length].", "H"});
+    parser.addOption({"holdout", "Takes in folders named NAME only query; the others form the library (and give Z "
+                                 "and δ), e.g. --holdout tctodd6.",
+                      "NAME"});
     parser.addOption({"normalise", "none (the paper: raw values) or channels (standardise each channel with the "
                                    "library's mean and spread before the SVDs) [none].",
                       "none|channels", "none"});
@@ -113,12 +119,27 @@ int runEval(const QStringList &arguments)
               << " readable take(s); the experiment needs at least two\n";
         return 1;
     }
-    const Evaluation evaluation(library.takes, params->psiK, groups);
+    std::vector<char> heldOut;
+    if (parser.isSet("holdout")) {
+        const std::string folder = parser.value("holdout").toStdString();
+        for (const Take &take : library.takes) {
+            const std::string source = take.source.substr(0, take.source.find(" [frames "));
+            heldOut.push_back(std::filesystem::path(source).parent_path().filename() == folder);
+        }
+        const auto held = std::count(heldOut.begin(), heldOut.end(), char(1));
+        if (held == 0 || held == std::ptrdiff_t(heldOut.size())) {
+            err() << "error: --holdout " << parser.value("holdout") << " holds " << held << " of "
+                  << heldOut.size() << " takes; it must hold some but not all\n";
+            return 1;
+        }
+    }
+    const Evaluation evaluation(library.takes, params->psiK, groups, heldOut);
     std::set<std::string> labelSet;
     for (const Take &take : library.takes)
         labelSet.insert(take.label);
     const int labelCount = int(labelSet.size());
-    out() << "takes: " << library.takes.size() << "   skipped files: " << library.failures.size()
+    out() << "takes: " << evaluation.takeCount() << " (library " << evaluation.takeCount() - (heldOut.empty() ? 0 : evaluation.queryCount())
+          << ", queries " << evaluation.queryCount() << ")   skipped files: " << library.failures.size()
           << "   labels: " << labelCount << "   attributes: " << library.takes.front().attributeCount()
           << "   features: " << QString::number(evaluation.featureMicrosecondsPerTake(), 'f', 1) << " µs/take\n\n";
     out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11 %12\n")

@@ -22,6 +22,7 @@ private slots:
     void auslanFullRecallWithPaperDelta();
     void smallerEpsilonPrunesMore();
     void syntheticGesturesAreRecognised();
+    void heldOutQueriesMeetTheLibrary();
     void cliEvalWritesJson();
     void cliReportsSkippedFiles();
     void cliQueryListsMatchesAndTrace();
@@ -94,6 +95,29 @@ void tst_CoreEvaluation::syntheticGesturesAreRecognised()
     QCOMPARE(row.recall, 1.0);
     QVERIFY2(row.top1FullScan >= 0.9, qPrintable(QString::number(row.top1FullScan)));
     QVERIFY2(row.pruningRate > 0.3, qPrintable(QString::number(row.pruningRate)));
+}
+
+void tst_CoreEvaluation::heldOutQueriesMeetTheLibrary()
+{
+    SyntheticGestureOptions options;
+    options.classes = 8;
+    options.takesPerClass = 6;
+    std::vector<Take> takes = makeSyntheticGestureLibrary(options);
+    std::vector<char> heldOut;
+    for (std::size_t t = 0; t < takes.size(); ++t)
+        heldOut.push_back(t % 6 == 5); // the sixth repetition of each class only queries
+    const Evaluation evaluation(takes, 6, {}, heldOut);
+    QCOMPARE(evaluation.queryCount(), std::size_t(8));
+    IndexParams params;
+    params.levels = 6;
+    const EvaluationRow row = evaluation.run(params);
+    QCOMPARE(row.takes, std::size_t(40));
+    QCOMPARE(row.queries, std::size_t(8));
+    QVERIFY(row.meanCandidates <= 40.0);
+    QVERIFY2(row.top1FullScan >= 7.0 / 8.0, qPrintable(QString::number(row.top1FullScan)));
+    QVERIFY(row.recall > 0.0);
+    // Every take held out leaves no library.
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Evaluation(takes, 6, {}, std::vector<char>(takes.size(), 1)));
 }
 
 void tst_CoreEvaluation::cliEvalWritesJson()

@@ -1,5 +1,7 @@
 #include "shared_data.h"
 
+#include "demo_library.h"
+#include "live_plot.h"
 #include "main_window.h"
 #include "match_model.h"
 #include "take_loader.h"
@@ -11,6 +13,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableView>
 #include <QTemporaryDir>
@@ -42,6 +45,7 @@ private Q_SLOTS:
     void initTestCase();
     void importLabelEnrollReplayTune();
     void emptyLibrarySaysSo();
+    void trimMarkersDragWithMouse();
     void corruptLibraryIsReported();
 
 private:
@@ -173,12 +177,84 @@ void TestUiMainWindow::emptyLibrarySaysSo()
     Take take;
     take.frames = Eigen::MatrixXd::Random(200, 22);
     take.frameRate = 100;
-    take.label = "x";
+    take.label = std::string(1, 'x'); // not = "x": GCC 12 reports a false -Wrestrict for that at -O2
     window.startReplay(take, true);
     QVERIFY(ranked.wait(10000));
     QVERIFY(window.findChild<QLabel *>(QStringLiteral("matchStatus"))->text().contains(QStringLiteral("empty")));
     QCOMPARE(window.matchModel()->rowCount(), 0);
     window.stopSource();
+}
+
+void TestUiMainWindow::trimMarkersDragWithMouse()
+{
+    QTemporaryDir dir;
+    MainWindowOptions options;
+    options.libraryPath = dir.filePath(QStringLiteral("trim.motiondex"));
+    options.seedDemoLibrary = false;
+    options.useSettings = false;
+    MainWindow window(options);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 10000);
+    window.showTab(MainWindow::RecordTab);
+
+    // Record a whole (non-looping) replay: it ends by itself and becomes the review.
+    QSignalSpy review(&window, &MainWindow::reviewReady);
+    window.startReplay(demoReplayTake(1), false);
+    window.setRecording(true);
+    QVERIFY(review.wait(15000));
+    auto *plot = window.findChild<LivePlot *>(QStringLiteral("reviewPlot"));
+    auto *trimStart = window.findChild<QSpinBox *>(QStringLiteral("trimStart"));
+    auto *trimEnd = window.findChild<QSpinBox *>(QStringLiteral("trimEnd"));
+    QVERIFY(plot && trimStart && trimEnd);
+    const int last = trimEnd->value();
+    QVERIFY2(last > 40, qPrintable(QString::number(last)));
+    QCOMPARE(trimStart->value(), 0);
+    QWidget *viewport = plot->plotViewport();
+    QTRY_VERIFY(plot->trimMarkerPosition(0).x() >= 0);
+
+    // Press on the start marker and drag it to the right: the spin box follows.
+    const QPoint start = plot->trimMarkerPosition(0);
+    const QPoint end = plot->trimMarkerPosition(1);
+    QVERIFY2(end.x() - start.x() > 100, "the plot is too narrow to drag in");
+    const QPoint target(start.x() + (end.x() - start.x()) / 4, start.y());
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, start + QPoint(2, 0));
+    QTest::mouseMove(viewport, (start + target) / 2);
+    QTest::mouseMove(viewport, target);
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, target);
+    const int dragged = trimStart->value();
+    QVERIFY2(dragged > last / 8 && dragged < last * 3 / 8, qPrintable(QStringLiteral("%1 of %2").arg(dragged).arg(last)));
+    QCOMPARE(plot->trimFirst(), dragged);
+    QCOMPARE(trimEnd->value(), last);
+    const double pixelsPerFrame = double(end.x() - start.x()) / last; // the marker snaps to a frame
+    QVERIFY(std::abs(plot->trimMarkerPosition(0).x() - target.x()) <= pixelsPerFrame / 2 + 1);
+
+    // The end marker cannot be dragged past the start one.
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, plot->trimMarkerPosition(1));
+    QTest::mouseMove(viewport, QPoint(start.x() - 20, start.y()));
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, QPoint(start.x() - 20, start.y()));
+    QCOMPARE(trimEnd->value(), dragged);
+    QCOMPARE(trimStart->value(), dragged);
+
+    // A press away from both markers drags nothing.
+    trimEnd->setValue(last);
+    QCOMPARE(plot->trimLast(), last);
+    QTest::mousePress(viewport, Qt::LeftButton, Qt::NoModifier, target + QPoint(60, 0));
+    QTest::mouseMove(viewport, target + QPoint(120, 0));
+    QTest::mouseRelease(viewport, Qt::LeftButton, Qt::NoModifier, target + QPoint(120, 0));
+    QCOMPARE(trimStart->value(), dragged);
+    QCOMPARE(trimEnd->value(), last);
+
+    // The spin boxes move the markers too.
+    trimStart->setValue(0);
+    QCOMPARE(plot->trimMarkerPosition(0).x(), start.x());
+
+    // Enrolling takes the trimmed range.
+    trimStart->setValue(dragged);
+    window.findChild<QLineEdit *>(QStringLiteral("labelEdit"))->setText(QStringLiteral("trimmed"));
+    QTest::mouseClick(window.findChild<QPushButton *>(QStringLiteral("enrollButton")), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(window.takeModel()->rowCount(), 1, 10000);
+    QCOMPARE(window.takeModel()->at(0).frames, last - dragged + 1);
 }
 
 void TestUiMainWindow::corruptLibraryIsReported()
