@@ -27,6 +27,8 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
     parser.addOption({"epsilon", "Entry interval factor ε" + list + " [1.0].", "E", "1.0"});
     parser.addOption({"delta", "δ estimator: max (the paper's largest same-label spread) or quantile:Q [max].",
                       "max|quantile:Q", "max"});
+    parser.addOption({"delta-override", "Set δ of one level by hand, LEVEL=VALUE with LEVEL from 1 (repeatable).",
+                      "LEVEL=VALUE"});
     parser.addOption({"max-entries", "Maximum entries per tree node [256].", "M", "256"});
     parser.addOption({"k", "Singular vectors Psi compares [6].", "K", "6"});
     parser.addOption({"replication-cap", "Materialise tree levels while a take is copied into at most R buckets on "
@@ -128,6 +130,17 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
     } else {
         err() << "error: --delta is max or quantile:Q, got '" << delta << "'\n";
         return std::nullopt;
+    }
+    for (const QString &item : parser.values("delta-override")) {
+        const auto parts = item.split('=');
+        bool levelOk = false, valueOk = false;
+        const int level = parts.size() == 2 ? parts[0].toInt(&levelOk) : 0;
+        const double value = parts.size() == 2 ? parts[1].toDouble(&valueOk) : 0.0;
+        if (!levelOk || !valueOk || level < 1 || !(value >= 0) || !std::isfinite(value)) {
+            err() << "error: --delta-override wants LEVEL=VALUE (level from 1, δ ≥ 0), got '" << item << "'\n";
+            return std::nullopt;
+        }
+        params.delta.overrides[level - 1] = value;
     }
     return params;
 }
