@@ -44,6 +44,11 @@ run hugadb-epsilon "$data/hugadb" --window 128 --levels 7 --epsilon $eps
 echo "== bench: motiondex-cli bench" >&2
 "$cli" bench --json "$out/bench.json" --formats-json "$out/formats.json" >"$out/bench.txt"
 
+echo "== GUI benchmark: motiondex --benchmark" >&2
+QT_QPA_PLATFORM=offscreen "$build/app/gui/motiondex" --benchmark --json "$out/gui-bench.json" >"$out/gui-bench.txt" 2>&1
+echo "== devices benchmark" >&2
+"$build/devices/motiondex-devices-bench" --json "$out/devices-bench.json" >"$out/devices-bench.txt"
+
 python3 "$root/docs/results-tables.py" "$out" >"$out/tables.md"
 
 if command -v gnuplot >/dev/null; then

@@ -122,3 +122,19 @@ print("|---|---:|---:|---:|---:|---:|")
 for r in rows.get("formats", []):
     print(f"| {r['format']} | {r['files']} | {r['bytes'] / 1e6:.1f} | {int(r['frames'])} | {r['mb_per_s']:.1f} | "
           f"{r['frames_per_s']:.0f} |")
+
+if "gui-bench" in rows:
+    g = rows["gui-bench"]
+    print("\n### Desktop application (`motiondex --benchmark`, offscreen, one run)\n")
+    print(f"Library of {g['takes']} synthetic takes, a 100 Hz 22-channel replay stream.\n")
+    print("| measure | result | target |")
+    print("|---|---:|---:|")
+    targets = {"longest GUI gap during bulk enroll": "< 16 ms", "longest GUI gap during single enrolls": "< 16 ms",
+               "longest GUI gap during rebuild": "< 16 ms", "longest GUI gap while streaming": "< 16 ms",
+               "ranking updates per second": "≥ 20", "last sample -> ranking, worst": "< 50 ms",
+               "start-up to usable window": "< 1,000 ms"}
+    for key, value in g.items():
+        if key in ("takes", "allGoalsMet"):
+            continue
+        unit = "" if "per second" in key else " ms"
+        print(f"| {key} | {value:.1f}{unit} | {targets.get(key, '')} |")

@@ -83,17 +83,27 @@ int runApplication(int argc, char **argv)
     MainWindowOptions options;
     options.libraryPath = parser.value(library);
     if (parser.isSet(screenshots)) {
-        // A fresh demo library, and no settings of a real user touched.
-        options.libraryPath = QDir(parser.value(screenshots)).filePath(QStringLiteral(".screenshot-library.motiondex"));
+        // A fresh demo library, and no settings of a real user touched. Not in
+        // the output folder: the library label in the pictures would show
+        // wherever the docs were checked out.
+        const QString demoDir = QDir(QDir::tempPath()).filePath(QStringLiteral("motiondex-screenshots"));
+        QDir().mkpath(demoDir);
+        options.libraryPath = QDir(demoDir).filePath(QStringLiteral("demo.motiondex"));
         QFile::remove(options.libraryPath);
         options.useSettings = false;
         options.seedDemoLibrary = true;
     }
-    MainWindow window(options);
-    window.show();
+    int status = 0;
+    {
+        MainWindow window(options);
+        window.show();
+        if (parser.isSet(screenshots))
+            takeScreenshots(&window, parser.value(screenshots));
+        status = app.exec();
+    }
     if (parser.isSet(screenshots))
-        takeScreenshots(&window, parser.value(screenshots));
-    return app.exec();
+        QFile::remove(options.libraryPath); // after the window (and its worker's SQLite connection) is gone
+    return status;
 }
 
 } // namespace motiondex

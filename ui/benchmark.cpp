@@ -16,11 +16,19 @@
 #include <QtConcurrent>
 
 #include <cstdio>
+#include <ctime>
 #include <functional>
 
 namespace motiondex {
 
 namespace {
+
+qint64 threadCpuNs()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return qint64(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
 
 // The longest time the GUI thread did not get back to its event loop, measured
 // by a 1 ms timer: every gap beyond its interval is time the loop was blocked.
@@ -33,13 +41,26 @@ public:
         m_timer.setInterval(1);
         connect(&m_timer, &QTimer::timeout, this, [this] {
             const qint64 now = m_clock.nsecsElapsed();
-            if (m_last > 0)
-                m_maxGapMs = std::max(m_maxGapMs, (now - m_last) / 1e6);
+            const qint64 cpu = threadCpuNs();
+            if (m_last > 0 && (now - m_last) / 1e6 > m_maxGapMs) {
+                m_maxGapMs = (now - m_last) / 1e6;
+                m_maxGapCpuMs = (cpu - m_lastCpu) / 1e6;
+            }
+            if (m_last > 0 && qEnvironmentVariableIsSet("MOTIONDEX_BENCH_TRACE") && (now - m_last) > 8000000)
+                {
+                timespec mono{};
+                clock_gettime(CLOCK_MONOTONIC, &mono);
+                std::fprintf(stderr, "gap %.2f ms (GUI thread on CPU %.2f ms) at %.1f ms, ends at monotonic %ld.%09ld\n", (now - m_last) / 1e6,
+                             (cpu - m_lastCpu) / 1e6, now / 1e6, long(mono.tv_sec), long(mono.tv_nsec));
+            }
             m_last = now;
+            m_lastCpu = cpu;
         });
     }
-    void start()
+    void start(const char *phase)
     {
+        if (qEnvironmentVariableIsSet("MOTIONDEX_BENCH_TRACE"))
+            std::fprintf(stderr, "-- %s\n", phase);
         m_maxGapMs = 0;
         m_last = 0;
         m_clock.start();
@@ -55,17 +76,28 @@ private:
     QTimer m_timer;
     QElapsedTimer m_clock;
     qint64 m_last = 0;
+    qint64 m_lastCpu = 0;
     double m_maxGapMs = 0;
+    double m_maxGapCpuMs = 0;
 };
 
+// Waits as QApplication::exec() does: asleep in the event loop until an event
+// arrives (the gap meter's 1 ms timer, or at the latest this 2 ms poll timer).
+// It used to spin in processEvents(AllEvents, 5), which returns at once when
+// nothing is pending: the GUI thread then used a whole core, took it from the
+// worker and the query thread on a 2-core machine, and was preempted by the
+// scheduler like any CPU hog, which the gap meter counted as GUI stalls. The
+// meter itself is unchanged.
 bool waitFor(const std::function<bool()> &done, int timeoutMs)
 {
     QElapsedTimer t;
     t.start();
+    QTimer poll;
+    poll.start(2);
     while (!done()) {
         if (t.elapsed() > timeoutMs)
             return false;
-        QApplication::processEvents(QEventLoop::AllEvents, 5);
+        QApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
     }
     return true;
 }
@@ -91,7 +123,9 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
     synth.takesPerClass = std::max(1, takeCount / synth.classes);
     auto future = QtConcurrent::run([synth] { return makeSyntheticGestureLibrary(synth); });
     waitFor([&] { return future.isFinished(); }, 600000);
-    std::vector<Take> takes = future.result();
+    // Moved out, not copied: a copy would put gigabytes of frames into the GUI thread's heap.
+    std::vector<Take> takes = future.takeResult();
+    const std::size_t takeTotal = takes.size();
 
     GapMeter gaps;
     int indexUpdates = 0;
@@ -100,15 +134,15 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
     // Bulk enroll of the whole library (store + signatures + first build).
     QElapsedTimer t;
     t.start();
-    gaps.start();
-    window.enrollTakes(takes);
-    waitFor([&] { return window.indexSummary().stats.takes >= takes.size(); }, 900000);
+    gaps.start("bulk enroll");
+    window.enrollTakes(std::move(takes)); // as an import does: the frames go to the worker
+    waitFor([&] { return window.indexSummary().stats.takes >= takeTotal; }, 900000);
     const double enrollGap = gaps.stop();
     const double enrollMs = t.nsecsElapsed() / 1e6;
 
     // Single enrolls into the big index (the recording workflow).
     t.restart();
-    gaps.start();
+    gaps.start("single enrolls");
     const std::size_t before = window.indexSummary().stats.takes;
     for (int i = 0; i < 20; ++i)
         window.enrollTakes({makeSyntheticGesture(i % synth.classes, 500 + i, synth)});
@@ -121,7 +155,7 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
     params.epsilon = params.epsilon * 0.8;
     const int updatesBefore = indexUpdates;
     t.restart();
-    gaps.start();
+    gaps.start("rebuild");
     window.applyParams(params);
     waitFor([&] { return indexUpdates > updatesBefore; }, 600000);
     const double rebuildGap = gaps.stop();
@@ -140,7 +174,7 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
         sumLatency += window.lastLatencyMs();
         ++latencySamples;
     });
-    gaps.start();
+    gaps.start("streaming");
     t.restart();
     const int streamMs = 4000;
     waitFor([&] { return t.elapsed() >= streamMs; }, streamMs + 1000);

@@ -175,11 +175,11 @@ void IndexWorker::importPaths(const QStringList &paths, const QString &performer
     emit importFinished(imported, failures, cancelled);
 }
 
-void IndexWorker::addTakes(const std::vector<Take> &takes)
+void IndexWorker::addTakes(std::vector<Take> takes)
 {
     if (!requireOpen())
         return;
-    storeAndIndex(takes);
+    storeAndIndex(std::move(takes));
 }
 
 void IndexWorker::storeAndIndex(std::vector<Take> takes)

@@ -38,7 +38,7 @@ public slots:
     void openLibrary(const QString &path);
     void closeLibrary();
     void importPaths(const QStringList &paths, const QString &performer = QString());
-    void addTakes(const std::vector<motiondex::Take> &takes);
+    void addTakes(std::vector<motiondex::Take> takes);
     void removeTakes(const QList<qint64> &ids);
     void setLabel(qint64 id, const QString &label);
     void setParams(const motiondex::IndexParams &params);

@@ -5,12 +5,43 @@
 #include <QHBoxLayout>
 #include <QLineSeries>
 #include <QListWidget>
+#include <QMouseEvent>
 #include <QTimer>
 #include <QValueAxis>
+
+#include "library_types.h"
 
 #include <cmath>
 
 namespace motiondex {
+
+namespace {
+
+// Fixed per channel index (not the chart theme's, which continues counting
+// across every series ever added, trim markers included): a channel has the
+// same colour in the live and the review plot.
+QColor channelColor(int channel)
+{
+    static const QColor colors[] = {QColor(0x4e79a7), QColor(0xf28e2b), QColor(0xe15759), QColor(0x76b7b2), QColor(0x59a14f),
+                                    QColor(0xedc948), QColor(0xb07aa1), QColor(0xff9da7), QColor(0x9c755f), QColor(0x7f7f7f)};
+    return colors[channel % int(std::size(colors))];
+}
+
+// Ticks at round values (1, 2 or 5 × 10ⁿ) instead of five evenly spaced odd ones.
+void setNiceTicks(QValueAxis *axis, double span)
+{
+    const double step = niceStep(span / 5.0);
+    if (axis->tickType() != QValueAxis::TicksDynamic) {
+        axis->setTickType(QValueAxis::TicksDynamic);
+        axis->setTickAnchor(0.0);
+    }
+    if (axis->tickInterval() != step) {
+        axis->setTickInterval(step);
+        axis->setLabelFormat(tickLabelFormat(step));
+    }
+}
+
+} // namespace
 
 LivePlot::LivePlot(QWidget *parent)
     : QWidget(parent)
@@ -26,6 +57,8 @@ LivePlot::LivePlot(QWidget *parent)
     m_view = new QChartView(m_chart, this);
     m_view->setRenderHint(QPainter::Antialiasing, false);
     m_view->setMinimumHeight(180);
+    m_view->viewport()->setMouseTracking(true); // the resize cursor over a trim marker
+    m_view->viewport()->installEventFilter(this);
 
     m_channelList = new QListWidget(this);
     m_channelList->setObjectName(QStringLiteral("channelList"));
@@ -39,7 +72,9 @@ LivePlot::LivePlot(QWidget *parent)
     layout->addWidget(m_channelList);
 
     m_timer = new QTimer(this);
-    m_timer->setInterval(33);
+    // 25 Hz: smooth enough for a scrolling plot, and leaves the GUI thread time
+    // between frames for 22 channels of chart geometry and painting.
+    m_timer->setInterval(40);
     connect(m_timer, &QTimer::timeout, this, [this] {
         if (m_dirty)
             redraw();
@@ -66,13 +101,16 @@ void LivePlot::setChannels(const QStringList &names, double rate)
         series->setName(names.at(i));
         series->setUseOpenGL(false);
         m_chart->addSeries(series);
+        // One-pixel lines: the raster engine draws them directly; the theme's
+        // two-pixel pen goes through the path stroker, many times slower for 22 channels.
+        series->setPen(QPen(channelColor(i), 1.0));
         series->attachAxis(m_x);
         series->attachAxis(m_y);
         m_series.push_back(series);
         auto *item = new QListWidgetItem(names.at(i), m_channelList);
         item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
         item->setCheckState(Qt::Checked);
-        item->setForeground(series->color());
+        item->setForeground(channelColor(i));
     }
     clear();
 }
@@ -90,6 +128,8 @@ void LivePlot::clear()
     m_review = false;
     m_minY = 0.0;
     m_maxY = 1.0;
+    m_trimFirst = m_trimLast = -1;
+    m_dragging = -1;
     if (m_trimStart) {
         m_trimStart->clear();
         m_trimEnd->clear();
@@ -139,10 +179,110 @@ void LivePlot::setTrim(int firstFrame, int lastFrame)
             s->attachAxis(m_y);
         }
     }
-    const double a = firstFrame / m_rate;
-    const double b = lastFrame / m_rate;
+    m_trimFirst = firstFrame;
+    m_trimLast = lastFrame;
+    updateTrimMarkers();
+}
+
+void LivePlot::updateTrimMarkers()
+{
+    if (!m_trimStart || m_trimFirst < 0)
+        return;
+    const double a = m_trimFirst / m_rate;
+    const double b = m_trimLast / m_rate;
     m_trimStart->replace(QList<QPointF>{{a, m_minY}, {a, m_maxY}});
     m_trimEnd->replace(QList<QPointF>{{b, m_minY}, {b, m_maxY}});
+}
+
+QWidget *LivePlot::plotViewport() const
+{
+    return m_view->viewport();
+}
+
+QPoint LivePlot::trimMarkerPosition(int marker) const
+{
+    if (!m_review || !m_trimStart || m_trimFirst < 0)
+        return QPoint(-1, -1);
+    const double x = (marker == 0 ? m_trimFirst : m_trimLast) / m_rate;
+    const QPointF inChart = m_chart->mapToPosition(QPointF(x, (m_minY + m_maxY) / 2), m_trimStart);
+    return m_view->mapFromScene(m_chart->mapToScene(inChart));
+}
+
+int LivePlot::markerNear(const QPoint &pos) const
+{
+    int best = -1;
+    int bestDistance = markerGrabPixels + 1;
+    for (int marker : {1, 0}) { // the start wins when both are under the cursor
+        const QPoint at = trimMarkerPosition(marker);
+        if (at.x() < 0)
+            continue;
+        const int distance = std::abs(at.x() - pos.x());
+        if (distance <= bestDistance) {
+            best = marker;
+            bestDistance = distance;
+        }
+    }
+    if (best >= 0) {
+        const QRectF area = m_view->mapFromScene(m_chart->mapToScene(m_chart->plotArea())).boundingRect();
+        if (pos.y() < area.top() - markerGrabPixels || pos.y() > area.bottom() + markerGrabPixels)
+            return -1;
+    }
+    return best;
+}
+
+int LivePlot::frameAt(const QPoint &pos) const
+{
+    const QPointF inChart = m_chart->mapFromScene(m_view->mapToScene(pos));
+    const double seconds = m_chart->mapToValue(inChart, m_trimStart).x();
+    const int last = std::max(0, int(m_window.size()) - 1);
+    return std::clamp(int(std::lround(seconds * m_rate)), 0, last);
+}
+
+bool LivePlot::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched != m_view->viewport())
+        return QWidget::eventFilter(watched, event);
+    switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+        auto *mouse = static_cast<QMouseEvent *>(event);
+        if (mouse->button() != Qt::LeftButton)
+            break;
+        m_dragging = markerNear(mouse->position().toPoint());
+        if (m_dragging >= 0)
+            return true;
+        break;
+    }
+    case QEvent::MouseMove: {
+        auto *mouse = static_cast<QMouseEvent *>(event);
+        const QPoint pos = mouse->position().toPoint();
+        if (m_dragging < 0) {
+            m_view->viewport()->setCursor(markerNear(pos) >= 0 ? Qt::SizeHorCursor : Qt::ArrowCursor);
+            break;
+        }
+        const int frame = frameAt(pos);
+        // A marker stops at the other one: the range never becomes empty or inverted.
+        if (m_dragging == 0)
+            m_trimFirst = std::min(frame, m_trimLast);
+        else
+            m_trimLast = std::max(frame, m_trimFirst);
+        updateTrimMarkers();
+        emit trimDragged(m_trimFirst, m_trimLast);
+        return true;
+    }
+    case QEvent::MouseButtonRelease:
+        if (m_dragging >= 0 && static_cast<QMouseEvent *>(event)->button() == Qt::LeftButton) {
+            m_dragging = -1;
+            return true;
+        }
+        break;
+    case QEvent::Leave:
+        if (m_dragging < 0)
+            m_view->viewport()->unsetCursor();
+        break;
+    default:
+        break;
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 int LivePlot::visibleChannelCount() const
@@ -169,19 +309,46 @@ void LivePlot::redraw()
     const quint64 firstFrame = m_totalFrames - n;
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
+    // At most two points (the minimum and the maximum) per pixel column: more
+    // cannot be seen, and the chart's cost grows with the points it is given.
+    const double plotWidth = m_chart->plotArea().width();
+    const std::size_t columns = std::size_t(std::max(64.0, plotWidth > 0 ? plotWidth : 1000.0));
+    const bool decimate = n > 2 * columns;
     QList<QPointF> points;
-    points.reserve(qsizetype(n));
+    points.reserve(qsizetype(decimate ? 2 * columns + 2 : n));
+    const auto value = [this](std::size_t frame, std::size_t c) {
+        const std::vector<double> &row = m_window[frame];
+        return c < row.size() ? row[c] : 0.0;
+    };
     for (std::size_t c = 0; c < m_series.size(); ++c) {
+        if (!m_series[c]->isVisible())
+            continue; // hidden channels keep their old points; setVisible(true) marks the plot dirty
         points.clear();
-        const bool visible = m_series[c]->isVisible();
-        for (std::size_t i = 0; i < n; ++i) {
-            const double v = c < m_window[i].size() ? m_window[i][c] : 0.0;
-            points.append(QPointF((firstFrame + i) / m_rate, v));
-            if (visible && std::isfinite(v)) {
-                lo = std::min(lo, v);
-                hi = std::max(hi, v);
+        if (!decimate) {
+            for (std::size_t i = 0; i < n; ++i)
+                points.append(QPointF((firstFrame + i) / m_rate, value(i, c)));
+        } else {
+            for (std::size_t col = 0; col < columns; ++col) {
+                const std::size_t begin = col * n / columns, end = (col + 1) * n / columns;
+                std::size_t iMin = begin, iMax = begin;
+                for (std::size_t i = begin + 1; i < end; ++i) {
+                    const double v = value(i, c);
+                    if (v < value(iMin, c))
+                        iMin = i;
+                    if (v > value(iMax, c))
+                        iMax = i;
+                }
+                const std::size_t first = std::min(iMin, iMax), second = std::max(iMin, iMax);
+                points.append(QPointF((firstFrame + first) / m_rate, value(first, c)));
+                if (second != first)
+                    points.append(QPointF((firstFrame + second) / m_rate, value(second, c)));
             }
         }
+        for (const QPointF &p : std::as_const(points))
+            if (std::isfinite(p.y())) {
+                lo = std::min(lo, p.y());
+                hi = std::max(hi, p.y());
+            }
         m_series[c]->replace(points);
     }
     if (!(hi >= lo)) {
@@ -194,10 +361,14 @@ void LivePlot::redraw()
     const double pad = 0.05 * (hi - lo);
     m_minY = lo - pad;
     m_maxY = hi + pad;
+    setNiceTicks(m_y, m_maxY - m_minY);
     m_y->setRange(m_minY, m_maxY);
     const double end = m_review ? std::max<double>(1.0, double(n)) / m_rate : std::max(m_windowSeconds, m_totalFrames / m_rate);
     const double start = m_review ? 0.0 : end - m_windowSeconds;
+    setNiceTicks(m_x, end - start);
     m_x->setRange(start, end);
+    if (m_review)
+        updateTrimMarkers(); // they span the new y range
 }
 
 } // namespace motiondex

@@ -19,8 +19,12 @@ namespace motiondex {
 
 // Every channel of a stream over a scrolling window, or one whole take with
 // trim markers. Frames are only stored when they arrive; a coalescing timer
-// redraws at most 30 times a second with QLineSeries::replace() of the whole
-// window, because appending point by point repaints per sample.
+// redraws at most 25 times a second with QLineSeries::replace() of the whole
+// window (at most two points per pixel column), because appending point by
+// point repaints per sample.
+//
+// In review mode the two dashed trim markers can be dragged with the mouse:
+// press within a few pixels of one and move; trimDragged() reports the new range.
 class LivePlot : public QWidget
 {
     Q_OBJECT
@@ -39,10 +43,28 @@ public:
 
     int visibleChannelCount() const;
     quint64 redrawCount() const { return m_redraws; }
+    int trimFirst() const { return m_trimFirst; }
+    int trimLast() const { return m_trimLast; }
+    // Where a trim marker (0: start, 1: end) is drawn, in the chart view's
+    // viewport coordinates, halfway up the plot; (-1, -1) when there is none.
+    QPoint trimMarkerPosition(int marker) const;
+    QWidget *plotViewport() const;
+
+    static constexpr int markerGrabPixels = 6;
+
+signals:
+    // The user dragged a trim marker; the range is [firstFrame, lastFrame].
+    void trimDragged(int firstFrame, int lastFrame);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void redraw();
     void onItemChanged(QListWidgetItem *item);
+    void updateTrimMarkers();
+    int markerNear(const QPoint &viewportPos) const; // -1, 0 or 1
+    int frameAt(const QPoint &viewportPos) const;
 
     QChart *m_chart = nullptr;
     QChartView *m_view = nullptr;
@@ -62,6 +84,9 @@ private:
     quint64 m_redraws = 0;
     double m_minY = 0.0;
     double m_maxY = 1.0;
+    int m_trimFirst = -1;
+    int m_trimLast = -1;
+    int m_dragging = -1; // the marker being dragged
 };
 
 } // namespace motiondex

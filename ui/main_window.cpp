@@ -49,12 +49,16 @@
 #include <QTabWidget>
 #include <QTableView>
 #include <QTime>
+#include <QTimer>
 #include <QToolBar>
 #include <QUndoCommand>
 #include <QUndoStack>
 #include <QValueAxis>
 #include <QVBoxLayout>
 #include <QtConcurrent>
+
+#include <algorithm>
+#include <cmath>
 
 namespace motiondex {
 
@@ -77,6 +81,14 @@ private:
     QString m_old;
     QString m_new;
 };
+
+// A query time: "0.0 ms" for a 30 µs query said it took nothing.
+QString formatQueryTime(double ms)
+{
+    if (ms < 1.0)
+        return QObject::tr("%1 µs").arg(std::max(1, int(std::lround(ms * 1000.0))));
+    return QObject::tr("%1 ms").arg(ms, 0, 'f', 1);
+}
 
 QString importFilter()
 {
@@ -103,10 +115,20 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     m_worker->moveToThread(&m_thread);
     connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
     m_thread.setObjectName(QStringLiteral("index worker"));
+    // Deliberately not at a lower priority: measured under competing load, a
+    // niced worker made the GUI thread wait longer (priority inversion on the
+    // locks both take: malloc arenas, event queues, the snapshot mutex).
     m_thread.start();
     IndexWorker *worker = m_worker;
+    m_sweepPool = new QThreadPool(this);
+    m_sweepPool->setMaxThreadCount(1);
+    m_sweepPool->setObjectName(QStringLiteral("sweep"));
     m_runner = new QueryRunner([worker] { return worker->snapshot(); }, this);
     connect(m_runner, &QueryRunner::finished, this, &MainWindow::onQueryFinished);
+    m_statusThrottle = new QTimer(this);
+    m_statusThrottle->setSingleShot(true);
+    m_statusThrottle->setInterval(200);
+    connect(m_statusThrottle, &QTimer::timeout, this, &MainWindow::showPendingStatus);
 
     m_takes = new TakeTableModel(this);
     m_filter = new TakeFilterModel(this);
@@ -114,6 +136,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     m_matches = new MatchModel(this);
     m_trace = new TraceModel(this);
     m_undo = new QUndoStack(this);
+    connect(m_takes, &TakeTableModel::labelsChanged, this, &MainWindow::updateCompleter);
     connect(m_takes, &TakeTableModel::labelEditRequested, this, [this](qint64 id, const QString &from, const QString &to) {
         m_undo->push(new RelabelCommand([this](qint64 i, const QString &l) { applyLabel(i, l); }, id, from, to));
     });
@@ -150,6 +173,8 @@ MainWindow::~MainWindow()
     if (m_source)
         m_source->stop();
     m_worker->cancelImport();
+    for (auto *sweep : findChildren<QFutureWatcher<SweepResult> *>())
+        sweep->cancel();
     m_thread.quit();
     m_thread.wait();
 }
@@ -299,7 +324,9 @@ QWidget *MainWindow::createRecordTab()
     m_matchView->setModel(m_matches);
     m_matchView->setItemDelegateForColumn(MatchModel::Psi, new PsiBarDelegate(m_matchView));
     m_matchView->horizontalHeader()->setSectionResizeMode(MatchModel::Psi, QHeaderView::Stretch);
+    m_matchView->horizontalHeader()->setSectionResizeMode(MatchModel::Rank, QHeaderView::ResizeToContents);
     m_matchView->horizontalHeader()->setSectionResizeMode(MatchModel::Label, QHeaderView::ResizeToContents);
+    m_matchView->horizontalHeader()->setSectionResizeMode(MatchModel::Take, QHeaderView::ResizeToContents);
     m_matchView->verticalHeader()->hide();
     m_matchView->setSelectionBehavior(QAbstractItemView::SelectRows);
     m_matchStatus = new QLabel(tr("Start a source or choose Match on a take."));
@@ -316,15 +343,21 @@ QWidget *MainWindow::createRecordTab()
     // Review of the last recording.
     m_reviewPlot = new LivePlot;
     m_reviewPlot->setObjectName(QStringLiteral("reviewPlot"));
-    m_reviewPlot->setTitle(tr("Recorded take (dashed lines: trim)"));
+    m_reviewPlot->setTitle(tr("Recorded take: drag the dashed lines to trim it"));
     m_trimStart = new QSpinBox;
     m_trimStart->setObjectName(QStringLiteral("trimStart"));
     m_trimEnd = new QSpinBox;
     m_trimEnd->setObjectName(QStringLiteral("trimEnd"));
     for (QSpinBox *s : {m_trimStart, m_trimEnd}) {
         s->setRange(0, 0);
+        s->setSuffix(tr(" frames"));
         connect(s, &QSpinBox::valueChanged, this, &MainWindow::updateReviewTrim);
     }
+    // Dragging a marker on the plot moves the spin box, which moves the marker back into agreement.
+    connect(m_reviewPlot, &LivePlot::trimDragged, this, [this](int first, int last) {
+        m_trimStart->setValue(first);
+        m_trimEnd->setValue(last);
+    });
     m_labelEdit = new QLineEdit;
     m_labelEdit->setObjectName(QStringLiteral("labelEdit"));
     m_labelEdit->setPlaceholderText(tr("label, e.g. wave"));
@@ -409,14 +442,14 @@ QWidget *MainWindow::createTraceTab()
 void MainWindow::createMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&New library…"), this, [this] { chooseLibrary(true); }, QKeySequence::New);
-    file->addAction(tr("&Open library…"), this, [this] { chooseLibrary(false); }, QKeySequence::Open);
+    file->addAction(tr("&New library…"), QKeySequence::New, this, [this] { chooseLibrary(true); });
+    file->addAction(tr("&Open library…"), QKeySequence::Open, this, [this] { chooseLibrary(false); });
     file->addSeparator();
-    file->addAction(tr("&Import files…"), this, [this] { importDialog(false); }, QKeySequence(Qt::CTRL | Qt::Key_I));
+    file->addAction(tr("&Import files…"), QKeySequence(Qt::CTRL | Qt::Key_I), this, [this] { importDialog(false); });
     file->addAction(tr("Import &folder…"), this, [this] { importDialog(true); });
-    file->addAction(tr("&Export selected…"), this, &MainWindow::exportSelected, QKeySequence(Qt::CTRL | Qt::Key_E));
+    file->addAction(tr("&Export selected…"), QKeySequence(Qt::CTRL | Qt::Key_E), this, &MainWindow::exportSelected);
     file->addSeparator();
-    file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     QMenu *edit = menuBar()->addMenu(tr("&Edit"));
     QAction *undo = m_undo->createUndoAction(this, tr("&Undo"));
@@ -426,11 +459,11 @@ void MainWindow::createMenus()
     edit->addAction(undo);
     edit->addAction(redo);
     edit->addSeparator();
-    edit->addAction(tr("&Delete selected takes"), this, &MainWindow::deleteSelected, QKeySequence::Delete);
-    edit->addAction(tr("&Find"), this, [this] {
+    edit->addAction(tr("&Delete selected takes"), QKeySequence::Delete, this, &MainWindow::deleteSelected);
+    edit->addAction(tr("&Find"), QKeySequence::Find, this, [this] {
         showTab(LibraryTab);
         m_search->setFocus();
-    }, QKeySequence::Find);
+    });
 
     QMenu *index = menuBar()->addMenu(tr("&Index"));
     index->addAction(tr("&Rebuild"), this, [this] { QMetaObject::invokeMethod(m_worker, &IndexWorker::rebuild); });
@@ -447,8 +480,7 @@ void MainWindow::connectWorker()
     connect(m_worker, &IndexWorker::libraryFailed, this, &MainWindow::onLibraryFailed);
     connect(m_worker, &IndexWorker::indexChanged, this, &MainWindow::onIndexChanged);
     connect(m_worker, &IndexWorker::takesAdded, this, [this](const QList<TakeInfo> &takes) {
-        m_takes->add(takes);
-        updateCompleter();
+        m_takes->add(takes); // labelsChanged() updates the completer when a label is new
         updateLibraryLabel();
     });
     connect(m_worker, &IndexWorker::takesRemoved, this, [this](const QList<qint64> &ids) {
@@ -568,7 +600,7 @@ void MainWindow::showTab(Tab tab)
 
 void MainWindow::updateLibraryLabel()
 {
-    m_libraryLabel->setText(tr("Library: <b>%1</b> — %n take(s)", nullptr, m_takes->rowCount())
+    m_libraryLabel->setText(tr("Library: <b>%1</b> — %n take(s)", nullptr, m_takes->totalCount())
                                 .arg(QDir::toNativeSeparators(m_libraryPath).toHtmlEscaped()));
 }
 
@@ -594,7 +626,6 @@ void MainWindow::onLibraryOpened(const QString &path, const QList<TakeInfo> &tak
     m_undo->clear();
     updateLibraryLabel();
     setWindowTitle(tr("%1 — MotionDex").arg(QFileInfo(path).fileName()));
-    updateCompleter();
     if (m_seedDemo && takes.isEmpty()) {
         m_seedDemo = false;
         setStatus(tr("First start: creating the demo library of synthetic glove gestures."));
@@ -655,7 +686,7 @@ void MainWindow::onIndexChanged(const IndexSummary &summary)
                    .arg(s.levels)
                    .arg(summary.params.epsilon)
                    .arg(entries.join(QStringLiteral(" · ")))
-                   .arg(tr("Tree: %1 of %2 levels as nodes, %3 nodes, %4 leaves, mean replication %5")
+                   .arg(tr("Tree: %1 of %2 levels built as nodes, %3 nodes, %4 leaves; a take is in %5 leaves on average")
                             .arg(s.materialisedLevels).arg(s.levels).arg(s.treeNodes).arg(s.treeLeaves)
                             .arg(s.meanReplication, 0, 'f', 1))
                    .arg(formatBytes(s.treeBytes + s.signatureBytes))
@@ -727,9 +758,9 @@ void MainWindow::onImportFinished(int imported, const QList<ImportFailure> &fail
     emit importDone();
 }
 
-void MainWindow::enrollTakes(const std::vector<Take> &takes)
+void MainWindow::enrollTakes(std::vector<Take> takes)
 {
-    QMetaObject::invokeMethod(m_worker, [w = m_worker, takes] { w->addTakes(takes); });
+    QMetaObject::invokeMethod(m_worker, [w = m_worker, takes = std::move(takes)]() mutable { w->addTakes(std::move(takes)); });
 }
 
 void MainWindow::applyParams(const IndexParams &params)
@@ -741,12 +772,13 @@ void MainWindow::applyParams(const IndexParams &params)
 void MainWindow::applyLabel(qint64 id, const QString &label)
 {
     m_takes->setLabel(id, label);
-    updateCompleter();
     QMetaObject::invokeMethod(m_worker, [w = m_worker, id, label] { w->setLabel(id, label); });
 }
 
 void MainWindow::updateCompleter()
 {
+    if (!m_labelEdit)
+        return;
     if (auto *model = qobject_cast<QStringListModel *>(m_labelEdit->completer()->model()))
         model->setStringList(m_takes->labels());
 }
@@ -1014,10 +1046,13 @@ void MainWindow::enrollReview()
     take.frames = m_review.frames.middleRows(a, b - a + 1).eval();
     take.label = label.toStdString();
     take.performer = m_performerEdit->text().trimmed().toStdString();
-    enrollTakes({take});
+    const QString done = tr("Enrolled \"%1\" (%2 frames).").arg(label).arg(take.frames.rows());
+    std::vector<Take> batch;
+    batch.push_back(std::move(take));
+    enrollTakes(std::move(batch));
     m_hasReview = false;
     m_enrollButton->setEnabled(false);
-    m_reviewStatus->setText(tr("Enrolled \"%1\" (%2 frames).").arg(label).arg(take.frames.rows()));
+    m_reviewStatus->setText(done);
 }
 
 void MainWindow::onQueryFinished(const QueryOutcome &outcome)
@@ -1029,27 +1064,41 @@ void MainWindow::onQueryFinished(const QueryOutcome &outcome)
     const QString time = QTime::currentTime().toString(QStringLiteral("HH:mm:ss.zzz"));
     if (!outcome.error.isEmpty()) {
         m_matches->setMatches({});
-        m_matchStatus->setText(outcome.error);
-        m_traceStatus->setText(outcome.error);
+        m_pendingMatchStatus = outcome.error;
+        m_pendingTraceStatus = outcome.error;
         m_trace->setTrace({});
     } else {
         m_matches->setMatches(outcome.result.matches);
-        m_matchStatus->setText(tr("Updated %1 · %2 of %3 takes were candidates · %4 ms")
+        m_pendingMatchStatus = tr("Updated %1 · %2 of %3 takes were candidates · query %4")
                                    .arg(time)
                                    .arg(outcome.result.candidateCount)
                                    .arg(outcome.index->size())
-                                   .arg(outcome.elapsedMs, 0, 'f', 1));
-        m_traceStatus->setText(tr("Query at %1: %2 candidates after %3 levels (ε = %4).")
+                                   .arg(formatQueryTime(outcome.elapsedMs));
+        m_pendingTraceStatus = tr("Query at %1: %2 candidates after %3 levels (ε = %4).")
                                    .arg(time)
                                    .arg(outcome.result.candidateCount)
                                    .arg(outcome.result.trace.size())
-                                   .arg(outcome.index->params().epsilon));
+                                   .arg(outcome.index->params().epsilon);
+    }
+    // The ranking table follows every query; the status lines (word-wrapped
+    // labels, whose every change re-lays out the page) at most 5 times a second.
+    if (!m_statusThrottle->isActive()) {
+        showPendingStatus();
+        m_statusThrottle->start();
     }
     m_traceDirty = true;
     // Trace chart and explanation are only redrawn while visible: at 20+ rankings/s they cost more than the table.
     if (m_tabs->currentIndex() == TraceTab)
         updateTraceChart();
     emit matchesUpdated();
+}
+
+void MainWindow::showPendingStatus()
+{
+    if (!m_pendingMatchStatus.isEmpty())
+        m_matchStatus->setText(std::exchange(m_pendingMatchStatus, QString()));
+    if (!m_pendingTraceStatus.isEmpty())
+        m_traceStatus->setText(std::exchange(m_pendingTraceStatus, QString()));
 }
 
 void MainWindow::updateTraceChart()
@@ -1080,7 +1129,12 @@ void MainWindow::updateTraceChart()
     x->append(categories);
     x->setTitleText(tr("level"));
     auto *y = new QValueAxis;
-    y->setRange(0, top * 1.1);
+    // Whole-number ticks: an axis of 0..top*1.1 in five steps labelled "%d" showed 0, 6, 12, 18, 25 for 0..25.3.
+    const double step = niceStep(top / 5.0, 1.0);
+    y->setTickType(QValueAxis::TicksDynamic);
+    y->setTickAnchor(0);
+    y->setTickInterval(step);
+    y->setRange(0, std::ceil(top * 1.05 / step) * step);
     y->setTitleText(tr("takes reachable"));
     y->setLabelFormat(QStringLiteral("%d"));
     m_traceChart->addAxis(x, Qt::AlignBottom);
@@ -1143,7 +1197,8 @@ void MainWindow::runSweep()
         progress->close();
         watcher->deleteLater();
     });
-    watcher->setFuture(QtConcurrent::run(&motiondex::runSweep, inputs, m_tuning->params()));
+    // Its own pool, never the global one that Qt's painting waits on.
+    watcher->setFuture(QtConcurrent::run(m_sweepPool, &motiondex::runSweep, inputs, m_tuning->params()));
 }
 
 } // namespace motiondex

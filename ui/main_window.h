@@ -5,6 +5,7 @@
 
 #include <QMainWindow>
 #include <QThread>
+#include <QThreadPool>
 
 #include <deque>
 #include <memory>
@@ -17,6 +18,7 @@ class QProgressDialog;
 class QPushButton;
 class QSpinBox;
 class QTabWidget;
+class QTimer;
 class QTableView;
 class QUndoStack;
 
@@ -52,7 +54,8 @@ public:
 
     void openLibrary(const QString &path);
     void importPaths(const QStringList &paths);
-    void enrollTakes(const std::vector<Take> &takes);
+    // Moved to the index worker: the GUI thread never copies the frames.
+    void enrollTakes(std::vector<Take> takes);
     void applyParams(const IndexParams &params);
     void startReplay(const Take &take, bool loop);
     void stopSource();
@@ -112,6 +115,7 @@ private:
     void finishRecording();
     void updateReviewTrim();
     void updateTraceChart();
+    void showPendingStatus();
     void updateExplanation();
     void updateCompleter();
     void startSelectedSource();
@@ -126,6 +130,7 @@ private:
 
     MainWindowOptions m_options;
     QThread m_thread;
+    QThreadPool *m_sweepPool = nullptr;
     IndexWorker *m_worker = nullptr;
     QueryRunner *m_runner = nullptr;
     TakeTableModel *m_takes = nullptr;
@@ -180,6 +185,9 @@ private:
     bool m_windowFramesFromLibrary = true;
     IndexSummary m_summary;
     QueryOutcome m_lastOutcome;
+    QTimer *m_statusThrottle = nullptr;
+    QString m_pendingMatchStatus;
+    QString m_pendingTraceStatus;
     bool m_traceDirty = false;
     QString m_lastImportReport;
     quint64 m_rankingUpdates = 0;

@@ -10,6 +10,8 @@ QueryRunner::QueryRunner(SnapshotProvider provider, QObject *parent)
     , m_provider(std::move(provider))
 {
     qRegisterMetaType<motiondex::QueryOutcome>();
+    m_pool.setMaxThreadCount(1);
+    m_pool.setObjectName(QStringLiteral("query runner"));
     connect(&m_watcher, &QFutureWatcher<QueryOutcome>::finished, this, &QueryRunner::onFinished);
 }
 
@@ -17,6 +19,7 @@ QueryRunner::~QueryRunner()
 {
     m_pending.reset();
     m_watcher.waitForFinished();
+    m_pool.waitForDone();
 }
 
 void QueryRunner::submit(Eigen::MatrixXd window, int topK, qint64 newestSampleNs)
@@ -33,7 +36,7 @@ void QueryRunner::launch(Request request)
 {
     auto index = m_provider();
     const quint64 serial = ++m_serial;
-    m_watcher.setFuture(QtConcurrent::run([index, request = std::move(request), serial]() {
+    m_watcher.setFuture(QtConcurrent::run(&m_pool, [index, request = std::move(request), serial]() {
         QueryOutcome outcome;
         outcome.index = index;
         outcome.newestSampleNs = request.newestSampleNs;

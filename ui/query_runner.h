@@ -4,6 +4,7 @@
 
 #include <QFutureWatcher>
 #include <QObject>
+#include <QThreadPool>
 
 #include <functional>
 #include <memory>
@@ -21,10 +22,12 @@ struct QueryOutcome
     quint64 serial = 0;
 };
 
-// Runs queries on a thread-pool thread against the current index snapshot.
+// Runs queries on a thread of its own pool against the current index snapshot.
 // At most one query is in flight; a newer request replaces a waiting one, so
 // a 100 Hz stream yields as many rankings as the machine can produce and never
-// a backlog.
+// a backlog. Not the global pool: Qt's raster engine splits large image
+// operations into pieces on QThreadPool::globalInstance() and the GUI thread
+// waits for them, so a query there would stall painting.
 class QueryRunner : public QObject
 {
     Q_OBJECT
@@ -53,6 +56,7 @@ private:
     void onFinished();
 
     SnapshotProvider m_provider;
+    QThreadPool m_pool;
     QFutureWatcher<QueryOutcome> m_watcher;
     std::optional<Request> m_pending;
     quint64 m_serial = 0;

@@ -17,8 +17,8 @@ struct SweepPoint
 
 struct SweepResult
 {
-    std::vector<SweepPoint> byEpsilon;   // Figure 6
-    std::vector<SweepPoint> byLevels;    // Figure 7
+    std::vector<SweepPoint> byEpsilon;   // Figure 7
+    std::vector<SweepPoint> byLevels;    // Figure 6
     std::vector<double> firstShare;      // Figure 2: σ₁/Σσ per take
     std::vector<std::vector<double>> components; // Figure 4: first components of every feature vector
     bool cancelled = false;

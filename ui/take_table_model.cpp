@@ -4,8 +4,16 @@
 #include <QLocale>
 
 #include <algorithm>
+#include <limits>
 
 namespace motiondex {
+
+TakeTableModel::TakeTableModel(QObject *parent)
+    : QAbstractTableModel(parent)
+{
+    m_feeder.setInterval(0);
+    connect(&m_feeder, &QTimer::timeout, this, &TakeTableModel::insertPendingChunk);
+}
 
 int TakeTableModel::rowCount(const QModelIndex &parent) const
 {
@@ -44,10 +52,7 @@ QVariant TakeTableModel::data(const QModelIndex &index, int role) const
     switch (index.column()) {
     case Label: return t.label;
     case Performer: return t.performer;
-    case Source: {
-        const QFileInfo file(t.source);
-        return file.fileName().isEmpty() ? t.source : file.fileName();
-    }
+    case Source: return m_sourceNames.at(index.row());
     case Created: return QLocale().toString(t.created, QLocale::ShortFormat);
     case Frames: return t.frames;
     case Duration: return t.frameRate > 0 ? QStringLiteral("%1 s").arg(t.durationSeconds(), 0, 'f', 2) : QStringLiteral("–");
@@ -99,20 +104,105 @@ QStringList TakeTableModel::mimeTypes() const
 
 void TakeTableModel::reset(const QList<TakeInfo> &takes)
 {
+    m_feeder.stop();
     beginResetModel();
-    m_takes = takes;
-    reindex();
+    m_takes.clear();
+    m_pending.clear();
+    m_createdMs.clear();
+    m_sourceNames.clear();
+    m_rowById.clear();
+    m_labelCounts.clear();
+    // The first chunk at once, the rest one chunk per event-loop turn.
+    const qsizetype now = std::min<qsizetype>(takes.size(), insertChunk);
+    m_takes = takes.mid(0, now);
+    m_createdMs.reserve(std::size_t(takes.size()));
+    for (int i = 0; i < m_takes.size(); ++i) {
+        appendKeys(m_takes.at(i));
+        m_rowById.insert(m_takes.at(i).id, i);
+    }
+    for (const TakeInfo &t : takes)
+        countLabel(t.label, +1);
+    if (now < takes.size()) {
+        m_pending = takes.mid(now);
+        m_feeder.start();
+    }
     endResetModel();
+    emit labelsChanged();
+    if (m_pending.isEmpty())
+        emit insertionFinished();
 }
 
 void TakeTableModel::add(const QList<TakeInfo> &takes)
 {
     if (takes.isEmpty())
         return;
-    beginInsertRows({}, int(m_takes.size()), int(m_takes.size() + takes.size() - 1));
+    bool labelsNew = false;
+    for (const TakeInfo &t : takes)
+        labelsNew = countLabel(t.label, +1) || labelsNew;
+    if (m_pending.isEmpty() && takes.size() <= insertChunk) {
+        insertNow(takes);
+    } else {
+        m_pending += takes;
+        if (!m_feeder.isActive())
+            m_feeder.start();
+    }
+    if (labelsNew)
+        emit labelsChanged();
+    if (m_pending.isEmpty())
+        emit insertionFinished();
+}
+
+void TakeTableModel::insertNow(const QList<TakeInfo> &takes)
+{
+    const int first = int(m_takes.size());
+    beginInsertRows({}, first, first + int(takes.size()) - 1);
     m_takes += takes;
-    reindex();
+    for (int i = first; i < m_takes.size(); ++i) {
+        appendKeys(m_takes.at(i));
+        m_rowById.insert(m_takes.at(i).id, i);
+    }
     endInsertRows();
+}
+
+void TakeTableModel::insertPendingChunk()
+{
+    if (m_pending.isEmpty()) {
+        m_feeder.stop();
+        return;
+    }
+    const qsizetype n = std::min<qsizetype>(m_pending.size(), insertChunk);
+    const QList<TakeInfo> chunk = m_pending.mid(0, n);
+    m_pending.remove(0, n);
+    insertNow(chunk);
+    if (m_pending.isEmpty()) {
+        m_feeder.stop();
+        m_pending.squeeze();
+        emit insertionFinished();
+    }
+}
+
+void TakeTableModel::appendKeys(const TakeInfo &take)
+{
+    m_createdMs.push_back(take.created.isValid() ? take.created.toMSecsSinceEpoch() : std::numeric_limits<qint64>::min());
+    const QString name = QFileInfo(take.source).fileName();
+    m_sourceNames.append(name.isEmpty() ? take.source : name);
+}
+
+bool TakeTableModel::countLabel(const QString &label, int delta)
+{
+    auto it = m_labelCounts.find(label);
+    if (it == m_labelCounts.end()) {
+        if (delta <= 0)
+            return false;
+        m_labelCounts.insert(label, delta);
+        return true;
+    }
+    *it += delta;
+    if (*it <= 0) {
+        m_labelCounts.erase(it);
+        return true;
+    }
+    return false;
 }
 
 void TakeTableModel::remove(const QList<qint64> &ids)
@@ -120,19 +210,32 @@ void TakeTableModel::remove(const QList<qint64> &ids)
     // Reset rather than many removeRows: deletions are batches of selections.
     QList<TakeInfo> kept;
     const QSet<qint64> gone(ids.begin(), ids.end());
-    for (const TakeInfo &t : std::as_const(m_takes))
-        if (!gone.contains(t.id))
-            kept.append(t);
+    for (const QList<TakeInfo> *list : {&m_takes, &m_pending})
+        for (const TakeInfo &t : *list)
+            if (!gone.contains(t.id))
+                kept.append(t);
     reset(kept);
 }
 
 void TakeTableModel::setLabel(qint64 id, const QString &label)
 {
     const int row = rowOf(id);
-    if (row < 0)
+    TakeInfo *take = row >= 0 ? &m_takes[row] : nullptr;
+    if (!take)
+        for (TakeInfo &t : m_pending)
+            if (t.id == id) {
+                take = &t;
+                break;
+            }
+    if (!take || take->label == label)
         return;
-    m_takes[row].label = label;
-    emit dataChanged(index(row, Label), index(row, Label));
+    const bool gone = countLabel(take->label, -1);
+    const bool added = countLabel(label, +1);
+    take->label = label;
+    if (row >= 0)
+        emit dataChanged(index(row, Label), index(row, Label));
+    if (gone || added)
+        emit labelsChanged();
 }
 
 int TakeTableModel::rowOf(qint64 id) const
@@ -142,10 +245,7 @@ int TakeTableModel::rowOf(qint64 id) const
 
 QStringList TakeTableModel::labels() const
 {
-    QStringList result;
-    for (const TakeInfo &t : m_takes)
-        result << t.label;
-    result.removeDuplicates();
+    QStringList result = m_labelCounts.keys();
     result.sort(Qt::CaseInsensitive);
     return result;
 }
@@ -153,25 +253,25 @@ QStringList TakeTableModel::labels() const
 QString TakeTableModel::labelOf(qint64 id) const
 {
     const int row = rowOf(id);
-    return row < 0 ? QString() : m_takes.at(row).label;
+    if (row >= 0)
+        return m_takes.at(row).label;
+    for (const TakeInfo &t : m_pending)
+        if (t.id == id)
+            return t.label;
+    return QString();
 }
 
 int TakeTableModel::typicalFrames() const
 {
-    if (m_takes.isEmpty())
+    if (totalCount() == 0)
         return 0;
     std::vector<int> frames;
-    for (const TakeInfo &t : m_takes)
-        frames.push_back(t.frames);
+    frames.reserve(std::size_t(totalCount()));
+    for (const QList<TakeInfo> *list : {&m_takes, &m_pending})
+        for (const TakeInfo &t : *list)
+            frames.push_back(t.frames);
     std::nth_element(frames.begin(), frames.begin() + frames.size() / 2, frames.end());
     return frames[frames.size() / 2];
-}
-
-void TakeTableModel::reindex()
-{
-    m_rowById.clear();
-    for (int i = 0; i < m_takes.size(); ++i)
-        m_rowById.insert(m_takes.at(i).id, i);
 }
 
 TakeFilterModel::TakeFilterModel(QObject *parent)
@@ -184,11 +284,29 @@ TakeFilterModel::TakeFilterModel(QObject *parent)
 
 bool TakeFilterModel::lessThan(const QModelIndex &left, const QModelIndex &right) const
 {
-    const QVariant l = left.data(Qt::UserRole);
-    const QVariant r = right.data(Qt::UserRole);
-    if (l.isValid() && r.isValid())
-        return QVariant::compare(l, r) == QPartialOrdering::Less;
-    return QSortFilterProxyModel::lessThan(left, right);
+    // Typed keys straight from the model: a sort or a sorted insert into
+    // 10,000 rows makes hundreds of thousands of comparisons.
+    const auto *model = qobject_cast<const TakeTableModel *>(left.model());
+    if (!model || left.column() != right.column())
+        return QSortFilterProxyModel::lessThan(left, right);
+    const int l = left.row(), r = right.row();
+    const TakeInfo &a = model->at(l);
+    const TakeInfo &b = model->at(r);
+    const auto byId = [&](auto x, auto y) { return x != y ? x < y : a.id < b.id; };
+    const auto byText = [&](const QString &x, const QString &y) {
+        const int c = x.compare(y, sortCaseSensitivity());
+        return c != 0 ? c < 0 : a.id < b.id;
+    };
+    switch (left.column()) {
+    case TakeTableModel::Label: return byText(a.label, b.label);
+    case TakeTableModel::Performer: return byText(a.performer, b.performer);
+    case TakeTableModel::Source: return byText(model->sourceName(l), model->sourceName(r));
+    case TakeTableModel::Created: return byId(model->createdKey(l), model->createdKey(r));
+    case TakeTableModel::Frames: return byId(a.frames, b.frames);
+    case TakeTableModel::Duration: return byId(a.durationSeconds(), b.durationSeconds());
+    case TakeTableModel::Attributes: return byId(a.attributes, b.attributes);
+    default: return QSortFilterProxyModel::lessThan(left, right);
+    }
 }
 
 } // namespace motiondex

@@ -3,11 +3,21 @@
 #include "library_types.h"
 
 #include <QAbstractTableModel>
+#include <QHash>
 #include <QSortFilterProxyModel>
+#include <QTimer>
+
+#include <vector>
 
 namespace motiondex {
 
 // The takes of the open library, as the worker reported them.
+//
+// Large batches (opening or bulk-importing thousands of takes) are not
+// inserted at once: a sorted proxy and the view do work per inserted row, so
+// the rows arrive in chunks of at most insertChunk, one chunk per event-loop
+// turn. Until then they are pending: counted by totalCount(), labels() and
+// typicalFrames(), but not yet rows.
 class TakeTableModel : public QAbstractTableModel
 {
     Q_OBJECT
@@ -16,7 +26,9 @@ public:
     enum Column { Label, Performer, Source, Created, Frames, Duration, Attributes, ColumnCount };
     enum Role { IdRole = Qt::UserRole + 1 };
 
-    using QAbstractTableModel::QAbstractTableModel;
+    static constexpr int insertChunk = 256;
+
+    explicit TakeTableModel(QObject *parent = nullptr);
 
     int rowCount(const QModelIndex &parent = {}) const override;
     int columnCount(const QModelIndex &parent = {}) const override;
@@ -33,21 +45,41 @@ public:
     void remove(const QList<qint64> &ids);
     void setLabel(qint64 id, const QString &label);
 
-    int rowOf(qint64 id) const;
+    int rowOf(qint64 id) const; // -1 for a take that is not (yet) a row
     const TakeInfo &at(int row) const { return m_takes.at(row); }
     const QList<TakeInfo> &takes() const { return m_takes; }
+    // Rows plus takes still pending insertion.
+    int totalCount() const { return int(m_takes.size() + m_pending.size()); }
+    bool isInserting() const { return !m_pending.isEmpty(); }
     QStringList labels() const; // distinct, sorted
     QString labelOf(qint64 id) const;
     // Median take length in frames (the default live-matching window).
     int typicalFrames() const;
 
+    // Sort keys for TakeFilterModel, without QVariant or QFileInfo per comparison.
+    qint64 createdKey(int row) const { return m_createdMs[std::size_t(row)]; }
+    const QString &sourceName(int row) const { return m_sourceNames.at(row); }
+
 signals:
     void labelEditRequested(qint64 id, const QString &oldLabel, const QString &newLabel);
+    // The set of distinct labels changed (not emitted for a new take of a known label).
+    void labelsChanged();
+    // The last pending chunk became rows.
+    void insertionFinished();
 
 private:
+    void insertNow(const QList<TakeInfo> &takes);
+    void insertPendingChunk();
+    void appendKeys(const TakeInfo &take);
+    bool countLabel(const QString &label, int delta); // true when the set of labels changed
+
     QList<TakeInfo> m_takes;
+    QList<TakeInfo> m_pending;
+    std::vector<qint64> m_createdMs;
+    QStringList m_sourceNames;
     QHash<qint64, int> m_rowById;
-    void reindex();
+    QHash<QString, int> m_labelCounts;
+    QTimer m_feeder;
 };
 
 // Search over every column; numbers sort as numbers.
