@@ -6,6 +6,7 @@ add_library(motiondex-ui STATIC
     application.cpp
     benchmark.cpp
     demo_library.cpp
+    import_options_dialog.cpp
     index_worker.cpp
     library_types.cpp
     live_plot.cpp

@@ -130,7 +130,7 @@ bool IndexWorker::requireOpen()
     return false;
 }
 
-void IndexWorker::importPaths(const QStringList &paths, const QString &performer)
+void IndexWorker::importPaths(const QStringList &paths, const LoadOptions &options, const QString &performer)
 {
     m_cancel = false;
     if (!requireOpen()) {
@@ -157,7 +157,7 @@ void IndexWorker::importPaths(const QStringList &paths, const QString &performer
         }
         emit importProgress(i, int(files.size()), files.at(i));
         try {
-            Take take = loadTake(files.at(i).toStdString());
+            Take take = loadTake(files.at(i).toStdString(), options);
             if (!performer.isEmpty())
                 take.performer = performer.toStdString();
             batch.push_back(std::move(take));

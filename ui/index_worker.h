@@ -1,6 +1,7 @@
 #pragma once
 
 #include "library_types.h"
+#include "take_loader.h"
 #include "motion_index.h"
 
 #include <QMutex>
@@ -37,7 +38,8 @@ public:
 public slots:
     void openLibrary(const QString &path);
     void closeLibrary();
-    void importPaths(const QStringList &paths, const QString &performer = QString());
+    void importPaths(const QStringList &paths, const motiondex::LoadOptions &options = {},
+                     const QString &performer = QString());
     void addTakes(std::vector<motiondex::Take> takes);
     void removeTakes(const QList<qint64> &ids);
     void setLabel(qint64 id, const QString &label);

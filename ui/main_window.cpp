@@ -2,6 +2,7 @@
 
 #include "about_dialog.h"
 #include "demo_library.h"
+#include "import_options_dialog.h"
 #include "index_worker.h"
 #include "live_plot.h"
 #include "match_model.h"
@@ -447,6 +448,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     file->addAction(tr("&Import files…"), QKeySequence(Qt::CTRL | Qt::Key_I), this, [this] { importDialog(false); });
     file->addAction(tr("Import &folder…"), this, [this] { importDialog(true); });
+    file->addAction(tr("Import &options…"), this, &MainWindow::editImportOptions);
     file->addAction(tr("&Export selected…"), QKeySequence(Qt::CTRL | Qt::Key_E), this, &MainWindow::exportSelected);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -535,6 +537,7 @@ void MainWindow::restoreSettings()
         p.delta.overrides[it.key().toInt()] = it.value().toDouble();
     m_tuning->setParams(p);
     QMetaObject::invokeMethod(m_worker, [w = m_worker, p] { w->setParams(p); });
+    m_importOptions = ImportOptionsDialog::fromSettings();
     m_topK->setValue(s.value(QStringLiteral("match/topK"), m_topK->value()).toInt());
     if (s.contains(QStringLiteral("match/window"))) {
         m_windowFrames->setValue(s.value(QStringLiteral("match/window")).toInt());
@@ -718,6 +721,16 @@ void MainWindow::importDialog(bool folder)
         importPaths(paths);
 }
 
+void MainWindow::editImportOptions()
+{
+    ImportOptionsDialog dialog(m_importOptions, this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    m_importOptions = dialog.options();
+    if (m_options.useSettings)
+        ImportOptionsDialog::toSettings(m_importOptions);
+}
+
 void MainWindow::importPaths(const QStringList &paths)
 {
     if (!m_importProgress) {
@@ -732,7 +745,7 @@ void MainWindow::importPaths(const QStringList &paths)
     }
     m_importProgress->reset();
     m_importProgress->setValue(0);
-    QMetaObject::invokeMethod(m_worker, [w = m_worker, paths] { w->importPaths(paths); });
+    QMetaObject::invokeMethod(m_worker, [w = m_worker, paths, options = m_importOptions] { w->importPaths(paths, options); });
 }
 
 void MainWindow::onImportFinished(int imported, const QList<ImportFailure> &failures, bool cancelled)

@@ -2,6 +2,7 @@
 
 #include "library_types.h"
 #include "query_runner.h"
+#include "take_loader.h"
 
 #include <QMainWindow>
 #include <QThread>
@@ -54,6 +55,7 @@ public:
 
     void openLibrary(const QString &path);
     void importPaths(const QStringList &paths);
+    void editImportOptions();
     // Moved to the index worker: the GUI thread never copies the frames.
     void enrollTakes(std::vector<Take> takes);
     void applyParams(const IndexParams &params);
@@ -152,6 +154,7 @@ private:
     LivePlot *m_livePlot = nullptr;
     QLabel *m_sourceStatus = nullptr;
     QSpinBox *m_windowFrames = nullptr;
+    LoadOptions m_importOptions; // reader options of the next import
     QSpinBox *m_topK = nullptr;
     QTableView *m_matchView = nullptr;
     QLabel *m_matchStatus = nullptr;

@@ -5,7 +5,11 @@
 #include "take_table_model.h"
 
 #include <QFile>
+#include <QDir>
+#include <QFile>
 #include <QSignalSpy>
+#include <QSqlQuery>
+#include <QSqlDatabase>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
@@ -21,6 +25,7 @@ private slots:
     void storeRejectsCorruptAndReadOnly();
     void takeModelEditsAndFilters();
     void workerEnrollsQueriesAndRebuilds();
+    void workerImportsWithReaderOptions();
 };
 
 void TestUiModels::storeRoundTrip()
@@ -73,9 +78,25 @@ void TestUiModels::storeRejectsCorruptAndReadOnly()
         TakeStore s;
         QVERIFY(s.open(readOnly, &error));
     }
+    // Locked: another program holds the write lock (root is not exempt from that).
+    {
+        QSqlDatabase other = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("locker"));
+        other.setDatabaseName(readOnly);
+        QVERIFY(other.open());
+        QSqlQuery lock(other);
+        QVERIFY(lock.exec(QStringLiteral("BEGIN EXCLUSIVE")));
+        QVERIFY(!store.open(readOnly, &error));
+        QVERIFY2(error.contains(QStringLiteral("locked")), qPrintable(error));
+        QVERIFY(lock.exec(QStringLiteral("ROLLBACK")));
+        other.close();
+    }
+    QSqlDatabase::removeDatabase(QStringLiteral("locker"));
+    QVERIFY2(store.open(readOnly, &error), qPrintable(error)); // free again: it opens
+    store.close();
+
     QFile::setPermissions(readOnly, QFileDevice::ReadOwner);
     if (QFileInfo(readOnly).isWritable())
-        QSKIP("running as root: permissions are not enforced");
+        QSKIP("running as root: file permissions are not enforced, so the read-only case cannot be made here");
     QVERIFY(!store.open(readOnly, &error));
     QVERIFY2(error.contains(QStringLiteral("read-only")), qPrintable(error));
 }
@@ -158,6 +179,48 @@ void TestUiModels::workerEnrollsQueriesAndRebuilds()
     QVERIFY(reopened.wait(10000));
     QCOMPARE(reopened.at(0).at(1).value<QList<TakeInfo>>().size(), qsizetype(takes.size()));
 
+    thread.quit();
+    thread.wait();
+}
+
+void TestUiModels::workerImportsWithReaderOptions()
+{
+    // Two folders of text takes; the import options say labels come from the
+    // folder and only columns 0 and 2 are channels.
+    QTemporaryDir dir;
+    for (const char *folder : {"walk", "run"}) {
+        QVERIFY(QDir(dir.path()).mkpath(QString::fromLatin1(folder)));
+        for (int take = 1; take <= 2; ++take) {
+            QFile f(dir.filePath(QStringLiteral("%1/take-%2.csv").arg(QLatin1String(folder)).arg(take)));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QStringLiteral("1,2,3\n4,%1,6\n7,8,%1\n").arg(take * 3).toUtf8());
+        }
+    }
+    QThread thread;
+    auto *worker = new IndexWorker;
+    worker->moveToThread(&thread);
+    connect(&thread, &QThread::finished, worker, &QObject::deleteLater);
+    thread.start();
+    QSignalSpy opened(worker, &IndexWorker::libraryOpened);
+    QSignalSpy added(worker, &IndexWorker::takesAdded);
+    QSignalSpy finished(worker, &IndexWorker::importFinished);
+    const QString path = dir.filePath(QStringLiteral("w.motiondex"));
+    QMetaObject::invokeMethod(worker, [worker, path] { worker->openLibrary(path); });
+    QVERIFY(opened.wait(5000));
+    LoadOptions options;
+    options.labelSource = LabelSource::Folder;
+    options.read.columns = {0, 2};
+    QMetaObject::invokeMethod(worker, [worker, dir = dir.path(), options] { worker->importPaths({dir}, options); });
+    QVERIFY(finished.wait(10000));
+    QCOMPARE(finished.at(0).at(0).toInt(), 4);
+    QStringList labels;
+    for (const auto &signal : added)
+        for (const TakeInfo &info : signal.at(0).value<QList<TakeInfo>>()) {
+            labels << info.label;
+            QCOMPARE(info.attributes, 2);
+        }
+    labels.sort();
+    QCOMPARE(labels, (QStringList{"run", "run", "walk", "walk"}));
     thread.quit();
     thread.wait();
 }

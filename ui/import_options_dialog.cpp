@@ -1,0 +1,132 @@
+#include "import_options_dialog.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLineEdit>
+#include <QRegularExpressionValidator>
+#include <QSettings>
+
+namespace motiondex {
+
+ImportOptionsDialog::ImportOptionsDialog(const LoadOptions &options, QWidget *parent)
+    : QDialog(parent)
+{
+    setWindowTitle(tr("Import options"));
+    m_labelSource = new QComboBox;
+    m_labelSource->setObjectName(QStringLiteral("labelSource"));
+    m_labelSource->addItems({tr("File name without its take number"), tr("Parent folder")});
+    m_labelSource->setCurrentIndex(options.labelSource == LabelSource::Folder ? 1 : 0);
+
+    m_attributes = new QComboBox;
+    m_attributes->setObjectName(QStringLiteral("skeletalAttributes"));
+    m_attributes->addItems({tr("Joint positions"), tr("Joint angles")});
+    m_attributes->setCurrentIndex(options.read.skeletal == SkeletalAttributes::JointAngles ? 1 : 0);
+
+    m_rootRelative = new QCheckBox(tr("Positions relative to the root (C3D: to the markers' centre)"));
+    m_rootRelative->setChecked(options.read.rootRelative);
+    m_alignHeading = new QCheckBox(tr("Turn the first frame's heading to zero"));
+    m_alignHeading->setChecked(options.read.alignHeading);
+    m_scaleByHeight = new QCheckBox(tr("Divide positions by the body's height"));
+    m_scaleByHeight->setChecked(options.read.scaleByHeight);
+    m_fillGaps = new QCheckBox(tr("Interpolate missing markers (C3D)"));
+    m_fillGaps->setChecked(options.read.fillGaps);
+
+    m_resample = new QDoubleSpinBox;
+    m_resample->setRange(0, 10000);
+    m_resample->setDecimals(1);
+    m_resample->setSuffix(tr(" Hz"));
+    m_resample->setSpecialValueText(tr("keep the file's rate"));
+    m_resample->setValue(options.read.resampleRate);
+
+    m_textRate = new QDoubleSpinBox;
+    m_textRate->setRange(0.1, 10000);
+    m_textRate->setDecimals(1);
+    m_textRate->setSuffix(tr(" Hz"));
+    m_textRate->setValue(options.read.defaultFrameRate);
+
+    m_columns = new QLineEdit;
+    m_columns->setPlaceholderText(tr("all but a label column, or e.g. 0,1,5"));
+    m_columns->setValidator(new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[0-9, ]*")), m_columns));
+    QStringList columns;
+    for (int c : options.read.columns)
+        columns << QString::number(c);
+    m_columns->setText(columns.join(QStringLiteral(",")));
+
+    auto *form = new QFormLayout;
+    form->addRow(tr("Label from"), m_labelSource);
+    form->addRow(tr("Skeletal takes (BVH, ASF/AMC)"), m_attributes);
+    form->addRow(QString(), m_rootRelative);
+    form->addRow(QString(), m_alignHeading);
+    form->addRow(QString(), m_scaleByHeight);
+    form->addRow(QString(), m_fillGaps);
+    form->addRow(tr("Resample to"), m_resample);
+    form->addRow(tr("Rate of delimited text"), m_textRate);
+    form->addRow(tr("Columns of delimited text"), m_columns);
+    auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    form->addRow(buttons);
+    setLayout(form);
+}
+
+LoadOptions ImportOptionsDialog::options() const
+{
+    LoadOptions options;
+    options.labelSource = m_labelSource->currentIndex() == 1 ? LabelSource::Folder : LabelSource::FileName;
+    options.read.skeletal = m_attributes->currentIndex() == 1 ? SkeletalAttributes::JointAngles
+                                                               : SkeletalAttributes::JointPositions;
+    options.read.rootRelative = m_rootRelative->isChecked();
+    options.read.alignHeading = m_alignHeading->isChecked();
+    options.read.scaleByHeight = m_scaleByHeight->isChecked();
+    options.read.fillGaps = m_fillGaps->isChecked();
+    options.read.resampleRate = m_resample->value();
+    options.read.defaultFrameRate = m_textRate->value();
+    for (const QString &part : m_columns->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const int column = part.trimmed().toInt(&ok);
+        if (ok)
+            options.read.columns.push_back(column);
+    }
+    return options;
+}
+
+LoadOptions ImportOptionsDialog::fromSettings()
+{
+    QSettings s;
+    LoadOptions o;
+    o.labelSource = s.value(QStringLiteral("import/labelFromFolder"), false).toBool() ? LabelSource::Folder
+                                                                                      : LabelSource::FileName;
+    o.read.skeletal = s.value(QStringLiteral("import/jointAngles"), false).toBool() ? SkeletalAttributes::JointAngles
+                                                                                    : SkeletalAttributes::JointPositions;
+    o.read.rootRelative = s.value(QStringLiteral("import/rootRelative"), o.read.rootRelative).toBool();
+    o.read.alignHeading = s.value(QStringLiteral("import/alignHeading"), o.read.alignHeading).toBool();
+    o.read.scaleByHeight = s.value(QStringLiteral("import/scaleByHeight"), o.read.scaleByHeight).toBool();
+    o.read.fillGaps = s.value(QStringLiteral("import/fillGaps"), o.read.fillGaps).toBool();
+    o.read.resampleRate = s.value(QStringLiteral("import/resampleRate"), o.read.resampleRate).toDouble();
+    o.read.defaultFrameRate = s.value(QStringLiteral("import/textRate"), o.read.defaultFrameRate).toDouble();
+    for (const QVariant &c : s.value(QStringLiteral("import/columns")).toList())
+        o.read.columns.push_back(c.toInt());
+    return o;
+}
+
+void ImportOptionsDialog::toSettings(const LoadOptions &o)
+{
+    QSettings s;
+    s.setValue(QStringLiteral("import/labelFromFolder"), o.labelSource == LabelSource::Folder);
+    s.setValue(QStringLiteral("import/jointAngles"), o.read.skeletal == SkeletalAttributes::JointAngles);
+    s.setValue(QStringLiteral("import/rootRelative"), o.read.rootRelative);
+    s.setValue(QStringLiteral("import/alignHeading"), o.read.alignHeading);
+    s.setValue(QStringLiteral("import/scaleByHeight"), o.read.scaleByHeight);
+    s.setValue(QStringLiteral("import/fillGaps"), o.read.fillGaps);
+    s.setValue(QStringLiteral("import/resampleRate"), o.read.resampleRate);
+    s.setValue(QStringLiteral("import/textRate"), o.read.defaultFrameRate);
+    QVariantList columns;
+    for (int c : o.read.columns)
+        columns << c;
+    s.setValue(QStringLiteral("import/columns"), columns);
+}
+
+} // namespace motiondex
