@@ -139,7 +139,6 @@ MotionIndex::Slot MotionIndex::appendSlot(const Input &take, Eigen::VectorXd fea
     const Slot slot = Slot(m_ids.size());
     m_ids.push_back(take.id);
     m_labels.push_back(take.label);
-    m_firstVectors.push_back(take.signature.firstVector());
     m_features.push_back(std::move(feature));
     m_aliveFlags.push_back(1);
     m_slotById[take.id] = slot;

@@ -82,7 +82,7 @@ struct IndexStats
     std::size_t treeBytes = 0;
     std::size_t signatureBytes = 0; // what Psi keeps per take
     double meanReplication = 0.0;
-    std::uint64_t maxReplication = 0;
+    std::uint64_t maxReplication = 0; // most leaves one take has in the fully materialised tree
     double featureSpaceMs = 0.0;    // the library SVD
     double insertMs = 0.0;          // inserting every take
 };
@@ -161,7 +161,6 @@ private:
 
     std::vector<std::int64_t> m_ids;
     std::vector<std::string> m_labels;
-    std::vector<Eigen::VectorXd> m_firstVectors;
     std::vector<Eigen::VectorXd> m_features;
     std::vector<char> m_aliveFlags;
     std::unordered_map<std::int64_t, Slot> m_slotById;

@@ -50,6 +50,7 @@ static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, d
     o["tree_leaves"] = qint64(row.index.treeLeaves);
     o["tree_leaf_slots"] = qint64(row.index.treeLeafSlots);
     o["mean_replication"] = row.index.meanReplication;
+    o["max_full_tree_replication"] = qint64(row.index.maxReplication); // leaves of the paper's full tree
     o["index_bytes"] = qint64(row.index.treeBytes);
     return o;
 }
