@@ -61,32 +61,6 @@ std::optional<long long> toInteger(std::string_view field)
     return value;
 }
 
-class Lines
-{
-public:
-    explicit Lines(std::string_view text)
-        : m_text(text)
-    {}
-    bool next(std::string_view &line)
-    {
-        if (m_pos > m_text.size())
-            return false;
-        std::size_t end = m_text.find('\n', m_pos);
-        if (end == std::string_view::npos)
-            end = m_text.size();
-        line = m_text.substr(m_pos, end - m_pos);
-        m_pos = end + 1;
-        ++m_number;
-        return true;
-    }
-    std::size_t number() const { return m_number; }
-
-private:
-    std::string_view m_text;
-    std::size_t m_pos = 0;
-    std::size_t m_number = 0;
-};
-
 std::optional<ChannelKind> dofKind(std::string_view name)
 {
     const std::string lower = lowerCase(name);
@@ -201,7 +175,7 @@ AsfSkeleton parseAsf(std::string_view text, const std::string &fileName)
     std::optional<Bone> bone;
     bool inHierarchy = false;
 
-    Lines lines(text);
+    LineCursor lines(text);
     std::string_view line;
     while (lines.next(line)) {
         const auto fields = splitFields(line);
@@ -414,7 +388,7 @@ Eigen::MatrixXd parseAmc(std::string_view text, const std::string &fileName, con
                                                       + ": truncated or not fully specified");
     };
 
-    Lines lines(text);
+    LineCursor lines(text);
     std::string_view line;
     while (lines.next(line)) {
         const auto fields = splitFields(line);

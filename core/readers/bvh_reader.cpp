@@ -64,34 +64,6 @@ std::optional<ChannelKind> channelKind(std::string_view name)
     return std::nullopt;
 }
 
-class LineCursor
-{
-public:
-    explicit LineCursor(std::string_view text)
-        : m_text(text)
-    {}
-
-    bool next(std::string_view &line)
-    {
-        if (m_pos > m_text.size())
-            return false;
-        std::size_t end = m_text.find('\n', m_pos);
-        if (end == std::string_view::npos)
-            end = m_text.size();
-        line = m_text.substr(m_pos, end - m_pos);
-        m_pos = end + 1;
-        ++m_number;
-        return true;
-    }
-    std::size_t number() const { return m_number; }
-    std::size_t remainingBytes() const { return m_pos >= m_text.size() ? 0 : m_text.size() - m_pos; }
-
-private:
-    std::string_view m_text;
-    std::size_t m_pos = 0;
-    std::size_t m_number = 0;
-};
-
 struct Hierarchy
 {
     std::vector<Joint> joints;
