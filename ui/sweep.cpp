@@ -4,29 +4,40 @@
 
 namespace motiondex {
 
+// The paper's definitions, as core/evaluation.h computes them: the query (a
+// library take) is excluded from every count, pruning is over the takes of
+// other labels, recall over the other takes of its label. Only a sample of
+// queries is taken so that a sweep over a large library stays interactive.
 SweepPoint measure(const MotionIndex &index, const std::vector<MotionIndex::Input> &inputs, double x, std::size_t maxQueries)
 {
     SweepPoint point;
     point.x = x;
-    std::unordered_map<std::string, int> perLabel;
+    std::unordered_map<std::string, std::size_t> perLabel;
     for (const auto &in : inputs)
         ++perLabel[in.label];
     const std::size_t step = std::max<std::size_t>(1, inputs.size() / std::max<std::size_t>(1, maxQueries));
     double pruned = 0.0, recall = 0.0;
-    int queries = 0;
+    int prunedQueries = 0, recallQueries = 0;
     for (std::size_t q = 0; q < inputs.size(); q += step) {
-        const auto kept = index.candidateSlots(index.featureOf(inputs[q].signature));
-        int relevant = 0;
-        for (auto slot : kept)
-            relevant += index.labelOf(slot) == inputs[q].label ? 1 : 0;
-        pruned += 1.0 - double(kept.size()) / double(inputs.size());
-        recall += double(relevant) / double(perLabel[inputs[q].label]);
-        ++queries;
+        std::size_t relevantKept = 0, irrelevantKept = 0;
+        for (auto slot : index.candidateSlots(index.featureOf(inputs[q].signature))) {
+            if (index.idOf(slot) == inputs[q].id)
+                continue;
+            (index.labelOf(slot) == inputs[q].label ? relevantKept : irrelevantKept)++;
+        }
+        const std::size_t relevant = perLabel[inputs[q].label] - 1;
+        const std::size_t irrelevant = inputs.size() - perLabel[inputs[q].label];
+        if (irrelevant > 0) {
+            pruned += double(irrelevant - irrelevantKept) / double(irrelevant);
+            ++prunedQueries;
+        }
+        if (relevant > 0) {
+            recall += double(relevantKept) / double(relevant);
+            ++recallQueries;
+        }
     }
-    if (queries > 0) {
-        point.pruningRate = pruned / queries;
-        point.recall = recall / queries;
-    }
+    point.pruningRate = prunedQueries ? pruned / prunedQueries : 0.0;
+    point.recall = recallQueries ? recall / recallQueries : 1.0;
     return point;
 }
 

@@ -1,15 +1,16 @@
 #include "demo_library.h"
+#include "evaluation.h"
 #include "index_worker.h"
 #include "match_model.h"
+#include "sweep.h"
 #include "take_store.h"
 #include "take_table_model.h"
 
-#include <QFile>
 #include <QDir>
 #include <QFile>
 #include <QSignalSpy>
-#include <QSqlQuery>
 #include <QSqlDatabase>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThread>
@@ -26,6 +27,7 @@ private slots:
     void takeModelEditsAndFilters();
     void workerEnrollsQueriesAndRebuilds();
     void workerImportsWithReaderOptions();
+    void sweepMatchesTheEvaluation();
 };
 
 void TestUiModels::storeRoundTrip()
@@ -223,6 +225,24 @@ void TestUiModels::workerImportsWithReaderOptions()
     QCOMPARE(labels, (QStringList{"run", "run", "walk", "walk"}));
     thread.quit();
     thread.wait();
+}
+
+void TestUiModels::sweepMatchesTheEvaluation()
+{
+    // The tuning charts and motiondex-cli eval must agree on pruning and recall.
+    const std::vector<Take> takes = demoLibraryTakes();
+    std::vector<MotionIndex::Input> inputs;
+    for (std::size_t t = 0; t < takes.size(); ++t)
+        inputs.push_back({std::int64_t(t), takes[t].label, computeSignature(takes[t].frames)});
+    const Evaluation evaluation(takes, 6);
+    for (double epsilon : {0.5, 1.0}) {
+        IndexParams params;
+        params.epsilon = epsilon;
+        const EvaluationRow row = evaluation.run(params);
+        const SweepPoint point = measure(MotionIndex::build(inputs, params), inputs, epsilon, inputs.size());
+        QVERIFY(std::abs(point.pruningRate - row.pruningRate) < 1e-12);
+        QVERIFY(std::abs(point.recall - row.recall) < 1e-12);
+    }
 }
 
 QTEST_MAIN(TestUiModels)
