@@ -21,6 +21,36 @@ set(MOTIONDEX_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Folde
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# CI builds with warnings as errors (the "ci" preset); local builds only warn.
+option(MOTIONDEX_WERROR "Treat compiler warnings as errors" OFF)
+if(MOTIONDEX_WERROR)
+    add_compile_options(-Werror)
+endif()
+
+# Sanitizer builds (the "asan" and "tsan" presets): "address" is ASan + UBSan,
+# "thread" is TSan. Every report aborts the program (no recovery), so a test
+# with a report fails. tests/sanitizers/ holds the runtime options and the
+# suppressions for the uninstrumented Qt/glib libraries.
+set(MOTIONDEX_SANITIZE "" CACHE STRING "Sanitizers for the whole build: empty, address or thread")
+set_property(CACHE MOTIONDEX_SANITIZE PROPERTY STRINGS "" address thread)
+if(MOTIONDEX_SANITIZE STREQUAL "address")
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+elseif(MOTIONDEX_SANITIZE STREQUAL "thread")
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
+elseif(NOT MOTIONDEX_SANITIZE STREQUAL "")
+    message(FATAL_ERROR "MOTIONDEX_SANITIZE must be empty, address or thread, not '${MOTIONDEX_SANITIZE}'")
+endif()
+if(MOTIONDEX_FUZZ)
+    if(NOT MOTIONDEX_SANITIZE STREQUAL "")
+        message(FATAL_ERROR "MOTIONDEX_FUZZ brings its own sanitizers; leave MOTIONDEX_SANITIZE empty")
+    endif()
+    # The fuzz targets add -fsanitize=...,undefined themselves; a UBSan report
+    # must abort (a crash libFuzzer keeps), not print and carry on.
+    add_compile_options(-fno-sanitize-recover=all)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
@@ -40,6 +70,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Sql Concurrent 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 
+add_subdirectory(ui/session)
 if(MOTIONDEX_BUILD_DEVICES AND EXISTS "${CMAKE_SOURCE_DIR}/devices/CMakeLists.txt")
     add_subdirectory(devices)
 endif()

@@ -19,23 +19,28 @@ set(MOTIONDEX_SKELETON_SOURCES
 
 add_library(motiondex-core STATIC
     candidate_filter.cpp
-    channel_normalisation.cpp
     delta_estimation.cpp
     evaluation.cpp
     feature_space.cpp
     input_error.cpp
+    input_normalisation.cpp
     interval_tree.cpp
+    library_derivation.cpp
     motion_index.cpp
     motion_signature.cpp
     psi_similarity.cpp
+    recall_tuning.cpp
     synthetic_motion.cpp
     take_loader.cpp
+    take_moments.cpp
     take_validation.cpp
+    verdict.cpp
     ${MOTIONDEX_READER_SOURCES}
     ${MOTIONDEX_SKELETON_SOURCES}
 )
 target_include_directories(motiondex-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/readers)
-target_link_libraries(motiondex-core PUBLIC Eigen3::Eigen)
+find_package(Threads REQUIRED)
+target_link_libraries(motiondex-core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(motiondex-core PUBLIC cxx_std_20)
 set_target_properties(motiondex-core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

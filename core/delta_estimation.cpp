@@ -17,17 +17,45 @@ static double quantileOf(std::vector<double> values, double q)
     return values[below] + (position - double(below)) * (values[above] - values[below]);
 }
 
+bool operator==(const DeltaOptions &a, const DeltaOptions &b)
+{
+    return a.estimator == b.estimator && a.quantile == b.quantile && a.overrides == b.overrides;
+}
+
 DeltaEstimate estimateDelta(const std::vector<Eigen::VectorXd> &features, const std::vector<std::string> &labels,
                             int levels, const DeltaOptions &options)
 {
     if (features.size() != labels.size())
         throw std::invalid_argument("estimateDelta: one label per feature vector is needed");
-
-    struct Range { Eigen::VectorXd low, high; int count = 0; };
-    std::unordered_map<std::string, Range> ranges;
+    Eigen::MatrixXd matrix(levels, Eigen::Index(features.size()));
+    std::unordered_map<std::string, int> ids;
+    std::vector<int> labelIds;
     for (std::size_t t = 0; t < features.size(); ++t) {
-        const Eigen::VectorXd head = features[t].head(levels);
-        Range &range = ranges[labels[t]];
+        if (features[t].size() < levels)
+            throw std::invalid_argument("estimateDelta: a feature vector is shorter than the levels");
+        matrix.col(Eigen::Index(t)) = features[t].head(levels);
+        labelIds.push_back(ids.try_emplace(labels[t], int(ids.size())).first->second);
+    }
+    return estimateDelta(matrix, labelIds, levels, options);
+}
+
+DeltaEstimate estimateDelta(const Eigen::MatrixXd &features, const std::vector<int> &labelIds, int levels,
+                            const DeltaOptions &options)
+{
+    if (std::size_t(features.cols()) != labelIds.size())
+        throw std::invalid_argument("estimateDelta: one label per feature vector is needed");
+    if (features.rows() < levels)
+        throw std::invalid_argument("estimateDelta: the feature vectors are shorter than the levels");
+
+    struct Range
+    {
+        Eigen::VectorXd low, high;
+        int count = 0;
+    };
+    std::unordered_map<int, Range> ranges;
+    for (Eigen::Index t = 0; t < features.cols(); ++t) {
+        const auto head = features.col(t).head(levels);
+        Range &range = ranges[labelIds[std::size_t(t)]];
         if (range.count++ == 0) {
             range.low = range.high = head;
         } else {
@@ -47,11 +75,13 @@ DeltaEstimate estimateDelta(const std::vector<Eigen::VectorXd> &features, const 
             spreads[std::size_t(i)].push_back(range.high(i) - range.low(i));
     }
     for (int i = 0; i < levels; ++i) {
-        const auto &s = spreads[std::size_t(i)];
+        auto &s = spreads[std::size_t(i)];
         if (s.empty())
             continue;
+        // Sorted so that the quantile and the maximum do not depend on the hash map's order.
+        std::sort(s.begin(), s.end());
         estimate.delta[std::size_t(i)] = options.estimator == DeltaEstimator::LargestSpread
-                                             ? *std::max_element(s.begin(), s.end())
+                                             ? s.back()
                                              : quantileOf(s, options.quantile);
     }
     for (const auto &[level, value] : options.overrides) {

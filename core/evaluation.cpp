@@ -4,128 +4,226 @@
 
 #include <algorithm>
 #include <chrono>
-#include <map>
+#include <random>
+#include <set>
 #include <stdexcept>
 
 namespace motiondex {
 
-Evaluation::Evaluation(const std::vector<Take> &takes, int psiK, std::vector<std::string> groups,
-                       std::vector<char> heldOut)
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double microsecondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+} // namespace
+
+Evaluation::Evaluation(const std::vector<Take> &takes, std::vector<std::string> groups, std::vector<char> heldOut)
 {
     if (takes.empty())
         throw std::invalid_argument("the evaluation needs at least one take");
-    if (!groups.empty() && groups.size() != takes.size())
-        throw std::invalid_argument("the evaluation needs one group per take");
-    if (!heldOut.empty() && heldOut.size() != takes.size())
-        throw std::invalid_argument("the evaluation needs one held-out flag per take");
-    const auto start = std::chrono::steady_clock::now();
-    for (std::size_t t = 0; t < takes.size(); ++t)
-        m_inputs.push_back({std::int64_t(t), takes[t].label, computeSignature(takes[t].frames)});
-    m_signatureUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count()
-                    / double(takes.size());
-
-    m_queriesInLibrary = std::find(heldOut.begin(), heldOut.end(), char(1)) == heldOut.end();
-    for (std::size_t t = 0; t < takes.size(); ++t) {
-        const bool query = m_queriesInLibrary || heldOut[t];
-        if (query)
-            m_queries.push_back(t);
-        if (m_queriesInLibrary || !heldOut[t])
-            m_library.push_back(m_inputs[t]);
+    const Eigen::Index channels = takes.front().attributeCount();
+    const auto start = Clock::now();
+    std::vector<std::string> labels;
+    for (const Take &take : takes) {
+        if (take.attributeCount() != channels)
+            throw std::invalid_argument(take.source + " has " + std::to_string(take.attributeCount())
+                                        + " channels; the evaluation's first take has " + std::to_string(channels));
+        try {
+            m_moments.push_back(TakeMoments::of(take.frames));
+        } catch (const std::invalid_argument &) {
+            m_moments.emplace_back(); // no signature under any normalisation: skipped
+        }
+        labels.push_back(take.label);
     }
-    if (m_library.empty())
-        throw std::invalid_argument("every take is held out: the library is empty");
-
-    std::map<std::string, int> ids;
-    for (const auto &input : m_inputs)
-        m_labelIds.push_back(ids.try_emplace(input.label, int(ids.size())).first->second);
-    std::map<std::string, int> groupIds;
-    for (std::size_t t = 0; t < takes.size(); ++t)
-        m_groupIds.push_back(groups.empty() ? int(t) : groupIds.try_emplace(groups[t], int(groupIds.size())).first->second);
-
-    // Relevant = a library take of the same label from another group; the
-    // query's own group (the query itself, its sibling windows) does not count.
-    std::map<std::pair<int, int>, std::size_t> perLabelAndGroup;
-    std::vector<std::size_t> perLabel(ids.size(), 0);
-    std::map<int, std::size_t> perGroup;
-    for (const auto &input : m_library) {
-        const auto t = std::size_t(input.id);
-        ++perLabel[std::size_t(m_labelIds[t])];
-        ++perLabelAndGroup[{m_labelIds[t], m_groupIds[t]}];
-        ++perGroup[m_groupIds[t]];
-    }
-    m_labelCounts.assign(takes.size(), 0);
-    m_countedTakes.assign(takes.size(), 0);
-    for (std::size_t q : m_queries) {
-        m_labelCounts[q] = perLabel[std::size_t(m_labelIds[q])] - perLabelAndGroup[{m_labelIds[q], m_groupIds[q]}];
-        m_countedTakes[q] = m_library.size() - perGroup[m_groupIds[q]];
-    }
-    computeFullScan(psiK);
+    m_momentsUs = microsecondsSince(start) / double(takes.size());
+    setUp(std::move(labels), std::move(groups), std::move(heldOut));
+    for (std::size_t i = 0; i < m_queries.size() && m_timedFrames.size() < 1000; ++i)
+        m_timedFrames.push_back(takes[m_queries[i]].frames);
 }
 
-void Evaluation::computeFullScan(int psiK)
+Evaluation::Evaluation(std::vector<TakeMoments> moments, std::vector<std::string> labels,
+                       std::vector<std::string> groups, std::vector<char> heldOut)
+    : m_moments(std::move(moments))
 {
-    for (const auto &input : m_inputs)
-        m_profiles.push_back(PsiProfile::fromSignature(input.signature, psiK));
-    m_fullScanTop1.assign(m_inputs.size(), -1);
-    for (std::size_t q : m_queries) {
-        double best = -1.0;
-        for (const auto &input : m_library) {
-            const auto p = std::size_t(input.id);
-            if (m_groupIds[p] == m_groupIds[q])
-                continue;
-            const double score = psiSimilarity(m_profiles[q], m_profiles[p]);
-            if (score > best) {
-                best = score;
-                m_fullScanTop1[q] = int(p);
-            }
+    if (m_moments.empty())
+        throw std::invalid_argument("the evaluation needs at least one take");
+    if (labels.size() != m_moments.size())
+        throw std::invalid_argument("the evaluation needs one label per take");
+    setUp(std::move(labels), std::move(groups), std::move(heldOut));
+}
+
+void Evaluation::setUp(std::vector<std::string> labels, std::vector<std::string> groups, std::vector<char> heldOut)
+{
+    const std::size_t count = m_moments.size();
+    if (!groups.empty() && groups.size() != count)
+        throw std::invalid_argument("the evaluation needs one group per take");
+    if (!heldOut.empty() && heldOut.size() != count)
+        throw std::invalid_argument("the evaluation needs one held-out flag per take");
+    m_labels = std::move(labels);
+    m_groups = groups.empty() ? std::vector<std::string>(count) : std::move(groups);
+    m_queriesInLibrary = std::find(heldOut.begin(), heldOut.end(), char(1)) == heldOut.end();
+    std::map<std::string, int> labelIds;
+    std::map<std::string, int> groupIds;
+    for (std::size_t t = 0; t < count; ++t) {
+        m_labelIds.push_back(labelIds.try_emplace(m_labels[t], int(labelIds.size())).first->second);
+        // An empty group is the take's own.
+        m_groupIds.push_back(
+            m_groups[t].empty() ? -1 - int(t) : groupIds.try_emplace(m_groups[t], int(groupIds.size())).first->second);
+        const bool library = m_queriesInLibrary || !heldOut[t];
+        m_inLibrary.push_back(library ? 1 : 0);
+        if (m_queriesInLibrary || heldOut[t])
+            m_queries.push_back(t);
+    }
+    if (std::find(m_inLibrary.begin(), m_inLibrary.end(), char(1)) == m_inLibrary.end())
+        throw std::invalid_argument("every take is held out: the library is empty");
+}
+
+std::vector<std::string> Evaluation::excludedLabels(int count) const
+{
+    std::set<std::string> labels;
+    for (std::size_t t = 0; t < m_labels.size(); ++t)
+        if (m_inLibrary[t])
+            labels.insert(m_labels[t]);
+    std::vector<std::string> sorted(labels.begin(), labels.end());
+    std::mt19937_64 random(61); // reproducible: the same labels for every run and mode
+    std::shuffle(sorted.begin(), sorted.end(), random);
+    sorted.resize(std::min<std::size_t>(sorted.size(), std::size_t(std::max(count, 0))));
+    std::sort(sorted.begin(), sorted.end());
+    return sorted;
+}
+
+const Evaluation::Prepared &Evaluation::prepare(Normalisation kind, int psiK, const std::vector<char> &inLibrary) const
+{
+    const std::lock_guard lock(m_cacheMutex);
+    auto key = std::make_tuple(int(kind), psiK, inLibrary);
+    if (const auto it = m_cache.find(key); it != m_cache.end())
+        return it->second;
+    Prepared prepared;
+    InputNormalisation::Accumulator accumulator;
+    for (std::size_t t = 0; t < m_moments.size(); ++t)
+        if (inLibrary[t] && !m_moments[t].isEmpty())
+            accumulator.add(m_moments[t]);
+    prepared.normalisation = accumulator.finish(kind);
+    prepared.profiles.resize(m_moments.size());
+    prepared.usable.assign(m_moments.size(), 0);
+    for (std::size_t t = 0; t < m_moments.size(); ++t) {
+        if (m_moments[t].isEmpty())
+            continue;
+        try {
+            prepared.profiles[t] = PsiProfile::fromSignature(prepared.normalisation.signature(m_moments[t]), psiK);
+            prepared.usable[t] = 1;
+        } catch (const std::invalid_argument &) {
+            // A still take under centring, an all-zero one: no direction to compare.
         }
     }
+    return m_cache.emplace(std::move(key), std::move(prepared)).first->second;
 }
 
-EvaluationRow Evaluation::run(const IndexParams &params) const
+EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions &options) const
 {
-    const MotionIndex index = MotionIndex::build(m_library, params);
+    std::vector<char> inLibrary = m_inLibrary;
+    const std::vector<std::string> excluded = excludedLabels(options.excludeLabels);
+    for (std::size_t t = 0; t < m_labels.size(); ++t)
+        if (std::binary_search(excluded.begin(), excluded.end(), m_labels[t]))
+            inLibrary[t] = 0;
+    const Prepared &prepared = prepare(params.normalisation, params.psiK, inLibrary);
+
+    std::vector<IndexedTake> library;
+    for (std::size_t t = 0; t < m_moments.size(); ++t)
+        if (inLibrary[t] && prepared.usable[t])
+            library.push_back({std::int64_t(t), m_labels[t], m_groups[t], prepared.profiles[t]});
+    if (library.empty())
+        throw std::invalid_argument("no library take has a signature under this normalisation");
+    const std::size_t libraryTakes = library.size();
+    const MotionIndex index = MotionIndex::build(std::move(library), params, prepared.normalisation);
 
     EvaluationRow row;
     row.levels = index.featureSpace().components();
     row.epsilon = params.epsilon;
-    row.takes = m_library.size();
-    row.queries = m_queries.size();
+    row.takes = libraryTakes;
     row.index = index.stats();
-    row.insertUs = 1000.0 * row.index.insertMs / double(m_library.size());
+    row.insertUs = 1000.0 * row.index.insertMs / double(libraryTakes);
+    row.search = options.search;
+    row.normalisation = params.normalisation;
+    row.topK = options.topK;
+    row.calibrationAccuracy = index.calibration().leaveOneOutAccuracy();
+    row.matchThreshold = index.calibration().pooledMatchThreshold();
 
-    // A query in the library searches with its stored feature; a held-out one
-    // is projected with the library's Z, as a new take would be.
-    std::vector<Eigen::VectorXd> features;
-    for (std::size_t q : m_queries)
-        features.push_back(m_queriesInLibrary ? index.featureOfSlot(MotionIndex::Slot(q))
-                                              : index.featureOf(m_inputs[q].signature));
+    // Relevant = a library take of the same label from another group; the
+    // query's own group (the query itself, its sibling windows) does not count.
+    std::map<int, std::size_t> perLabel;
+    std::map<std::pair<int, int>, std::size_t> perLabelAndGroup;
+    std::map<int, std::size_t> perGroup;
+    for (std::size_t t = 0; t < m_moments.size(); ++t) {
+        if (!inLibrary[t] || !prepared.usable[t])
+            continue;
+        ++perLabel[m_labelIds[t]];
+        ++perLabelAndGroup[{m_labelIds[t], m_groupIds[t]}];
+        ++perGroup[m_groupIds[t]];
+    }
+
+    std::vector<std::size_t> queries;
+    for (std::size_t q : m_queries) {
+        if (prepared.usable[q])
+            queries.push_back(q);
+        else
+            ++row.skipped;
+    }
+    if (options.maxQueries > 0 && queries.size() > options.maxQueries) {
+        std::vector<std::size_t> sample;
+        const double step = double(queries.size()) / double(options.maxQueries);
+        for (std::size_t i = 0; i < options.maxQueries; ++i)
+            sample.push_back(queries[std::size_t(double(i) * step)]);
+        queries = std::move(sample);
+    }
+    row.queries = queries.size();
+    if (queries.empty())
+        return row;
 
     std::size_t queriesWithRelevant = 0;
     std::size_t queriesWithIrrelevant = 0;
-    std::vector<char> kept(m_inputs.size(), 0);
-    for (std::size_t i = 0; i < m_queries.size(); ++i) {
-        const std::size_t q = m_queries[i];
-        std::vector<std::size_t> candidates;
-        for (auto slot : index.candidateSlots(features[i]))
-            candidates.push_back(std::size_t(index.idOf(slot)));
+    std::vector<Eigen::VectorXd> features;
+    auto optionsFor = [&](std::size_t q, SearchMode mode) {
+        QueryOptions o;
+        o.topK = options.topK;
+        o.mode = mode;
+        o.withTrace = false;
+        o.withVerdict = false;
+        if (inLibrary[q]) {
+            o.excludeId = std::int64_t(q);
+            o.excludeGroup = index.groupId(m_groups[q]);
+        }
+        return o;
+    };
+    for (std::size_t q : queries) {
+        const PsiProfile &profile = prepared.profiles[q];
+        const Eigen::VectorXd feature = index.featureOf(profile);
+        features.push_back(feature);
+
+        // Section 6: the tree's candidates, counted as the paper does.
         std::size_t relevantKept = 0;
         std::size_t irrelevantKept = 0;
-        int best = -1;
+        std::int64_t bestIndexed = -1;
         double bestScore = -1.0;
-        for (std::size_t c : candidates) {
-            kept[c] = 1;
+        std::set<std::int64_t> kept;
+        for (auto slot : index.candidateSlots(feature)) {
+            const auto c = std::size_t(index.idOf(slot));
+            kept.insert(std::int64_t(c));
             if (m_groupIds[c] == m_groupIds[q])
                 continue;
             (m_labelIds[c] == m_labelIds[q] ? relevantKept : irrelevantKept)++;
-            const double score = psiSimilarity(m_profiles[q], m_profiles[c]);
+            const double score = index.psi(profile, slot);
             if (score > bestScore) {
                 bestScore = score;
-                best = int(c);
+                bestIndexed = std::int64_t(c);
             }
         }
-        const std::size_t relevant = m_labelCounts[q];
-        const std::size_t irrelevant = m_countedTakes[q] - relevant;
+        const std::size_t relevant = perLabel[m_labelIds[q]] - perLabelAndGroup[{m_labelIds[q], m_groupIds[q]}];
+        const std::size_t irrelevant = libraryTakes - perGroup[m_groupIds[q]] - relevant;
         if (relevant > 0) {
             ++queriesWithRelevant;
             row.recall += double(relevantKept) / double(relevant);
@@ -136,36 +234,135 @@ EvaluationRow Evaluation::run(const IndexParams &params) const
             row.pruningRate += double(irrelevant - irrelevantKept) / double(irrelevant);
         }
         row.meanCandidates += double(relevantKept + irrelevantKept);
-        row.top1Indexed += best >= 0 && m_labelIds[std::size_t(best)] == m_labelIds[q] ? 1.0 : 0.0;
-        const int fullTop1 = m_fullScanTop1[q];
+        row.top1Indexed += bestIndexed >= 0 && m_labelIds[std::size_t(bestIndexed)] == m_labelIds[q] ? 1.0 : 0.0;
+
+        if (options.sectionSixOnly)
+            continue;
+        // The shipped search against a full scan, and the verdict.
+        QueryOptions modeOptions = optionsFor(q, options.search);
+        modeOptions.withVerdict = true;
+        const QueryResult result = index.query(profile, modeOptions);
+        const QueryResult scan = options.search == SearchMode::Scan
+                                     ? result
+                                     : index.query(profile, optionsFor(q, SearchMode::Scan));
+        const std::int64_t fullTop1 = scan.matches.empty() ? -1 : scan.matches.front().id;
         row.top1FullScan += fullTop1 >= 0 && m_labelIds[std::size_t(fullTop1)] == m_labelIds[q] ? 1.0 : 0.0;
-        row.fullScanTop1Kept += fullTop1 >= 0 && kept[std::size_t(fullTop1)] ? 1.0 : 0.0;
-        for (std::size_t c : candidates)
-            kept[c] = 0;
+        row.fullScanTop1Kept += fullTop1 >= 0 && kept.count(fullTop1) ? 1.0 : 0.0;
+        bool equal = result.matches.size() == scan.matches.size();
+        for (std::size_t i = 0; equal && i < result.matches.size(); ++i)
+            equal = result.matches[i].id == scan.matches[i].id;
+        row.topkEqualFullScan += equal ? 1.0 : 0.0;
+        row.psiEvaluatedFraction += double(result.search.psiEvaluated) / double(std::max<std::size_t>(1, libraryTakes));
+
+        const bool enrolled = relevant > 0;
+        const Verdict &verdict = result.verdict;
+        if (enrolled) {
+            ++row.enrolledQueries;
+            row.top1LabelAccuracy += !result.matches.empty() && result.matches.front().label == m_labels[q] ? 1.0 : 0.0;
+            if (verdict.kind == VerdictKind::Match)
+                (verdict.label == m_labels[q] ? row.verdictAcceptedCorrect : row.verdictAcceptedWrong) += 1.0;
+            else if (verdict.kind == VerdictKind::Uncertain)
+                row.verdictUncertain += 1.0;
+        } else if (perLabel[m_labelIds[q]] == 0) {
+            ++row.unknownQueries;
+            row.verdictFalseAccept += verdict.kind == VerdictKind::Match ? 1.0 : 0.0;
+        }
     }
-    const double queries = double(m_queries.size());
+    const double n = double(queries.size());
     row.recall = queriesWithRelevant ? row.recall / double(queriesWithRelevant) : 1.0;
     row.fullRecallShare = queriesWithRelevant ? row.fullRecallShare / double(queriesWithRelevant) : 1.0;
     row.pruningRate = queriesWithIrrelevant ? row.pruningRate / double(queriesWithIrrelevant) : 0.0;
-    row.meanCandidates /= queries;
-    row.top1Indexed /= queries;
-    row.top1FullScan /= queries;
-    row.fullScanTop1Kept /= queries;
+    row.meanCandidates /= n;
+    row.top1Indexed /= n;
+    row.top1FullScan /= n;
+    row.fullScanTop1Kept /= n;
+    row.topkEqualFullScan /= n;
+    row.psiEvaluatedFraction /= n;
+    const double enrolled = double(std::max<std::size_t>(1, row.enrolledQueries));
+    row.top1LabelAccuracy /= enrolled;
+    row.verdictAcceptedCorrect /= enrolled;
+    row.verdictAcceptedWrong /= enrolled;
+    row.verdictUncertain /= enrolled;
+    row.verdictFalseAccept /= double(std::max<std::size_t>(1, row.unknownQueries));
+
+    if (options.onLabelScores) {
+        auto report = [&](std::size_t t, bool libraryTake) {
+            QueryOptions o = optionsFor(t, SearchMode::Scan);
+            if (libraryTake) {
+                o.excludeId = std::int64_t(t);
+                o.excludeGroup = index.groupId(m_groups[t]);
+            }
+            std::map<std::string, std::vector<double>> best;
+            for (MotionIndex::Slot s = 0; s < MotionIndex::Slot(index.slotCount()); ++s) {
+                if (!index.isAlive(s) || (o.excludeId && index.idOf(s) == *o.excludeId)
+                    || (o.excludeGroup >= 0 && index.groupOf(s) == o.excludeGroup))
+                    continue;
+                best[index.labelOf(s)].push_back(index.psi(prepared.profiles[t], s));
+            }
+            EvaluationOptions::LabelScores scores;
+            scores.libraryTake = libraryTake;
+            scores.take = t;
+            scores.label = m_labels[t];
+            scores.enrolled = perLabel[m_labelIds[t]]
+                              > (libraryTake ? perLabelAndGroup[{m_labelIds[t], m_groupIds[t]}] : 0);
+            std::vector<std::pair<std::string, std::vector<double>>> ranked;
+            for (auto &[label, values] : best) {
+                std::sort(values.begin(), values.end(), std::greater<>());
+                values.resize(std::min<std::size_t>(values.size(), 3));
+                ranked.emplace_back(label, values);
+            }
+            std::sort(ranked.begin(), ranked.end(),
+                      [](const auto &a, const auto &b) { return a.second[0] > b.second[0]; });
+            ranked.resize(std::min<std::size_t>(ranked.size(), 8));
+            for (const auto &[label, values] : ranked) {
+                scores.best.emplace_back(label, values.front());
+                scores.top3.push_back(values);
+            }
+            options.onLabelScores(scores);
+        };
+        for (std::size_t q : queries)
+            report(q, false);
+        if (!m_queriesInLibrary)
+            for (std::size_t t = 0; t < m_moments.size(); ++t)
+                if (inLibrary[t] && prepared.usable[t])
+                    report(t, true);
+    }
+
+    if (options.sectionSixOnly)
+        return row;
+    // End to end from the frames: moments, signature, feature, search.
+    auto timeQueries = [&](SearchMode mode) {
+        std::size_t timed = 0;
+        const auto start = Clock::now();
+        for (std::size_t i = 0; i < m_timedFrames.size() && timed < options.timedQueries; ++i) {
+            const std::size_t q = m_queries[i];
+            if (!prepared.usable[q])
+                continue;
+            const QueryResult r = index.query(TakeMoments::of(m_timedFrames[i]), optionsFor(q, mode));
+            keepAlive(r);
+            ++timed;
+        }
+        return timed ? microsecondsSince(start) / double(timed) : 0.0;
+    };
+    row.queryUs = timeQueries(options.search);
+    row.fullScanQueryUs = timeQueries(SearchMode::Scan);
 
     // The paper times one root-to-leaf descent. Repeat the whole query set until
     // the loop is long enough for the clock (≥ 20 ms) and report the mean.
-    std::size_t sink = 0;
-    std::size_t rounds = 0;
-    const auto start = std::chrono::steady_clock::now();
-    double elapsedUs = 0.0;
-    do {
-        for (const auto &f : features)
-            sink += index.treeSearch(f);
-        ++rounds;
-        elapsedUs = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    } while (elapsedUs < 20000.0);
-    keepAlive(sink);
-    row.searchUs = elapsedUs / double(rounds * features.size());
+    if (options.timeTreeSearch) {
+        std::size_t sink = 0;
+        std::size_t rounds = 0;
+        const auto start = Clock::now();
+        double elapsedUs = 0.0;
+        do {
+            for (const auto &f : features)
+                sink += index.treeSearch(f);
+            ++rounds;
+            elapsedUs = microsecondsSince(start);
+        } while (elapsedUs < 20000.0);
+        keepAlive(sink);
+        row.searchUs = elapsedUs / double(rounds * features.size());
+    }
     return row;
 }
 

@@ -2,21 +2,28 @@
 
 #include "motion_index.h"
 #include "take.h"
+#include "take_moments.h"
 
+#include <functional>
+#include <map>
+#include <mutex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace motiondex {
 
-// Section 6 of the paper: every take queries the library holding all takes
-// (itself included in the index, excluded from every count); irrelevant =
-// another label.
+// What one evaluation run measures. The first block is section 6 of the
+// paper (the interval tree's pruning, counted as the paper does); the second
+// the search the application ships (exact, tree or scan, with Ψ on the
+// normalised takes) and its verdict.
 struct EvaluationRow
 {
     int levels = 0;
     double epsilon = 0.0;
     std::size_t takes = 0;         // in the library
     std::size_t queries = 0;       // = takes unless some are held out
+    std::size_t skipped = 0;       // takes with no signature under this normalisation (a still take, centred)
     double pruningRate = 0.0;      // mean over queries of N_pr / N_ir
     double recall = 0.0;           // mean over queries of same-label takes kept / same-label takes
     double fullRecallShare = 0.0;  // queries that kept every same-label take
@@ -27,45 +34,109 @@ struct EvaluationRow
     double searchUs = 0.0;         // tree descent per query
     double insertUs = 0.0;         // tree insertion per take
     IndexStats index;
+
+    SearchMode search = SearchMode::Exact;
+    Normalisation normalisation = Normalisation::None;
+    int topK = 10;
+    double topkEqualFullScan = 0.0;      // queries whose top-k equals the full scan's, in the same order
+    double psiEvaluatedFraction = 0.0;   // mean share of the library Ψ-scored per query
+    double queryUs = 0.0;                // end to end from the frames (signature included), this mode
+    double fullScanQueryUs = 0.0;        // the same with a full scan
+    double top1LabelAccuracy = 0.0;      // queries of enrolled labels whose top-1 (this mode) has their label
+    std::size_t enrolledQueries = 0;     // queries whose label the library holds
+    std::size_t unknownQueries = 0;      // queries whose label was left out of the library
+    double verdictAcceptedCorrect = 0.0; // enrolled: "match" with the right label
+    double verdictAcceptedWrong = 0.0;   // enrolled: "match" with a wrong label
+    double verdictUncertain = 0.0;       // enrolled: "uncertain"
+    double verdictFalseAccept = 0.0;     // unknown: "match" with any label
+    double calibrationAccuracy = 0.0;    // the verdict calibration's leave-one-out top-1
+    double matchThreshold = 0.0;         // the pooled match threshold
+};
+
+struct EvaluationOptions
+{
+    SearchMode search = SearchMode::Exact;
+    int topK = 10;
+    // Leave this many labels (chosen reproducibly) out of the library; their
+    // takes still query it, as unknown motions.
+    int excludeLabels = 0;
+    // Queries timed end to end (from their frames) for queryUs / fullScanQueryUs.
+    std::size_t timedQueries = 200;
+    // Only the paper's section-6 counts (pruning, recall, top-1 over the
+    // candidates): no exact, scan or verdict queries. What the sweep charts need.
+    bool sectionSixOnly = false;
+    // At most this many queries, spread evenly over the takes (0: all).
+    std::size_t maxQueries = 0;
+    bool timeTreeSearch = true; // the paper's search-time loop (≥ 20 ms)
+    // For analysing verdicts: called for every query, and for every library take
+    // querying the rest (its group left out, as the calibration does), with the
+    // best Ψ of each label, best first (`best`), and its three best (`top3`, same order).
+    struct LabelScores
+    {
+        bool libraryTake = false;
+        std::size_t take = 0;
+        std::string label;
+        bool enrolled = false; // the library holds this label (outside the take's group)
+        std::vector<std::pair<std::string, double>> best;
+        std::vector<std::vector<double>> top3;
+    };
+    std::function<void(const LabelScores &)> onLabelScores;
 };
 
 class Evaluation
 {
 public:
-    // Computes every take's signature once; all takes must share an attribute
-    // count. `groups` (one per take, or empty) names where a take came from:
-    // windows cut from one recording share a group, and a query ignores the
-    // other takes of its group in every count, so that a window is not
-    // "found" by its overlapping neighbours.
+    // Computes every take's moments once; all takes must share a channel count.
+    // `groups` (one per take, or empty) names where a take came from: windows
+    // cut from one recording share a group, and a query ignores the other takes
+    // of its group in every count, so that a window is not "found" by its
+    // overlapping neighbours. The index is given these groups as well: its
+    // verdict calibration never lets a take's group vouch for it.
     //
     // `heldOut` (one flag per take, or empty) turns the experiment into a
     // held-out one: flagged takes only query, the others form the library
-    // (and give Z, the ranges and δ), as when a student's attempt meets a
-    // teacher's enrolled references.
-    Evaluation(const std::vector<Take> &takes, int psiK, std::vector<std::string> groups = {},
+    // (and give the normalisation, Z, the ranges and δ), as when a student's
+    // attempt meets a teacher's enrolled references.
+    explicit Evaluation(const std::vector<Take> &takes, std::vector<std::string> groups = {},
+                        std::vector<char> heldOut = {});
+    // The same from takes a library already reduced to their moments (an empty
+    // TakeMoments is a take without a signature). Nothing is timed end to end.
+    Evaluation(std::vector<TakeMoments> moments, std::vector<std::string> labels, std::vector<std::string> groups = {},
                std::vector<char> heldOut = {});
 
-    std::size_t takeCount() const { return m_inputs.size(); }
+    std::size_t takeCount() const { return m_moments.size(); }
     std::size_t queryCount() const { return m_queries.size(); }
-    double featureMicrosecondsPerTake() const { return m_signatureUs; }
-    const std::vector<MotionIndex::Input> &inputs() const { return m_inputs; }
+    double momentsMicrosecondsPerTake() const { return m_momentsUs; }
 
-    EvaluationRow run(const IndexParams &params) const;
+    // The labels --exclude-labels N leaves out: a reproducible choice among the library's labels.
+    std::vector<std::string> excludedLabels(int count) const;
+
+    EvaluationRow run(const IndexParams &params, const EvaluationOptions &options = {}) const;
 
 private:
-    void computeFullScan(int psiK);
+    void setUp(std::vector<std::string> labels, std::vector<std::string> groups, std::vector<char> heldOut);
 
-    std::vector<MotionIndex::Input> m_inputs;  // every take; Input::id is its index here
-    std::vector<MotionIndex::Input> m_library; // the takes the index holds
-    std::vector<std::size_t> m_queries;        // takes that query
-    bool m_queriesInLibrary = true;
-    std::vector<PsiProfile> m_profiles;
-    std::vector<std::size_t> m_labelCounts;  // per take: same-label library takes outside its group
-    std::vector<std::size_t> m_countedTakes; // per take: library takes outside its group
+    struct Prepared
+    {
+        InputNormalisation normalisation;
+        std::vector<PsiProfile> profiles; // per take; empty where it has no signature
+        std::vector<char> usable;
+    };
+    const Prepared &prepare(Normalisation kind, int psiK, const std::vector<char> &inLibrary) const;
+
+    std::vector<TakeMoments> m_moments;
+    std::vector<std::string> m_labels;
+    std::vector<std::string> m_groups;
     std::vector<int> m_labelIds;
-    std::vector<int> m_groupIds;             // per take; takes of one group do not count for each other
-    std::vector<int> m_fullScanTop1;         // per take: its Psi nearest neighbour in the library (take index)
-    double m_signatureUs = 0.0;
+    std::vector<int> m_groupIds;        // per take; takes of one group do not count for each other
+    std::vector<char> m_inLibrary;      // before any labels are excluded
+    std::vector<std::size_t> m_queries; // takes that query
+    bool m_queriesInLibrary = true;
+    std::vector<Eigen::MatrixXd> m_timedFrames; // frames of the first queries, for end-to-end timing
+    double m_momentsUs = 0.0;
+
+    mutable std::mutex m_cacheMutex;
+    mutable std::map<std::tuple<int, int, std::vector<char>>, Prepared> m_cache;
 };
 
 } // namespace motiondex

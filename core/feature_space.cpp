@@ -24,6 +24,30 @@ FeatureSpace FeatureSpace::fromFirstVectors(const std::vector<Eigen::VectorXd> &
         gram.selfadjointView<Eigen::Lower>().rankUpdate(v);
     }
     gram = gram.selfadjointView<Eigen::Lower>();
+    return fromGram(gram, components);
+}
+
+FeatureSpace FeatureSpace::fromParts(Eigen::MatrixXd basis, Eigen::VectorXd singularValues, int components)
+{
+    if (basis.rows() != basis.cols() || basis.rows() == 0 || singularValues.size() != basis.rows() || components < 1
+        || !basis.allFinite() || !singularValues.allFinite())
+        throw std::invalid_argument("the stored feature space is malformed");
+    FeatureSpace space;
+    space.m_basis = std::move(basis);
+    space.m_singularValues = std::move(singularValues);
+    space.m_components = int(std::min<Eigen::Index>(components, space.m_basis.rows()));
+    return space;
+}
+
+FeatureSpace FeatureSpace::fromGram(const Eigen::MatrixXd &gram, int components)
+{
+    const Eigen::Index n = gram.rows();
+    if (n == 0 || gram.cols() != n)
+        throw std::invalid_argument("a feature space needs a square, non-empty Gram matrix");
+    if (components < 1)
+        throw std::invalid_argument("a feature space needs at least one component");
+    if (!gram.allFinite())
+        throw std::invalid_argument("the library's first singular vectors hold a NaN or Inf");
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);
     if (solver.info() != Eigen::Success)
         throw std::invalid_argument("the SVD of the library's first singular vectors did not converge");

@@ -24,13 +24,17 @@ public:
     // rows = first right singular vectors (each of length n). Throws
     // std::invalid_argument when there are none or their lengths differ.
     static FeatureSpace fromFirstVectors(const std::vector<Eigen::VectorXd> &firstVectors, int components);
+    // The same from AᵀA = Σ u₁u₁ᵀ (n×n), accumulated by the caller.
+    static FeatureSpace fromGram(const Eigen::MatrixXd &gram, int components);
 
     Eigen::VectorXd project(const Eigen::VectorXd &firstVector) const;
+    // Rebuilds a stored space (Z with orthonormal columns, n×n; its singular values).
+    static FeatureSpace fromParts(Eigen::MatrixXd basis, Eigen::VectorXd singularValues, int components);
 
     int components() const { return m_components; }
     Eigen::Index attributes() const { return m_basis.rows(); }
     bool isEmpty() const { return m_components == 0; }
-    const Eigen::MatrixXd &basis() const { return m_basis; }                 // Z, n×n
+    const Eigen::MatrixXd &basis() const { return m_basis; }                   // Z, n×n
     const Eigen::VectorXd &singularValues() const { return m_singularValues; } // Σ of A
 
 private:

@@ -1,23 +1,100 @@
 #include "motion_index.h"
 
-#include "psi_similarity.h"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <queue>
+#include <random>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace motiondex {
 
 namespace {
+
+// Rounding slack of the exact search: the bound and Ψ are computed from the
+// same stored vectors in double precision, so they can disagree by a few
+// ulps; a take is skipped only when its bound is below the k-th best by more.
+constexpr double kBoundSlack = 1e-9;
 
 double millisecondsSince(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void checkParams(const IndexParams &params)
+// Best k by Ψ descending, ties by id ascending; the worst of them on top.
+class TopK
+{
+public:
+    struct Entry
+    {
+        double psi;
+        std::int64_t id;
+        MotionIndex::Slot slot;
+    };
+
+    explicit TopK(std::size_t k)
+        : m_k(k)
+    {}
+
+    bool full() const { return m_k > 0 && m_heap.size() >= m_k; }
+    // The score a newcomer must beat; −∞ while there is room.
+    double threshold() const { return full() ? m_heap.top().psi : -std::numeric_limits<double>::infinity(); }
+    void offer(double psi, std::int64_t id, MotionIndex::Slot slot)
+    {
+        if (m_k == 0)
+            return;
+        const Entry e{psi, id, slot};
+        if (m_heap.size() < m_k) {
+            m_heap.push(e);
+        } else if (better(e, m_heap.top())) {
+            m_heap.pop();
+            m_heap.push(e);
+        }
+    }
+    std::vector<Entry> takeSorted()
+    {
+        std::vector<Entry> out(m_heap.size());
+        for (std::size_t i = out.size(); i-- > 0;) {
+            out[i] = m_heap.top();
+            m_heap.pop();
+        }
+        return out;
+    }
+
+private:
+    static bool better(const Entry &a, const Entry &b) { return a.psi > b.psi || (a.psi == b.psi && a.id < b.id); }
+    struct Worse
+    {
+        bool operator()(const Entry &a, const Entry &b) const { return better(a, b); }
+    };
+    std::size_t m_k;
+    std::priority_queue<Entry, std::vector<Entry>, Worse> m_heap;
+};
+
+} // namespace
+
+const char *searchModeName(SearchMode mode)
+{
+    switch (mode) {
+    case SearchMode::Exact: return "exact";
+    case SearchMode::Tree: return "tree";
+    case SearchMode::Scan: return "scan";
+    }
+    return "exact";
+}
+
+std::optional<SearchMode> parseSearchMode(std::string_view name)
+{
+    for (SearchMode mode : {SearchMode::Exact, SearchMode::Tree, SearchMode::Scan})
+        if (name == searchModeName(mode))
+            return mode;
+    return std::nullopt;
+}
+
+void checkIndexParams(const IndexParams &params)
 {
     if (params.levels < 1)
         throw std::invalid_argument("the tree needs at least one level");
@@ -30,277 +107,980 @@ void checkParams(const IndexParams &params)
     if (params.delta.estimator == DeltaEstimator::Quantile
         && !(params.delta.quantile >= 0.0 && params.delta.quantile <= 1.0))
         throw std::invalid_argument("the δ quantile must lie in [0, 1]");
+    if (!(params.verdict.falseAcceptRate >= 0.0 && params.verdict.falseAcceptRate <= 1.0)
+        || !(params.verdict.uncertainRate >= params.verdict.falseAcceptRate && params.verdict.uncertainRate <= 1.0))
+        throw std::invalid_argument(
+            "the verdict's false-accept rates must satisfy 0 ≤ match rate ≤ uncertain rate ≤ 1");
+    if (!(params.maxMeanReplication >= 1.0))
+        throw std::invalid_argument("the replication cap must be at least 1");
+    if (params.boundVectors < 1 || params.boundVectors > 8)
+        throw std::invalid_argument("the exact search bounds 1 to 8 singular vectors");
+    if (params.boundComponents < 1)
+        throw std::invalid_argument("the exact search needs at least one component per bounded vector");
+}
+
+// What build() derives: immutable once built, shared by every copy.
+struct MotionIndex::Core
+{
+    IndexParams params;
+    InputNormalisation normalisation;
+    FeatureSpace space;
+    std::vector<LevelPartition> partitions;
+    std::vector<double> delta;
+    IntervalTree tree;
+    // The exact search: the library's SVD of each of the first bm singular
+    // vectors, cut to br components; every take's projections, concatenated.
+    std::vector<FeatureSpace> boundSpaces;
+    int bm = 0;
+    int br = 0;
+    std::vector<double> boundPoints; // bm·br per slot
+    std::vector<double> boundNorms;  // ‖fᵢ‖², bm per slot
+    Eigen::Index attributes = 0;
+    int k = 0; // Ψ's k, ≤ attributes
+    int r = 0; // feature components
+
+    std::vector<std::int64_t> ids;
+    std::vector<int> labelIds;
+    std::vector<int> groupIds;
+    std::vector<double> features;   // r per slot
+    std::vector<double> psiVectors; // attributes·k per slot, column-major
+    std::vector<double> psiWeights; // k per slot
+    std::vector<double> weightSum;  // Σᵢ≤k bᵢ per slot
+    std::vector<std::string> labels;
+    std::unordered_map<std::string, int> labelIndex;
+    std::vector<std::vector<Slot>> slotsByLabel;
+    std::vector<std::string> groups;
+    std::unordered_map<std::string, int> groupIndex;
+    std::unordered_map<std::int64_t, Slot> slotById;
+
+    VerdictCalibration calibration;
+    std::uint64_t maxReplication = 0;
+    double featureSpaceMs = 0.0;
+    double insertMs = 0.0;
+    double exactMs = 0.0;
+    double calibrationMs = 0.0;
+
+    std::size_t size() const { return ids.size(); }
+};
+
+// The overlay since the build: takes enrolled (slots after the core's),
+// removed and relabelled. Small by design: the session re-derives the index
+// once it has grown by a tenth.
+struct MotionIndex::Extra
+{
+    std::vector<char> removed;                // per core slot
+    std::unordered_map<Slot, int> relabelled; // core slot -> label id
+    std::vector<std::int64_t> ids;            // tail slot i = core size + i
+    std::vector<int> labelIds;
+    std::vector<int> groupIds;
+    std::vector<char> alive;
+    std::vector<double> features;
+    std::vector<double> psiVectors;
+    std::vector<double> psiWeights;
+    std::vector<double> weightSum;
+    std::vector<double> boundPoints; // bm·br per tail slot, as the core's
+    std::vector<double> boundNorms;  // bm per tail slot
+    std::vector<std::string> labels; // label ids from the core's count on
+    std::vector<std::string> groups;
+    std::unordered_map<std::int64_t, Slot> slotById; // tail takes only
+};
+
+namespace {
+
+// ‖fᵢ‖² of each block of `components` values of a bound point.
+void appendNorms(const std::vector<double> &point, int components, std::vector<double> &norms)
+{
+    for (std::size_t offset = 0; offset + std::size_t(components) <= point.size(); offset += std::size_t(components))
+        norms.push_back(Eigen::Map<const Eigen::VectorXd>(point.data() + offset, components).squaredNorm());
+}
+
+const IndexParams &defaultParams()
+{
+    static const IndexParams params;
+    return params;
 }
 
 } // namespace
 
-MotionIndex MotionIndex::build(const std::vector<Input> &takes, const IndexParams &params)
+// ---- construction -----------------------------------------------------------
+
+void IndexedTakes::add(const IndexedTake &take, int wantedK)
 {
-    checkParams(params);
+    const auto &v = take.profile.vectors;
+    if (ids.empty()) {
+        attributes = v.rows();
+        k = int(std::min<Eigen::Index>({Eigen::Index(std::max(wantedK, 1)), v.rows(), v.cols()}));
+    }
+    if (v.rows() != attributes)
+        throw std::invalid_argument("take " + std::to_string(take.id) + " has " + std::to_string(v.rows())
+                                    + " attributes; the library has " + std::to_string(attributes));
+    if (v.cols() < k || take.profile.weights.size() < k || k < 1)
+        throw std::invalid_argument("take " + std::to_string(take.id) + " has no Ψ profile of " + std::to_string(k)
+                                    + " vectors");
+    ids.push_back(take.id);
+    labels.push_back(take.label);
+    groups.push_back(take.group);
+    psiVectors.insert(psiVectors.end(), v.data(), v.data() + std::size_t(attributes) * std::size_t(k));
+    psiWeights.insert(psiWeights.end(), take.profile.weights.data(), take.profile.weights.data() + k);
+}
+
+MotionIndex MotionIndex::build(std::vector<IndexedTake> takes, const IndexParams &params,
+                               InputNormalisation normalisation)
+{
+    IndexedTakes flat;
+    // k is the smallest profile's, so that every take contributes the same number of vectors.
+    int k = params.psiK;
+    for (const IndexedTake &take : takes)
+        k = int(std::min<Eigen::Index>(k, take.profile.vectors.cols()));
+    for (const IndexedTake &take : takes)
+        flat.add(take, k);
+    takes.clear();
+    return build(std::move(flat), params, std::move(normalisation));
+}
+
+MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, InputNormalisation normalisation)
+{
+    checkIndexParams(params);
+    auto core = std::make_shared<Core>();
+    core->params = params;
+    core->normalisation = std::move(normalisation);
+    // The parameters say what the index does: the normalisation is the one its statistics are for.
+    core->params.normalisation = core->normalisation.kind();
     MotionIndex index;
-    index.m_params = params;
-    if (takes.empty())
+    index.m_extra = std::make_shared<Extra>();
+    if (takes.size() == 0) {
+        index.m_core = std::move(core);
         return index;
-
-    index.m_attributes = takes.front().signature.attributes();
-    std::vector<Eigen::VectorXd> firstVectors;
-    std::vector<std::string> labels;
-    firstVectors.reserve(takes.size());
-    labels.reserve(takes.size());
-    for (const Input &take : takes) {
-        if (take.signature.attributes() != index.m_attributes)
-            throw std::invalid_argument("take " + std::to_string(take.id) + " has "
-                                        + std::to_string(take.signature.attributes()) + " attributes; the library has "
-                                        + std::to_string(index.m_attributes));
-        firstVectors.push_back(take.signature.firstVector());
-        labels.push_back(take.label);
     }
+    const Eigen::Index n = takes.attributes;
+    const std::size_t count = takes.size();
+    if (takes.k < 1 || takes.psiVectors.size() != count * std::size_t(n) * std::size_t(takes.k)
+        || takes.psiWeights.size() != count * std::size_t(takes.k) || takes.labels.size() != count
+        || takes.groups.size() != count)
+        throw std::invalid_argument("the takes' Ψ profiles do not match their count");
+    core->attributes = n;
+    core->k = int(std::min<Eigen::Index>(takes.k, std::max(1, params.psiK)));
+    if (core->k < takes.k) { // keep only the first k vectors of each take
+        const std::size_t from = std::size_t(n) * std::size_t(takes.k), to = std::size_t(n) * std::size_t(core->k);
+        for (std::size_t t = 0; t < count; ++t) {
+            std::copy_n(takes.psiVectors.begin() + std::ptrdiff_t(t * from), to,
+                        takes.psiVectors.begin() + std::ptrdiff_t(t * to));
+            std::copy_n(takes.psiWeights.begin() + std::ptrdiff_t(t * std::size_t(takes.k)), core->k,
+                        takes.psiWeights.begin() + std::ptrdiff_t(t * std::size_t(core->k)));
+        }
+        takes.psiVectors.resize(count * to);
+        takes.psiWeights.resize(count * std::size_t(core->k));
+    }
+    const std::size_t k = std::size_t(core->k);
+    core->psiVectors = std::move(takes.psiVectors);
+    core->psiWeights = std::move(takes.psiWeights);
+    const std::size_t stride = std::size_t(n) * k;
+    auto firstVector = [&](std::size_t t) {
+        return Eigen::Map<const Eigen::VectorXd>(core->psiVectors.data() + t * stride, n);
+    };
 
+    // The library SVD from Σ u₁u₁ᵀ, without holding the N×n matrix A.
     const auto svdStart = std::chrono::steady_clock::now();
-    index.m_space = FeatureSpace::fromFirstVectors(firstVectors, params.levels);
-    std::vector<Eigen::VectorXd> features;
-    features.reserve(takes.size());
-    for (const auto &v : firstVectors)
-        features.push_back(index.m_space.project(v));
-    index.m_featureSpaceMs = millisecondsSince(svdStart);
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t t = 0; t < count; ++t)
+        gram.selfadjointView<Eigen::Lower>().rankUpdate(firstVector(t));
+    gram = gram.selfadjointView<Eigen::Lower>();
+    core->space = FeatureSpace::fromGram(gram, params.levels);
+    core->r = core->space.components();
+    const int r = core->r;
+    core->features.resize(count * std::size_t(r));
+    for (std::size_t t = 0; t < count; ++t)
+        Eigen::Map<Eigen::VectorXd>(core->features.data() + t * std::size_t(r),
+                                    r) = core->space.project(firstVector(t));
+    core->featureSpaceMs = millisecondsSince(svdStart);
 
-    index.configure(features, labels);
-
-    const auto insertStart = std::chrono::steady_clock::now();
-    for (std::size_t t = 0; t < takes.size(); ++t) {
-        const Slot slot = index.appendSlot(takes[t], features[t]);
-        index.m_tree.insert(slot, features[t]);
+    core->ids = std::move(takes.ids);
+    core->labelIds.reserve(count);
+    core->groupIds.reserve(count);
+    core->weightSum.reserve(count);
+    for (std::size_t t = 0; t < count; ++t) {
+        if (!core->slotById.emplace(core->ids[t], Slot(t)).second)
+            throw std::invalid_argument("take " + std::to_string(core->ids[t]) + " appears twice");
+        const std::string &label = takes.labels[t];
+        core->labelIds.push_back(core->labelIndex.try_emplace(label, int(core->labels.size())).first->second);
+        if (core->labelIds.back() == int(core->labels.size()))
+            core->labels.push_back(label);
+        if (core->labelIds.back() == int(core->slotsByLabel.size()))
+            core->slotsByLabel.emplace_back();
+        core->slotsByLabel[std::size_t(core->labelIds.back())].push_back(Slot(t));
+        const std::string &group = takes.groups[t];
+        if (group.empty()) {
+            core->groupIds.push_back(-1);
+        } else {
+            core->groupIds.push_back(core->groupIndex.try_emplace(group, int(core->groups.size())).first->second);
+            if (core->groupIds.back() == int(core->groups.size()))
+                core->groups.push_back(group);
+        }
+        const double *w = core->psiWeights.data() + t * k;
+        const double sum = std::accumulate(w, w + k, 0.0);
+        core->weightSum.push_back(sum);
     }
-    index.m_insertMs = millisecondsSince(insertStart);
+    takes = IndexedTakes{};
+
+    // δ and the partitions (section 5), then the tree.
+    const Eigen::Map<const Eigen::MatrixXd> featureMatrix(core->features.data(), r, Eigen::Index(count));
+    core->delta = estimateDelta(featureMatrix, core->labelIds, r, params.delta).delta;
+    for (int i = 0; i < r; ++i) {
+        const double low = featureMatrix.row(i).minCoeff();
+        const double high = featureMatrix.row(i).maxCoeff();
+        core->partitions.push_back(
+            LevelPartition::make(low, high, params.epsilon, core->delta[std::size_t(i)], params.maxEntriesPerNode));
+    }
+    index.m_core = core;
+    const int materialised = index.levelsWithinBudget();
+    core->tree = IntervalTree(core->partitions, materialised);
+    const auto insertStart = std::chrono::steady_clock::now();
+    Eigen::VectorXd feature(r);
+    for (std::size_t t = 0; t < count; ++t) {
+        feature = featureMatrix.col(Eigen::Index(t));
+        core->maxReplication = std::max(core->maxReplication, core->tree.replicationOf(feature, r));
+        core->tree.insert(Slot(t), feature);
+    }
+    core->insertMs = millisecondsSince(insertStart);
+
+    // The exact search: one SVD per bounded vector over the library, then every take's projections.
+    const auto exactStart = std::chrono::steady_clock::now();
+    core->bm = int(std::min<Eigen::Index>({Eigen::Index(params.boundVectors), Eigen::Index(core->k), n}));
+    core->br = int(std::min<Eigen::Index>(params.boundComponents, n));
+    for (int i = 0; i < core->bm; ++i) {
+        Eigen::MatrixXd vectorGram = Eigen::MatrixXd::Zero(n, n);
+        for (std::size_t t = 0; t < count; ++t)
+            vectorGram.selfadjointView<Eigen::Lower>().rankUpdate(Eigen::Map<const Eigen::VectorXd>(
+                core->psiVectors.data() + t * stride + std::size_t(i) * std::size_t(n), n));
+        vectorGram = vectorGram.selfadjointView<Eigen::Lower>();
+        core->boundSpaces.push_back(FeatureSpace::fromGram(vectorGram, core->br));
+    }
+    const std::size_t dims = std::size_t(core->bm) * std::size_t(core->br);
+    core->boundPoints.resize(count * dims);
+    for (std::size_t t = 0; t < count; ++t) {
+        PsiProfile view;
+        view.vectors = Eigen::Map<const Eigen::MatrixXd>(core->psiVectors.data() + t * stride, n, core->k);
+        const std::vector<double> point = index.boundPointOf(view);
+        std::copy(point.begin(), point.end(), core->boundPoints.begin() + std::ptrdiff_t(t * dims));
+        appendNorms(point, core->br, core->boundNorms);
+    }
+    core->exactMs = millisecondsSince(exactStart);
+
+    index.m_alive = count;
+    index.m_extra = std::make_shared<Extra>();
+    std::const_pointer_cast<Extra>(index.m_extra)->removed.assign(count, 0);
+    index.calibrate();
     return index;
 }
 
-void MotionIndex::configure(const std::vector<Eigen::VectorXd> &features, const std::vector<std::string> &labels)
-{
-    const int levels = m_space.components();
-    m_delta = estimateDelta(features, labels, levels, m_params.delta).delta;
-    m_partitions.clear();
-    for (int i = 0; i < levels; ++i) {
-        double low = features.front()(i);
-        double high = low;
-        for (const auto &f : features) {
-            low = std::min(low, f(i));
-            high = std::max(high, f(i));
-        }
-        m_partitions.push_back(LevelPartition::make(low, high, m_params.epsilon, m_delta[std::size_t(i)],
-                                                    m_params.maxEntriesPerNode));
-    }
-    m_tree = IntervalTree(m_partitions, levelsWithinBudget(features));
-    for (const auto &f : features)
-        m_maxReplication = std::max(m_maxReplication, m_tree.replicationOf(f, levels));
-}
-
-int MotionIndex::levelsWithinBudget(const std::vector<Eigen::VectorXd> &features) const
+int MotionIndex::levelsWithinBudget() const
 {
     // An upper estimate of the tree's bytes with L materialised levels: nodes
     // (one per replicated path prefix at worst), buckets (a bitset row per entry
     // of every remaining level), and per bucket slot its index and its bits.
-    const int levels = int(m_partitions.size());
+    const Core &core = *m_core;
+    const int levels = int(core.partitions.size());
+    const std::size_t count = core.size();
     std::vector<double> slotsAtDepth(std::size_t(levels) + 1, 0.0); // Σ replication over the first d levels
-    for (const auto &f : features) {
+    for (std::size_t t = 0; t < count; ++t) {
+        const double *f = core.features.data() + t * std::size_t(core.r);
         double copies = 1.0;
         slotsAtDepth[0] += 1.0;
         for (int i = 0; i < levels; ++i) {
-            const auto [lo, hi] = m_partitions[std::size_t(i)].insertionRange(f(i));
+            const auto [lo, hi] = core.partitions[std::size_t(i)].insertionRange(f[i]);
             copies *= double(hi - lo + 1);
             slotsAtDepth[std::size_t(i) + 1] += copies;
         }
     }
-    const double budget = double(m_params.memoryBudgetBase)
-                          + double(m_params.memoryBudgetPerTake) * double(std::max<std::size_t>(features.size(), 1));
+    const double takes = double(std::max<std::size_t>(count, 1));
+    const double budget = double(core.params.memoryBudgetBase) + double(core.params.memoryBudgetPerTake) * takes;
     double nodeBytes = 0.0;
     double entryProduct = 1.0;
     for (int depth = 0; depth <= levels; ++depth) {
         double remainingEntries = 0.0;
         for (int i = depth; i < levels; ++i)
-            remainingEntries += m_partitions[std::size_t(i)].entries;
+            remainingEntries += core.partitions[std::size_t(i)].entries;
         const double buckets = std::min(slotsAtDepth[std::size_t(depth)], entryProduct);
         const double bytes = nodeBytes + buckets * (96.0 + 8.0 * remainingEntries)
                              + slotsAtDepth[std::size_t(depth)] * (4.0 + remainingEntries / 4.0);
-        const double meanReplication = slotsAtDepth[std::size_t(depth)] / double(std::max<std::size_t>(features.size(), 1));
-        if (bytes > budget || meanReplication > m_params.maxMeanReplication)
+        const double meanReplication = slotsAtDepth[std::size_t(depth)] / takes;
+        if (bytes > budget || meanReplication > core.params.maxMeanReplication)
             return std::max(0, depth - 1);
         if (depth < levels) {
             nodeBytes += std::min(slotsAtDepth[std::size_t(depth)], entryProduct) * 48.0
                          + slotsAtDepth[std::size_t(depth) + 1] * 8.0;
-            entryProduct *= m_partitions[std::size_t(depth)].entries;
+            entryProduct *= core.partitions[std::size_t(depth)].entries;
         }
     }
     return levels;
 }
 
-MotionIndex::Slot MotionIndex::appendSlot(const Input &take, Eigen::VectorXd feature)
+PsiProfile MotionIndex::describe(const TakeMoments &take) const
 {
-    const Slot slot = Slot(m_ids.size());
-    m_ids.push_back(take.id);
-    m_labels.push_back(take.label);
-    m_features.push_back(std::move(feature));
-    m_aliveFlags.push_back(1);
-    m_slotById[take.id] = slot;
-
-    m_k = int(std::clamp<Eigen::Index>(m_params.psiK, 1, m_attributes));
-    const PsiProfile profile = PsiProfile::fromSignature(take.signature, m_k);
-    m_psiVectors.insert(m_psiVectors.end(), profile.vectors.data(), profile.vectors.data() + profile.vectors.size());
-    m_psiWeights.insert(m_psiWeights.end(), profile.weights.data(), profile.weights.data() + profile.weights.size());
-    ++m_alive;
-    return slot;
+    const int k = m_core && m_core->k > 0 ? m_core->k : params().psiK;
+    return PsiProfile::fromSignature(normalisation().signature(take), k);
 }
 
-void MotionIndex::insert(const Input &take)
+// ---- the overlay ------------------------------------------------------------
+
+MotionIndex::Extra &MotionIndex::mutableExtra()
 {
-    if (m_space.isEmpty() || m_alive == 0) {
-        // Nothing to project with yet (or nothing left): start a library from this take.
-        *this = build({take}, m_params);
+    if (!m_extra)
+        m_extra = std::make_shared<Extra>();
+    else if (m_extra.use_count() > 1)
+        m_extra = std::make_shared<Extra>(*m_extra);
+    return const_cast<Extra &>(*m_extra);
+}
+
+void MotionIndex::insert(IndexedTake take)
+{
+    if (!m_core || m_core->size() == 0 || m_core->space.isEmpty()) {
+        // Nothing to project with yet: start a library from this take.
+        const IndexParams p = params();
+        const InputNormalisation stats = normalisation();
+        *this = build({std::move(take)}, p, stats);
         return;
     }
-    if (take.signature.attributes() != m_attributes)
-        throw std::invalid_argument("take " + std::to_string(take.id) + " has " + std::to_string(take.signature.attributes())
-                                    + " attributes; the library has " + std::to_string(m_attributes));
+    const Core &core = *m_core;
+    if (take.profile.vectors.rows() != core.attributes)
+        throw std::invalid_argument("take " + std::to_string(take.id) + " has "
+                                    + std::to_string(take.profile.vectors.rows()) + " attributes; the library has "
+                                    + std::to_string(core.attributes));
+    if (take.profile.vectors.cols() < core.k || take.profile.weights.size() < core.k)
+        throw std::invalid_argument("take " + std::to_string(take.id) + " has a Ψ profile of "
+                                    + std::to_string(take.profile.vectors.cols()) + " vectors; the index uses "
+                                    + std::to_string(core.k));
     remove(take.id);
-    Eigen::VectorXd feature = m_space.project(take.signature.firstVector());
-    const auto start = std::chrono::steady_clock::now();
-    m_maxReplication = std::max(m_maxReplication, m_tree.replicationOf(feature, m_tree.levels()));
-    const Slot slot = appendSlot(take, feature);
-    m_tree.insert(slot, feature);
-    m_insertMs += millisecondsSince(start);
+    Extra &extra = mutableExtra();
+    const Eigen::VectorXd feature = core.space.project(take.profile.vectors.col(0));
+    const Slot slot = Slot(core.size() + extra.ids.size());
+    extra.ids.push_back(take.id);
+    extra.labelIds.push_back(labelIdCreating(extra, take.label));
+    int group = groupId(take.group);
+    if (group < 0 && !take.group.empty()) {
+        group = int(core.groups.size() + extra.groups.size());
+        extra.groups.push_back(take.group);
+    }
+    extra.groupIds.push_back(group);
+    extra.alive.push_back(1);
+    extra.features.insert(extra.features.end(), feature.data(), feature.data() + feature.size());
+    const std::size_t k = std::size_t(core.k);
+    extra.psiVectors.insert(extra.psiVectors.end(), take.profile.vectors.data(),
+                            take.profile.vectors.data() + std::size_t(core.attributes) * k);
+    extra.psiWeights.insert(extra.psiWeights.end(), take.profile.weights.data(), take.profile.weights.data() + k);
+    extra.weightSum.push_back(take.profile.weights.head(Eigen::Index(k)).sum());
+    const std::vector<double> point = boundPointOf(take.profile);
+    extra.boundPoints.insert(extra.boundPoints.end(), point.begin(), point.end());
+    appendNorms(point, m_core->br, extra.boundNorms);
+    extra.slotById[take.id] = slot;
+    ++m_alive;
+}
+
+int MotionIndex::labelIdCreating(Extra &extra, const std::string &label) const
+{
+    const int known = labelId(label);
+    if (known >= 0)
+        return known;
+    extra.labels.push_back(label);
+    return int(m_core->labels.size() + extra.labels.size() - 1);
 }
 
 bool MotionIndex::remove(std::int64_t id)
 {
-    const auto it = m_slotById.find(id);
-    if (it == m_slotById.end())
+    const auto slot = slotOf(id);
+    if (!slot)
         return false;
-    const Slot slot = it->second;
-    m_slotById.erase(it);
-    m_tree.remove(slot, m_features[slot]);
-    m_aliveFlags[slot] = 0;
+    Extra &extra = mutableExtra();
+    if (*slot < m_core->size()) {
+        extra.removed[*slot] = 1;
+        extra.relabelled.erase(*slot);
+    } else {
+        extra.alive[*slot - m_core->size()] = 0;
+        extra.slotById.erase(id);
+    }
     --m_alive;
     return true;
 }
 
-std::optional<MotionIndex::Slot> MotionIndex::slotOf(std::int64_t id) const
+bool MotionIndex::relabel(std::int64_t id, const std::string &label)
 {
-    const auto it = m_slotById.find(id);
-    if (it == m_slotById.end())
-        return std::nullopt;
-    return it->second;
+    const auto slot = slotOf(id);
+    if (!slot)
+        return false;
+    Extra &extra = mutableExtra();
+    const int label_ = labelIdCreating(extra, label);
+    if (*slot < m_core->size())
+        extra.relabelled[*slot] = label_;
+    else
+        extra.labelIds[*slot - m_core->size()] = label_;
+    return true;
 }
 
-Eigen::VectorXd MotionIndex::featureOf(const MotionSignature &signature) const
+// ---- accessors --------------------------------------------------------------
+
+const IndexParams &MotionIndex::params() const
 {
-    if (m_space.isEmpty())
+    return m_core ? m_core->params : defaultParams();
+}
+
+const InputNormalisation &MotionIndex::normalisation() const
+{
+    static const InputNormalisation none;
+    return m_core ? m_core->normalisation : none;
+}
+
+const FeatureSpace &MotionIndex::featureSpace() const
+{
+    static const FeatureSpace empty;
+    return m_core ? m_core->space : empty;
+}
+
+const std::vector<LevelPartition> &MotionIndex::partitions() const
+{
+    static const std::vector<LevelPartition> none;
+    return m_core ? m_core->partitions : none;
+}
+
+Eigen::Index MotionIndex::attributes() const
+{
+    return m_core ? m_core->attributes : 0;
+}
+
+int MotionIndex::psiK() const
+{
+    return m_core ? m_core->k : 0;
+}
+
+const VerdictCalibration &MotionIndex::calibration() const
+{
+    static const VerdictCalibration none;
+    return m_core ? m_core->calibration : none;
+}
+
+std::size_t MotionIndex::slotCount() const
+{
+    return m_core ? m_core->size() + m_extra->ids.size() : 0;
+}
+
+bool MotionIndex::isAlive(Slot slot) const
+{
+    if (!m_core)
+        return false;
+    if (slot < m_core->size())
+        return !m_extra->removed[slot];
+    return slot - m_core->size() < m_extra->alive.size() && m_extra->alive[slot - m_core->size()];
+}
+
+std::int64_t MotionIndex::idOf(Slot slot) const
+{
+    return slot < m_core->size() ? m_core->ids[slot] : m_extra->ids[slot - m_core->size()];
+}
+
+int MotionIndex::labelIdOf(Slot slot) const
+{
+    if (slot < m_core->size()) {
+        const auto it = m_extra->relabelled.find(slot);
+        return it != m_extra->relabelled.end() ? it->second : m_core->labelIds[slot];
+    }
+    return m_extra->labelIds[slot - m_core->size()];
+}
+
+const std::string &MotionIndex::labelOf(Slot slot) const
+{
+    const int id = labelIdOf(slot);
+    return std::size_t(id) < m_core->labels.size() ? m_core->labels[std::size_t(id)]
+                                                   : m_extra->labels[std::size_t(id) - m_core->labels.size()];
+}
+
+int MotionIndex::groupOf(Slot slot) const
+{
+    return slot < m_core->size() ? m_core->groupIds[slot] : m_extra->groupIds[slot - m_core->size()];
+}
+
+int MotionIndex::labelId(const std::string &label) const
+{
+    if (!m_core)
+        return -1;
+    if (const auto it = m_core->labelIndex.find(label); it != m_core->labelIndex.end())
+        return it->second;
+    for (std::size_t i = 0; i < m_extra->labels.size(); ++i)
+        if (m_extra->labels[i] == label)
+            return int(m_core->labels.size() + i);
+    return -1;
+}
+
+int MotionIndex::groupId(const std::string &group) const
+{
+    if (!m_core || group.empty())
+        return -1;
+    if (const auto it = m_core->groupIndex.find(group); it != m_core->groupIndex.end())
+        return it->second;
+    for (std::size_t i = 0; i < m_extra->groups.size(); ++i)
+        if (m_extra->groups[i] == group)
+            return int(m_core->groups.size() + i);
+    return -1;
+}
+
+const double *MotionIndex::featureData(Slot slot) const
+{
+    const std::size_t r = std::size_t(m_core->r);
+    return slot < m_core->size() ? m_core->features.data() + std::size_t(slot) * r
+                                 : m_extra->features.data() + std::size_t(slot - m_core->size()) * r;
+}
+
+Eigen::VectorXd MotionIndex::featureOfSlot(Slot slot) const
+{
+    return Eigen::Map<const Eigen::VectorXd>(featureData(slot), m_core->r);
+}
+
+std::optional<MotionIndex::Slot> MotionIndex::slotOf(std::int64_t id) const
+{
+    if (!m_core)
+        return std::nullopt;
+    if (const auto it = m_extra->slotById.find(id); it != m_extra->slotById.end())
+        return it->second;
+    if (const auto it = m_core->slotById.find(id); it != m_core->slotById.end() && !m_extra->removed[it->second])
+        return it->second;
+    return std::nullopt;
+}
+
+Eigen::VectorXd MotionIndex::featureOf(const PsiProfile &profile) const
+{
+    if (!m_core || m_core->space.isEmpty())
         throw std::invalid_argument("the index is empty");
-    return m_space.project(signature.firstVector());
+    return m_core->space.project(profile.vectors.col(0));
+}
+
+// ---- Ψ and its bound ----------------------------------------------------------
+
+double MotionIndex::psi(const PsiProfile &query, Slot slot) const
+{
+    const Core &core = *m_core;
+    const Eigen::Index n = core.attributes;
+    const std::size_t stride = std::size_t(n) * std::size_t(core.k);
+    const bool inCore = slot < core.size();
+    const std::size_t local = inCore ? slot : slot - core.size();
+    const double *vectors = (inCore ? core.psiVectors.data() : m_extra->psiVectors.data()) + local * stride;
+    const double *weights = (inCore ? core.psiWeights.data() : m_extra->psiWeights.data())
+                            + local * std::size_t(core.k);
+    const Eigen::Map<const Eigen::MatrixXd> v(vectors, n, core.k);
+    double sum = 0.0;
+    const Eigen::Index k = std::min<Eigen::Index>(core.k, query.weights.size());
+    for (Eigen::Index i = 0; i < k; ++i)
+        sum += (query.weights(i) + weights[i]) * std::abs(query.vectors.col(i).dot(v.col(i)));
+    return 0.5 * sum;
+}
+
+// The query's side of the bound: its weights and its projections.
+struct MotionIndex::BoundQuery
+{
+    double weightSum = 0.0;      // A = Σᵢ≤k aᵢ
+    std::vector<double> weights; // aᵢ, i < bm
+    std::vector<double> point;   // the query's projections, laid out as the takes' bound points
+    std::vector<double> norms;   // ‖gᵢ‖²
+};
+
+std::vector<double> MotionIndex::boundPointOf(const PsiProfile &profile) const
+{
+    const Core &core = *m_core;
+    std::vector<double> point;
+    point.reserve(std::size_t(core.bm) * std::size_t(core.br));
+    for (int i = 0; i < core.bm; ++i) {
+        const Eigen::VectorXd f = core.boundSpaces[std::size_t(i)].project(profile.vectors.col(i));
+        point.insert(point.end(), f.data(), f.data() + f.size());
+    }
+    return point;
+}
+
+MotionIndex::BoundQuery MotionIndex::boundQuery(const PsiProfile &query) const
+{
+    const Core &core = *m_core;
+    BoundQuery q;
+    const Eigen::Index used = std::min<Eigen::Index>(core.k, query.weights.size());
+    q.weightSum = query.weights.head(used).sum();
+    q.point = boundPointOf(query);
+    appendNorms(q.point, core.br, q.norms);
+    for (int i = 0; i < core.bm; ++i)
+        q.weights.push_back(i < query.weights.size() ? query.weights(i) : 0.0);
+    return q;
+}
+
+const double *MotionIndex::boundPoint(Slot slot) const
+{
+    const std::size_t dims = std::size_t(m_core->bm) * std::size_t(m_core->br);
+    return slot < m_core->size() ? m_core->boundPoints.data() + std::size_t(slot) * dims
+                                 : m_extra->boundPoints.data() + std::size_t(slot - m_core->size()) * dims;
+}
+
+// Ψ(q,x) ≤ ½[A + B − Σᵢ<bm (aᵢ + bᵢ)·min(1, dᵢ²/2)], dᵢ the distance of the i-th
+// projections under the nearer sign (docs/exact-search.md, (3)).
+double MotionIndex::takeBound(const BoundQuery &q, Slot slot, double *distance) const
+{
+    const double *p = boundPoint(slot);
+    double dots[8]; // boundVectors ≤ 8 (checked by IndexParams)
+    for (int i = 0; i < m_core->bm; ++i) {
+        const std::size_t offset = std::size_t(i) * std::size_t(m_core->br);
+        dots[i] = Eigen::Map<const Eigen::VectorXd>(q.point.data() + offset, m_core->br)
+                      .dot(Eigen::Map<const Eigen::VectorXd>(p + offset, m_core->br));
+    }
+    return boundFromDots(q, slot, dots, distance);
+}
+
+// dᵢ² = ‖gᵢ‖² + ‖fᵢ‖² − 2|gᵢ·fᵢ| is the squared distance under the nearer sign;
+// rounding can make it a hair negative, hence the clamp.
+double MotionIndex::boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance) const
+{
+    const Core &core = *m_core;
+    const bool inCore = slot < core.size();
+    const std::size_t local = inCore ? slot : slot - core.size();
+    const double *weights = (inCore ? core.psiWeights.data() : m_extra->psiWeights.data())
+                            + local * std::size_t(core.k);
+    const double takeSum = inCore ? core.weightSum[local] : m_extra->weightSum[local];
+    const double *norms = (inCore ? core.boundNorms.data() : m_extra->boundNorms.data()) + local * std::size_t(core.bm);
+    double loss = 0.0, squared = 0.0;
+    for (int i = 0; i < core.bm; ++i) {
+        const double nearer = std::max(0.0, q.norms[std::size_t(i)] + norms[i] - 2.0 * std::abs(dots[i]));
+        squared += nearer;
+        loss += (q.weights[std::size_t(i)] + weights[i]) * std::min(1.0, 0.5 * nearer);
+    }
+    if (distance)
+        *distance = std::sqrt(squared);
+    return 0.5 * (q.weightSum + takeSum - loss);
+}
+
+double MotionIndex::psiBound(const PsiProfile &query, Slot slot) const
+{
+    return takeBound(boundQuery(query), slot);
+}
+
+// ---- search -----------------------------------------------------------------
+
+bool MotionIndex::visible(Slot slot, const QueryOptions &options) const
+{
+    if (!isAlive(slot))
+        return false;
+    if (options.excludeGroup >= 0 && groupOf(slot) == options.excludeGroup)
+        return false;
+    if (!options.excludeLabels.empty()
+        && std::find(options.excludeLabels.begin(), options.excludeLabels.end(), labelIdOf(slot))
+               != options.excludeLabels.end())
+        return false;
+    if (options.excludeId && idOf(slot) == *options.excludeId)
+        return false;
+    return true;
+}
+
+std::vector<MotionIndex::Slot> MotionIndex::slotsOfLabel(int labelId) const
+{
+    std::vector<Slot> slots;
+    if (!m_core || labelId < 0)
+        return slots;
+    if (std::size_t(labelId) < m_core->slotsByLabel.size())
+        for (Slot s : m_core->slotsByLabel[std::size_t(labelId)])
+            if (labelIdOf(s) == labelId)
+                slots.push_back(s);
+    for (const auto &[slot, label] : m_extra->relabelled)
+        if (label == labelId && m_core->labelIds[slot] != labelId)
+            slots.push_back(slot);
+    for (std::size_t i = 0; i < m_extra->ids.size(); ++i)
+        if (m_extra->labelIds[i] == labelId)
+            slots.push_back(Slot(m_core->size() + i));
+    return slots;
+}
+
+std::vector<Match> MotionIndex::rankSlots(const PsiProfile &query, const std::vector<Slot> &slots,
+                                          const QueryOptions &options, SearchStats &stats) const
+{
+    TopK best(std::size_t(std::max(options.topK, 0)));
+    for (Slot slot : slots) {
+        if (!visible(slot, options))
+            continue;
+        ++stats.psiEvaluated;
+        best.offer(psi(query, slot), idOf(slot), slot);
+    }
+    std::vector<Match> matches;
+    for (const auto &e : best.takeSorted())
+        matches.push_back(Match{e.id, labelOf(e.slot), e.psi});
+    stats.kthBest = matches.empty() ? 0.0 : matches.back().psi;
+    return matches;
+}
+
+std::vector<Match> MotionIndex::exactSearch(const PsiProfile &query, const QueryOptions &options,
+                                            SearchStats &stats) const
+{
+    const BoundQuery q = boundQuery(query);
+    TopK best(std::size_t(std::max(options.topK, 0)));
+    // Every visible take's own bound (3), then Ψ in decreasing order of bound
+    // until the next bound is below the k-th best Ψ: every take not scored has
+    // a bound at most that one (docs/exact-search.md, section 3).
+    const Core &core = *m_core;
+    std::vector<std::pair<double, Slot>> order;
+    order.reserve(slotCount());
+    // The built takes' dot products gᵢ·fᵢ in one matrix product per bounded vector.
+    const std::size_t dims = std::size_t(core.bm) * std::size_t(core.br);
+    const Eigen::Map<const Eigen::MatrixXd> points(core.boundPoints.data(), Eigen::Index(dims),
+                                                   Eigen::Index(core.size()));
+    Eigen::MatrixXd dots(core.bm, Eigen::Index(core.size()));
+    for (int i = 0; i < core.bm; ++i)
+        dots.row(i).noalias() =
+            (points.middleRows(Eigen::Index(i) * core.br, core.br).transpose()
+             * Eigen::Map<const Eigen::VectorXd>(q.point.data() + std::size_t(i) * std::size_t(core.br), core.br))
+                .transpose();
+    for (Slot slot = 0; slot < Slot(core.size()); ++slot)
+        if (visible(slot, options))
+            order.emplace_back(boundFromDots(q, slot, dots.col(Eigen::Index(slot)).data()), slot);
+    for (Slot slot = Slot(core.size()); slot < Slot(slotCount()); ++slot)
+        if (visible(slot, options))
+            order.emplace_back(takeBound(q, slot), slot);
+    stats.considered = order.size();
+    // Highest bound first (ties: the smaller slot, so the order is reproducible).
+    auto higher = [](const std::pair<double, Slot> &a, const std::pair<double, Slot> &b) {
+        return a.first > b.first || (a.first == b.first && a.second < b.second);
+    };
+    // In rounds: the m highest bounds of what is left, sorted, then Ψ in that
+    // order; every take left after a round has a bound at most the round's
+    // lowest, so the whole walk is in decreasing order of bound. Doubling m
+    // keeps the selection linear overall without sorting the whole library.
+    stats.stoppedByBound = false;
+    auto begin = order.begin();
+    std::size_t round = std::size_t(std::max(options.topK, 1)) * 4 + 32;
+    while (begin != order.end() && !stats.stoppedByBound) {
+        const auto roundEnd = begin + std::ptrdiff_t(std::min<std::size_t>(round, std::size_t(order.end() - begin)));
+        std::nth_element(begin, roundEnd - 1, order.end(), higher);
+        std::sort(begin, roundEnd, higher);
+        for (; begin != roundEnd; ++begin) {
+            const auto [bound, slot] = *begin;
+            if (best.full() && bound < best.threshold() - kBoundSlack) {
+                stats.stoppedByBound = true;
+                stats.stopBound = bound;
+                stats.bounded = std::size_t(order.end() - begin);
+                break;
+            }
+            ++stats.psiEvaluated;
+            best.offer(psi(query, slot), idOf(slot), slot);
+        }
+        round *= 2;
+    }
+    std::vector<Match> matches;
+    for (const auto &e : best.takeSorted())
+        matches.push_back(Match{e.id, labelOf(e.slot), e.psi});
+    stats.kthBest = matches.empty() ? 0.0 : matches.back().psi;
+    return matches;
 }
 
 std::vector<MotionIndex::Slot> MotionIndex::candidateSlots(const Eigen::VectorXd &feature) const
 {
-    if (m_space.isEmpty())
+    if (!m_core || m_core->space.isEmpty())
         return {};
-    return m_tree.search(feature);
+    std::vector<Slot> slots;
+    for (Slot slot : m_core->tree.search(feature))
+        if (!m_extra->removed[slot])
+            slots.push_back(slot);
+    // Overlay takes are candidates exactly when the tree would have kept them:
+    // every level's query entry lies in their insertion range.
+    for (std::size_t i = 0; i < m_extra->ids.size(); ++i) {
+        if (!m_extra->alive[i])
+            continue;
+        const double *f = m_extra->features.data() + i * std::size_t(m_core->r);
+        bool kept = true;
+        for (std::size_t level = 0; level < m_core->partitions.size() && kept; ++level) {
+            const auto [first, last] = m_core->partitions[level].insertionRange(f[level]);
+            const int entry = m_core->partitions[level].entryCovering(feature(Eigen::Index(level)));
+            kept = entry >= first && entry <= last;
+        }
+        if (kept)
+            slots.push_back(Slot(m_core->size() + i));
+    }
+    return slots;
 }
 
 std::size_t MotionIndex::treeSearch(const Eigen::VectorXd &feature) const
 {
-    return m_space.isEmpty() ? 0 : m_tree.candidateCount(feature);
+    return !m_core || m_core->space.isEmpty() ? 0 : m_core->tree.candidateCount(feature);
 }
 
-PsiProfile MotionIndex::psiProfile(const MotionSignature &signature) const
+QueryResult MotionIndex::query(const TakeMoments &take, const QueryOptions &options) const
 {
-    return PsiProfile::fromSignature(signature, m_k);
+    return query(describe(take), options);
 }
 
-double MotionIndex::psi(const PsiProfile &query, Slot slot) const
-{
-    const Eigen::Index n = m_attributes;
-    const Eigen::Map<const Eigen::MatrixXd> vectors(m_psiVectors.data() + std::size_t(slot) * std::size_t(n * m_k), n, m_k);
-    const double *weights = m_psiWeights.data() + std::size_t(slot) * std::size_t(m_k);
-    double sum = 0.0;
-    const Eigen::Index k = std::min<Eigen::Index>(m_k, query.weights.size());
-    for (Eigen::Index i = 0; i < k; ++i)
-        sum += (query.weights(i) + weights[i]) * std::abs(query.vectors.col(i).dot(vectors.col(i)));
-    return 0.5 * sum;
-}
-
-std::vector<Match> MotionIndex::rankSlots(const PsiProfile &query, const std::vector<Slot> &slots, int topK) const
-{
-    using Scored = std::pair<double, Slot>;
-    // A min-heap of the best topK so far: O(N log K) and no full sort.
-    std::priority_queue<Scored, std::vector<Scored>, std::greater<>> best;
-    const auto keep = std::size_t(std::max(topK, 0));
-    for (Slot slot : slots) {
-        if (!m_aliveFlags[slot])
-            continue;
-        const double score = psi(query, slot);
-        if (best.size() < keep) {
-            best.emplace(score, slot);
-        } else if (keep > 0 && score > best.top().first) {
-            best.pop();
-            best.emplace(score, slot);
-        }
-    }
-    std::vector<Match> matches(best.size());
-    for (std::size_t i = matches.size(); i-- > 0;) {
-        matches[i] = Match{m_ids[best.top().second], m_labels[best.top().second], best.top().first};
-        best.pop();
-    }
-    return matches;
-}
-
-QueryResult MotionIndex::query(const MotionSignature &signature, int topK, bool withTrace) const
+QueryResult MotionIndex::query(const PsiProfile &profile, const QueryOptions &options) const
 {
     QueryResult result;
-    if (m_space.isEmpty() || m_alive == 0)
+    const SearchMode mode = options.mode.value_or(params().search);
+    result.search.mode = mode;
+    if (!m_core || m_core->space.isEmpty() || m_alive == 0) {
+        result.verdict.reason = "the library is empty";
         return result;
-    result.feature = featureOf(signature);
-    const std::vector<Slot> slots = candidateSlots(result.feature);
-    result.candidateCount = slots.size();
-    result.matches = rankSlots(psiProfile(signature), slots, topK);
-    if (withTrace)
+    }
+    if (profile.vectors.rows() != m_core->attributes)
+        throw std::invalid_argument("the motion has " + std::to_string(profile.vectors.rows())
+                                    + " channels; the library's takes have " + std::to_string(m_core->attributes));
+    result.feature = featureOf(profile);
+    result.search.libraryTakes = m_alive;
+    switch (mode) {
+    case SearchMode::Exact: result.matches = exactSearch(profile, options, result.search); break;
+    case SearchMode::Tree: {
+        const std::vector<Slot> slots = candidateSlots(result.feature);
+        result.matches = rankSlots(profile, slots, options, result.search);
+        break;
+    }
+    case SearchMode::Scan: {
+        std::vector<Slot> all(slotCount());
+        for (Slot s = 0; s < Slot(all.size()); ++s)
+            all[s] = s;
+        result.matches = rankSlots(profile, all, options, result.search);
+        break;
+    }
+    }
+    result.candidateCount = result.search.psiEvaluated;
+    if (options.withTrace)
         result.trace = trace(result.feature);
+    if (options.withVerdict)
+        result.verdict = judge(profile, result, options);
     return result;
 }
 
-std::vector<Match> MotionIndex::fullScan(const MotionSignature &signature, int topK) const
+Verdict MotionIndex::judge(const PsiProfile &profile, const QueryResult &result, const QueryOptions &options) const
 {
-    if (m_alive == 0)
-        return {};
-    std::vector<Slot> all(m_ids.size());
-    for (Slot s = 0; s < Slot(all.size()); ++s)
-        all[s] = s;
-    return rankSlots(psiProfile(signature), all, topK);
+    // The verdict always looks at the exact answer, whatever mode ranked the list.
+    QueryOptions probe = options;
+    probe.topK = 1;
+    probe.mode = SearchMode::Exact;
+    probe.withTrace = false;
+    probe.withVerdict = false;
+    probe.targetLabel.reset();
+    SearchStats ignored;
+    VerdictEvidence evidence;
+    std::string target;
+    if (options.targetLabel) {
+        target = *options.targetLabel;
+        const int targetId = labelId(target);
+        if (targetId >= 0) {
+            // The best of the target's own takes: a label has few, so they are scanned.
+            double bestTarget = -1.0;
+            for (Slot s : slotsOfLabel(targetId))
+                if (visible(s, probe))
+                    bestTarget = std::max(bestTarget, psi(profile, s));
+            if (bestTarget >= 0.0) {
+                evidence.found = true;
+                evidence.label = target;
+                evidence.psi = bestTarget;
+                QueryOptions others = probe;
+                others.excludeLabels.push_back(targetId);
+                const auto other = exactSearch(profile, others, ignored);
+                evidence.otherPsi = other.empty() ? 0.0 : other.front().psi;
+            }
+        }
+    } else {
+        std::vector<Match> top = result.matches;
+        if (top.empty() || result.search.mode != SearchMode::Exact)
+            top = exactSearch(profile, probe, ignored);
+        if (!top.empty()) {
+            evidence.found = true;
+            evidence.label = top.front().label;
+            evidence.psi = top.front().psi;
+            QueryOptions others = probe;
+            others.excludeLabels.push_back(labelId(evidence.label));
+            const auto other = exactSearch(profile, others, ignored);
+            evidence.otherPsi = other.empty() ? 0.0 : other.front().psi;
+        }
+    }
+    return calibration().judge(evidence, target);
+}
+
+void MotionIndex::calibrate()
+{
+    Core &core = const_cast<Core &>(*m_core);
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t count = core.size();
+    // A reproducible sample when the library is large: every take up to the cap.
+    std::vector<Slot> queries(count);
+    for (Slot s = 0; s < Slot(count); ++s)
+        queries[s] = s;
+    const auto cap = std::size_t(std::max(1, core.params.verdict.maxCalibrationQueries));
+    if (count > cap) {
+        std::mt19937_64 random(20261215);
+        std::shuffle(queries.begin(), queries.end(), random);
+        queries.resize(cap);
+        std::sort(queries.begin(), queries.end());
+    }
+    const std::size_t stride = std::size_t(core.attributes) * std::size_t(core.k);
+    std::vector<VerdictSample> samples;
+    samples.reserve(queries.size());
+    for (Slot q : queries) {
+        PsiProfile profile;
+        profile.vectors = Eigen::Map<const Eigen::MatrixXd>(core.psiVectors.data() + std::size_t(q) * stride,
+                                                            core.attributes, core.k);
+        profile.weights = Eigen::Map<const Eigen::VectorXd>(
+            core.psiWeights.data() + std::size_t(q) * std::size_t(core.k), core.k);
+        QueryOptions options;
+        options.topK = 1;
+        options.excludeId = core.ids[q];
+        // The take's group is left out with it, unless that leaves its label
+        // without any reference: then only the take itself (a label recorded in
+        // one session is still calibrated, if more optimistically).
+        const int group = core.groupIds[q];
+        const auto &sameLabel = core.slotsByLabel[std::size_t(core.labelIds[q])];
+        if (group >= 0
+            && std::any_of(sameLabel.begin(), sameLabel.end(), [&](Slot s) { return core.groupIds[s] != group; }))
+            options.excludeGroup = group;
+        SearchStats ignored;
+        VerdictSample sample;
+        sample.trueLabel = core.labels[std::size_t(core.labelIds[q])];
+        auto evidenceFor = [&](QueryOptions o) {
+            VerdictEvidence e;
+            const auto top = exactSearch(profile, o, ignored);
+            if (top.empty())
+                return e;
+            e.found = true;
+            e.label = top.front().label;
+            e.psi = top.front().psi;
+            o.excludeLabels.push_back(labelId(e.label));
+            const auto other = exactSearch(profile, o, ignored);
+            e.otherPsi = other.empty() ? 0.0 : other.front().psi;
+            return e;
+        };
+        sample.evidence = evidenceFor(options);
+        QueryOptions unknown = options;
+        unknown.excludeLabels.push_back(core.labelIds[q]);
+        sample.unknown = evidenceFor(unknown);
+        samples.push_back(std::move(sample));
+    }
+    core.calibration = VerdictCalibration::fit(samples, core.params.verdict);
+    core.calibrationMs = millisecondsSince(start);
 }
 
 std::vector<TraceStep> MotionIndex::trace(const Eigen::VectorXd &feature) const
 {
-    if (m_space.isEmpty())
+    if (!m_core || m_core->space.isEmpty())
         return {};
-    return m_tree.trace(feature);
+    return m_core->tree.trace(feature);
 }
 
-std::optional<PruneExplanation> MotionIndex::explain(std::int64_t id, const Eigen::VectorXd &queryFeature) const
+std::optional<PruneExplanation> MotionIndex::explain(std::int64_t id, const PsiProfile &query) const
 {
     const auto slot = slotOf(id);
-    if (!slot)
+    if (!slot || !m_core || m_core->space.isEmpty())
         return std::nullopt;
-    // Pruned at the first level whose query entry lies outside the take's insertion range.
+    const Eigen::VectorXd queryFeature = featureOf(query);
+    const Eigen::VectorXd takeFeature = featureOfSlot(*slot);
     PruneExplanation why;
+    why.psiBound = takeBound(boundQuery(query), *slot, &why.featureDistance);
+    why.psi = psi(query, *slot);
+    // Pruned at the first level whose query entry lies outside the take's insertion range.
+    const auto &partitions = m_core->partitions;
     int level = 0;
-    for (; level < int(m_partitions.size()); ++level) {
-        const auto [first, last] = m_partitions[std::size_t(level)].insertionRange(m_features[*slot](level));
-        const int entry = m_partitions[std::size_t(level)].entryCovering(queryFeature(level));
+    for (; level < int(partitions.size()); ++level) {
+        const auto [first, last] = partitions[std::size_t(level)].insertionRange(takeFeature(level));
+        const int entry = partitions[std::size_t(level)].entryCovering(queryFeature(level));
         if (entry < first || entry > last)
             break;
     }
-    if (level == int(m_partitions.size()))
+    if (level == int(partitions.size()))
         return why;
-    const LevelPartition &p = m_partitions[std::size_t(level)];
-    const double c = m_features[*slot](level);
+    const LevelPartition &p = partitions[std::size_t(level)];
+    const double c = takeFeature(level);
     const auto [first, last] = p.insertionRange(c);
     why.level = level + 1;
     why.takeValue = c;
@@ -319,21 +1099,35 @@ IndexStats MotionIndex::stats() const
 {
     IndexStats s;
     s.takes = m_alive;
-    s.levels = int(m_partitions.size());
-    for (const auto &p : m_partitions)
+    if (!m_core)
+        return s;
+    const Core &core = *m_core;
+    std::size_t removed = 0;
+    for (char r : m_extra->removed)
+        removed += r ? 1 : 0;
+    s.takesSinceBuild = removed + m_extra->ids.size() + m_extra->relabelled.size();
+    s.levels = int(core.partitions.size());
+    for (const auto &p : core.partitions)
         s.entriesPerLevel.push_back(p.entries);
-    s.delta = m_delta;
-    s.materialisedLevels = m_tree.materialisedLevels();
+    s.delta = core.delta;
+    s.materialisedLevels = core.tree.materialisedLevels();
     s.treeMaterialised = s.levels > 0 && s.materialisedLevels == s.levels;
-    s.treeNodes = m_tree.nodeCount();
-    s.treeLeaves = m_tree.bucketCount();
-    s.treeLeafSlots = m_tree.bucketSlotCount();
-    s.treeBytes = m_tree.memoryBytes();
-    s.meanReplication = m_alive ? double(s.treeLeafSlots) / double(m_alive) : 0.0;
-    s.signatureBytes = (m_psiVectors.capacity() + m_psiWeights.capacity()) * sizeof(double);
-    s.maxReplication = m_maxReplication;
-    s.featureSpaceMs = m_featureSpaceMs;
-    s.insertMs = m_insertMs;
+    s.treeNodes = core.tree.nodeCount();
+    s.treeLeaves = core.tree.bucketCount();
+    s.treeLeafSlots = core.tree.bucketSlotCount();
+    s.treeBytes = core.tree.memoryBytes();
+    s.exactIndexBytes = (core.boundPoints.capacity() + core.boundNorms.capacity() + m_extra->boundPoints.capacity()
+                         + m_extra->boundNorms.capacity())
+                        * sizeof(double);
+    s.meanReplication = core.size() ? double(s.treeLeafSlots) / double(core.size()) : 0.0;
+    s.signatureBytes = (core.psiVectors.capacity() + core.psiWeights.capacity() + m_extra->psiVectors.capacity()
+                        + m_extra->psiWeights.capacity())
+                       * sizeof(double);
+    s.maxReplication = core.maxReplication;
+    s.featureSpaceMs = core.featureSpaceMs;
+    s.insertMs = core.insertMs;
+    s.exactIndexMs = core.exactMs;
+    s.calibrationMs = core.calibrationMs;
     return s;
 }
 

@@ -2,25 +2,52 @@
 
 #include "delta_estimation.h"
 #include "feature_space.h"
+#include "input_normalisation.h"
 #include "interval_tree.h"
-#include "motion_signature.h"
 #include "psi_similarity.h"
+#include "verdict.h"
 
 #include <cstdint>
-#include <unordered_map>
+#include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace motiondex {
 
+// How a query finds its top-k.
+// - Exact: the top-k of a full Ψ scan, found by visiting takes in order of an
+//   upper bound of Ψ and stopping when the bound falls below the k-th best
+//   (docs/exact-search.md proves the bound).
+// - Tree: the paper's one root-to-leaf path through the interval tree, then Ψ
+//   over the leaf's takes. May miss the true best match.
+// - Scan: Ψ against every take.
+enum class SearchMode { Exact, Tree, Scan };
+
+const char *searchModeName(SearchMode mode); // "exact", "tree", "scan"
+std::optional<SearchMode> parseSearchMode(std::string_view name);
+
 struct IndexParams
 {
-    int levels = 9;               // r: feature components = tree levels (the paper's best is 9)
-    double epsilon = 1.0;         // ε, the entry interval factor
-    int maxEntriesPerNode = 256;  // cap on ⌈(yᵢ−xᵢ)/(εδᵢ)⌉
-    DeltaOptions delta;           // how δᵢ is estimated from the labels
-    int psiK = 6;                 // k of Psi
+    int levels = 9;              // r: feature components = tree levels (the paper's best is 9)
+    double epsilon = 1.0;        // ε, the entry interval factor
+    int maxEntriesPerNode = 256; // cap on ⌈(yᵢ−xᵢ)/(εδᵢ)⌉
+    DeltaOptions delta;          // how δᵢ is estimated from the labels
+    int psiK = 6;                // k of Psi
+    // How takes are prepared before their SVDs (see input_normalisation.h).
+    // The default was chosen by measurement on held-out data (docs/results.md).
+    Normalisation normalisation = Normalisation::Centred;
+    SearchMode search = SearchMode::Exact; // how queries search unless they say otherwise
+    // The exact search bounds |uᵢ·vᵢ| of the first `boundVectors` singular
+    // vectors through their projections on `boundComponents` components of
+    // the library's own SVD of those vectors (docs/exact-search.md); the other
+    // terms of Ψ are bounded by their weights. Measured on the Auslan tuning
+    // split (docs/exact-search.md): one vector on 16 components took the least
+    // time; two vectors Ψ-score fewer takes but every bound costs twice as much.
+    int boundVectors = 1;
+    int boundComponents = 16;
+    VerdictParams verdict;
     // The paper's tree replicates a take into up to 3ʳ leaves. The index
     // materialises as many levels as fit in this many bytes per take and
     // filters the rest inside the buckets (same candidates, see IntervalTree),
@@ -34,7 +61,12 @@ struct IndexParams
     // and memory while the bucket filters already answer in a few words.
     // Set it huge to get the paper's fully materialised tree whenever it fits.
     double maxMeanReplication = 256.0;
+
+    bool operator==(const IndexParams &) const = default;
 };
+
+// Throws std::invalid_argument naming the first parameter out of range.
+void checkIndexParams(const IndexParams &params);
 
 struct Match
 {
@@ -45,131 +77,214 @@ struct Match
 
 using TraceStep = IntervalTree::TraceStep;
 
+// What one search did, for the trace panel and the benchmarks.
+struct SearchStats
+{
+    SearchMode mode = SearchMode::Exact;
+    std::size_t libraryTakes = 0; // live takes in the index
+    std::size_t considered = 0;   // exact: takes whose bound was computed
+    std::size_t bounded = 0;      // exact: of those, never Ψ-scored: their bound was below the k-th best
+    std::size_t psiEvaluated = 0; // takes Ψ-scored
+    bool stoppedByBound = false;  // exact: the highest bound left fell below the k-th best Ψ
+    double stopBound = 0.0;       // exact: that bound
+    double kthBest = 0.0;         // the k-th best Ψ at the end
+};
+
+struct QueryOptions
+{
+    int topK = 10;
+    std::optional<SearchMode> mode; // unset: the index's IndexParams::search
+    bool withTrace = true;          // the tree path (shown for every mode)
+    bool withVerdict = true;
+    int excludeGroup = -1;                 // takes of this group id are invisible (evaluation, calibration)
+    std::vector<int> excludeLabels;        // takes of these label ids are invisible (leave-label-out calibration)
+    std::optional<std::int64_t> excludeId; // this take is invisible (a library take querying the rest)
+    // Teacher's question: "was this an attempt at this label?" The verdict then
+    // compares with this label's references (see verdict.h).
+    std::optional<std::string> targetLabel;
+};
+
 struct QueryResult
 {
-    Eigen::VectorXd feature;            // the query's feature vector
-    std::vector<Match> matches;         // best first
-    std::size_t candidateCount = 0;     // takes the tree kept
-    std::vector<TraceStep> trace;       // one step per level (shorter if the path ends early)
+    Eigen::VectorXd feature;        // the query's feature vector
+    std::vector<Match> matches;     // best first: Ψ descending, ties by take id ascending
+    std::size_t candidateCount = 0; // tree: takes the tree kept; exact and scan: takes Ψ-scored
+    SearchStats search;
+    std::vector<TraceStep> trace; // the tree path, one step per level (shorter if it ends early)
+    Verdict verdict;
 };
 
 // Why one library take was or was not a candidate of a query.
 struct PruneExplanation
 {
-    int level = 0;               // 1-based level where it was pruned; 0 = it survived
-    double takeValue = 0.0;      // its component at that level
-    double takeLower = 0.0;      // its insertion range [c − εδ, c + εδ]
+    int level = 0;          // 1-based level where it was pruned; 0 = it survived
+    double takeValue = 0.0; // its component at that level
+    double takeLower = 0.0; // its insertion range [c − εδ, c + εδ]
     double takeUpper = 0.0;
-    int takeFirstEntry = 0;      // the entries that range reached
+    int takeFirstEntry = 0; // the entries that range reached
     int takeLastEntry = 0;
     double queryValue = 0.0;
-    int queryEntry = 0;          // the entry the query took, and its interval
+    int queryEntry = 0; // the entry the query took, and its interval
     double queryLower = 0.0;
     double queryUpper = 0.0;
+    // The exact search's view of the same take.
+    double featureDistance = 0.0; // the exact search's (weighted) distance between the two
+    double psiBound = 0.0;        // the upper bound of Ψ the exact search used for it
+    double psi = 0.0;             // its Ψ
 };
 
 struct IndexStats
 {
     std::size_t takes = 0;
+    std::size_t takesSinceBuild = 0; // enrolled or removed after the build (projected with its Z)
     int levels = 0;
     std::vector<int> entriesPerLevel;
     std::vector<double> delta;
-    int materialisedLevels = 0;     // tree levels built as nodes (= levels: the paper's tree exactly)
-    bool treeMaterialised = false;  // materialisedLevels == levels
+    int materialisedLevels = 0;    // tree levels built as nodes (= levels: the paper's tree exactly)
+    bool treeMaterialised = false; // materialisedLevels == levels
     std::size_t treeNodes = 0;
-    std::size_t treeLeaves = 0;     // buckets (the paper's leaves when fully materialised)
-    std::size_t treeLeafSlots = 0;  // Σ replication over the materialised levels
+    std::size_t treeLeaves = 0;    // buckets (the paper's leaves when fully materialised)
+    std::size_t treeLeafSlots = 0; // Σ replication over the materialised levels
     std::size_t treeBytes = 0;
-    std::size_t signatureBytes = 0; // what Psi keeps per take
+    std::size_t exactIndexBytes = 0; // the exact search's projections
+    std::size_t signatureBytes = 0;  // what Psi keeps per take
     double meanReplication = 0.0;
     std::uint64_t maxReplication = 0; // most leaves one take has in the fully materialised tree
-    double featureSpaceMs = 0.0;    // the library SVD
-    double insertMs = 0.0;          // inserting every take
+    double featureSpaceMs = 0.0;      // the library SVD
+    double insertMs = 0.0;            // inserting every take into the tree
+    double exactIndexMs = 0.0;        // the exact search's SVDs and projections
+    double calibrationMs = 0.0;       // the verdict's leave-one-out calibration
 };
 
-// The whole engine: feature space, δ, partitions, the tree (or its compact
-// equivalent), and Psi over the candidates. A value type: the GUI's worker
-// builds a new one while queries run on the previous snapshot.
+// One library take as the index receives it: its Ψ profile (the first k
+// right singular vectors of the normalised take and their weights; column 0
+// is the u₁ the feature space projects).
+struct IndexedTake
+{
+    std::int64_t id = 0;
+    std::string label;
+    // Takes of one group (a recording's windows, a session) never calibrate or
+    // evaluate each other; an empty group is a take's own.
+    std::string group;
+    PsiProfile profile;
+};
+
+// Many takes in the layout the index keeps (one flat array per field), so a
+// large library is handed over without a second copy of its Ψ profiles.
+struct IndexedTakes
+{
+    Eigen::Index attributes = 0; // n
+    int k = 0;                   // Ψ vectors per take
+    std::vector<std::int64_t> ids;
+    std::vector<std::string> labels;
+    std::vector<std::string> groups;
+    std::vector<double> psiVectors; // n·k per take, column-major
+    std::vector<double> psiWeights; // k per take
+
+    std::size_t size() const { return ids.size(); }
+    // Appends a take; its profile must have n rows and at least k columns (the rest are dropped).
+    // The first take sets n and k (k = min(wanted k, its columns)). Throws std::invalid_argument.
+    void add(const IndexedTake &take, int wantedK);
+};
+
+// The whole engine: normalisation, feature space, δ, partitions, the tree,
+// the exact search's projections, Psi and the verdict's calibration.
+//
+// A value type that is cheap to copy: what build() derives is immutable and
+// shared; insert(), remove() and relabel() only change a small overlay
+// (takes enrolled since, takes removed since), projected with the build's Z
+// and normalisation. The session publishes copies as snapshots while queries
+// run on earlier ones, and re-derives from the whole library in the background.
 class MotionIndex
 {
 public:
-    using Slot = IntervalTree::Slot;
-
-    struct Input
-    {
-        std::int64_t id = 0;
-        std::string label;
-        MotionSignature signature;
-    };
+    using Slot = std::uint32_t;
 
     MotionIndex() = default;
 
-    // Throws std::invalid_argument when takes have different attribute counts
-    // or the parameters are out of range.
-    static MotionIndex build(const std::vector<Input> &takes, const IndexParams &params);
+    // Slots follow the input order: the same takes in the same order give a
+    // bit-identical index. Throws std::invalid_argument when takes have
+    // different channel counts or the parameters are out of range.
+    static MotionIndex build(std::vector<IndexedTake> takes, const IndexParams &params,
+                             InputNormalisation normalisation = {});
+    static MotionIndex build(IndexedTakes takes, const IndexParams &params, InputNormalisation normalisation = {});
 
-    // Incremental: projected with the current Z into the current partitions
-    // (a component outside [xᵢ, yᵢ] goes to the nearest end entry). An empty
-    // index has no Z yet, so the first insert builds it. Replaces an existing id.
-    void insert(const Input &take);
+    // The profile of a take (library take or query) in this index's space.
+    // Throws std::invalid_argument when it has no signature or another channel count.
+    PsiProfile describe(const TakeMoments &take) const;
+
+    // Into the overlay: projected with the current Z into the current
+    // partitions (a component outside [xᵢ, yᵢ] goes to the nearest end entry).
+    // An empty index has no Z yet, so the first insert builds it. Replaces an existing id.
+    void insert(IndexedTake take);
     bool remove(std::int64_t id);
+    bool relabel(std::int64_t id, const std::string &label);
 
-    bool isEmpty() const { return m_alive == 0; }
+    bool isEmpty() const { return size() == 0; }
     std::size_t size() const { return m_alive; }
-    const IndexParams &params() const { return m_params; }
-    const FeatureSpace &featureSpace() const { return m_space; }
-    const std::vector<LevelPartition> &partitions() const { return m_partitions; }
-    Eigen::Index attributes() const { return m_attributes; }
+    const IndexParams &params() const;
+    const InputNormalisation &normalisation() const;
+    const FeatureSpace &featureSpace() const;
+    const std::vector<LevelPartition> &partitions() const;
+    Eigen::Index attributes() const;
+    int psiK() const;
+    const VerdictCalibration &calibration() const;
 
-    Eigen::VectorXd featureOf(const MotionSignature &signature) const;
+    Eigen::VectorXd featureOf(const PsiProfile &profile) const;
     // Slots the tree keeps for a feature vector (ascending; dead slots never appear).
     std::vector<Slot> candidateSlots(const Eigen::VectorXd &feature) const;
     // A tree search alone (what the paper times): the number of candidates.
     std::size_t treeSearch(const Eigen::VectorXd &feature) const;
-    const IntervalTree &tree() const { return m_tree; }
 
-    QueryResult query(const MotionSignature &signature, int topK, bool withTrace = true) const;
-    std::vector<Match> fullScan(const MotionSignature &signature, int topK) const;
-    std::optional<PruneExplanation> explain(std::int64_t id, const Eigen::VectorXd &queryFeature) const;
+    QueryResult query(const TakeMoments &take, const QueryOptions &options) const;
+    QueryResult query(const PsiProfile &profile, const QueryOptions &options) const;
+    std::optional<PruneExplanation> explain(std::int64_t id, const PsiProfile &query) const;
     std::vector<TraceStep> trace(const Eigen::VectorXd &feature) const;
 
     // Per-slot access (evaluation, UI).
-    std::size_t slotCount() const { return m_ids.size(); }
-    bool isAlive(Slot slot) const { return m_aliveFlags[slot]; }
-    std::int64_t idOf(Slot slot) const { return m_ids[slot]; }
-    const std::string &labelOf(Slot slot) const { return m_labels[slot]; }
-    const Eigen::VectorXd &featureOfSlot(Slot slot) const { return m_features[slot]; }
+    std::size_t slotCount() const;
+    bool isAlive(Slot slot) const;
+    std::int64_t idOf(Slot slot) const;
+    const std::string &labelOf(Slot slot) const;
+    int labelIdOf(Slot slot) const;
+    int groupOf(Slot slot) const;
+    Eigen::VectorXd featureOfSlot(Slot slot) const;
     std::optional<Slot> slotOf(std::int64_t id) const;
+    // Label and group ids as queries name them (-1 when unknown or empty).
+    int labelId(const std::string &label) const;
+    int groupId(const std::string &group) const;
     double psi(const PsiProfile &query, Slot slot) const;
-    PsiProfile psiProfile(const MotionSignature &signature) const;
+    // The upper bound of Ψ(query, slot) the exact search uses (docs/exact-search.md).
+    double psiBound(const PsiProfile &query, Slot slot) const;
 
     IndexStats stats() const;
 
 private:
-    void configure(const std::vector<Eigen::VectorXd> &features, const std::vector<std::string> &labels);
-    Slot appendSlot(const Input &take, Eigen::VectorXd feature);
-    int levelsWithinBudget(const std::vector<Eigen::VectorXd> &features) const;
-    std::vector<Match> rankSlots(const PsiProfile &query, const std::vector<Slot> &slots, int topK) const;
+    struct Core;
+    struct Extra;
 
-    IndexParams m_params;
-    FeatureSpace m_space;
-    std::vector<LevelPartition> m_partitions;
-    std::vector<double> m_delta;
-    IntervalTree m_tree;
-    Eigen::Index m_attributes = 0;
-    int m_k = 0;
+    int levelsWithinBudget() const;
+    Extra &mutableExtra();
+    int labelIdCreating(Extra &extra, const std::string &label) const;
+    const double *featureData(Slot slot) const;
+    struct BoundQuery;
+    BoundQuery boundQuery(const PsiProfile &query) const;
+    const double *boundPoint(Slot slot) const;
+    double takeBound(const BoundQuery &q, Slot slot, double *distance = nullptr) const;
+    double boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance = nullptr) const;
+    std::vector<double> boundPointOf(const PsiProfile &profile) const;
+    std::vector<Slot> slotsOfLabel(int labelId) const;
+    Verdict judge(const PsiProfile &profile, const QueryResult &result, const QueryOptions &options) const;
+    std::vector<Match> rankSlots(const PsiProfile &query, const std::vector<Slot> &slots, const QueryOptions &options,
+                                 SearchStats &stats) const;
+    std::vector<Match> exactSearch(const PsiProfile &query, const QueryOptions &options, SearchStats &stats) const;
+    bool visible(Slot slot, const QueryOptions &options) const;
+    void calibrate();
 
-    std::vector<std::int64_t> m_ids;
-    std::vector<std::string> m_labels;
-    std::vector<Eigen::VectorXd> m_features;
-    std::vector<char> m_aliveFlags;
-    std::unordered_map<std::int64_t, Slot> m_slotById;
-    std::vector<double> m_psiVectors; // per slot n·k, column-major
-    std::vector<double> m_psiWeights; // per slot k
+    std::shared_ptr<const Core> m_core;
+    // The overlay since the build. Shared until changed (copy on write).
+    std::shared_ptr<const Extra> m_extra;
     std::size_t m_alive = 0;
-    std::uint64_t m_maxReplication = 0;
-    double m_featureSpaceMs = 0.0;
-    double m_insertMs = 0.0;
 };
 
 } // namespace motiondex

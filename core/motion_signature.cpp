@@ -19,8 +19,14 @@ MotionSignature computeSignature(const Eigen::MatrixXd &frames)
     if (!frames.allFinite())
         throw std::invalid_argument("the motion matrix holds a NaN or Inf");
 
-    const Eigen::MatrixXd gram = frames.transpose() * frames;
-    if (gram.trace() <= 0.0)
+    return signatureFromGram(frames.transpose() * frames);
+}
+
+MotionSignature signatureFromGram(const Eigen::MatrixXd &gram)
+{
+    if (!gram.allFinite())
+        throw std::invalid_argument("the motion matrix's values are too large to square");
+    if (!(gram.trace() > 0.0))
         throw std::invalid_argument("the motion matrix is all zeros");
 
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(gram);

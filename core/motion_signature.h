@@ -24,7 +24,12 @@ struct MotionSignature
 };
 
 // Throws std::invalid_argument for an empty, non-finite or all-zero matrix:
-// its decomposition has no meaningful first direction.
+// its decomposition has no meaningful first direction. The paper's raw values;
+// InputNormalisation::signature() gives the normalised ones.
 MotionSignature computeSignature(const Eigen::MatrixXd &frames);
+
+// The signature of the take whose MᵀM is `gram` (n×n, symmetric, positive
+// semi-definite). Throws std::invalid_argument when it is zero or non-finite.
+MotionSignature signatureFromGram(const Eigen::MatrixXd &gram);
 
 } // namespace motiondex

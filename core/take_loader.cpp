@@ -14,8 +14,13 @@ std::string labelFromFileName(const std::filesystem::path &file)
     std::size_t end = stem.size();
     while (end > 0 && std::isdigit(static_cast<unsigned char>(stem[end - 1])))
         --end;
-    if (end < stem.size() && end > 1 && (stem[end - 1] == '-' || stem[end - 1] == '_'))
-        return stem.substr(0, end - 1);
+    const auto separator = [](char c) { return c == '-' || c == '_' || c == ' ' || c == '.'; };
+    if (end < stem.size() && end > 1 && separator(stem[end - 1])) {
+        // "change_mind_-1" -> "change_mind": every separator before the take number goes.
+        while (end > 1 && separator(stem[end - 1]))
+            --end;
+        return stem.substr(0, end);
+    }
     return stem;
 }
 
@@ -47,7 +52,8 @@ std::vector<Take> cutIntoWindows(const Take &take, int window, int hop)
     for (Eigen::Index start = 0; start + window <= take.frameCount(); start += hop) {
         Take piece = take;
         piece.frames = take.frames.middleRows(start, window);
-        piece.source = take.source + " [frames " + std::to_string(start + 1) + "–" + std::to_string(start + window) + "]";
+        piece.source = take.source + " [frames " + std::to_string(start + 1) + "–" + std::to_string(start + window)
+                       + "]";
         windows.push_back(std::move(piece));
     }
     return windows;
@@ -63,7 +69,8 @@ LoadedLibrary loadTakes(const std::filesystem::path &root, const LoadOptions &op
     }
     std::vector<std::filesystem::path> files;
     const auto &registry = ReaderRegistry::instance();
-    for (auto it = std::filesystem::recursive_directory_iterator(root, std::filesystem::directory_options::skip_permission_denied, ec);
+    for (auto it = std::filesystem::recursive_directory_iterator(
+             root, std::filesystem::directory_options::skip_permission_denied, ec);
          !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
         if (it->is_regular_file(ec) && registry.hasReaderForExtension(it->path()))
             files.push_back(it->path());

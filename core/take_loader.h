@@ -14,7 +14,7 @@ enum class LabelSource {
     Folder    // the parent folder's name (HDM05 classes)
 };
 
-// "hello-2" -> "hello", "walk_012" -> "walk", "jump" -> "jump".
+// "hello-2" -> "hello", "walk_012" -> "walk", "change_mind_-1" -> "change_mind", "jump" -> "jump".
 std::string labelFromFileName(const std::filesystem::path &file);
 std::string labelFor(const std::filesystem::path &file, LabelSource source);
 

@@ -4,6 +4,7 @@
 add_library(motiondex-devices STATIC
     calibration.cpp calibration.h
     device_profile.cpp device_profile.h
+    device_monitor.cpp device_monitor.h
     device_profiles.qrc
     hid_device_info.cpp hid_device_info.h
     hid_glove_source.cpp hid_glove_source.h
@@ -23,6 +24,17 @@ target_link_libraries(motiondex-devices
     PUBLIC Qt6::Core motiondex-core
     PRIVATE Qt6::Concurrent PkgConfig::HIDAPI)
 set_target_properties(motiondex-devices PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# DeviceMonitor hears hot-plug through a udev monitor; without libudev it
+# falls back to its periodic rescan alone. GLOBAL: the static library passes
+# the link dependency on to targets in other folders (tests, app).
+pkg_check_modules(LIBUDEV IMPORTED_TARGET GLOBAL libudev)
+if(LIBUDEV_FOUND)
+    target_link_libraries(motiondex-devices PRIVATE PkgConfig::LIBUDEV)
+    target_compile_definitions(motiondex-devices PRIVATE MOTIONDEX_HAVE_LIBUDEV)
+else()
+    message(STATUS "libudev not found (Debian: libudev-dev): DeviceMonitor rescans periodically only")
+endif()
 
 add_executable(motiondex-devices-bench bench/devices_bench.cpp)
 target_link_libraries(motiondex-devices-bench PRIVATE motiondex-devices Qt6::Core)

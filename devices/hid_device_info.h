@@ -1,5 +1,7 @@
 #pragma once
 
+#include <QList>
+#include <QMetaType>
 #include <QString>
 #include <QtGlobal>
 
@@ -10,7 +12,7 @@ namespace motiondex {
 // What enumeration tells about one HID interface.
 struct HidDeviceInfo
 {
-    QString path;         // e.g. /dev/hidraw3
+    QString path; // e.g. /dev/hidraw3
     quint16 vendorId = 0;
     quint16 productId = 0;
     QString serialNumber;
@@ -42,3 +44,8 @@ struct HidDeviceAddress
 };
 
 } // namespace motiondex
+
+// Here rather than beside DeviceMonitor, whose signals carry them across
+// threads: every file that names the type sees the same declaration.
+Q_DECLARE_METATYPE(motiondex::HidDeviceInfo)
+Q_DECLARE_METATYPE(QList<motiondex::HidDeviceInfo>)

@@ -1,5 +1,40 @@
 # One folder per suite; each is a QTest executable registered with CTest.
 set(MOTIONDEX_TEST_COMMON ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+# A suite counts as skipped ("Not Run" in CTest's summary) when at least one of
+# its test functions was skipped (QSKIP) and none failed. The expression matches
+# QTest's closing lines, for example
+#   Totals: 4 passed, 0 failed, 1 skipped, 0 blacklisted, 12ms
+#   ********* Finished testing of tst_devices_uhid *********
+# and only when they end the output. CTest's SKIP_REGULAR_EXPRESSION wins over
+# the exit code and over FAIL_REGULAR_EXPRESSION, so matching QTest's
+# "SKIP   :" lines alone would report a suite with a skipped and a failed
+# function, or with a sanitizer report at exit (LeakSanitizer prints after the
+# totals), as skipped instead of failed. Under CI=true the tests that need
+# ../shared/data QFAIL instead of QSKIP (tests/common/shared_data.h), so their
+# suites fail.
+set(MOTIONDEX_QTEST_SKIPPED
+    "Totals: [0-9]+ passed, 0 failed, [1-9][0-9]* skipped, [^\n]*\n\\*+ Finished testing of [^\n]*\\*+\n*$")
+
+# Runtime options of the sanitizer builds (MOTIONDEX_SANITIZE, the asan and
+# tsan presets): stop at the first report and fail. They are prepended to
+# whatever ASAN_OPTIONS/UBSAN_OPTIONS/LSAN_OPTIONS/TSAN_OPTIONS hold, so a
+# developer can append options (TSAN_OPTIONS=halt_on_error=0 to see every
+# report); packaging/run-tests.sh clears those variables first. The
+# suppression files name only uninstrumented libraries (Qt, glib, glibc), never
+# project code.
+set(MOTIONDEX_SANITIZER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers)
+set(MOTIONDEX_SANITIZER_ENVIRONMENT "")
+if(MOTIONDEX_SANITIZE STREQUAL "address")
+    set(MOTIONDEX_SANITIZER_ENVIRONMENT
+        "ASAN_OPTIONS=string_prepend:halt_on_error=1:abort_on_error=0:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1:"
+        "UBSAN_OPTIONS=string_prepend:halt_on_error=1:print_stacktrace=1:"
+        "LSAN_OPTIONS=string_prepend:suppressions=${MOTIONDEX_SANITIZER_DIR}/lsan.supp:print_suppressions=0:")
+elseif(MOTIONDEX_SANITIZE STREQUAL "thread")
+    set(MOTIONDEX_SANITIZER_ENVIRONMENT
+        "TSAN_OPTIONS=string_prepend:halt_on_error=1:second_deadlock_stack=1:suppressions=${MOTIONDEX_SANITIZER_DIR}/tsan.supp:print_suppressions=0:")
+endif()
+
 function(motiondex_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBRARIES" ${ARGN})
     add_executable(tst_${name} ${ARG_SOURCES})
@@ -7,8 +42,20 @@ function(motiondex_add_test name)
     target_compile_definitions(tst_${name} PRIVATE MOTIONDEX_SHARED_DATA="${MOTIONDEX_SHARED_DATA}")
     target_include_directories(tst_${name} PRIVATE ${MOTIONDEX_TEST_COMMON})
     add_test(NAME ${name} COMMAND tst_${name})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    set_tests_properties(${name} PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+        ENVIRONMENT_MODIFICATION "${MOTIONDEX_SANITIZER_ENVIRONMENT}"
+        SKIP_REGULAR_EXPRESSION "${MOTIONDEX_QTEST_SKIPPED}")
+    # Build targets for the sanitizer presets: every suite, and the suites the
+    # tsan preset runs (the threaded ui_*, devices_* and session_* ones).
+    add_dependencies(motiondex-test-suites tst_${name})
+    if(name MATCHES "^(ui|devices|session)_")
+        add_dependencies(motiondex-ui-devices-test-suites tst_${name})
+    endif()
 endfunction()
+
+add_custom_target(motiondex-test-suites)
+add_custom_target(motiondex-ui-devices-test-suites)
 
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${test_dirs})

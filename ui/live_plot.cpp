@@ -9,7 +9,7 @@
 #include <QTimer>
 #include <QValueAxis>
 
-#include "library_types.h"
+#include "chart_format.h"
 
 #include <cmath>
 
@@ -22,8 +22,9 @@ namespace {
 // same colour in the live and the review plot.
 QColor channelColor(int channel)
 {
-    static const QColor colors[] = {QColor(0x4e79a7), QColor(0xf28e2b), QColor(0xe15759), QColor(0x76b7b2), QColor(0x59a14f),
-                                    QColor(0xedc948), QColor(0xb07aa1), QColor(0xff9da7), QColor(0x9c755f), QColor(0x7f7f7f)};
+    static const QColor colors[] = {QColor(0x4e79a7), QColor(0xf28e2b), QColor(0xe15759), QColor(0x76b7b2),
+                                    QColor(0x59a14f), QColor(0xedc948), QColor(0xb07aa1), QColor(0xff9da7),
+                                    QColor(0x9c755f), QColor(0x7f7f7f)};
     return colors[channel % int(std::size(colors))];
 }
 
@@ -279,8 +280,7 @@ bool LivePlot::eventFilter(QObject *watched, QEvent *event)
         if (m_dragging < 0)
             m_view->viewport()->unsetCursor();
         break;
-    default:
-        break;
+    default: break;
     }
     return QWidget::eventFilter(watched, event);
 }
@@ -363,7 +363,8 @@ void LivePlot::redraw()
     m_maxY = hi + pad;
     setNiceTicks(m_y, m_maxY - m_minY);
     m_y->setRange(m_minY, m_maxY);
-    const double end = m_review ? std::max<double>(1.0, double(n)) / m_rate : std::max(m_windowSeconds, m_totalFrames / m_rate);
+    const double end = m_review ? std::max<double>(1.0, double(n)) / m_rate
+                                : std::max(m_windowSeconds, m_totalFrames / m_rate);
     const double start = m_review ? 0.0 : end - m_windowSeconds;
     setNiceTicks(m_x, end - start);
     m_x->setRange(start, end);

@@ -1,46 +1,45 @@
 #pragma once
 
 #include "library_types.h"
-#include "query_runner.h"
 #include "take_loader.h"
 
+#include <QHash>
 #include <QMainWindow>
-#include <QThread>
+#include <QPointer>
 #include <QThreadPool>
 
-#include <deque>
-#include <memory>
-
-class QChart;
-class QComboBox;
+class QAction;
 class QLabel;
-class QLineEdit;
+class QListView;
+class QMenu;
 class QProgressDialog;
-class QPushButton;
-class QSpinBox;
 class QTabWidget;
-class QTimer;
-class QTableView;
+class QUndoGroup;
 class QUndoStack;
 
 namespace motiondex {
 
-class IndexWorker;
-class LivePlot;
-class MatchModel;
-class MotionSource;
-class TakeFilterModel;
-class TakeTableModel;
-class TraceModel;
+class CaptureController;
+class LibraryPanel;
+class LibrarySession;
+class MessageLog;
+class RecordPanel;
+class SessionManager;
+class TracePanel;
 class TuningPanel;
+struct QueryOutcome;
 
 struct MainWindowOptions
 {
-    QString libraryPath;        // empty: the last library, else the default file
+    QString libraryPath;         // empty: the last library, else the default file
     bool seedDemoLibrary = true; // a new, empty default library gets the demo takes
-    bool useSettings = true;    // tests and the benchmark keep QSettings untouched
+    bool useSettings = true;     // tests and the benchmark keep QSettings untouched
 };
 
+// The shell of the application: menus and their actions (which carry every
+// shortcut, window-wide), the tabs, the status bar and the message log. What
+// belongs to a library lives in its LibrarySession (SessionManager::current());
+// what belongs to capture lives in the CaptureController; the panels show them.
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
@@ -52,43 +51,45 @@ public:
     ~MainWindow() override;
 
     static QString defaultLibraryPath();
+    // A .motiondex (or any SQLite) file is a library; anything else is a take file.
+    static bool isLibraryFile(const QString &path);
 
     void openLibrary(const QString &path);
+    // `motiondex FILE…` and drops: the first library opens, take files are imported into it.
+    void openFiles(const QStringList &files);
     void importPaths(const QStringList &paths);
-    void editImportOptions();
-    // Moved to the index worker: the GUI thread never copies the frames.
-    void enrollTakes(std::vector<Take> takes);
-    void applyParams(const IndexParams &params);
+    void enrollTakes(std::vector<Take> takes, const QString &what);
     void startReplay(const Take &take, bool loop);
     void stopSource();
     void setRecording(bool on);
-    void enrollReview();
     void matchTake(qint64 id);
+    void replayTake(qint64 id);
     void showTab(Tab tab);
     void runSweep();
+    void editImportOptions();
 
-    IndexWorker *worker() const { return m_worker; }
-    TakeTableModel *takeModel() const { return m_takes; }
-    MatchModel *matchModel() const { return m_matches; }
-    TraceModel *traceModel() const { return m_trace; }
-    QUndoStack *undoStack() const { return m_undo; }
-    QTableView *takeView() const { return m_takeView; }
-    const QueryOutcome &lastOutcome() const { return m_lastOutcome; }
+    LibrarySession *session() const;
+    SessionManager *sessions() const { return m_sessions; }
+    CaptureController *capture() const { return m_capture; }
+    LibraryPanel *libraryPanel() const { return m_library; }
+    RecordPanel *recordPanel() const { return m_record; }
+    TracePanel *tracePanel() const { return m_trace; }
+    TuningPanel *tuningPanel() const { return m_tuning; }
+    QUndoStack *undoStack() const;
+    MessageLog *messages() const { return m_log; }
     QString lastImportReport() const { return m_lastImportReport; }
-    QString libraryPath() const { return m_libraryPath; }
-    const IndexSummary &indexSummary() const { return m_summary; }
-    bool isLibraryReady() const { return m_libraryReady; }
+    bool isLibraryReady() const;
     // For the benchmark: rankings shown and the last sample-to-display latency.
     quint64 rankingUpdates() const { return m_rankingUpdates; }
     double lastLatencyMs() const { return m_lastLatencyMs; }
 
 signals:
+    void sessionChanged(motiondex::LibrarySession *session);
     void libraryReady();
     void libraryFailedToOpen(const QString &message);
+    void importDone(const motiondex::ImportReport &report);
     void indexUpdated();
     void matchesUpdated();
-    void importDone();
-    void reviewReady();
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -96,102 +97,73 @@ protected:
     void dropEvent(QDropEvent *event) override;
 
 private:
-    enum FetchPurpose { FetchForMatch, FetchForReplay };
+    enum class Fetch { Match, Replay };
 
-    QWidget *createLibraryTab();
-    QWidget *createRecordTab();
-    QWidget *createTraceTab();
+    QAction *makeAction(const QString &name, const QString &text, const QKeySequence &shortcut, const QString &tip);
+    void createActions();
     void createMenus();
-    void connectWorker();
-    void restoreSettings();
-    void saveSettings();
-
-    void onLibraryOpened(const QString &path, const QList<TakeInfo> &takes);
-    void onLibraryFailed(const QString &path, const QString &message);
-    void onIndexChanged(const IndexSummary &summary);
-    void onImportFinished(int imported, const QList<ImportFailure> &failures, bool cancelled);
+    void bindSession(LibrarySession *session);
+    void onOpened();
+    void onOpenFailed(const QString &message);
     void onQueryFinished(const QueryOutcome &outcome);
-    void onFramesAvailable();
-    void onSourceStateChanged();
-    void onTakeFetched(qint64 id, int purpose, const Take &take);
-    void finishRecording();
-    void updateReviewTrim();
-    void updateTraceChart();
-    void showPendingStatus();
-    void updateExplanation();
-    void updateCompleter();
-    void startSelectedSource();
+    void onImportFinished(quint64 request, const ImportReport &report);
+    void updateActions();
+    void updateSourceAction();
+    void notify(const Notification &notification);
+    void say(const QString &text, Notification::Severity severity = Notification::Severity::Info);
     void chooseLibrary(bool create);
     void importDialog(bool folder);
     void exportSelected();
     void deleteSelected();
-    QList<qint64> selectedIds() const;
-    void applyLabel(qint64 id, const QString &label);
-    void setStatus(const QString &text);
-    void updateLibraryLabel();
+    void relabelSelected();
+    void renameLabel();
+    void toggleSource();
+    void restoreSettings();
+    void saveSettings();
+    void rememberRecent(const QString &path);
+    void rebuildRecentMenu();
 
     MainWindowOptions m_options;
-    QThread m_thread;
-    QThreadPool *m_sweepPool = nullptr;
-    IndexWorker *m_worker = nullptr;
-    QueryRunner *m_runner = nullptr;
-    TakeTableModel *m_takes = nullptr;
-    TakeFilterModel *m_filter = nullptr;
-    MatchModel *m_matches = nullptr;
-    TraceModel *m_trace = nullptr;
-    QUndoStack *m_undo = nullptr;
-
+    SessionManager *m_sessions = nullptr;
+    CaptureController *m_capture = nullptr;
+    MessageLog *m_log = nullptr;
+    QUndoGroup *m_undo = nullptr;
     QTabWidget *m_tabs = nullptr;
-    QTableView *m_takeView = nullptr;
-    QLineEdit *m_search = nullptr;
-    QLabel *m_stats = nullptr;
-    QLabel *m_libraryLabel = nullptr;
-    QProgressDialog *m_importProgress = nullptr;
-
-    QComboBox *m_sourceCombo = nullptr;
-    QPushButton *m_startButton = nullptr;
-    QPushButton *m_recordButton = nullptr;
-    LivePlot *m_livePlot = nullptr;
-    QLabel *m_sourceStatus = nullptr;
-    QSpinBox *m_windowFrames = nullptr;
-    LoadOptions m_importOptions; // reader options of the next import
-    QSpinBox *m_topK = nullptr;
-    QTableView *m_matchView = nullptr;
-    QLabel *m_matchStatus = nullptr;
-
-    LivePlot *m_reviewPlot = nullptr;
-    QSpinBox *m_trimStart = nullptr;
-    QSpinBox *m_trimEnd = nullptr;
-    QLineEdit *m_labelEdit = nullptr;
-    QLineEdit *m_performerEdit = nullptr;
-    QPushButton *m_enrollButton = nullptr;
-    QLabel *m_reviewStatus = nullptr;
-
-    QChart *m_traceChart = nullptr;
-    QTableView *m_traceView = nullptr;
-    QLabel *m_explanation = nullptr;
-    QLabel *m_traceStatus = nullptr;
+    LibraryPanel *m_library = nullptr;
+    RecordPanel *m_record = nullptr;
+    TracePanel *m_trace = nullptr;
     TuningPanel *m_tuning = nullptr;
+    QLabel *m_indexStatus = nullptr;
+    QMenu *m_recentMenu = nullptr;
+    QPointer<QProgressDialog> m_sweepProgress;
 
-    std::unique_ptr<MotionSource> m_source;
-    QStringList m_sourceChannels;
-    double m_sourceRate = 100.0;
-    std::deque<std::vector<double>> m_matchWindow;
-    std::vector<std::vector<double>> m_recorded;
-    bool m_recording = false;
-    Take m_review;
-    bool m_hasReview = false;
+    // Actions (object names in parentheses in createActions()).
+    QAction *m_newLibrary = nullptr;
+    QAction *m_openLibrary = nullptr;
+    QAction *m_importFiles = nullptr;
+    QAction *m_importFolder = nullptr;
+    QAction *m_importOptions = nullptr;
+    QAction *m_export = nullptr;
+    QAction *m_quit = nullptr;
+    QAction *m_relabel = nullptr;
+    QAction *m_renameLabel = nullptr;
+    QAction *m_delete = nullptr;
+    QAction *m_find = nullptr;
+    QAction *m_startSource = nullptr;
+    QAction *m_recordAction = nullptr;
+    QAction *m_match = nullptr;
+    QAction *m_replay = nullptr;
+    QAction *m_rebuild = nullptr;
+    QAction *m_sweep = nullptr;
+    QAction *m_messagesAction = nullptr;
 
-    QString m_libraryPath;
-    bool m_libraryReady = false;
+    LoadOptions m_loadOptions; // reader options of the next import
+    QHash<quint64, QPointer<QProgressDialog>> m_imports;
+    QHash<quint64, QString> m_enrolls; // enroll requests and what they were
+    QHash<quint64, Fetch> m_fetches;
+    QStringList m_pendingImports; // files to import once the library opening now is ready
     bool m_seedDemo = false;
-    bool m_windowFramesFromLibrary = true;
-    IndexSummary m_summary;
-    QueryOutcome m_lastOutcome;
-    QTimer *m_statusThrottle = nullptr;
-    QString m_pendingMatchStatus;
-    QString m_pendingTraceStatus;
-    bool m_traceDirty = false;
+    QThreadPool m_demoPool;
     QString m_lastImportReport;
     quint64 m_rankingUpdates = 0;
     double m_lastLatencyMs = 0.0;

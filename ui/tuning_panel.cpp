@@ -1,5 +1,7 @@
 #include "tuning_panel.h"
 
+#include "library_session.h"
+
 #include <QBarCategoryAxis>
 #include <QBarSeries>
 #include <QBarSet>
@@ -14,6 +16,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineSeries>
+#include <QPen>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -44,7 +47,8 @@ void resetChart(QChart *chart)
     }
 }
 
-void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QString &xTitle, bool integerX)
+void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QString &xTitle, bool integerX,
+               double current)
 {
     resetChart(chart);
     auto *pruning = new QLineSeries;
@@ -55,8 +59,17 @@ void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QStri
         pruning->append(p.x, p.pruningRate);
         recall->append(p.x, p.recall);
     }
+    // The applied setting, as a vertical line: where the library's index stands on the curve.
+    auto *marker = new QLineSeries;
+    marker->setName(QObject::tr("applied (%1)").arg(current));
+    marker->append(current, 0.0);
+    marker->append(current, 1.0);
+    QPen pen(QColor(120, 120, 120));
+    pen.setStyle(Qt::DashLine);
+    marker->setPen(pen);
     chart->addSeries(pruning);
     chart->addSeries(recall);
+    chart->addSeries(marker);
     auto *x = new QValueAxis;
     x->setTitleText(xTitle);
     auto *y = new QValueAxis;
@@ -68,15 +81,18 @@ void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QStri
         s->attachAxis(x);
         s->attachAxis(y);
     }
+    marker->attachAxis(x);
+    marker->attachAxis(y);
     if (points.empty())
         return;
     if (integerX) {
         // One tick per tree level: fractional levels mean nothing.
-        const double first = points.front().x, last = points.back().x;
+        const double first = std::min(points.front().x, current), last = std::max(points.back().x, current);
         x->setRange(first, last);
         x->setTickCount(std::clamp(int(last - first) + 1, 2, 12));
         x->setLabelFormat(QStringLiteral("%d"));
     } else {
+        x->setRange(std::min(points.front().x, current), std::max(points.back().x, current));
         x->applyNiceNumbers();
     }
 }
@@ -125,8 +141,33 @@ void plotHistograms(QChart *chart, const std::vector<std::vector<double>> &sampl
 TuningPanel::TuningPanel(QWidget *parent)
     : QWidget(parent)
 {
-    auto *paramsBox = new QGroupBox(tr("Index parameters"), this);
+    auto *paramsBox = new QGroupBox(tr("Index parameters of this library"), this);
     auto *form = new QFormLayout(paramsBox);
+
+    m_normalisation = new QComboBox;
+    m_normalisation->setObjectName(QStringLiteral("normalisationCombo"));
+    m_normalisation->addItem(tr("Centred on each take, library scale (default)"), int(Normalisation::Centred));
+    m_normalisation->addItem(tr("Channels standardised over the library"), int(Normalisation::Channels));
+    m_normalisation->addItem(tr("None: raw values (the paper)"), int(Normalisation::None));
+    m_normalisation->setToolTip(
+        tr("How takes are prepared before their SVD; the same for the library and every query."));
+    form->addRow(tr("Input"), m_normalisation);
+    m_search = new QComboBox;
+    m_search->setObjectName(QStringLiteral("searchCombo"));
+    m_search->addItem(tr("Exact (the full scan's answer)"), int(SearchMode::Exact));
+    m_search->addItem(tr("Tree (the paper's one path)"), int(SearchMode::Tree));
+    m_search->addItem(tr("Full scan"), int(SearchMode::Scan));
+    form->addRow(tr("Search"), m_search);
+    m_far = new QDoubleSpinBox;
+    m_far->setObjectName(QStringLiteral("farSpin"));
+    m_far->setRange(0.0, 50.0);
+    m_far->setDecimals(1);
+    m_far->setSingleStep(1.0);
+    m_far->setSuffix(tr(" %"));
+    m_far->setToolTip(
+        tr("A \"match\" needs a score that at most this share of the library's wrong answers reach "
+           "(calibrated leaving each take and its session out)."));
+    form->addRow(tr("Verdict false-accept rate"), m_far);
 
     m_epsilonSlider = new QSlider(Qt::Horizontal);
     m_epsilonSlider->setObjectName(QStringLiteral("epsilonSlider"));
@@ -178,23 +219,59 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_deltaTable->setHorizontalHeaderLabels({tr("Level"), tr("Estimated δ"), tr("Override δ")});
     m_deltaTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_deltaTable->verticalHeader()->hide();
-    m_deltaTable->setToolTip(tr("Type a value in Override δ to replace the estimate for that level; clear it to use the estimate."));
+    m_deltaTable->setToolTip(
+        tr("Type a value in Override δ to replace the estimate for that level; clear it to use the estimate."));
     form->addRow(tr("Per-level δ"), m_deltaTable);
 
-    auto *apply = new QPushButton(tr("Apply and rebuild"));
-    apply->setObjectName(QStringLiteral("applyParams"));
-    connect(apply, &QPushButton::clicked, this, [this] { emit applyRequested(params()); });
+    m_apply = new QPushButton(tr("Apply and rebuild"));
+    m_apply->setObjectName(QStringLiteral("applyParams"));
+    m_apply->setToolTip(tr("Store these parameters in the library and rebuild its index"));
+    connect(m_apply, &QPushButton::clicked, this, [this] { emit applyRequested(params()); });
+    auto *revert = new QPushButton(tr("Revert"));
+    revert->setObjectName(QStringLiteral("revertParams"));
+    revert->setToolTip(tr("Show the parameters the library applies"));
+    connect(revert, &QPushButton::clicked, this, [this] { setParams(m_applied); });
     auto *sweep = new QPushButton(tr("Run sweep…"));
     sweep->setObjectName(QStringLiteral("runSweep"));
     sweep->setToolTip(tr("Rebuild the index for a range of ε and of levels and chart pruning and recall"));
     connect(sweep, &QPushButton::clicked, this, &TuningPanel::sweepRequested);
     auto *buttons = new QHBoxLayout;
-    buttons->addWidget(apply);
+    buttons->addWidget(m_apply);
+    buttons->addWidget(revert);
     buttons->addWidget(sweep);
     form->addRow(buttons);
+    m_targetRecall = new QDoubleSpinBox;
+    m_targetRecall->setObjectName(QStringLiteral("targetRecall"));
+    m_targetRecall->setRange(50.0, 100.0);
+    m_targetRecall->setDecimals(1);
+    m_targetRecall->setValue(99.0);
+    m_targetRecall->setSuffix(tr(" % recall"));
+    auto *choose = new QPushButton(tr("Choose δ and ε"));
+    choose->setObjectName(QStringLiteral("chooseForRecall"));
+    choose->setToolTip(
+        tr("Try δ estimators and ε on the library itself (each take left out with its session) and fill in "
+           "the setting that prunes most while keeping this recall; Apply to use it"));
+    connect(choose, &QPushButton::clicked, this,
+            [this] { emit recallTuningRequested(m_targetRecall->value() / 100.0); });
+    auto *recallRow = new QHBoxLayout;
+    recallRow->addWidget(m_targetRecall);
+    recallRow->addWidget(choose);
+    form->addRow(tr("Tune for"), recallRow);
+    m_state = new QLabel;
+    m_state->setObjectName(QStringLiteral("paramsState"));
+    form->addRow(m_state);
     m_status = new QLabel;
     m_status->setWordWrap(true);
     form->addRow(m_status);
+    // Any edit marks the fields as not applied.
+    connect(m_epsilon, &QDoubleSpinBox::valueChanged, this, &TuningPanel::updateState);
+    for (QSpinBox *spin : {m_levels, m_maxEntries, m_psiK})
+        connect(spin, &QSpinBox::valueChanged, this, &TuningPanel::updateState);
+    for (QComboBox *combo : {m_estimator, m_normalisation, m_search})
+        connect(combo, &QComboBox::currentIndexChanged, this, &TuningPanel::updateState);
+    connect(m_quantile, &QDoubleSpinBox::valueChanged, this, &TuningPanel::updateState);
+    connect(m_far, &QDoubleSpinBox::valueChanged, this, &TuningPanel::updateState);
+    connect(m_deltaTable, &QTableWidget::itemChanged, this, &TuningPanel::updateState);
 
     m_epsilonChart = makeChart(tr("Pruning and recall against ε (Fig. 7)"));
     m_levelsChart = makeChart(tr("Pruning and recall against levels (Fig. 6)"));
@@ -215,11 +292,17 @@ TuningPanel::TuningPanel(QWidget *parent)
     layout->addWidget(paramsBox);
     layout->addLayout(charts, 1);
     setParams(IndexParams{});
+    setEnabled(false);
 }
 
 IndexParams TuningPanel::params() const
 {
-    IndexParams p;
+    IndexParams p = m_applied; // what the panel does not show (memory budgets, verdict score) stays
+    p.delta.overrides.clear();
+    p.normalisation = Normalisation(m_normalisation->currentData().toInt());
+    p.search = SearchMode(m_search->currentData().toInt());
+    p.verdict.falseAcceptRate = m_far->value() / 100.0;
+    p.verdict.uncertainRate = std::max(p.verdict.uncertainRate, p.verdict.falseAcceptRate);
     p.epsilon = m_epsilon->value();
     p.levels = m_levels->value();
     p.maxEntriesPerNode = m_maxEntries->value();
@@ -238,6 +321,9 @@ IndexParams TuningPanel::params() const
 
 void TuningPanel::setParams(const IndexParams &p)
 {
+    m_normalisation->setCurrentIndex(std::max(0, m_normalisation->findData(int(p.normalisation))));
+    m_search->setCurrentIndex(std::max(0, m_search->findData(int(p.search))));
+    m_far->setValue(100.0 * p.verdict.falseAcceptRate);
     m_epsilon->setValue(p.epsilon);
     m_levels->setValue(p.levels);
     m_maxEntries->setValue(p.maxEntriesPerNode);
@@ -250,6 +336,69 @@ void TuningPanel::setParams(const IndexParams &p)
         const auto it = p.delta.overrides.find(row);
         m_deltaTable->item(row, 2)->setText(it == p.delta.overrides.end() ? QString() : QString::number(it->second));
     }
+    updateState();
+}
+
+void TuningPanel::setSession(LibrarySession *session)
+{
+    if (m_session)
+        disconnect(m_session, nullptr, this, nullptr);
+    m_session = session;
+    for (QChart *c : {m_epsilonChart, m_levelsChart, m_shareChart, m_componentChart})
+        resetChart(c);
+    m_status->clear();
+    if (!session) {
+        setEnabled(false);
+        return;
+    }
+    setEnabled(true);
+    m_applied = session->params();
+    setParams(m_applied);
+    setSummary(session->summary());
+    connect(session, &LibrarySession::paramsChanged, this, [this](const IndexParams &p) {
+        // A change the panel did not make (another window, the CLI, an undo) replaces unedited fields only.
+        const bool edited = isEdited();
+        m_applied = p;
+        if (!edited)
+            setParams(p);
+        updateState();
+    });
+    connect(session, &LibrarySession::indexChanged, this, &TuningPanel::setSummary);
+    connect(session, &LibrarySession::sweepFinished, this, &TuningPanel::showSweep);
+    connect(session, &LibrarySession::recallChoiceFinished, this, &TuningPanel::showRecallChoice);
+    if (!session->lastSweep().byEpsilon.empty())
+        showSweep(session->lastSweep());
+}
+
+bool TuningPanel::isEdited() const
+{
+    return !(params() == m_applied);
+}
+
+void TuningPanel::updateState()
+{
+    if (!m_state)
+        return;
+    const bool edited = isEdited();
+    m_state->setText(
+        edited ? tr(
+            "<font color='#a16207'><b>Edited, not applied</b></font>: the index still uses the library's parameters.")
+               : tr("<b>Applied</b>: the library's index uses these parameters."));
+    if (m_apply)
+        m_apply->setEnabled(edited && (!m_session || !m_session->isReadOnly()));
+}
+
+void TuningPanel::showRecallChoice(const RecallChoice &choice)
+{
+    setParams(choice.params);
+    m_status->setText(tr("For %1% recall: δ %2, ε = %3 prunes %4% (recall %5%) on this library. Apply to use it.")
+                          .arg(m_targetRecall->value(), 0, 'f', 1)
+                          .arg(choice.params.delta.estimator == DeltaEstimator::Quantile
+                                   ? tr("quantile %1").arg(choice.params.delta.quantile)
+                                   : tr("largest spread"))
+                          .arg(choice.params.epsilon)
+                          .arg(100.0 * choice.pruningRate, 0, 'f', 1)
+                          .arg(100.0 * choice.recall, 0, 'f', 1));
 }
 
 void TuningPanel::syncDeltaRows()
@@ -267,22 +416,22 @@ void TuningPanel::syncDeltaRows()
         m_deltaTable->setItem(row, 2, new QTableWidgetItem);
     }
     for (int row = 0; row < levels; ++row)
-        m_deltaTable->item(row, 1)->setText(row < int(m_estimatedDelta.size()) ? QString::number(m_estimatedDelta[row], 'g', 4) : tr("–"));
+        m_deltaTable->item(row, 1)->setText(
+            row < int(m_estimatedDelta.size()) ? QString::number(m_estimatedDelta[row], 'g', 4) : tr("–"));
 }
 
 void TuningPanel::setSummary(const IndexSummary &summary)
 {
     m_estimatedDelta = summary.stats.delta;
     syncDeltaRows();
-    m_status->setText(summary.error.isEmpty()
-                          ? tr("Index: ε = %1, %2 levels, %3 takes.").arg(summary.params.epsilon).arg(summary.stats.levels).arg(summary.stats.takes)
-                          : tr("The last rebuild failed: %1").arg(summary.error));
+    if (!summary.error.isEmpty())
+        m_status->setText(tr("The last rebuild failed: %1").arg(summary.error));
 }
 
 void TuningPanel::showSweep(const SweepResult &result)
 {
-    plotSweep(m_epsilonChart, result.byEpsilon, tr("ε"), false);
-    plotSweep(m_levelsChart, result.byLevels, tr("levels"), true);
+    plotSweep(m_epsilonChart, result.byEpsilon, tr("ε"), false, result.params.epsilon);
+    plotSweep(m_levelsChart, result.byLevels, tr("levels"), true, result.params.levels);
     plotHistograms(m_shareChart, {result.firstShare}, {tr("σ₁/Σσ")}, 20);
     QStringList names;
     for (std::size_t c = 0; c < result.components.size(); ++c)

@@ -16,8 +16,14 @@ class QTableWidget;
 
 namespace motiondex {
 
-// ε, levels, entries, k, the δ estimator and per-level δ overrides; Apply
-// sends them to the worker. Below, the sweep charts (the paper's Figures 2, 4, 6, 7).
+class LibrarySession;
+
+// The current library's index parameters: normalisation, search mode, ε,
+// levels, entries, k, the δ estimator and per-level overrides, and the
+// verdict's false-accept rate. The fields start at the parameters the library
+// applies; editing them shows "edited, not applied" until Apply sends them to
+// the session, which stores them in the library and rebuilds. Below, the sweep
+// charts (the paper's Figures 2, 4, 6, 7) with the applied setting marked.
 class TuningPanel : public QWidget
 {
     Q_OBJECT
@@ -25,17 +31,23 @@ class TuningPanel : public QWidget
 public:
     explicit TuningPanel(QWidget *parent = nullptr);
 
-    IndexParams params() const;
+    void setSession(LibrarySession *session);
+    IndexParams params() const; // as edited
     void setParams(const IndexParams &params);
-    void setSummary(const IndexSummary &summary);
+    bool isEdited() const;
     void showSweep(const SweepResult &result);
+    QLabel *stateLabel() const { return m_state; }
 
 signals:
     void applyRequested(const motiondex::IndexParams &params);
     void sweepRequested();
+    void recallTuningRequested(double targetRecall);
 
 private:
     void syncDeltaRows();
+    void setSummary(const IndexSummary &summary);
+    void updateState();
+    void showRecallChoice(const RecallChoice &choice);
 
     QSlider *m_epsilonSlider = nullptr;
     QDoubleSpinBox *m_epsilon = nullptr;
@@ -45,7 +57,15 @@ private:
     QComboBox *m_estimator = nullptr;
     QDoubleSpinBox *m_quantile = nullptr;
     QTableWidget *m_deltaTable = nullptr;
+    QComboBox *m_normalisation = nullptr;
+    QComboBox *m_search = nullptr;
+    QDoubleSpinBox *m_far = nullptr;
+    QDoubleSpinBox *m_targetRecall = nullptr;
+    QPushButton *m_apply = nullptr;
+    QLabel *m_state = nullptr;
     QLabel *m_status = nullptr;
+    LibrarySession *m_session = nullptr;
+    IndexParams m_applied;
     QChart *m_epsilonChart = nullptr;
     QChart *m_levelsChart = nullptr;
     QChart *m_shareChart = nullptr;

@@ -4,8 +4,9 @@ add_executable(motiondex-cli
     bench_command.cpp
     eval_command.cpp
     info_command.cpp
+    library_command.cpp
     query_command.cpp
 )
-target_link_libraries(motiondex-cli PRIVATE motiondex-core Qt6::Core)
+target_link_libraries(motiondex-cli PRIVATE motiondex-session motiondex-core Qt6::Core)
 target_compile_definitions(motiondex-cli PRIVATE MOTIONDEX_SHARED_DATA="${MOTIONDEX_SHARED_DATA}")
 install(TARGETS motiondex-cli RUNTIME DESTINATION bin)

@@ -1,5 +1,7 @@
 #include "cli_common.h"
 
+#include "library_derivation.h"
+
 #include <QFile>
 #include <QJsonDocument>
 #include <QTextStream>
@@ -27,30 +29,70 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
     parser.addOption({"epsilon", "Entry interval factor ε" + list + " [1.0].", "E", "1.0"});
     parser.addOption({"delta", "δ estimator: max (the paper's largest same-label spread) or quantile:Q [max].",
                       "max|quantile:Q", "max"});
-    parser.addOption({"delta-override", "Set δ of one level by hand, LEVEL=VALUE with LEVEL from 1 (repeatable).",
-                      "LEVEL=VALUE"});
+    parser.addOption(
+        {"delta-override", "Set δ of one level by hand, LEVEL=VALUE with LEVEL from 1 (repeatable).", "LEVEL=VALUE"});
     parser.addOption({"max-entries", "Maximum entries per tree node [256].", "M", "256"});
     parser.addOption({"k", "Singular vectors Psi compares [6].", "K", "6"});
-    parser.addOption({"replication-cap", "Materialise tree levels while a take is copied into at most R buckets on "
-                                         "average [256]; a huge R gives the paper's full tree where memory allows.",
+    parser.addOption({"replication-cap",
+                      "Materialise tree levels while a take is copied into at most R buckets on "
+                      "average [256]; a huge R gives the paper's full tree where memory allows.",
                       "R", "256"});
-    parser.addOption({"memory-per-take", "Index memory budget in bytes per take, on top of 32 MiB [8192].", "BYTES",
-                      "8192"});
+    parser.addOption(
+        {"memory-per-take", "Index memory budget in bytes per take, on top of 32 MiB [8192].", "BYTES", "8192"});
+    const IndexParams defaults;
+    parser.addOption(
+        {"normalise",
+         QStringLiteral("Input normalisation: none (the paper: raw values), channels (each channel "
+                        "standardised with the library's mean and spread) or centred (each take centred on "
+                        "its own means, channels scaled by the library's within-take spread) [%1].")
+             .arg(normalisationName(defaults.normalisation)),
+         "none|channels|centred", normalisationName(defaults.normalisation)});
+    parser.addOption({"search",
+                      QStringLiteral("exact (the full scan's top-k, found through a proven bound), tree (the paper's "
+                                     "one-path tree search) or scan (Psi against every take) [%1].")
+                          .arg(searchModeName(defaults.search)),
+                      "exact|tree|scan", searchModeName(defaults.search)});
+    parser.addOption(
+        {"bound-vectors",
+         QStringLiteral("Exact search: how many singular vectors its bound looks at [%1].").arg(defaults.boundVectors),
+         "M", QString::number(defaults.boundVectors)});
+    parser.addOption({"bound-components",
+                      QStringLiteral("Exact search: components of each bounded vector's projection [%1].")
+                          .arg(defaults.boundComponents),
+                      "R", QString::number(defaults.boundComponents)});
+    parser.addOption({"far",
+                      QStringLiteral("The verdict's false-accept rate: the share of wrong answers a \"match\" "
+                                     "may let through, calibrated on the library [%1].")
+                          .arg(defaults.verdict.falseAcceptRate),
+                      "RATE", QString::number(defaults.verdict.falseAcceptRate)});
+    parser.addOption({"uncertain-far",
+                      QStringLiteral("The false-accept rate below which a verdict is \"uncertain\" "
+                                     "rather than \"no match\" [%1].")
+                          .arg(defaults.verdict.uncertainRate),
+                      "RATE", QString::number(defaults.verdict.uncertainRate)});
+    parser.addOption({"verdict-score",
+                      QStringLiteral("What the verdict scores: psi, margin (Psi minus the best other "
+                                     "label's) or ratio (how many times closer than the best other "
+                                     "label) [%1].")
+                          .arg(verdictScoreName(defaults.verdict.score)),
+                      "psi|margin|ratio", verdictScoreName(defaults.verdict.score)});
 }
 
 void addLoadOptions(QCommandLineParser &parser)
 {
-    parser.addOption({"label-from", "Where a take's label comes from: name (file name without its take number) "
-                                    "or folder (the parent folder) [name].",
+    parser.addOption({"label-from",
+                      "Where a take's label comes from: name (file name without its take number) "
+                      "or folder (the parent folder) [name].",
                       "name|folder", "name"});
-    parser.addOption({"alias", "Treat label FROM as TO (repeatable), e.g. her=his_hers for Auslan tctodd1.",
-                      "FROM=TO"});
+    parser.addOption(
+        {"alias", "Treat label FROM as TO (repeatable), e.g. her=his_hers for Auslan tctodd1.", "FROM=TO"});
     parser.addOption({"rate", "Frame rate of formats that carry none (delimited text) [100].", "HZ", "100"});
-    parser.addOption({"columns", "Delimited text: the zero-based columns to keep, e.g. 0,1,5 [all but a label column].",
-                      "LIST"});
+    parser.addOption(
+        {"columns", "Delimited text: the zero-based columns to keep, e.g. 0,1,5 [all but a label column].", "LIST"});
     parser.addOption({"attributes", "Skeletal formats (BVH, ASF/AMC): joint positions or joint angles [positions].",
                       "positions|angles", "positions"});
-    parser.addOption({"no-root-relative", "Skeletal formats and C3D: keep world positions instead of root-relative ones."});
+    parser.addOption(
+        {"no-root-relative", "Skeletal formats and C3D: keep world positions instead of root-relative ones."});
     parser.addOption({"no-align-heading", "Skeletal formats: do not turn the first frame's heading to zero."});
     parser.addOption({"no-scale-height", "Skeletal formats: do not divide positions by the body's height."});
     parser.addOption({"resample", "Resample every take to HZ frames per second [keep the file's rate].", "HZ"});
@@ -131,6 +173,36 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
         err() << "error: --delta is max or quantile:Q, got '" << delta << "'\n";
         return std::nullopt;
     }
+    const auto normalisation = parseNormalisation(parser.value("normalise").toStdString());
+    if (!normalisation) {
+        err() << "error: --normalise is none, channels or centred, got '" << parser.value("normalise") << "'\n";
+        return std::nullopt;
+    }
+    params.normalisation = *normalisation;
+    const auto boundVectors = intList(parser.value("bound-vectors"), "bound-vectors");
+    const auto boundComponents = intList(parser.value("bound-components"), "bound-components");
+    if (!boundVectors || !boundComponents)
+        return std::nullopt;
+    params.boundVectors = boundVectors->front();
+    params.boundComponents = boundComponents->front();
+    const auto search = parseSearchMode(parser.value("search").toStdString());
+    if (!search) {
+        err() << "error: --search is exact, tree or scan, got '" << parser.value("search") << "'\n";
+        return std::nullopt;
+    }
+    params.search = *search;
+    bool farOk = false, uncertainOk = false;
+    params.verdict.falseAcceptRate = parser.value("far").toDouble(&farOk);
+    params.verdict.uncertainRate = parser.value("uncertain-far").toDouble(&uncertainOk);
+    if (!farOk || !uncertainOk || !(params.verdict.falseAcceptRate >= 0) || !(params.verdict.falseAcceptRate <= 1)
+        || !(params.verdict.uncertainRate >= params.verdict.falseAcceptRate) || !(params.verdict.uncertainRate <= 1)) {
+        err() << "error: --far and --uncertain-far want rates with 0 ≤ far ≤ uncertain-far ≤ 1\n";
+        return std::nullopt;
+    }
+    if (!parseVerdictScore(parser.value("verdict-score").toStdString(), params.verdict.score)) {
+        err() << "error: --verdict-score is psi, margin or ratio, got '" << parser.value("verdict-score") << "'\n";
+        return std::nullopt;
+    }
     for (const QString &item : parser.values("delta-override")) {
         const auto parts = item.split('=');
         bool levelOk = false, valueOk = false;
@@ -185,7 +257,8 @@ std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser)
         err() << "error: --attributes is positions or angles, got '" << attributes << "'\n";
         return std::nullopt;
     }
-    options.read.skeletal = attributes == "angles" ? SkeletalAttributes::JointAngles : SkeletalAttributes::JointPositions;
+    options.read.skeletal = attributes == "angles" ? SkeletalAttributes::JointAngles
+                                                   : SkeletalAttributes::JointPositions;
     options.read.rootRelative = !parser.isSet("no-root-relative");
     options.read.alignHeading = !parser.isSet("no-align-heading");
     options.read.scaleByHeight = !parser.isSet("no-scale-height");
@@ -207,8 +280,9 @@ LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &opt
     for (const auto &take : library.takes)
         ++counts[take.attributeCount()];
     if (counts.size() > 1) {
-        const auto majority = std::max_element(counts.begin(), counts.end(),
-                                               [](const auto &a, const auto &b) { return a.second < b.second; })->first;
+        const auto majority = std::max_element(counts.begin(), counts.end(), [](const auto &a, const auto &b) {
+                                  return a.second < b.second;
+                              })->first;
         std::vector<Take> kept;
         for (auto &take : library.takes) {
             if (take.attributeCount() == majority)
@@ -227,6 +301,23 @@ LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &opt
     }
     err().flush();
     return library;
+}
+
+MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &params)
+{
+    std::vector<TakeMoments> moments;
+    for (const Take &take : takes)
+        moments.push_back(TakeMoments::of(take.frames));
+    DerivationInput input;
+    input.count = takes.size();
+    input.moments = [&](std::size_t i) { return moments[i]; };
+    input.id = [](std::size_t i) { return std::int64_t(i); };
+    input.label = [&](std::size_t i) { return takes[i].label; };
+    DerivationResult derived = deriveIndex(input, params);
+    for (const auto &[i, reason] : derived.unindexed)
+        err() << "note: " << QString::fromStdString(takes[i].source)
+              << " is left out: " << QString::fromStdString(reason) << "\n";
+    return std::move(derived.index);
 }
 
 bool writeJson(const QString &path, const QJsonArray &rows)

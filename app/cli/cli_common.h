@@ -27,6 +27,11 @@ std::optional<std::vector<double>> doubleList(const QString &text, const char *w
 // the takes with the majority attribute count (a library shares one).
 LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &options);
 
+// The index over takes loaded from a folder, as a library would derive it:
+// the normalisation fitted on the takes, then Z, δ, the trees and the
+// verdict's calibration. Take ids are their positions. Throws std::invalid_argument.
+MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &params);
+
 // Writes a JSON array to a file; prints why and returns false when it cannot.
 bool writeJson(const QString &path, const QJsonArray &rows);
 
@@ -37,6 +42,7 @@ int runEval(const QStringList &arguments);
 int runQuery(const QStringList &arguments);
 int runBench(const QStringList &arguments);
 int runInfo(const QStringList &arguments);
+int runLibrary(const QStringList &arguments);
 
 QTextStream &out();
 QTextStream &err();

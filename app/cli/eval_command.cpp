@@ -1,12 +1,13 @@
 // eval DIR: the section-6 experiment (every take queries the whole library).
 #include "cli_common.h"
-#include "channel_normalisation.h"
 #include "evaluation.h"
+#include "recall_tuning.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QTextStream>
 
 #include <algorithm>
@@ -15,9 +16,33 @@
 
 namespace motiondex::cli {
 
-static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, double featuresUs, int labels)
+static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, double featuresUs, int labels,
+                          const QStringList &excluded, const QString &calibrationGroup)
 {
     QJsonObject o;
+    o["search"] = QString::fromUtf8(searchModeName(row.search));
+    o["normalise"] = QString::fromUtf8(normalisationName(row.normalisation));
+    o["top_k"] = row.topK;
+    o["skipped"] = qint64(row.skipped);
+    o["topk_equal_full_scan"] = row.topkEqualFullScan;
+    o["psi_evaluated_fraction"] = row.psiEvaluatedFraction;
+    o["query_us"] = row.queryUs;
+    o["full_scan_query_us"] = row.fullScanQueryUs;
+    o["top1_label_accuracy"] = row.top1LabelAccuracy;
+    o["enrolled_queries"] = qint64(row.enrolledQueries);
+    o["unknown_queries"] = qint64(row.unknownQueries);
+    o["excluded_labels"] = QJsonArray::fromStringList(excluded);
+    o["verdict_score"] = QString::fromUtf8(verdictScoreName(params.verdict.score));
+    o["verdict_far"] = params.verdict.falseAcceptRate;
+    o["calibration_group"] = calibrationGroup;
+    o["verdict_accepted_correct"] = row.verdictAcceptedCorrect;
+    o["verdict_accepted_wrong"] = row.verdictAcceptedWrong;
+    o["verdict_uncertain"] = row.verdictUncertain;
+    o["verdict_false_accept"] = row.verdictFalseAccept;
+    o["calibration_accuracy"] = row.calibrationAccuracy;
+    o["match_threshold"] = row.matchThreshold;
+    o["exact_index_bytes"] = qint64(row.index.exactIndexBytes);
+    o["calibration_ms"] = row.index.calibrationMs;
     o["levels"] = row.levels;
     o["epsilon"] = row.epsilon;
     o["delta_estimator"] = params.delta.estimator == DeltaEstimator::LargestSpread
@@ -62,16 +87,41 @@ int runEval(const QStringList &arguments)
     addIndexOptions(parser, true);
     addLoadOptions(parser);
     parser.addOption({"json", "Also write the rows as a JSON array to FILE.", "FILE"});
-    parser.addOption({"window", "Cut each recording into takes of N frames (long walks such as HuGaDB); windows of "
-                                "one recording never count as relevant or irrelevant for each other.",
+    parser.addOption({"window",
+                      "Cut each recording into takes of N frames (long walks such as HuGaDB); windows of "
+                      "one recording never count as relevant or irrelevant for each other.",
                       "N"});
     parser.addOption({"hop", "Frames between window starts [the window length].", "H"});
-    parser.addOption({"holdout", "Takes in folders named NAME only query; the others form the library (and give Z "
-                                 "and δ), e.g. --holdout tctodd6.",
+    parser.addOption({"holdout",
+                      "Takes in folders named NAME only query; the others form the library (and give Z "
+                      "and δ), e.g. --holdout tctodd6.",
                       "NAME"});
-    parser.addOption({"normalise", "none (the paper: raw values) or channels (standardise each channel with the "
-                                   "library's mean and spread before the SVDs) [none].",
-                      "none|channels", "none"});
+    parser.addOption({"subset",
+                      "Use only the takes whose file path matches the regular expression RE, e.g. "
+                      "'tctodd[1-5]/' (a tuning split) [all].",
+                      "RE"});
+    parser.addOption({"holdout-match",
+                      "Takes whose file path matches RE only query; the others form the library, "
+                      "e.g. '_005\\.bvh$' (a take of every class held out).",
+                      "RE"});
+    parser.addOption({"top", "k of the top-k compared with a full scan [10].", "K", "10"});
+    parser.addOption({"target-recall",
+                      "Choose δ and ε on the library (each take left out) for this recall, e.g. 0.99, "
+                      "and evaluate with them instead of --delta and --epsilon.",
+                      "R"});
+    parser.addOption({"dump-label-scores",
+                      "Write, for every query and every library take (its group left out), the best "
+                      "Psi of each label as JSON lines to FILE (for studying verdicts).",
+                      "FILE"});
+    parser.addOption({"exclude-labels",
+                      "Leave N labels (chosen reproducibly) out of the library; their takes still "
+                      "query it, as unknown motions (verdict_false_accept) [0].",
+                      "N", "0"});
+    parser.addOption({"calibration-group",
+                      "Which takes never vouch for each other in the verdict's calibration and "
+                      "the queries: take (a take alone; a recording's windows together), folder "
+                      "(its folder: a session) or performer [take].",
+                      "take|folder|performer", "take"});
     if (!parseSubcommand(parser, arguments,
                          "Runs the paper's section-6 experiment: every take queries the library of all takes "
                          "(itself excluded from the counts)."))
@@ -87,33 +137,58 @@ int runEval(const QStringList &arguments)
     if (!params || !load || !levelsList || !epsilonList)
         return 2;
 
+    const auto topK = intList(parser.value("top"), "top");
+    bool excludeOk = false;
+    const int excludeLabels = parser.value("exclude-labels").toInt(&excludeOk);
+    const QString calibrationGroup = parser.value("calibration-group");
+    if (!topK || !excludeOk || excludeLabels < 0) {
+        err() << "error: --exclude-labels wants a whole number ≥ 0\n";
+        return 2;
+    }
+    if (calibrationGroup != "take" && calibrationGroup != "folder" && calibrationGroup != "performer") {
+        err() << "error: --calibration-group is take, folder or performer, got '" << calibrationGroup << "'\n";
+        return 2;
+    }
+
     LoadedLibrary library = loadLibraryReporting(parser.positionalArguments().front(), *load);
+    auto folderOf = [](const Take &take) {
+        const std::string source = take.source.substr(0, take.source.find(" [frames "));
+        return std::filesystem::path(source).parent_path().string();
+    };
+    auto pathOf = [](const Take &take) {
+        return QString::fromStdString(take.source.substr(0, take.source.find(" [frames ")));
+    };
+    if (parser.isSet("subset")) {
+        const QRegularExpression subset(parser.value("subset"));
+        if (!subset.isValid()) {
+            err() << "error: --subset is not a valid regular expression: " << subset.errorString() << "\n";
+            return 2;
+        }
+        std::erase_if(library.takes, [&](const Take &take) { return !subset.match(pathOf(take)).hasMatch(); });
+    }
     std::vector<std::string> groups;
+    if (calibrationGroup != "take") {
+        for (const Take &take : library.takes)
+            groups.push_back(calibrationGroup == "folder" ? folderOf(take) : take.performer);
+    }
     if (parser.isSet("window")) {
         const auto window = intList(parser.value("window"), "window");
         const auto hop = intList(parser.isSet("hop") ? parser.value("hop") : parser.value("window"), "hop");
         if (!window || !hop || window->front() < 2)
             return 2;
         std::vector<Take> windows;
-        for (const Take &take : library.takes) {
+        std::vector<std::string> windowGroups;
+        for (std::size_t t = 0; t < library.takes.size(); ++t) {
+            const Take &take = library.takes[t];
             for (Take &piece : cutIntoWindows(take, window->front(), hop->front())) {
-                groups.push_back(take.source);
+                windowGroups.push_back(groups.empty() ? take.source : groups[t]);
                 windows.push_back(std::move(piece));
             }
         }
+        groups = std::move(windowGroups);
         out() << "windows: " << windows.size() << " of " << window->front() << " frames every " << hop->front()
               << " from " << library.takes.size() << " recordings\n";
         library.takes = std::move(windows);
-    }
-    const QString normalise = parser.value("normalise");
-    if (normalise != "none" && normalise != "channels") {
-        err() << "error: --normalise is none or channels, got '" << normalise << "'\n";
-        return 2;
-    }
-    if (normalise == "channels" && !library.takes.empty()) {
-        const auto normalisation = ChannelNormalisation::fit(library.takes);
-        for (Take &take : library.takes)
-            take.frames = normalisation.apply(take.frames);
     }
     if (library.takes.size() < 2) {
         err() << "error: " << parser.positionalArguments().front() << " holds " << library.takes.size()
@@ -121,44 +196,136 @@ int runEval(const QStringList &arguments)
         return 1;
     }
     std::vector<char> heldOut;
-    if (parser.isSet("holdout")) {
+    if (parser.isSet("holdout") || parser.isSet("holdout-match")) {
         const std::string folder = parser.value("holdout").toStdString();
-        for (const Take &take : library.takes) {
-            const std::string source = take.source.substr(0, take.source.find(" [frames "));
-            heldOut.push_back(std::filesystem::path(source).parent_path().filename() == folder);
+        const QRegularExpression match(parser.value("holdout-match"));
+        if (parser.isSet("holdout-match") && !match.isValid()) {
+            err() << "error: --holdout-match is not a valid regular expression: " << match.errorString() << "\n";
+            return 2;
         }
+        for (const Take &take : library.takes)
+            heldOut.push_back(parser.isSet("holdout") ? std::filesystem::path(folderOf(take)).filename() == folder
+                                                      : match.match(pathOf(take)).hasMatch());
         const auto held = std::count(heldOut.begin(), heldOut.end(), char(1));
         if (held == 0 || held == std::ptrdiff_t(heldOut.size())) {
-            err() << "error: --holdout " << parser.value("holdout") << " holds " << held << " of "
-                  << heldOut.size() << " takes; it must hold some but not all\n";
+            err() << "error: the held-out takes are " << held << " of " << heldOut.size()
+                  << " takes; some but not all must be\n";
             return 1;
         }
     }
-    const Evaluation evaluation(library.takes, params->psiK, groups, heldOut);
+    const Evaluation evaluation(library.takes, groups, heldOut);
+    EvaluationOptions runOptions;
+    runOptions.search = params->search;
+    runOptions.topK = topK->front();
+    runOptions.excludeLabels = excludeLabels;
+    QFile dump(parser.value("dump-label-scores"));
+    if (parser.isSet("dump-label-scores")) {
+        if (!dump.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+            err() << "error: cannot write " << dump.fileName() << ": " << dump.errorString() << "\n";
+            return 1;
+        }
+        runOptions.onLabelScores = [&](const EvaluationOptions::LabelScores &scores) {
+            QJsonObject o;
+            o["library_take"] = scores.libraryTake;
+            o["take"] = qint64(scores.take);
+            o["label"] = QString::fromStdString(scores.label);
+            o["enrolled"] = scores.enrolled;
+            QJsonArray best;
+            for (std::size_t i = 0; i < scores.best.size(); ++i) {
+                QJsonArray entry{QString::fromStdString(scores.best[i].first)};
+                for (double psi : scores.top3[i])
+                    entry.append(psi);
+                best.append(entry);
+            }
+            o["best"] = best;
+            dump.write(QJsonDocument(o).toJson(QJsonDocument::Compact) + '\n');
+        };
+    }
+    QStringList excluded;
+    for (const std::string &label : evaluation.excludedLabels(excludeLabels))
+        excluded << QString::fromStdString(label);
     std::set<std::string> labelSet;
     for (const Take &take : library.takes)
         labelSet.insert(take.label);
     const int labelCount = int(labelSet.size());
-    out() << "takes: " << evaluation.takeCount() << " (library " << evaluation.takeCount() - (heldOut.empty() ? 0 : evaluation.queryCount())
-          << ", queries " << evaluation.queryCount() << ")   skipped files: " << library.failures.size()
-          << "   labels: " << labelCount << "   attributes: " << library.takes.front().attributeCount()
-          << "   features: " << QString::number(evaluation.featureMicrosecondsPerTake(), 'f', 1) << " µs/take\n\n";
-    out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11 %12\n")
-                 .arg("levels", 6).arg("ε", 5).arg("prune%", 7).arg("recall%", 8).arg("full-rec%", 9)
-                 .arg("cands", 7).arg("top1-idx%", 9).arg("top1-all%", 9).arg("kept%", 6).arg("search-µs", 9)
-                 .arg("insert-µs", 9).arg("entries/level", 14);
+    out() << "takes: " << evaluation.takeCount() << " (library "
+          << evaluation.takeCount() - (heldOut.empty() ? 0 : evaluation.queryCount()) << ", queries "
+          << evaluation.queryCount() << ")   skipped files: " << library.failures.size() << "   labels: " << labelCount
+          << "   attributes: " << library.takes.front().attributeCount()
+          << "   moments: " << QString::number(evaluation.momentsMicrosecondsPerTake(), 'f', 1) << " µs/take"
+          << "   normalise: " << normalisationName(params->normalisation)
+          << "   search: " << searchModeName(params->search) << "\n";
+    if (!excluded.isEmpty())
+        out() << "labels left out of the library: " << excluded.join(", ") << "\n";
+    out() << "\n";
 
     QJsonArray rows;
+    std::vector<double> epsilons = *epsilonList;
+    if (parser.isSet("target-recall")) {
+        bool ok = false;
+        const double target = parser.value("target-recall").toDouble(&ok);
+        if (!ok || !(target > 0.0 && target <= 1.0)) {
+            err() << "error: --target-recall wants a recall in (0, 1], got '" << parser.value("target-recall") << "'\n";
+            return 2;
+        }
+        // Tuned on the library alone: held-out queries never choose their own setting.
+        std::vector<Take> libraryTakes;
+        for (std::size_t t = 0; t < library.takes.size(); ++t)
+            if (heldOut.empty() || !heldOut[t])
+                libraryTakes.push_back(library.takes[t]);
+        IndexParams base = *params;
+        base.levels = levelsList->front();
+        const RecallChoice choice = chooseForRecall(Evaluation(libraryTakes), base, target);
+        params->delta = choice.params.delta;
+        epsilons = {choice.params.epsilon};
+        out() << QStringLiteral("chosen for %1% recall on the library: δ %2, ε = %3 (recall %4%, pruning %5%)\n\n")
+                     .arg(100 * target)
+                     .arg(choice.params.delta.estimator == DeltaEstimator::Quantile
+                              ? QStringLiteral("quantile %1").arg(choice.params.delta.quantile)
+                              : QStringLiteral("largest spread"))
+                     .arg(choice.params.epsilon)
+                     .arg(100 * choice.recall, 0, 'f', 2)
+                     .arg(100 * choice.pruningRate, 0, 'f', 2);
+    }
+    out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11 | %12 %13 %14 %15 %16 | %17 %18 %19 %20   %21\n")
+                 .arg("levels", 6)
+                 .arg("ε", 5)
+                 .arg("prune%", 7)
+                 .arg("recall%", 8)
+                 .arg("full-rec%", 9)
+                 .arg("cands", 7)
+                 .arg("top1-idx%", 9)
+                 .arg("top1-all%", 9)
+                 .arg("kept%", 6)
+                 .arg("search-µs", 9)
+                 .arg("insert-µs", 9)
+                 .arg("top1%", 6)
+                 .arg("=scan%", 6)
+                 .arg("psi%", 6)
+                 .arg("q-µs", 7)
+                 .arg("scan-µs", 7)
+                 .arg("match%", 6)
+                 .arg("wrong%", 6)
+                 .arg("unsure%", 7)
+                 .arg("FA%", 6)
+                 .arg("entries/level");
     for (int levels : *levelsList) {
-        for (double epsilon : *epsilonList) {
+        for (double epsilon : epsilons) {
             IndexParams p = *params;
             p.levels = levels;
             p.epsilon = epsilon;
-            const EvaluationRow row = evaluation.run(p);
+            EvaluationRow row;
+            try {
+                row = evaluation.run(p, runOptions);
+            } catch (const std::invalid_argument &error) {
+                err() << "error: " << error.what() << "\n";
+                return 1;
+            }
             QStringList entries;
             for (int e : row.index.entriesPerLevel)
                 entries << QString::number(e);
-            out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11   %12\n")
+            out() << QStringLiteral(
+                         "%1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11 | %12 %13 %14 %15 %16 | %17 %18 %19 %20   %21\n")
                          .arg(row.levels, 6)
                          .arg(row.epsilon, 5, 'f', 2)
                          .arg(100 * row.pruningRate, 7, 'f', 2)
@@ -170,9 +337,21 @@ int runEval(const QStringList &arguments)
                          .arg(100 * row.fullScanTop1Kept, 6, 'f', 1)
                          .arg(row.searchUs, 9, 'f', 3)
                          .arg(row.insertUs, 9, 'f', 2)
+                         .arg(100 * row.top1LabelAccuracy, 6, 'f', 1)
+                         .arg(100 * row.topkEqualFullScan, 6, 'f', 1)
+                         .arg(100 * row.psiEvaluatedFraction, 6, 'f', 2)
+                         .arg(row.queryUs, 7, 'f', 1)
+                         .arg(row.fullScanQueryUs, 7, 'f', 1)
+                         .arg(100 * row.verdictAcceptedCorrect, 6, 'f', 1)
+                         .arg(100 * row.verdictAcceptedWrong, 6, 'f', 2)
+                         .arg(100 * row.verdictUncertain, 7, 'f', 1)
+                         .arg(row.unknownQueries ? QString::number(100 * row.verdictFalseAccept, 'f', 2)
+                                                 : QStringLiteral("–"),
+                              6)
                          .arg(entries.join(','));
             out().flush();
-            rows.append(toJson(row, p, evaluation.featureMicrosecondsPerTake(), labelCount));
+            rows.append(
+                toJson(row, p, evaluation.momentsMicrosecondsPerTake(), labelCount, excluded, calibrationGroup));
         }
     }
     if (parser.isSet("json") && !writeJson(parser.value("json"), rows))

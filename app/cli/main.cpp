@@ -14,7 +14,9 @@ static void printUsage(QTextStream &stream)
               "  eval DIR     the paper's section-6 experiment on every take under DIR\n"
               "  query TAKE LIBRARY_DIR   top-k Psi matches of TAKE with the per-level trace\n"
               "  bench        search, insertion, feature and top-k timings on real and synthetic libraries\n"
-              "  info FILE    format, frames, rate and channels of a take file\n\n"
+              "  info FILE    format, frames, rate and channels of a take file\n"
+              "  library ACTION FILE ...   create, import into, list, query, remove, relabel, check or configure a "
+              "library\n\n"
               "'motiondex-cli <command> --help' describes a command's options.\n";
 }
 
@@ -22,6 +24,7 @@ int main(int argc, char *argv[])
 {
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("motiondex-cli");
+    QCoreApplication::setOrganizationName("MotionDex");
     QStringList arguments = QCoreApplication::arguments();
     if (arguments.size() < 2 || arguments[1] == "--help" || arguments[1] == "-h") {
         printUsage(out());
@@ -36,6 +39,8 @@ int main(int argc, char *argv[])
         return runBench(arguments);
     if (command == "info")
         return runInfo(arguments);
+    if (command == "library")
+        return runLibrary(arguments);
     err() << "error: unknown command '" << command << "'\n\n";
     printUsage(err());
     return 2;

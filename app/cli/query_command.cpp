@@ -44,15 +44,24 @@ int runQuery(const QStringList &arguments)
         err() << "error: the library folder holds no readable takes\n";
         return 1;
     }
-    std::vector<MotionIndex::Input> inputs;
-    for (std::size_t t = 0; t < library.takes.size(); ++t)
-        inputs.push_back({std::int64_t(t), library.takes[t].label, computeSignature(library.takes[t].frames)});
     MotionIndex index;
     try {
-        index = MotionIndex::build(inputs, *params);
-        const QueryResult result = index.query(computeSignature(query.frames), top->front());
+        index = buildFolderIndex(library.takes, *params);
+        QueryOptions options;
+        options.topK = top->front();
+        const QueryResult result = index.query(TakeMoments::of(query.frames), options);
         out() << "query: " << QString::fromStdString(query.source) << " (label " << QString::fromStdString(query.label)
-              << ")\nlibrary: " << library.takes.size() << " takes, " << result.candidateCount << " candidates after the tree\n\n";
+              << ")\nlibrary: " << library.takes.size() << " takes, normalise "
+              << normalisationName(params->normalisation) << ", search " << searchModeName(result.search.mode) << ": "
+              << result.search.psiEvaluated << " Psi-scored\n";
+        const Verdict &v = result.verdict;
+        out() << "verdict: " << verdictKindName(v.kind)
+              << (v.label.empty() ? "" : " \"" + QString::fromStdString(v.label) + "\"")
+              << QStringLiteral(" (score %1, match threshold %2, false-accept rate at this score %3%)")
+                     .arg(v.score, 0, 'f', 3)
+                     .arg(v.matchThreshold, 0, 'f', 3)
+                     .arg(100 * v.falseAcceptRate, 0, 'f', 1)
+              << "\n\n";
         out() << "rank  Psi       label                file\n";
         int rank = 1;
         for (const Match &m : result.matches)

@@ -31,16 +31,26 @@ void tst_CoreDelimitedReader::badInput_data()
 {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("expected"); // part of the message
-    QTest::newRow("empty") << "" << "the file is empty";
-    QTest::newRow("blank lines") << "\n  \n\t\n" << "the file is empty";
-    QTest::newRow("ragged") << "1 2 3\n4 5 6\n7 8\n" << "line 3: ragged row: 2 values where line 1 has 3";
-    QTest::newRow("non-numeric") << "1 2 3\n4 x5 6\n" << "line 2, column 2: not a number: 'x5'";
-    QTest::newRow("nan") << "1 2 3\n4 nan 6\n" << "line 2, column 2: value is not finite (nan)";
-    QTest::newRow("inf") << "1 2\n3 4\n-inf 4\n" << "line 3, column 1: value is not finite (-inf)";
-    QTest::newRow("single frame") << "1 2 3\n" << "single frame";
-    QTest::newRow("all zeros") << "0 0\n0.0 -0\n0 0\n" << "every value is zero";
-    QTest::newRow("header only") << "a b c\n" << "no numeric frames";
-    QTest::newRow("missing csv value") << "1,2,3\n4,,6\n" << "line 2, column 2: missing value";
+    QTest::newRow("empty") << ""
+                           << "the file is empty";
+    QTest::newRow("blank lines") << "\n  \n\t\n"
+                                 << "the file is empty";
+    QTest::newRow("ragged") << "1 2 3\n4 5 6\n7 8\n"
+                            << "line 3: ragged row: 2 values where line 1 has 3";
+    QTest::newRow("non-numeric") << "1 2 3\n4 x5 6\n"
+                                 << "line 2, column 2: not a number: 'x5'";
+    QTest::newRow("nan") << "1 2 3\n4 nan 6\n"
+                         << "line 2, column 2: value is not finite (nan)";
+    QTest::newRow("inf") << "1 2\n3 4\n-inf 4\n"
+                         << "line 3, column 1: value is not finite (-inf)";
+    QTest::newRow("single frame") << "1 2 3\n"
+                                  << "single frame";
+    QTest::newRow("all zeros") << "0 0\n0.0 -0\n0 0\n"
+                               << "every value is zero";
+    QTest::newRow("header only") << "a b c\n"
+                                 << "no numeric frames";
+    QTest::newRow("missing csv value") << "1,2,3\n4,,6\n"
+                                       << "line 2, column 2: missing value";
 }
 
 void tst_CoreDelimitedReader::badInput()
@@ -90,11 +100,20 @@ void tst_CoreDelimitedReader::labelFromFileName_data()
 {
     QTest::addColumn<QString>("file");
     QTest::addColumn<QString>("label");
-    QTest::newRow("auslan") << "tctodd1/hello-2.tsd" << "hello";
-    QTest::newRow("auslan multi-digit") << "tctodd1/his_hers-12.tsd" << "his_hers";
-    QTest::newRow("underscore take") << "walk_012.bvh" << "walk";
-    QTest::newRow("no number") << "jump.csv" << "jump";
-    QTest::newRow("only digits") << "123.tsd" << "123";
+    QTest::newRow("auslan") << "tctodd1/hello-2.tsd"
+                            << "hello";
+    QTest::newRow("auslan multi-digit") << "tctodd1/his_hers-12.tsd"
+                                        << "his_hers";
+    QTest::newRow("underscore take") << "walk_012.bvh"
+                                     << "walk";
+    QTest::newRow("no number") << "jump.csv"
+                               << "jump";
+    QTest::newRow("only digits") << "123.tsd"
+                                 << "123";
+    QTest::newRow("trailing separators") << "tctodd1/change_mind_-1.tsd"
+                                         << "change_mind";
+    QTest::newRow("separator in the label") << "tctodd1/computer_PC_-3.tsd"
+                                            << "computer_PC";
 }
 
 void tst_CoreDelimitedReader::labelFromFileName()
@@ -107,9 +126,7 @@ void tst_CoreDelimitedReader::labelFromFileName()
 void tst_CoreDelimitedReader::folderLoadSkipsBadFilesAndGoesOn()
 {
     QTemporaryDir dir;
-    auto write = [&](const char *name, const char *text) {
-        std::ofstream(dir.filePath(name).toStdString()) << text;
-    };
+    auto write = [&](const char *name, const char *text) { std::ofstream(dir.filePath(name).toStdString()) << text; };
     write("good-1.tsd", "1 2\n3 4\n");
     write("good-2.tsd", "1 2\n3 5\n");
     write("ragged-1.tsd", "1 2\n3\n");

@@ -11,6 +11,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+
 using namespace motiondex;
 
 class tst_CoreEvaluation : public QObject
@@ -28,6 +30,22 @@ private slots:
     void cliQueryListsMatchesAndTrace();
     void cliInfoNamesTheBadPlace();
 };
+
+// The paper's configuration: raw values and the one-path tree search (the old defaults).
+static IndexParams paperParams()
+{
+    IndexParams params;
+    params.normalisation = Normalisation::None;
+    params.search = SearchMode::Tree;
+    return params;
+}
+
+static EvaluationOptions paperOptions()
+{
+    EvaluationOptions options;
+    options.search = SearchMode::Tree;
+    return options;
+}
 
 static LoadOptions auslanOptions()
 {
@@ -51,9 +69,9 @@ void tst_CoreEvaluation::auslanFullRecallWithPaperDelta()
     MOTIONDEX_REQUIRE_SHARED_DATA(folder);
     const LoadedLibrary library = loadTakes(sharedDataPath(folder).toStdString(), auslanOptions());
     QCOMPARE(int(library.takes.size()), takes);
-    const Evaluation evaluation(library.takes, 6);
-    IndexParams params; // ε = 1.0, δ = the largest same-label spread, as the paper
-    const EvaluationRow row = evaluation.run(params);
+    const Evaluation evaluation(library.takes);
+    const IndexParams params = paperParams(); // ε = 1.0, δ = the largest same-label spread, as the paper
+    const EvaluationRow row = evaluation.run(params, paperOptions());
     QCOMPARE(row.takes, std::size_t(takes));
     QCOMPARE(row.recall, 1.0);
     QCOMPARE(row.fullRecallShare, 1.0);
@@ -66,15 +84,15 @@ void tst_CoreEvaluation::smallerEpsilonPrunesMore()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd3");
     const LoadedLibrary library = loadTakes(sharedDataPath("auslan-hq/tctodd3").toStdString(), auslanOptions());
-    const Evaluation evaluation(library.takes, 6);
-    IndexParams params;
+    const Evaluation evaluation(library.takes);
+    IndexParams params = paperParams();
     params.delta.estimator = DeltaEstimator::Quantile;
     params.delta.quantile = 0.9;
     double previousPruning = -1.0;
     double previousRecall = 2.0;
     for (double epsilon : {1.5, 1.0, 0.7, 0.5}) {
         params.epsilon = epsilon;
-        const EvaluationRow row = evaluation.run(params);
+        const EvaluationRow row = evaluation.run(params, paperOptions());
         QVERIFY2(row.pruningRate >= previousPruning, qPrintable(QString::number(epsilon)));
         QVERIFY2(row.recall <= previousRecall + 1e-12, qPrintable(QString::number(epsilon)));
         previousPruning = row.pruningRate;
@@ -88,13 +106,21 @@ void tst_CoreEvaluation::syntheticGesturesAreRecognised()
     options.classes = 10;
     options.takesPerClass = 4;
     const auto takes = makeSyntheticGestureLibrary(options);
-    const Evaluation evaluation(takes, 6);
-    IndexParams params;
+    const Evaluation evaluation(takes);
+    IndexParams params = paperParams();
     params.levels = 6;
-    const EvaluationRow row = evaluation.run(params);
+    const EvaluationRow row = evaluation.run(params, paperOptions());
     QCOMPARE(row.recall, 1.0);
     QVERIFY2(row.top1FullScan >= 0.9, qPrintable(QString::number(row.top1FullScan)));
     QVERIFY2(row.pruningRate > 0.3, qPrintable(QString::number(row.pruningRate)));
+    // The shipped exact search on the same library answers as a full scan does.
+    EvaluationOptions exact;
+    exact.search = SearchMode::Exact;
+    const EvaluationRow exactRow = evaluation.run(params, exact);
+    QCOMPARE(exactRow.search, SearchMode::Exact);
+    QCOMPARE(exactRow.topkEqualFullScan, 1.0);
+    QCOMPARE(exactRow.recall, row.recall); // the section-6 counts do not depend on the search mode
+    QCOMPARE(exactRow.pruningRate, row.pruningRate);
 }
 
 void tst_CoreEvaluation::heldOutQueriesMeetTheLibrary()
@@ -106,18 +132,18 @@ void tst_CoreEvaluation::heldOutQueriesMeetTheLibrary()
     std::vector<char> heldOut;
     for (std::size_t t = 0; t < takes.size(); ++t)
         heldOut.push_back(t % 6 == 5); // the sixth repetition of each class only queries
-    const Evaluation evaluation(takes, 6, {}, heldOut);
+    const Evaluation evaluation(takes, {}, heldOut);
     QCOMPARE(evaluation.queryCount(), std::size_t(8));
-    IndexParams params;
+    IndexParams params = paperParams();
     params.levels = 6;
-    const EvaluationRow row = evaluation.run(params);
+    const EvaluationRow row = evaluation.run(params, paperOptions());
     QCOMPARE(row.takes, std::size_t(40));
     QCOMPARE(row.queries, std::size_t(8));
     QVERIFY(row.meanCandidates <= 40.0);
     QVERIFY2(row.top1FullScan >= 7.0 / 8.0, qPrintable(QString::number(row.top1FullScan)));
     QVERIFY(row.recall > 0.0);
     // Every take held out leaves no library.
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Evaluation(takes, 6, {}, std::vector<char>(takes.size(), 1)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Evaluation(takes, {}, std::vector<char>(takes.size(), 1)));
 }
 
 void tst_CoreEvaluation::cliEvalWritesJson()
@@ -126,24 +152,72 @@ void tst_CoreEvaluation::cliEvalWritesJson()
     QTemporaryDir dir;
     const QString json = dir.filePath("rows.json");
     QProcess cli;
+    // The paper's configuration, explicitly: raw values and the one-path tree search.
     cli.start(MOTIONDEX_CLI, {"eval", sharedDataPath("auslan-hq/tctodd4"), "--levels", "5,9", "--epsilon", "1.0,0.8",
-                              "--json", json});
+                              "--normalise", "none", "--search", "tree", "--json", json});
     QVERIFY(cli.waitForFinished(120000));
     QCOMPARE(cli.exitCode(), 0);
-    QVERIFY(cli.readAllStandardOutput().contains("prune%"));
+    const QString stdOut = QString::fromUtf8(cli.readAllStandardOutput());
+    QVERIFY(stdOut.contains("prune%"));
+    QVERIFY2(stdOut.contains("normalise: none") && stdOut.contains("search: tree"), qPrintable(stdOut));
     QFile file(json);
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QJsonArray rows = QJsonDocument::fromJson(file.readAll()).array();
     QCOMPARE(rows.size(), 4);
     for (const char *key : {"levels", "epsilon", "takes", "pruning_rate", "recall", "mean_candidates", "top1_indexed",
-                            "top1_full_scan", "full_scan_top1_kept", "search_us", "insert_us"})
+                            "top1_full_scan", "full_scan_top1_kept", "search_us", "insert_us", "search", "normalise",
+                            "topk_equal_full_scan", "psi_evaluated_fraction", "entries_per_level"})
         QVERIFY2(rows[0].toObject().contains(key), key);
     QCOMPARE(rows[0].toObject()["levels"].toInt(), 5);
     QCOMPARE(rows[3].toObject()["epsilon"].toDouble(), 0.8);
     QCOMPARE(rows[0].toObject()["takes"].toInt(), 285);
     for (const auto &row : rows) {
-        const double p = row.toObject()["pruning_rate"].toDouble(-1);
+        const QJsonObject o = row.toObject();
+        QCOMPARE(o["search"].toString(), QStringLiteral("tree"));
+        QCOMPARE(o["normalise"].toString(), QStringLiteral("none"));
+        const double p = o["pruning_rate"].toDouble(-1);
         QVERIFY(p >= 0 && p <= 1);
+        // The paper's δ with ε = 1 keeps every same-label take.
+        if (o["epsilon"].toDouble() == 1.0)
+            QCOMPARE(o["recall"].toDouble(-1), 1.0);
+    }
+
+    // The table: levels ε prune% recall% full-rec% cands top1-idx% top1-all% kept% search-µs insert-µs | top1%
+    // =scan% psi% q-µs scan-µs | match% wrong% unsure% FA% entries/level. One data row per JSON row, in order,
+    // printing the same numbers.
+    const QRegularExpression dataRow(QStringLiteral("^\\s+\\d+\\s+\\d\\.\\d\\d\\s"));
+    QStringList table;
+    for (const QString &line : stdOut.split('\n'))
+        if (dataRow.match(line).hasMatch())
+            table << line;
+    QCOMPARE(table.size(), rows.size());
+    for (int i = 0; i < rows.size(); ++i) {
+        const QJsonObject o = rows[i].toObject();
+        const QStringList fields = table[i].split(QRegularExpression("\\s+"), Qt::SkipEmptyParts);
+        QCOMPARE(fields.size(), 23); // 21 columns and two separators
+        QCOMPARE(fields[11], QStringLiteral("|"));
+        QCOMPARE(fields[17], QStringLiteral("|"));
+        auto number = [&](int column) {
+            bool ok = false;
+            const double value = fields[column].toDouble(&ok);
+            if (!ok)
+                qWarning() << "column" << column << "of" << table[i] << "is not a number";
+            return ok ? value : std::nan("");
+        };
+        QCOMPARE(int(number(0)), o["levels"].toInt());
+        QVERIFY(std::abs(number(1) - o["epsilon"].toDouble()) < 0.005);
+        QVERIFY2(std::abs(number(2) - 100 * o["pruning_rate"].toDouble()) <= 0.005 + 1e-9, qPrintable(table[i]));
+        QVERIFY2(std::abs(number(3) - 100 * o["recall"].toDouble()) <= 0.005 + 1e-9, qPrintable(table[i]));
+        QVERIFY2(std::abs(number(5) - o["mean_candidates"].toDouble()) <= 0.05 + 1e-9, qPrintable(table[i]));
+        QVERIFY2(std::abs(number(8) - 100 * o["full_scan_top1_kept"].toDouble()) <= 0.05 + 1e-9, qPrintable(table[i]));
+        QVERIFY2(std::abs(number(13) - 100 * o["topk_equal_full_scan"].toDouble()) <= 0.05 + 1e-9,
+                 qPrintable(table[i]));
+        QVERIFY2(std::abs(number(14) - 100 * o["psi_evaluated_fraction"].toDouble()) <= 0.005 + 1e-9,
+                 qPrintable(table[i]));
+        // The tree's one path Ψ-scores only its candidates: fewer than the library.
+        QVERIFY(o["psi_evaluated_fraction"].toDouble() < 1.0);
+        QCOMPARE(fields[22].split(',').size(), o["levels"].toInt());
+        QCOMPARE(fields[22].split(',').size(), o["entries_per_level"].toArray().size());
     }
 }
 
@@ -177,12 +251,15 @@ void tst_CoreEvaluation::cliQueryListsMatchesAndTrace()
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
     QProcess cli;
     // The query file lies inside the library folder: it must be left out of the library.
-    cli.start(MOTIONDEX_CLI, {"query", sharedDataPath("auslan-hq/tctodd5/hello-1.tsd"), sharedDataPath("auslan-hq/tctodd5"),
-                              "--top", "3", "--levels", "6"});
+    cli.start(MOTIONDEX_CLI,
+              {"query", sharedDataPath("auslan-hq/tctodd5/hello-1.tsd"), sharedDataPath("auslan-hq/tctodd5"), "--top",
+               "3", "--levels", "6", "--normalise", "none", "--search", "tree"});
     QVERIFY(cli.waitForFinished(60000));
     QCOMPARE(cli.exitCode(), 0);
     const QStringList lines = QString::fromUtf8(cli.readAllStandardOutput()).split('\n');
     QVERIFY(lines.filter("library: 284 takes").size() == 1);
+    QVERIFY(lines.filter("normalise none, search tree").size() == 1);
+    QCOMPARE(lines.filter(QRegularExpression("^verdict: (match|uncertain|no-match)")).size(), 1);
     QCOMPARE(lines.filter(QRegularExpression("^\\s+[1-3]\\s+0\\.\\d{5}\\s+\\S+\\s+\\S+\\.tsd$")).size(), 3);
     QVERIFY(lines.filter("hello-1.tsd").size() == 1); // named once, as the query, never as a match
     // One trace row per level: level, value, entry, interval, entries, reachable.

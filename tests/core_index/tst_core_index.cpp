@@ -2,6 +2,7 @@
 #include "delta_estimation.h"
 #include "interval_tree.h"
 #include "motion_index.h"
+#include "psi_similarity.h"
 #include "shared_data.h"
 #include "take_loader.h"
 
@@ -34,6 +35,37 @@ std::vector<IntervalTree::Slot> sorted(std::vector<IntervalTree::Slot> found)
 {
     std::sort(found.begin(), found.end());
     return found;
+}
+
+// A take as the index receives it, with the paper's raw values (no normalisation).
+IndexedTake indexedTake(std::int64_t id, const std::string &label, const Eigen::MatrixXd &frames, int k = 6)
+{
+    return IndexedTake{id, label, {}, PsiProfile::fromSignature(computeSignature(frames), k)};
+}
+
+// The paper's configuration: raw values, the one-path tree search.
+IndexParams paperParams()
+{
+    IndexParams params;
+    params.normalisation = Normalisation::None;
+    params.search = SearchMode::Tree;
+    return params;
+}
+
+QueryOptions treeQuery(int topK)
+{
+    QueryOptions options;
+    options.topK = topK;
+    options.mode = SearchMode::Tree;
+    return options;
+}
+
+QueryOptions modeQuery(int topK, SearchMode mode)
+{
+    QueryOptions options;
+    options.topK = topK;
+    options.mode = mode;
+    return options;
 }
 
 std::vector<LevelPartition> randomPartitions(std::mt19937 &random, int levels)
@@ -247,11 +279,11 @@ void tst_CoreIndex::filterEqualsTreeOnAuslan()
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd2");
     const LoadedLibrary library = loadTakes(sharedDataPath("auslan-hq/tctodd2").toStdString());
     QVERIFY(library.failures.empty());
-    std::vector<MotionIndex::Input> inputs;
+    std::vector<IndexedTake> inputs;
     for (std::size_t t = 0; t < library.takes.size(); ++t)
-        inputs.push_back({std::int64_t(t), library.takes[t].label, computeSignature(library.takes[t].frames)});
+        inputs.push_back(indexedTake(std::int64_t(t), library.takes[t].label, library.takes[t].frames));
     for (double epsilon : {1.0, 0.6}) {
-        IndexParams params;
+        IndexParams params = paperParams();
         params.epsilon = epsilon;
         params.delta.estimator = DeltaEstimator::Quantile; // finer partitions: more entries to disagree on
         params.delta.quantile = 0.5;
@@ -341,7 +373,7 @@ void tst_CoreIndex::indexBuildQueryAndExplain()
 {
     std::mt19937 random(9);
     std::normal_distribution<double> noise(0.0, 0.02);
-    std::vector<MotionIndex::Input> inputs;
+    std::vector<IndexedTake> inputs;
     std::vector<Eigen::MatrixXd> prototypes;
     for (int c = 0; c < 6; ++c)
         prototypes.push_back(Eigen::MatrixXd::Random(60, 10));
@@ -350,15 +382,15 @@ void tst_CoreIndex::indexBuildQueryAndExplain()
             Eigen::MatrixXd m = prototypes[std::size_t(c)];
             for (Eigen::Index i = 0; i < m.size(); ++i)
                 m.data()[i] += noise(random);
-            inputs.push_back({c * 10 + r, "class" + std::to_string(c), computeSignature(m)});
+            inputs.push_back(indexedTake(c * 10 + r, "class" + std::to_string(c), m));
         }
     }
-    IndexParams params;
+    IndexParams params = paperParams();
     params.levels = 4;
     const MotionIndex index = MotionIndex::build(inputs, params);
     QCOMPARE(index.size(), inputs.size());
     for (const auto &input : inputs) {
-        const QueryResult r = index.query(input.signature, 3);
+        const QueryResult r = index.query(input.profile, treeQuery(3));
         QVERIFY(!r.matches.empty());
         QCOMPARE(r.matches.front().id, input.id); // itself, Ψ ≈ share of its first k values
         QCOMPARE(r.trace.size(), std::size_t(4));
@@ -367,29 +399,32 @@ void tst_CoreIndex::indexBuildQueryAndExplain()
         for (const auto &other : inputs) {
             if (other.label != input.label)
                 continue;
-            const auto why = index.explain(other.id, r.feature);
+            const auto why = index.explain(other.id, input.profile);
             QVERIFY(why.has_value());
             QCOMPARE(why->level, 0);
+            // The exact search's view of the same pair: Ψ never exceeds its bound.
+            QVERIFY(why->psi <= why->psiBound + 1e-12);
         }
     }
     // A pruned take says where and why.
-    const QueryResult r = index.query(inputs.front().signature, 3);
+    const QueryResult r = index.query(inputs.front().profile, treeQuery(3));
     for (const auto &other : inputs) {
-        const auto why = index.explain(other.id, r.feature);
+        const auto why = index.explain(other.id, inputs.front().profile);
+        QVERIFY(why.has_value());
         if (why->level > 0) {
             QVERIFY(why->queryEntry < why->takeFirstEntry || why->queryEntry > why->takeLastEntry);
             QVERIFY(why->takeLower < why->takeUpper);
         }
     }
-    QVERIFY(!index.explain(12345, r.feature).has_value());
+    QVERIFY(!index.explain(12345, inputs.front().profile).has_value());
 }
 
 void tst_CoreIndex::indexOverBudgetGivesSameCandidates()
 {
-    std::vector<MotionIndex::Input> inputs;
+    std::vector<IndexedTake> inputs;
     for (int t = 0; t < 200; ++t)
-        inputs.push_back({t, "l" + std::to_string(t % 20), computeSignature(Eigen::MatrixXd::Random(30, 12))});
-    IndexParams params;
+        inputs.push_back(indexedTake(t, "l" + std::to_string(t % 20), Eigen::MatrixXd::Random(30, 12)));
+    IndexParams params = paperParams();
     params.levels = 6;
     params.epsilon = 0.5;
     params.memoryBudgetPerTake = std::size_t(1) << 30;
@@ -402,8 +437,8 @@ void tst_CoreIndex::indexOverBudgetGivesSameCandidates()
     QVERIFY(compact.stats().materialisedLevels < 6);
     QVERIFY2(compact.stats().treeBytes < 200 * 64 * 4, qPrintable(QString::number(compact.stats().treeBytes)));
     for (const auto &input : inputs) {
-        const QueryResult a = full.query(input.signature, 5);
-        const QueryResult b = compact.query(input.signature, 5);
+        const QueryResult a = full.query(input.profile, treeQuery(5));
+        const QueryResult b = compact.query(input.profile, treeQuery(5));
         QCOMPARE(a.candidateCount, b.candidateCount);
         QCOMPARE(a.matches.size(), b.matches.size());
         for (std::size_t i = 0; i < a.matches.size(); ++i)
@@ -416,43 +451,50 @@ void tst_CoreIndex::indexOverBudgetGivesSameCandidates()
 
 void tst_CoreIndex::incrementalInsertKeepsFeatureSpace()
 {
-    std::vector<MotionIndex::Input> inputs;
+    std::vector<IndexedTake> inputs;
     for (int t = 0; t < 40; ++t)
-        inputs.push_back({t, "l" + std::to_string(t % 5), computeSignature(Eigen::MatrixXd::Random(30, 8))});
-    IndexParams params;
+        inputs.push_back(indexedTake(t, "l" + std::to_string(t % 5), Eigen::MatrixXd::Random(30, 8)));
+    IndexParams params = paperParams();
     params.levels = 5;
     MotionIndex index = MotionIndex::build(inputs, params);
     const Eigen::MatrixXd basis = index.featureSpace().basis();
-    const MotionSignature extra = computeSignature(Eigen::MatrixXd::Random(25, 8));
-    index.insert({100, "new", extra});
+    const IndexedTake extra = indexedTake(100, "new", Eigen::MatrixXd::Random(25, 8));
+    index.insert(extra);
     QCOMPARE(index.size(), std::size_t(41));
     QVERIFY((index.featureSpace().basis() - basis).norm() == 0.0);
-    const QueryResult r = index.query(extra, 1);
+    const QueryResult r = index.query(extra.profile, treeQuery(1));
     QCOMPARE(r.matches.front().id, std::int64_t(100));
     // Re-enrolling an id replaces it; removing it takes it out of every result.
-    index.insert({100, "renamed", extra});
+    IndexedTake renamed = extra;
+    renamed.label = "renamed";
+    index.insert(renamed);
     QCOMPARE(index.size(), std::size_t(41));
-    QCOMPARE(index.query(extra, 1).matches.front().label, std::string("renamed"));
+    QCOMPARE(index.query(extra.profile, treeQuery(1)).matches.front().label, std::string("renamed"));
     QVERIFY(index.remove(100));
     QVERIFY(!index.remove(100));
-    for (const Match &m : index.query(extra, 50).matches)
-        QVERIFY(m.id != 100);
-    for (const Match &m : index.fullScan(extra, 50))
-        QVERIFY(m.id != 100);
+    for (SearchMode mode : {SearchMode::Tree, SearchMode::Exact, SearchMode::Scan}) {
+        const QueryResult all = index.query(extra.profile, modeQuery(50, mode));
+        QVERIFY(!all.matches.empty());
+        for (const Match &m : all.matches)
+            QVERIFY(m.id != 100);
+    }
+    QCOMPARE(index.query(extra.profile, modeQuery(50, SearchMode::Scan)).matches.size(), std::size_t(40));
     // Attribute counts must agree.
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             index.insert({200, "wide", computeSignature(Eigen::MatrixXd::Random(20, 9))}));
+                             index.insert(indexedTake(200, "wide", Eigen::MatrixXd::Random(20, 9))));
 }
 
 void tst_CoreIndex::emptyIndexAnswersNothing()
 {
-    MotionIndex index = MotionIndex::build({}, IndexParams());
+    MotionIndex index = MotionIndex::build(std::vector<IndexedTake>{}, paperParams());
     QVERIFY(index.isEmpty());
-    const MotionSignature s = computeSignature(Eigen::MatrixXd::Random(20, 4));
-    QVERIFY(index.query(s, 5).matches.empty());
-    QVERIFY(index.fullScan(s, 5).empty());
-    index.insert({1, "first", s});
-    QCOMPARE(index.query(s, 5).matches.size(), std::size_t(1));
+    const IndexedTake first = indexedTake(1, "first", Eigen::MatrixXd::Random(20, 4));
+    QVERIFY(index.query(first.profile, treeQuery(5)).matches.empty());
+    QVERIFY(index.query(first.profile, modeQuery(5, SearchMode::Scan)).matches.empty());
+    QVERIFY(index.query(first.profile, modeQuery(5, SearchMode::Exact)).matches.empty());
+    index.insert(first);
+    QCOMPARE(index.query(first.profile, treeQuery(5)).matches.size(), std::size_t(1));
+    QCOMPARE(index.query(first.profile, modeQuery(5, SearchMode::Exact)).matches.size(), std::size_t(1));
 }
 
 QTEST_APPLESS_MAIN(tst_CoreIndex)

@@ -16,6 +16,7 @@ private slots:
     void signatureMatchesJacobiSvd();
     void knownDecomposition();
     void rejectsDegenerateMatrices();
+    void signatureFromGramMatchesFrames();
     void constantChannelIsFinite();
     void featureSignRule();
     void featureSpaceIsFixedUntilRebuild();
@@ -43,7 +44,8 @@ void tst_CoreSignature::signatureMatchesJacobiSvd()
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullV);
     const Eigen::Index rank = std::min(frames, attributes);
     for (Eigen::Index i = 0; i < rank; ++i)
-        QVERIFY(std::abs(s.eigenvalues(i) - svd.singularValues()(i) * svd.singularValues()(i)) < 1e-8 * s.eigenvalues(0));
+        QVERIFY(std::abs(s.eigenvalues(i) - svd.singularValues()(i) * svd.singularValues()(i))
+                < 1e-8 * s.eigenvalues(0));
     // u₁ is unique up to sign when σ₁ > σ₂.
     QVERIFY(std::abs(std::abs(s.firstVector().dot(svd.matrixV().col(0))) - 1.0) < 1e-9);
     QVERIFY(std::abs(s.firstVector().norm() - 1.0) < 1e-12);
@@ -72,6 +74,26 @@ void tst_CoreSignature::rejectsDegenerateMatrices()
     Eigen::MatrixXd withNan = Eigen::MatrixXd::Ones(3, 3);
     withNan(1, 1) = std::numeric_limits<double>::quiet_NaN();
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, computeSignature(withNan));
+}
+
+void tst_CoreSignature::signatureFromGramMatchesFrames()
+{
+    // The signature is computed from MᵀM: handing over MᵀM directly gives the same.
+    std::srand(77);
+    const Eigen::MatrixXd m = Eigen::MatrixXd::Random(70, 9);
+    const MotionSignature fromFrames = computeSignature(m);
+    const MotionSignature fromGram = signatureFromGram(m.transpose() * m);
+    QVERIFY((fromFrames.eigenvalues - fromGram.eigenvalues).norm() < 1e-12 * fromFrames.eigenvalues(0));
+    for (int i = 0; i < 9; ++i)
+        QVERIFY(std::abs(std::abs(fromFrames.vectors.col(i).dot(fromGram.vectors.col(i))) - 1.0) < 1e-9);
+    // Descending and non-negative, as Psi expects.
+    for (int i = 1; i < 9; ++i)
+        QVERIFY(fromGram.eigenvalues(i) <= fromGram.eigenvalues(i - 1));
+    QVERIFY(fromGram.eigenvalues.minCoeff() >= 0.0);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, signatureFromGram(Eigen::MatrixXd::Zero(4, 4)));
+    Eigen::MatrixXd infinite = Eigen::MatrixXd::Identity(3, 3);
+    infinite(0, 1) = std::numeric_limits<double>::infinity();
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, signatureFromGram(infinite));
 }
 
 void tst_CoreSignature::constantChannelIsFinite()

@@ -1,9 +1,9 @@
 #include "demo_library.h"
 #include "evaluation.h"
-#include "index_worker.h"
+#include "library_session.h"
+#include "library_store.h"
 #include "match_model.h"
 #include "sweep.h"
-#include "take_store.h"
 #include "take_table_model.h"
 
 #include <QDir>
@@ -13,7 +13,6 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QThread>
 
 using namespace motiondex;
 
@@ -22,12 +21,13 @@ class TestUiModels : public QObject
     Q_OBJECT
 
 private slots:
+    void cleanup() { LibrarySession::waitForClosedSessions(); }
     void storeRoundTrip();
-    void storeRejectsCorruptAndReadOnly();
-    void takeModelEditsAndFilters();
-    void workerEnrollsQueriesAndRebuilds();
-    void workerImportsWithReaderOptions();
-    void sweepMatchesTheEvaluation();
+    void storeRejectsCorruptLockedAndReadOnly();
+    void takeModelEditsFiltersAndStatus();
+    void sessionEnrollsQueriesAndRebuilds();
+    void sessionImportsWithReaderOptions();
+    void sweepIsTheEvaluation();
 };
 
 void TestUiModels::storeRoundTrip()
@@ -37,15 +37,16 @@ void TestUiModels::storeRoundTrip()
     std::vector<Take> takes = {makeSyntheticGesture(0, 0, demoOptions()), makeSyntheticGesture(1, 0, demoOptions())};
     takes[0].performer = "ann";
     {
-        TakeStore store;
+        LibraryStore store;
         QString error;
         QVERIFY2(store.open(path, &error), qPrintable(error));
         const auto added = store.add(takes, &error);
         QVERIFY2(added, qPrintable(error));
         QCOMPARE(added->size(), std::size_t(2));
-        QVERIFY(store.setLabel(added->at(1).id, QStringLiteral("renamed"), &error));
+        QVERIFY(store.setLabels({added->at(1).id}, {QStringLiteral("renamed")}, &error));
+        QVERIFY(store.setMeta(QStringLiteral("index_params"), QJsonObject{{QStringLiteral("epsilon"), 0.5}}, &error));
     }
-    TakeStore store;
+    LibraryStore store;
     QString error;
     QVERIFY(store.open(path, &error));
     const auto list = store.list();
@@ -57,11 +58,19 @@ void TestUiModels::storeRoundTrip()
     QVERIFY(back);
     QVERIFY(back->frames == takes[0].frames); // bit-exact through the little-endian BLOB
     QCOMPARE(back->channelNames, takes[0].channelNames);
-    QVERIFY(store.remove({list[0].id}, &error));
+    QCOMPARE(store.meta(QStringLiteral("index_params"))->value(QStringLiteral("epsilon")).toDouble(), 0.5);
+    const auto removed = store.remove({list[0].id}, &error);
+    QVERIFY(removed);
+    QCOMPARE(removed->size(), std::size_t(1));
     QCOMPARE(store.list().size(), std::size_t(1));
+    // Undo: back under its old id, with its frames.
+    QVERIFY(store.restore(*removed, &error));
+    QCOMPARE(store.list().front().id, list[0].id);
+    QVERIFY(store.take(list[0].id)->frames == takes[0].frames);
+    QVERIFY(store.checkIntegrity().isEmpty());
 }
 
-void TestUiModels::storeRejectsCorruptAndReadOnly()
+void TestUiModels::storeRejectsCorruptLockedAndReadOnly()
 {
     QTemporaryDir dir;
     const QString corrupt = dir.filePath(QStringLiteral("corrupt.motiondex"));
@@ -70,55 +79,88 @@ void TestUiModels::storeRejectsCorruptAndReadOnly()
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(QByteArray(4096, 'x'));
     }
-    TakeStore store;
+    LibraryStore store;
     QString error;
     QVERIFY(!store.open(corrupt, &error));
-    QVERIFY2(error.contains(QStringLiteral("damaged")), qPrintable(error));
+    QVERIFY2(error.contains(QStringLiteral("not a MotionDex library")), qPrintable(error));
 
-    const QString readOnly = dir.filePath(QStringLiteral("ro.motiondex"));
+    const QString path = dir.filePath(QStringLiteral("ro.motiondex"));
     {
-        TakeStore s;
-        QVERIFY(s.open(readOnly, &error));
+        LibraryStore s;
+        QVERIFY(s.open(path, &error));
     }
     // Locked: another program holds the write lock (root is not exempt from that).
     {
         QSqlDatabase other = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("locker"));
-        other.setDatabaseName(readOnly);
+        other.setDatabaseName(path);
         QVERIFY(other.open());
         QSqlQuery lock(other);
         QVERIFY(lock.exec(QStringLiteral("BEGIN EXCLUSIVE")));
-        QVERIFY(!store.open(readOnly, &error));
+        QVERIFY(!store.open(path, &error));
         QVERIFY2(error.contains(QStringLiteral("locked")), qPrintable(error));
         QVERIFY(lock.exec(QStringLiteral("ROLLBACK")));
         other.close();
     }
     QSqlDatabase::removeDatabase(QStringLiteral("locker"));
-    QVERIFY2(store.open(readOnly, &error), qPrintable(error)); // free again: it opens
+    QVERIFY2(store.open(path, &error), qPrintable(error)); // free again: it opens
+    QVERIFY(!store.isReadOnly());
     store.close();
 
-    QFile::setPermissions(readOnly, QFileDevice::ReadOwner);
-    if (QFileInfo(readOnly).isWritable())
-        QSKIP("running as root: file permissions are not enforced, so the read-only case cannot be made here");
-    QVERIFY(!store.open(readOnly, &error));
+    QFile::setPermissions(path, QFileDevice::ReadOwner);
+    if (QFileInfo(path).isWritable()) {
+        // As root permissions are not enforced; a read-only open is still what a read-only user gets.
+        qInfo("running as root: the file stays writable, so its read-only opening is not exercised here");
+        return;
+    }
+    QVERIFY2(store.open(path, &error), qPrintable(error));
+    QVERIFY(store.isReadOnly());
+    QVERIFY(!store.add({makeSyntheticGesture(0, 1, demoOptions())}, &error));
     QVERIFY2(error.contains(QStringLiteral("read-only")), qPrintable(error));
 }
 
-void TestUiModels::takeModelEditsAndFilters()
+void TestUiModels::takeModelEditsFiltersAndStatus()
 {
     TakeTableModel model;
-    TakeInfo a{1, QStringLiteral("wave"), QStringLiteral("ann"), QStringLiteral("/x/wave-1.tsd"), QDateTime::currentDateTime(), 100, 22, 100.0};
-    TakeInfo b{2, QStringLiteral("point"), QStringLiteral("bob"), QStringLiteral("/x/point-1.tsd"), QDateTime::currentDateTime(), 50, 22, 100.0};
+    TakeInfo a{1,
+               QStringLiteral("wave"),
+               QStringLiteral("ann"),
+               QStringLiteral("/x/wave-1.tsd"),
+               QDateTime::currentDateTime(),
+               100,
+               22,
+               100.0,
+               true,
+               {}};
+    TakeInfo b{2,
+               QStringLiteral("point"),
+               QStringLiteral("bob"),
+               QStringLiteral("/x/point-1.tsd"),
+               QDateTime::currentDateTime(),
+               50,
+               22,
+               100.0,
+               false,
+               QStringLiteral("waiting")};
     model.reset({a, b});
     QCOMPARE(model.rowCount(), 2);
     QCOMPARE(model.labels(), QStringList({QStringLiteral("point"), QStringLiteral("wave")}));
     QCOMPARE(model.data(model.index(1, TakeTableModel::Duration)).toString(), QStringLiteral("0.50 s"));
+    QCOMPARE(model.data(model.index(0, TakeTableModel::Indexed)).toString(), QStringLiteral("yes"));
+    QVERIFY(model.data(model.index(1, TakeTableModel::Indexed)).toString().contains(QStringLiteral("waiting")));
+
+    TakeInfo status;
+    status.id = 2;
+    status.indexed = true;
+    model.setStatus({status});
+    QCOMPARE(model.data(model.index(1, TakeTableModel::Indexed)).toString(), QStringLiteral("yes"));
 
     QSignalSpy spy(&model, &TakeTableModel::labelEditRequested);
     QVERIFY(model.setData(model.index(0, TakeTableModel::Label), QStringLiteral("hello")));
     QCOMPARE(spy.count(), 1);
     QCOMPARE(spy.at(0).at(2).toString(), QStringLiteral("hello"));
-    model.setLabel(1, QStringLiteral("hello"));
-    QCOMPARE(model.labelOf(1), QStringLiteral("hello"));
+    model.setLabels({1, 2}, {QStringLiteral("hello"), QStringLiteral("hello")});
+    QCOMPARE(model.labelOf(2), QStringLiteral("hello"));
+    QCOMPARE(model.idsWithLabel(QStringLiteral("hello")), (QList<qint64>{1, 2}));
 
     TakeFilterModel filter;
     filter.setSourceModel(&model);
@@ -133,59 +175,54 @@ void TestUiModels::takeModelEditsAndFilters()
     QCOMPARE(model.rowOf(2), 0);
 }
 
-void TestUiModels::workerEnrollsQueriesAndRebuilds()
+void TestUiModels::sessionEnrollsQueriesAndRebuilds()
 {
     QTemporaryDir dir;
-    QThread thread;
-    auto *worker = new IndexWorker;
-    worker->moveToThread(&thread);
-    connect(&thread, &QThread::finished, worker, &QObject::deleteLater);
-    thread.start();
-    QSignalSpy opened(worker, &IndexWorker::libraryOpened);
-    QSignalSpy indexed(worker, &IndexWorker::indexChanged);
     const QString path = dir.filePath(QStringLiteral("w.motiondex"));
-    QMetaObject::invokeMethod(worker, [worker, path] { worker->openLibrary(path); });
-    QVERIFY(opened.wait(5000));
-
     const std::vector<Take> takes = demoLibraryTakes();
-    QMetaObject::invokeMethod(worker, [worker, takes] { worker->addTakes(takes); });
-    QTRY_VERIFY_WITH_TIMEOUT(worker->snapshot() && worker->snapshot()->size() == takes.size(), 10000);
+    {
+        LibrarySession session(path);
+        QTRY_VERIFY_WITH_TIMEOUT(session.isReady(), 5000);
+        session.enroll(takes);
+        QTRY_VERIFY_WITH_TIMEOUT(session.summary().state == IndexSummary::State::UpToDate
+                                     && session.summary().stats.takes == takes.size(),
+                                 10000);
+        QCOMPARE(session.summary().derivedTakes, takes.size());
 
-    // Queries answer from the snapshot: an unseen repetition finds its class.
-    const Take probe = demoReplayTake(3);
-    const QueryResult result = worker->snapshot()->query(computeSignature(probe.frames), 5, true);
-    QVERIFY(!result.matches.empty());
-    QCOMPARE(result.matches.front().label, probe.label);
-    QVERIFY(!result.trace.empty());
+        // Queries answer from the snapshot: an unseen repetition finds its class.
+        const Take probe = demoReplayTake(3);
+        QSignalSpy answered(&session, &LibrarySession::queryFinished);
+        QueryOptions options;
+        options.topK = 5;
+        session.query(probe.frames, options);
+        QVERIFY(answered.wait(10000));
+        const QueryOutcome &outcome = session.lastOutcome();
+        QVERIFY2(outcome.hasResult(), qPrintable(outcome.error));
+        QCOMPARE(outcome.result.matches.front().label, probe.label);
+        QVERIFY(!outcome.result.trace.empty());
+        QCOMPARE(session.matches()->data(session.matches()->index(0, MatchModel::Label)).toString(),
+                 QString::fromStdString(probe.label));
+        QCOMPARE(session.trace()->rowCount(), int(outcome.result.trace.size()));
 
-    MatchModel matches;
-    matches.setMatches(result.matches);
-    QCOMPARE(matches.data(matches.index(0, MatchModel::Label)).toString(), QString::fromStdString(probe.label));
-    TraceModel trace;
-    trace.setTrace(result.trace);
-    QCOMPARE(trace.rowCount(), int(result.trace.size()));
-
-    // Re-parameterise: a rebuild publishes a new snapshot with the new ε.
-    const auto before = worker->snapshot();
-    indexed.clear();
-    IndexParams params;
-    params.epsilon = 0.2;
-    QMetaObject::invokeMethod(worker, [worker, params] { worker->setParams(params); });
-    QTRY_VERIFY_WITH_TIMEOUT(worker->snapshot() != before, 10000);
-    QCOMPARE(worker->snapshot()->params().epsilon, 0.2);
-    QVERIFY(before->size() == takes.size()); // the old snapshot stays valid for queries in flight
-
-    // Reopening the file gives back what was stored.
-    QSignalSpy reopened(worker, &IndexWorker::libraryOpened);
-    QMetaObject::invokeMethod(worker, [worker, path] { worker->openLibrary(path); });
-    QVERIFY(reopened.wait(10000));
-    QCOMPARE(reopened.at(0).at(1).value<QList<TakeInfo>>().size(), qsizetype(takes.size()));
-
-    thread.quit();
-    thread.wait();
+        // Re-parameterise: a rebuild publishes a new snapshot with the new ε, stored in the library.
+        const auto before = session.snapshot();
+        IndexParams params = session.params();
+        params.epsilon = 0.2;
+        session.applyParams(params);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            session.snapshot() != before && session.summary().state == IndexSummary::State::UpToDate, 10000);
+        QCOMPARE(session.snapshot()->params().epsilon, 0.2);
+        QCOMPARE(before->size(), takes.size()); // the old snapshot stays valid for queries in flight
+    }
+    LibrarySession::waitForClosedSessions();
+    // Reopening the file gives back the takes and the library's own parameters.
+    LibrarySession again(path);
+    QTRY_VERIFY_WITH_TIMEOUT(again.isReady(), 5000);
+    QCOMPARE(again.takes()->totalCount(), int(takes.size()));
+    QCOMPARE(again.params().epsilon, 0.2);
 }
 
-void TestUiModels::workerImportsWithReaderOptions()
+void TestUiModels::sessionImportsWithReaderOptions()
 {
     // Two folders of text takes; the import options say labels come from the
     // folder and only columns 0 and 2 are channels.
@@ -198,50 +235,53 @@ void TestUiModels::workerImportsWithReaderOptions()
             f.write(QStringLiteral("1,2,3\n4,%1,6\n7,8,%1\n").arg(take * 3).toUtf8());
         }
     }
-    QThread thread;
-    auto *worker = new IndexWorker;
-    worker->moveToThread(&thread);
-    connect(&thread, &QThread::finished, worker, &QObject::deleteLater);
-    thread.start();
-    QSignalSpy opened(worker, &IndexWorker::libraryOpened);
-    QSignalSpy added(worker, &IndexWorker::takesAdded);
-    QSignalSpy finished(worker, &IndexWorker::importFinished);
-    const QString path = dir.filePath(QStringLiteral("w.motiondex"));
-    QMetaObject::invokeMethod(worker, [worker, path] { worker->openLibrary(path); });
-    QVERIFY(opened.wait(5000));
+    LibrarySession session(dir.filePath(QStringLiteral("w.motiondex")));
+    QTRY_VERIFY_WITH_TIMEOUT(session.isReady(), 5000);
+    QSignalSpy finished(&session, &LibrarySession::importFinished);
     LoadOptions options;
     options.labelSource = LabelSource::Folder;
     options.read.columns = {0, 2};
-    QMetaObject::invokeMethod(worker, [worker, dir = dir.path(), options] { worker->importPaths({dir}, options); });
+    session.importPaths({dir.path()}, options);
     QVERIFY(finished.wait(10000));
-    QCOMPARE(finished.at(0).at(0).toInt(), 4);
+    const auto report = finished.at(0).at(1).value<ImportReport>();
+    QCOMPARE(report.count(ImportItem::Status::Imported), 4);
+    QTRY_COMPARE(session.takes()->totalCount(), 4);
     QStringList labels;
-    for (const auto &signal : added)
-        for (const TakeInfo &info : signal.at(0).value<QList<TakeInfo>>()) {
-            labels << info.label;
-            QCOMPARE(info.attributes, 2);
-        }
+    for (const TakeInfo &info : session.takes()->takes()) {
+        labels << info.label;
+        QCOMPARE(info.attributes, 2);
+    }
     labels.sort();
     QCOMPARE(labels, (QStringList{"run", "run", "walk", "walk"}));
-    thread.quit();
-    thread.wait();
 }
 
-void TestUiModels::sweepMatchesTheEvaluation()
+void TestUiModels::sweepIsTheEvaluation()
 {
-    // The tuning charts and motiondex-cli eval must agree on pruning and recall.
+    // The tuning charts show motiondex-cli eval's pruning and recall for the library's takes.
+    QTemporaryDir dir;
+    LibrarySession session(dir.filePath(QStringLiteral("s.motiondex")));
+    QTRY_VERIFY_WITH_TIMEOUT(session.isReady(), 5000);
     const std::vector<Take> takes = demoLibraryTakes();
-    std::vector<MotionIndex::Input> inputs;
-    for (std::size_t t = 0; t < takes.size(); ++t)
-        inputs.push_back({std::int64_t(t), takes[t].label, computeSignature(takes[t].frames)});
-    const Evaluation evaluation(takes, 6);
-    for (double epsilon : {0.5, 1.0}) {
-        IndexParams params;
-        params.epsilon = epsilon;
-        const EvaluationRow row = evaluation.run(params);
-        const SweepPoint point = measure(MotionIndex::build(inputs, params), inputs, epsilon, inputs.size());
-        QVERIFY(std::abs(point.pruningRate - row.pruningRate) < 1e-12);
-        QVERIFY(std::abs(point.recall - row.recall) < 1e-12);
+    session.enroll(takes);
+    QTRY_VERIFY_WITH_TIMEOUT(session.summary().state == IndexSummary::State::UpToDate
+                                 && session.summary().stats.takes == takes.size(),
+                             10000);
+    QSignalSpy swept(&session, &LibrarySession::sweepFinished);
+    session.runSweep();
+    QVERIFY(swept.wait(60000));
+    const SweepResult result = swept.at(0).at(0).value<SweepResult>();
+    QVERIFY(!result.byEpsilon.empty());
+    QCOMPARE(result.params, session.params());
+
+    const Evaluation evaluation(takes);
+    EvaluationOptions options;
+    options.sectionSixOnly = true;
+    for (const SweepPoint &point : result.byEpsilon) {
+        IndexParams params = session.params();
+        params.epsilon = point.x;
+        const EvaluationRow row = evaluation.run(params, options);
+        QVERIFY2(std::abs(point.pruningRate - row.pruningRate) < 1e-12, qPrintable(QString::number(point.x)));
+        QVERIFY2(std::abs(point.recall - row.recall) < 1e-12, qPrintable(QString::number(point.x)));
     }
 }
 

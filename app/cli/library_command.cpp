@@ -1,0 +1,569 @@
+// library create|import|list|query|remove|relabel|check|configure FILE ...: a
+// library file through the same session code as the desktop application
+// (same import batching, same layout rule, same re-derivation of the index).
+#include "cli_common.h"
+#include "input_error.h"
+#include "library_session.h"
+
+#include <QCoreApplication>
+#include <QDeadlineTimer>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <functional>
+
+namespace motiondex::cli {
+
+namespace {
+
+constexpr int kExitInput = 1;
+constexpr int kExitUsage = 2;
+
+// Runs the event loop until `done` holds (or the deadline passes: false).
+bool waitUntil(const std::function<bool()> &done, int timeoutMs = 600000)
+{
+    QDeadlineTimer deadline(timeoutMs);
+    while (!done()) {
+        if (deadline.hasExpired())
+            return false;
+        QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+    }
+    return true;
+}
+
+// An open library for the length of one command.
+class OpenLibrary
+{
+public:
+    explicit OpenLibrary(const QString &path)
+        : m_session(std::make_unique<LibrarySession>(path))
+    {}
+    ~OpenLibrary()
+    {
+        m_session.reset();
+        LibrarySession::waitForClosedSessions(); // its derivation is finished and saved first
+    }
+
+    LibrarySession &session() { return *m_session; }
+
+    bool waitOpened()
+    {
+        waitUntil([this] { return m_session->state() != LibrarySession::State::Opening; });
+        if (m_session->state() == LibrarySession::State::Failed) {
+            err() << "error: " << m_session->failure() << "\n";
+            return false;
+        }
+        return true;
+    }
+    // Until the index is derived from the library as it is.
+    bool waitIndexed()
+    {
+        const bool ok = waitUntil([this] { return m_session->summary().state != IndexSummary::State::Rebuilding; });
+        if (!m_session->summary().error.isEmpty()) {
+            err() << "error: the index could not be derived: " << m_session->summary().error << "\n";
+            return false;
+        }
+        return ok;
+    }
+    // Runs a request and waits for its answer; prints the error when it failed.
+    bool request(const std::function<quint64()> &start)
+    {
+        bool finished = false, ok = false;
+        QString error;
+        quint64 id = 0;
+        const auto connection = QObject::connect(&*m_session, &LibrarySession::requestFinished,
+                                                 [&](quint64 request, bool success, const QString &message) {
+                                                     if (request != id)
+                                                         return;
+                                                     finished = true;
+                                                     ok = success;
+                                                     error = message;
+                                                 });
+        id = start();
+        waitUntil([&] { return finished; });
+        QObject::disconnect(connection);
+        if (!ok)
+            err() << "error: " << error << "\n";
+        return ok;
+    }
+
+private:
+    std::unique_ptr<LibrarySession> m_session;
+};
+
+bool requireExisting(const QString &path)
+{
+    if (QFileInfo::exists(path))
+        return true;
+    err() << "error: there is no library at " << path << " (make one with 'motiondex-cli library create " << path
+          << "')\n";
+    return false;
+}
+
+QJsonObject takeJson(const TakeInfo &t)
+{
+    QJsonObject o;
+    o["id"] = t.id;
+    o["label"] = t.label;
+    o["performer"] = t.performer;
+    o["source"] = t.source;
+    o["frames"] = t.frames;
+    o["channels"] = t.attributes;
+    o["frame_rate"] = t.frameRate;
+    o["created"] = t.created.toString(Qt::ISODate);
+    o["indexed"] = t.indexed;
+    o["reason"] = t.reason;
+    return o;
+}
+
+bool writeObject(const QString &path, const QJsonObject &object)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(QJsonDocument(object).toJson()) < 0) {
+        err() << "error: cannot write " << path << ": " << file.errorString() << "\n";
+        return false;
+    }
+    return true;
+}
+
+std::optional<QList<qint64>> idsFrom(const QStringList &args)
+{
+    QList<qint64> ids;
+    for (const QString &arg : args) {
+        bool ok = false;
+        const qint64 id = arg.toLongLong(&ok);
+        if (!ok || id < 1) {
+            err() << "error: '" << arg << "' is not a take id (a whole number ≥ 1)\n";
+            return std::nullopt;
+        }
+        ids << id;
+    }
+    return ids;
+}
+
+bool unknownIds(LibrarySession &session, const QList<qint64> &ids)
+{
+    QStringList missing;
+    for (qint64 id : ids)
+        if (session.takes()->rowOf(id) < 0 && session.takes()->labelOf(id).isNull())
+            missing << QString::number(id);
+    if (missing.isEmpty())
+        return false;
+    err() << "error: the library " << session.path() << " has no take " << missing.join(", ") << "\n";
+    return true;
+}
+
+int create(const QStringList &args)
+{
+    if (args.size() != 1) {
+        err() << "usage: motiondex-cli library create FILE\n";
+        return kExitUsage;
+    }
+    if (QFileInfo::exists(args[0])) {
+        err() << "error: " << args[0] << " already exists\n";
+        return kExitInput;
+    }
+    OpenLibrary library(args[0]);
+    if (!library.waitOpened())
+        return kExitInput;
+    out() << "created the library " << args[0] << "\n";
+    return 0;
+}
+
+int import(const QCommandLineParser &parser, const QStringList &args)
+{
+    if (args.size() < 2) {
+        err() << "usage: motiondex-cli library import FILE PATH... [options]\n";
+        return kExitUsage;
+    }
+    const auto load = loadOptionsFrom(parser);
+    if (!load)
+        return kExitUsage;
+    if (!requireExisting(args[0]))
+        return kExitInput;
+    OpenLibrary library(args[0]);
+    if (!library.waitOpened())
+        return kExitInput;
+    bool done = false;
+    ImportReport report;
+    const auto request = library.session().importPaths(args.mid(1), *load, parser.value("performer"));
+    QObject::connect(&library.session(), &LibrarySession::importFinished, [&](quint64 id, const ImportReport &r) {
+        if (id == request.id) {
+            report = r;
+            done = true;
+        }
+    });
+    waitUntil([&] { return done; });
+    const bool indexed = library.waitIndexed();
+    const int imported = report.count(ImportItem::Status::Imported);
+    const int refused = report.count(ImportItem::Status::Refused);
+    const int failed = report.count(ImportItem::Status::Failed);
+    out() << report.summary() << "\n";
+    out() << library.session().summary().stateText() << ": " << library.session().summary().stats.takes
+          << " take(s) indexed of " << library.session().takes()->totalCount() << "\n";
+    if (parser.isSet("json")) {
+        QJsonArray files;
+        for (const ImportItem &item : report.items) {
+            QJsonObject o;
+            o["file"] = item.file;
+            o["status"] = item.status == ImportItem::Status::Imported  ? "imported"
+                          : item.status == ImportItem::Status::Refused ? "refused"
+                                                                       : "failed";
+            if (item.status == ImportItem::Status::Imported)
+                o["id"] = item.id;
+            else
+                o["reason"] = item.reason;
+            files.append(o);
+        }
+        QJsonObject o{
+            {"library", args[0]}, {"imported", imported}, {"refused", refused}, {"failed", failed}, {"files", files}};
+        if (!writeObject(parser.value("json"), o))
+            return kExitInput;
+    }
+    // Not stored is data lost for the user; nothing imported at all is an input error too.
+    return failed > 0 || (imported == 0 && refused > 0) || !indexed ? kExitInput : 0;
+}
+
+int list(const QCommandLineParser &parser, const QStringList &args)
+{
+    if (args.size() != 1) {
+        err() << "usage: motiondex-cli library list FILE [--json OUT]\n";
+        return kExitUsage;
+    }
+    if (!requireExisting(args[0]))
+        return kExitInput;
+    OpenLibrary library(args[0]);
+    if (!library.waitOpened() || !library.waitIndexed())
+        return kExitInput;
+    TakeTableModel *takes = library.session().takes();
+    waitUntil([takes] { return !takes->isInserting(); });
+    QJsonArray rows;
+    out() << QStringLiteral("%1  %2  %3  %4  %5  %6\n")
+                 .arg("id", 6)
+                 .arg("label", -20)
+                 .arg("frames", 6)
+                 .arg("chan", 4)
+                 .arg("indexed", -7)
+                 .arg("source");
+    for (int r = 0; r < takes->rowCount(); ++r) {
+        const TakeInfo &t = takes->at(r);
+        rows.append(takeJson(t));
+        out() << QStringLiteral("%1  %2  %3  %4  %5  %6\n")
+                     .arg(t.id, 6)
+                     .arg(t.label, -20)
+                     .arg(t.frames, 6)
+                     .arg(t.attributes, 4)
+                     .arg(t.indexed ? QStringLiteral("yes") : QStringLiteral("no"), -7)
+                     .arg(t.indexed ? t.source : t.source + QStringLiteral("  (") + t.reason + QLatin1Char(')'));
+    }
+    if (parser.isSet("json") && !writeJson(parser.value("json"), rows))
+        return kExitInput;
+    return 0;
+}
+
+// Index options given on the command line, on top of the library's own.
+std::optional<IndexParams> overriddenParams(const QCommandLineParser &parser, const IndexParams &library, bool *changed)
+{
+    const auto given = indexParamsFrom(parser);
+    if (!given)
+        return std::nullopt;
+    IndexParams p = library;
+    *changed = false;
+    auto take = [&](const char *option, auto &field, const auto &value) {
+        if (parser.isSet(option)) {
+            field = value;
+            *changed = true;
+        }
+    };
+    take("levels", p.levels, given->levels);
+    take("epsilon", p.epsilon, given->epsilon);
+    take("delta", p.delta.estimator, given->delta.estimator);
+    take("delta", p.delta.quantile, given->delta.quantile);
+    take("delta-override", p.delta.overrides, given->delta.overrides);
+    take("max-entries", p.maxEntriesPerNode, given->maxEntriesPerNode);
+    take("k", p.psiK, given->psiK);
+    take("replication-cap", p.maxMeanReplication, given->maxMeanReplication);
+    take("memory-per-take", p.memoryBudgetPerTake, given->memoryBudgetPerTake);
+    take("normalise", p.normalisation, given->normalisation);
+    take("search", p.search, given->search);
+    take("bound-vectors", p.boundVectors, given->boundVectors);
+    take("bound-components", p.boundComponents, given->boundComponents);
+    take("far", p.verdict.falseAcceptRate, given->verdict.falseAcceptRate);
+    take("uncertain-far", p.verdict.uncertainRate, given->verdict.uncertainRate);
+    take("verdict-score", p.verdict.score, given->verdict.score);
+    return p;
+}
+
+int query(const QCommandLineParser &parser, const QStringList &args)
+{
+    if (args.size() != 2) {
+        err() << "usage: motiondex-cli library query FILE TAKE_FILE [--top K] [--search exact|tree|scan] [options]\n";
+        return kExitUsage;
+    }
+    const auto load = loadOptionsFrom(parser);
+    const auto top = intList(parser.value("top"), "top");
+    // Index options are checked before the library is opened: a usage error leaves it untouched.
+    if (!load || !top || !indexParamsFrom(parser))
+        return kExitUsage;
+    if (!requireExisting(args[0]))
+        return kExitInput;
+    Take take;
+    try {
+        take = loadTake(args[1].toStdString(), *load);
+    } catch (const InputError &error) {
+        err() << "error: " << error.what() << "\n";
+        return kExitInput;
+    }
+    OpenLibrary library(args[0]);
+    if (!library.waitOpened() || !library.waitIndexed())
+        return kExitInput;
+    LibrarySession &session = library.session();
+    bool changed = false;
+    const auto params = overriddenParams(parser, session.params(), &changed);
+    if (!params)
+        return kExitUsage;
+    // Other index options are this query's only: derived in memory, the file keeps its own.
+    if (changed && (!library.request([&] { return session.applyParams(*params, false); }) || !library.waitIndexed()))
+        return kExitInput;
+
+    QueryOptions options;
+    options.topK = top->front();
+    options.mode = params->search;
+    if (parser.isSet("target"))
+        options.targetLabel = parser.value("target").toStdString();
+    bool answered = false;
+    QObject::connect(&session, &LibrarySession::queryFinished, [&](const QueryOutcome &) { answered = true; });
+    session.query(take.frames, options);
+    waitUntil([&] { return answered; });
+    const QueryOutcome &outcome = session.lastOutcome();
+    if (!outcome.hasResult()) {
+        err() << "error: " << outcome.error << "\n";
+        return kExitInput;
+    }
+    const QueryResult &result = outcome.result;
+    const Verdict &v = result.verdict;
+    auto sourceOf = [&](qint64 id) {
+        const int row = session.takes()->rowOf(id);
+        return row >= 0 ? session.takes()->at(row).source : QString();
+    };
+    out() << "query: " << args[1] << "\nlibrary: " << args[0] << ", " << result.search.libraryTakes << " takes, search "
+          << searchModeName(result.search.mode) << ", " << result.search.psiEvaluated << " Psi-scored\n";
+    out() << "verdict: " << verdictKindName(v.kind)
+          << (v.label.empty() ? QString() : " \"" + QString::fromStdString(v.label) + "\"")
+          << QStringLiteral(" (score %1; match needs %2; false-accept rate at this score %3%)")
+                 .arg(v.score, 0, 'f', 3)
+                 .arg(v.matchThreshold, 0, 'f', 3)
+                 .arg(100 * v.falseAcceptRate, 0, 'f', 1)
+          << "\n\nrank  Psi       id     label                source\n";
+    QJsonArray matches;
+    int rank = 1;
+    for (const Match &m : result.matches) {
+        out() << QStringLiteral("%1  %2  %3  %4 %5\n")
+                     .arg(rank++, 4)
+                     .arg(m.psi, 8, 'f', 5)
+                     .arg(m.id, 5)
+                     .arg(QString::fromStdString(m.label), -20)
+                     .arg(sourceOf(m.id));
+        matches.append(QJsonObject{{"id", qint64(m.id)},
+                                   {"label", QString::fromStdString(m.label)},
+                                   {"source", sourceOf(m.id)},
+                                   {"psi", m.psi}});
+    }
+    if (parser.isSet("json")) {
+        QJsonArray trace;
+        for (const TraceStep &s : result.trace)
+            trace.append(QJsonObject{{"level", s.level},
+                                     {"value", s.value},
+                                     {"entry", s.entry},
+                                     {"lower", s.lower},
+                                     {"upper", s.upper},
+                                     {"entries", s.nodeEntries},
+                                     {"reachable", qint64(s.reachable)}});
+        const SearchStats &st = result.search;
+        QJsonObject o{{"matches", matches},
+                      {"candidates", qint64(result.candidateCount)},
+                      {"trace", trace},
+                      {"search", QJsonObject{{"mode", searchModeName(st.mode)},
+                                             {"library_takes", qint64(st.libraryTakes)},
+                                             {"bounds_computed", qint64(st.considered)},
+                                             {"bounded", qint64(st.bounded)},
+                                             {"psi_evaluated", qint64(st.psiEvaluated)},
+                                             {"stopped_by_bound", st.stoppedByBound},
+                                             {"stop_bound", st.stopBound},
+                                             {"kth_best", st.kthBest}}},
+                      {"verdict", QJsonObject{{"kind", verdictKindName(v.kind)},
+                                              {"label", QString::fromStdString(v.label)},
+                                              {"target", QString::fromStdString(v.target)},
+                                              {"score", v.score},
+                                              {"psi", v.psi},
+                                              {"match_threshold", v.matchThreshold},
+                                              {"uncertain_threshold", v.uncertainThreshold},
+                                              {"false_accept_rate", v.falseAcceptRate},
+                                              {"reason", QString::fromStdString(v.reason)}}}};
+        if (!writeObject(parser.value("json"), o))
+            return kExitInput;
+    }
+    return 0;
+}
+
+int remove(const QStringList &args)
+{
+    if (args.size() < 2) {
+        err() << "usage: motiondex-cli library remove FILE ID...\n";
+        return kExitUsage;
+    }
+    const auto ids = idsFrom(args.mid(1));
+    if (!ids)
+        return kExitUsage;
+    if (!requireExisting(args[0]))
+        return kExitInput;
+    OpenLibrary library(args[0]);
+    if (!library.waitOpened())
+        return kExitInput;
+    waitUntil([&] { return !library.session().takes()->isInserting(); });
+    if (unknownIds(library.session(), *ids))
+        return kExitInput;
+    if (!library.request([&] { return library.session().removeTakes(*ids); }) || !library.waitIndexed())
+        return kExitInput;
+    out() << "removed " << ids->size() << " take(s); " << library.session().takes()->totalCount() << " remain\n";
+    return 0;
+}
+
+int relabel(const QStringList &args)
+{
+    if (args.size() != 3 || args[2].trimmed().isEmpty()) {
+        err() << "usage: motiondex-cli library relabel FILE ID LABEL\n";
+        return kExitUsage;
+    }
+    const auto ids = idsFrom({args[1]});
+    if (!ids)
+        return kExitUsage;
+    if (!requireExisting(args[0]))
+        return kExitInput;
+    OpenLibrary library(args[0]);
+    if (!library.waitOpened())
+        return kExitInput;
+    waitUntil([&] { return !library.session().takes()->isInserting(); });
+    if (unknownIds(library.session(), *ids))
+        return kExitInput;
+    if (!library.request([&] { return library.session().relabel(*ids, {args[2].trimmed()}); })
+        || !library.waitIndexed())
+        return kExitInput;
+    out() << "take " << ids->front() << " is now \"" << args[2].trimmed() << "\"\n";
+    return 0;
+}
+
+int check(const QStringList &args)
+{
+    if (args.size() != 1) {
+        err() << "usage: motiondex-cli library check FILE\n";
+        return kExitUsage;
+    }
+    if (!requireExisting(args[0]))
+        return kExitInput;
+    OpenLibrary library(args[0]);
+    if (!library.waitOpened() || !library.waitIndexed())
+        return kExitInput;
+    bool done = false, derivationOk = false;
+    QStringList problems;
+    QString derivation;
+    const quint64 request = library.session().check();
+    QObject::connect(&library.session(), &LibrarySession::checkFinished,
+                     [&](quint64 id, const QStringList &p, const QString &d, bool ok) {
+                         if (id != request)
+                             return;
+                         problems = p;
+                         derivation = d;
+                         derivationOk = ok;
+                         done = true;
+                     });
+    waitUntil([&] { return done; });
+    for (const QString &p : problems)
+        out() << "problem: " << p << "\n";
+    out() << (problems.isEmpty() ? "integrity: ok\n" : "") << "derivation: " << derivation << "\n";
+    return problems.isEmpty() && derivationOk ? 0 : kExitInput;
+}
+
+int configure(const QCommandLineParser &parser, const QStringList &args)
+{
+    if (args.size() != 1) {
+        err() << "usage: motiondex-cli library configure FILE [index options]\n";
+        return kExitUsage;
+    }
+    if (!indexParamsFrom(parser)) // before the library is opened: a usage error leaves it untouched
+        return kExitUsage;
+    if (!requireExisting(args[0]))
+        return kExitInput;
+    OpenLibrary library(args[0]);
+    if (!library.waitOpened() || !library.waitIndexed())
+        return kExitInput;
+    bool changed = false;
+    const auto params = overriddenParams(parser, library.session().params(), &changed);
+    if (!params)
+        return kExitUsage;
+    if (changed && (!library.request([&] { return library.session().applyParams(*params); }) || !library.waitIndexed()))
+        return kExitInput;
+    const IndexParams &p = library.session().params();
+    out()
+        << QStringLiteral(
+               "normalise %1, search %2, levels %3, ε %4, δ %5, k %6, verdict score %7 at a false-accept rate of %8\n")
+               .arg(normalisationName(p.normalisation), searchModeName(p.search))
+               .arg(p.levels)
+               .arg(p.epsilon)
+               .arg(p.delta.estimator == DeltaEstimator::Quantile ? QStringLiteral("quantile %1").arg(p.delta.quantile)
+                                                                  : QStringLiteral("largest spread"))
+               .arg(p.psiK)
+               .arg(verdictScoreName(p.verdict.score))
+               .arg(p.verdict.falseAcceptRate);
+    return 0;
+}
+
+} // namespace
+
+int runLibrary(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.addPositionalArgument("ACTION", "create, import, list, query, remove, relabel, check or configure.");
+    parser.addPositionalArgument("FILE", "The library (a .motiondex file).");
+    parser.addPositionalArgument("ARGS", "import: PATH...; query: TAKE_FILE; remove: ID...; relabel: ID LABEL.",
+                                 "[ARGS...]");
+    addIndexOptions(parser, false);
+    addLoadOptions(parser);
+    parser.addOption({"performer", "import: the performer of every imported take [its folder's name].", "NAME"});
+    parser.addOption({"top", "query: how many matches to list [5].", "K", "5"});
+    parser.addOption(
+        {"target", "query: ask whether the take is an attempt at LABEL (the teacher's question).", "LABEL"});
+    parser.addOption({"json", "import, list, query: also write the answer as JSON to OUT.", "OUT"});
+    if (!parseSubcommand(parser, arguments,
+                         "Works on a library file as the desktop application does: create it, import takes into it, "
+                         "list, query, remove or relabel them, check it, or set its index parameters."))
+        return parser.isSet("help") ? 0 : kExitUsage;
+    QStringList args = parser.positionalArguments();
+    if (args.isEmpty()) {
+        err() << "error: library needs an action (create, import, list, query, remove, relabel, check, configure)\n";
+        return kExitUsage;
+    }
+    const QString action = args.takeFirst();
+    if (action == "create")
+        return create(args);
+    if (action == "import")
+        return import(parser, args);
+    if (action == "list")
+        return list(parser, args);
+    if (action == "query")
+        return query(parser, args);
+    if (action == "remove")
+        return remove(args);
+    if (action == "relabel")
+        return relabel(args);
+    if (action == "check")
+        return check(args);
+    if (action == "configure")
+        return configure(parser, args);
+    err() << "error: unknown library action '" << action << "'\n";
+    return kExitUsage;
+}
+
+} // namespace motiondex::cli

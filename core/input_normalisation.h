@@ -1,0 +1,84 @@
+#pragma once
+
+#include "motion_signature.h"
+#include "take_moments.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace motiondex {
+
+// How a take's values are prepared before its SVD. A library setting: fitted
+// on the library's takes, stored with it, applied identically to the library
+// and to every query, and re-derived whenever Z is.
+//
+// - None: the paper's raw values. A channel with a large offset (a bend sensor
+//   resting at 0.9, a tracker far from its origin) dominates MᵀM whether it
+//   moves or not, so u₁ mostly says where the hand rests.
+// - Channels: every channel standardised with the library's mean and spread
+//   over all frames. Offsets shared by the library vanish, but a take's own
+//   resting posture still shifts its values.
+// - Centred: every take centred on its own channel means, then each channel
+//   divided by the library's pooled within-take spread. What is left is how
+//   the take moves, each channel in proportion to how much channels usually
+//   move; a still take has no signature at all.
+enum class Normalisation { None, Channels, Centred };
+
+const char *normalisationName(Normalisation kind); // "none", "channels", "centred"
+std::optional<Normalisation> parseNormalisation(std::string_view name);
+
+class InputNormalisation
+{
+public:
+    // Streams takes into the library statistics (Chan's pairwise update, so
+    // large offsets do not cancel the spread away). Adding the same takes in
+    // the same order gives bit-identical statistics.
+    class Accumulator
+    {
+    public:
+        void add(const TakeMoments &take);
+        // Adds another accumulator's takes as if they followed this one's.
+        void merge(const Accumulator &other);
+        std::size_t takes() const { return m_takes; }
+        // Throws std::invalid_argument when nothing was added for a kind that needs statistics.
+        InputNormalisation finish(Normalisation kind) const;
+
+    private:
+        double m_frames = 0.0;
+        Eigen::VectorXd m_mean;          // over all frames
+        Eigen::VectorXd m_squaresAbout;  // Σ (x − mean)² over all frames
+        Eigen::VectorXd m_withinSquares; // Σ (x − take mean)² over all frames
+        std::size_t m_takes = 0;
+    };
+
+    InputNormalisation() = default; // None
+    // Rebuilds a stored normalisation; throws std::invalid_argument when the parts do not fit the kind.
+    static InputNormalisation fromParts(Normalisation kind, Eigen::VectorXd offset, Eigen::VectorXd scale);
+
+    Normalisation kind() const { return m_kind; }
+    const Eigen::VectorXd &offset() const { return m_offset; } // c (Channels), else empty
+    const Eigen::VectorXd &scale() const { return m_scale; }   // diagonal of D (Channels, Centred), else empty
+    Eigen::Index channels() const { return m_scale.size(); }   // 0 for None (any channel count)
+
+    // MᵀM of the normalised take. Throws std::invalid_argument when the
+    // take's channel count differs from the statistics'.
+    Eigen::MatrixXd gram(const TakeMoments &take) const;
+    // The normalised frames themselves (plots, tests); the index needs only gram().
+    Eigen::MatrixXd apply(const Eigen::MatrixXd &frames) const;
+    // The take's SVD facts after normalisation. Throws std::invalid_argument
+    // when nothing is left to decompose: all zeros, or (Centred) a take in which
+    // no channel moves.
+    MotionSignature signature(const TakeMoments &take) const;
+
+    bool operator==(const InputNormalisation &other) const = default;
+
+private:
+    void checkChannels(Eigen::Index channels) const;
+
+    Normalisation m_kind = Normalisation::None;
+    Eigen::VectorXd m_offset;
+    Eigen::VectorXd m_scale;
+};
+
+} // namespace motiondex

@@ -1,0 +1,194 @@
+#include "verdict.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace motiondex {
+
+namespace {
+
+// The lowest score a "match" may have: above all but `rate` of the wrong answers.
+double thresholdFor(const std::vector<double> &sortedWrong, double rate)
+{
+    if (sortedWrong.empty())
+        return 0.0;
+    const auto allowed = std::size_t(std::floor(std::clamp(rate, 0.0, 1.0) * double(sortedWrong.size())));
+    if (allowed >= sortedWrong.size())
+        return sortedWrong.front();
+    // Accept only scores strictly above the highest wrong score that must be rejected.
+    return std::nextafter(sortedWrong[sortedWrong.size() - allowed - 1], HUGE_VAL);
+}
+
+VerdictCalibration::Thresholds makeThresholds(std::string label, std::vector<double> wrong, const VerdictParams &params)
+{
+    std::sort(wrong.begin(), wrong.end());
+    VerdictCalibration::Thresholds t;
+    t.label = std::move(label);
+    t.match = thresholdFor(wrong, params.falseAcceptRate);
+    t.uncertain = std::min(t.match, thresholdFor(wrong, params.uncertainRate));
+    t.wrongSamples = wrong.size();
+    t.wrong = std::move(wrong);
+    return t;
+}
+
+} // namespace
+
+const char *verdictScoreName(VerdictParams::Score score)
+{
+    switch (score) {
+    case VerdictParams::Score::Psi: return "psi";
+    case VerdictParams::Score::Margin: return "margin";
+    case VerdictParams::Score::Ratio: return "ratio";
+    }
+    return "ratio";
+}
+
+bool parseVerdictScore(const std::string &name, VerdictParams::Score &score)
+{
+    for (auto s : {VerdictParams::Score::Psi, VerdictParams::Score::Margin, VerdictParams::Score::Ratio}) {
+        if (name == verdictScoreName(s)) {
+            score = s;
+            return true;
+        }
+    }
+    return false;
+}
+
+const char *verdictKindName(VerdictKind kind)
+{
+    switch (kind) {
+    case VerdictKind::NoMatch: return "no-match";
+    case VerdictKind::Uncertain: return "uncertain";
+    case VerdictKind::Match: return "match";
+    }
+    return "no-match";
+}
+
+double VerdictCalibration::score(const VerdictEvidence &evidence) const
+{
+    if (!evidence.found)
+        return 0.0;
+    switch (m_params.score) {
+    case VerdictParams::Score::Psi: return evidence.psi;
+    case VerdictParams::Score::Margin: return evidence.psi - evidence.otherPsi;
+    case VerdictParams::Score::Ratio: {
+        // Distances 1 − Ψ; a perfect match (distance 0) is capped rather than infinite.
+        const double own = std::max(1.0 - evidence.psi, 1e-6);
+        const double other = std::max(1.0 - evidence.otherPsi, 0.0);
+        return other / own;
+    }
+    }
+    return evidence.psi;
+}
+
+VerdictCalibration VerdictCalibration::fit(const std::vector<VerdictSample> &samples, const VerdictParams &params)
+{
+    VerdictCalibration calibration;
+    calibration.m_params = params;
+    std::vector<double> pooledWrong;
+    std::map<std::string, std::vector<double>> wrongByLabel;
+    std::size_t right = 0;
+    std::size_t answered = 0;
+    for (const VerdictSample &s : samples) {
+        if (s.evidence.found) {
+            ++answered;
+            const double value = calibration.score(s.evidence);
+            if (s.evidence.label == s.trueLabel) {
+                ++right;
+            } else {
+                pooledWrong.push_back(value);
+                wrongByLabel[s.evidence.label].push_back(value);
+            }
+        }
+        if (s.unknown.found) {
+            const double value = calibration.score(s.unknown);
+            pooledWrong.push_back(value);
+            wrongByLabel[s.unknown.label].push_back(value);
+        }
+    }
+    calibration.m_samples = samples.size();
+    calibration.m_accuracy = answered ? double(right) / double(answered) : 0.0;
+    calibration.m_pooled = makeThresholds({}, std::move(pooledWrong), params);
+    for (auto &[label, wrong] : wrongByLabel) {
+        if (int(wrong.size()) < params.minLabelSamples)
+            continue;
+        Thresholds own = makeThresholds(label, std::move(wrong), params);
+        // A label's own thresholds only ever make it stricter than the pooled ones: a
+        // label that few wrong answers resemble must not become easier to accept.
+        own.match = std::max(own.match, calibration.m_pooled.match);
+        own.uncertain = std::max(own.uncertain, calibration.m_pooled.uncertain);
+        calibration.m_perLabel.push_back(std::move(own));
+    }
+    return calibration;
+}
+
+VerdictCalibration VerdictCalibration::fromParts(VerdictParams params, Thresholds pooled,
+                                                 std::vector<Thresholds> perLabel, std::size_t samples, double accuracy)
+{
+    VerdictCalibration calibration;
+    calibration.m_params = params;
+    std::sort(pooled.wrong.begin(), pooled.wrong.end());
+    calibration.m_pooled = std::move(pooled);
+    for (auto &t : perLabel)
+        std::sort(t.wrong.begin(), t.wrong.end());
+    std::sort(perLabel.begin(), perLabel.end(), [](const auto &a, const auto &b) { return a.label < b.label; });
+    calibration.m_perLabel = std::move(perLabel);
+    calibration.m_samples = samples;
+    calibration.m_accuracy = accuracy;
+    return calibration;
+}
+
+const VerdictCalibration::Thresholds &VerdictCalibration::thresholdsFor(const std::string &label) const
+{
+    const auto it = std::lower_bound(m_perLabel.begin(), m_perLabel.end(), label,
+                                     [](const Thresholds &t, const std::string &l) { return t.label < l; });
+    return it != m_perLabel.end() && it->label == label ? *it : m_pooled;
+}
+
+double VerdictCalibration::falseAcceptRate(const Thresholds &t, double score)
+{
+    if (t.wrong.empty())
+        return 1.0;
+    const auto atLeast = t.wrong.end() - std::lower_bound(t.wrong.begin(), t.wrong.end(), score);
+    return double(atLeast) / double(t.wrong.size());
+}
+
+Verdict VerdictCalibration::judge(const VerdictEvidence &evidence, const std::string &target) const
+{
+    Verdict verdict;
+    verdict.target = target;
+    verdict.label = evidence.label;
+    verdict.psi = evidence.psi;
+    if (!evidence.found) {
+        verdict.kind = VerdictKind::NoMatch;
+        verdict.reason = target.empty() ? "the library has no take to compare with"
+                                        : "the library has no take labelled \"" + target + "\"";
+        return verdict;
+    }
+    if (!isCalibrated()) {
+        verdict.kind = VerdictKind::Uncertain;
+        verdict.score = score(evidence);
+        verdict.reason = "the library is too small to calibrate a verdict (it needs takes of at least two labels)";
+        return verdict;
+    }
+    const Thresholds &t = thresholdsFor(evidence.label);
+    verdict.labelThresholds = &t != &m_pooled;
+    verdict.score = score(evidence);
+    verdict.matchThreshold = t.match;
+    verdict.uncertainThreshold = t.uncertain;
+    verdict.falseAcceptRate = falseAcceptRate(t, verdict.score);
+    if (verdict.score >= t.match) {
+        verdict.kind = VerdictKind::Match;
+        verdict.reason = "score above the match threshold";
+    } else if (verdict.score >= t.uncertain) {
+        verdict.kind = VerdictKind::Uncertain;
+        verdict.reason = "score between the uncertain and the match thresholds";
+    } else {
+        verdict.kind = VerdictKind::NoMatch;
+        verdict.reason = "score below the uncertain threshold";
+    }
+    return verdict;
+}
+
+} // namespace motiondex

@@ -1,0 +1,1 @@
+motiondex_add_test(session_library SOURCES tst_session_library.cpp LIBRARIES motiondex-session)

@@ -1,0 +1,1060 @@
+// LibrarySession on real SQLite files and real Auslan/HuGaDB recordings: the
+// import contract (batches in any order give the index of one import), the
+// background re-derivation, the channel-layout rule, cancel, undo, per-library
+// parameters, what opening does to files that are not (or not yet) libraries,
+// and switching libraries through SessionManager.
+#include "library_params.h"
+#include "library_session.h"
+#include "library_store.h"
+#include "session_manager.h"
+#include "shared_data.h"
+#include "take_loader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QPointer>
+#include <QSignalSpy>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QtEndian>
+#include <QTest>
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+
+using namespace motiondex;
+
+namespace {
+
+constexpr int kWaitMs = 60000;
+
+LoadOptions auslanOptions()
+{
+    LoadOptions options;
+    options.labelAliases["her"] = "his_hers"; // tctodd1 spells the sign so
+    return options;
+}
+
+QString auslanDir(const QString &session)
+{
+    return sharedDataPath(QStringLiteral("auslan-hq/") + session);
+}
+
+// The .tsd files of one Auslan session, in name order.
+QStringList auslanFiles(const QString &session)
+{
+    const QDir dir(auslanDir(session));
+    QStringList files;
+    for (const QString &name : dir.entryList({QStringLiteral("*.tsd")}, QDir::Files, QDir::Name))
+        files << dir.filePath(name);
+    return files;
+}
+
+QString hugadbWalk()
+{
+    return sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_01_00.txt"));
+}
+
+QByteArray fileBytes(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// Frames as LibraryStore writes them (little-endian doubles, row by row), written
+// here independently so that the test checks the format, not the store against itself.
+QByteArray encode(const Eigen::MatrixXd &frames)
+{
+    QByteArray blob(qsizetype(frames.size() * sizeof(double)), Qt::Uninitialized);
+    auto *out = reinterpret_cast<uchar *>(blob.data());
+    for (Eigen::Index r = 0; r < frames.rows(); ++r)
+        for (Eigen::Index c = 0; c < frames.cols(); ++c, out += sizeof(double))
+            qToLittleEndian(frames(r, c), out);
+    return blob;
+}
+
+QString channelsJson(const Take &take)
+{
+    QStringList quoted;
+    for (const std::string &name : take.channelNames)
+        quoted << QLatin1Char('"') + QString::fromStdString(name) + QLatin1Char('"');
+    return QLatin1Char('[') + quoted.join(QLatin1Char(',')) + QLatin1Char(']');
+}
+
+// Runs `body` on a connection of its own to `path`, then closes it.
+bool withDatabase(const QString &path, const std::function<bool(QSqlDatabase &)> &body)
+{
+    static int counter = 0;
+    const QString name = QStringLiteral("tst-session-%1").arg(++counter);
+    bool ok = false;
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+        db.setDatabaseName(path);
+        ok = db.open() && body(db);
+        db.close();
+    }
+    QSqlDatabase::removeDatabase(name);
+    return ok;
+}
+
+bool exec(QSqlDatabase &db, const QString &sql)
+{
+    QSqlQuery q(db);
+    if (!q.exec(sql)) {
+        qWarning("%s: %s", qPrintable(sql), qPrintable(q.lastError().text()));
+        return false;
+    }
+    return true;
+}
+
+// One LibrarySession and the answers to its requests, by request id.
+class Library
+{
+public:
+    explicit Library(const QString &path)
+        : m_session(std::make_unique<LibrarySession>(path))
+    {
+        LibrarySession *s = m_session.get();
+        QObject::connect(s, &LibrarySession::importFinished, s,
+                         [this](quint64 id, const ImportReport &report) { m_imports.insert(id, report); });
+        QObject::connect(s, &LibrarySession::requestFinished, s, [this](quint64 id, bool ok, const QString &error) {
+            m_requests.insert(id, {ok, error});
+        });
+        QObject::connect(s, &LibrarySession::takeFetched, s,
+                         [this](quint64 id, qint64, const Take &take) { m_fetched.emplace(id, take); });
+        QObject::connect(
+            s, &LibrarySession::checkFinished, s,
+            [this](quint64 id, const QStringList &problems, const QString &, bool) { m_checks.insert(id, problems); });
+    }
+    ~Library() { close(); }
+    Library(const Library &) = delete;
+    Library &operator=(const Library &) = delete;
+
+    LibrarySession &session() const { return *m_session; }
+    LibrarySession *operator->() const { return m_session.get(); }
+
+    void close()
+    {
+        m_session.reset();
+        LibrarySession::waitForClosedSessions();
+    }
+
+    // Ready (true) or failed (false).
+    bool waitOpened()
+    {
+        (void)QTest::qWaitFor([this] { return m_session->state() != LibrarySession::State::Opening; }, kWaitMs);
+        return m_session->isReady();
+    }
+
+    std::optional<ImportReport> waitImport(quint64 request)
+    {
+        if (!QTest::qWaitFor([&] { return m_imports.contains(request); }, kWaitMs))
+            return std::nullopt;
+        return m_imports.value(request);
+    }
+    std::optional<ImportReport> import(const QStringList &paths)
+    {
+        return waitImport(m_session->importPaths(paths, auslanOptions()).id);
+    }
+
+    // {ok, error}, or nothing when no answer came.
+    std::optional<std::pair<bool, QString>> waitRequest(quint64 request)
+    {
+        if (!QTest::qWaitFor([&] { return m_requests.contains(request); }, kWaitMs))
+            return std::nullopt;
+        return m_requests.value(request);
+    }
+
+    // The take as the store has it, or nothing (then `error` says why).
+    std::optional<Take> fetch(qint64 id, QString *error = nullptr)
+    {
+        const quint64 request = m_session->fetchTake(id);
+        (void)QTest::qWaitFor([&] { return m_fetched.count(request) || m_requests.contains(request); }, kWaitMs);
+        if (m_fetched.count(request))
+            return m_fetched.at(request);
+        if (error)
+            *error = m_requests.value(request).second;
+        return std::nullopt;
+    }
+
+    std::optional<QStringList> check()
+    {
+        const quint64 request = m_session->check();
+        if (!QTest::qWaitFor([&] { return m_checks.contains(request); }, kWaitMs))
+            return std::nullopt;
+        return m_checks.value(request);
+    }
+
+    // Until the index is derived from exactly `takes` takes and serves them all, and
+    // every take is a row of the table.
+    bool waitUpToDate(std::size_t takes)
+    {
+        return QTest::qWaitFor(
+            [&] {
+                const IndexSummary &s = m_session->summary();
+                return s.state == IndexSummary::State::UpToDate && s.derivedTakes == takes && s.stats.takes == takes
+                       && !m_session->takes()->isInserting();
+            },
+            kWaitMs);
+    }
+
+    std::optional<QueryOutcome> query(const Eigen::MatrixXd &frames, const QueryOptions &options)
+    {
+        std::optional<QueryOutcome> outcome;
+        const auto connection = QObject::connect(m_session.get(), &LibrarySession::queryFinished,
+                                                 [&](const QueryOutcome &o) { outcome = o; });
+        m_session->query(frames, options);
+        (void)QTest::qWaitFor([&] { return outcome.has_value(); }, kWaitMs);
+        QObject::disconnect(connection);
+        return outcome;
+    }
+
+    const TakeInfo *info(qint64 id) const
+    {
+        const int row = m_session->takes()->rowOf(id);
+        return row < 0 ? nullptr : &m_session->takes()->at(row);
+    }
+    QString sourceOf(qint64 id) const
+    {
+        const TakeInfo *i = info(id);
+        return i ? i->source : QString();
+    }
+
+private:
+    std::unique_ptr<LibrarySession> m_session;
+    QHash<quint64, ImportReport> m_imports;
+    QHash<quint64, std::pair<bool, QString>> m_requests;
+    std::map<quint64, Take> m_fetched;
+    QHash<quint64, QStringList> m_checks;
+};
+
+QString describe(const ImportReport &report)
+{
+    return report.summary().left(2000);
+}
+
+} // namespace
+
+class TestSessionLibrary : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void cleanup() { LibrarySession::waitForClosedSessions(); }
+
+    void batchedImportsGiveTheIndexOfOneImport();
+    void indexIsRederivedAsTheLibraryGrows();
+    void openingIsNotUpToDateBeforeTheDerivation();
+    void anotherChannelLayoutIsRefused();
+    void olderLibraryWithTwoLayoutsMigrates();
+    void cancelledQueuedImportImportsNothing();
+    void removedTakesComeBackUnderTheirIds();
+    void parametersBelongToTheLibrary();
+    void foreignAndNewerFilesAreLeftUntouched();
+    void damagedBlobIsNotIndexed();
+    void switchingLibrariesLeavesNothingBehind();
+
+private:
+    void compareIndexes(Library &reference, Library &other, const QStringList &queries);
+};
+
+// ---- the contract -----------------------------------------------------------
+
+void TestSessionLibrary::compareIndexes(Library &a, Library &b, const QStringList &queries)
+{
+    const auto ia = a->snapshot();
+    const auto ib = b->snapshot();
+    QVERIFY(ia && ib);
+    QCOMPARE(ib->size(), ia->size());
+    QCOMPARE(ib->slotCount(), ia->slotCount());
+
+    // The same takes in the same slots (the derivation's order is the contents', not the ids').
+    int sameIds = 0;
+    for (MotionIndex::Slot slot = 0; slot < ia->slotCount(); ++slot) {
+        QVERIFY(ia->isAlive(slot) && ib->isAlive(slot));
+        const QString source = a.sourceOf(ia->idOf(slot));
+        QVERIFY(!source.isEmpty());
+        QCOMPARE(b.sourceOf(ib->idOf(slot)), source);
+        QCOMPARE(ib->labelOf(slot), ia->labelOf(slot));
+        sameIds += ia->idOf(slot) == ib->idOf(slot) ? 1 : 0;
+    }
+    // Otherwise the comparison by source would prove nothing about the order.
+    QVERIFY2(sameIds < int(ia->slotCount()), "both libraries gave their takes the same ids");
+
+    // Z: its first r columns.
+    const FeatureSpace &za = ia->featureSpace();
+    const FeatureSpace &zb = ib->featureSpace();
+    QVERIFY(!za.isEmpty());
+    QCOMPARE(za.components(), a->summary().params.levels);
+    QCOMPARE(zb.components(), za.components());
+    QCOMPARE(zb.attributes(), za.attributes());
+    const Eigen::MatrixXd diffZ = za.basis().leftCols(za.components()) - zb.basis().leftCols(zb.components());
+    QVERIFY2(diffZ.cwiseAbs().maxCoeff() <= 1e-12,
+             qPrintable(QStringLiteral("Z differs by %1").arg(diffZ.cwiseAbs().maxCoeff())));
+
+    // δ, the normalisation's statistics and the partitions: the same derivation, bit for bit.
+    QCOMPARE(ib->stats().delta, ia->stats().delta);
+    QCOMPARE(ia->stats().delta.size(), std::size_t(za.components()));
+    QVERIFY(ia->normalisation().kind() == Normalisation::Centred);
+    QVERIFY(ia->normalisation().scale().size() == 22);
+    QVERIFY(ib->normalisation() == ia->normalisation());
+    QCOMPARE(ib->partitions().size(), ia->partitions().size());
+    for (std::size_t i = 0; i < ia->partitions().size(); ++i) {
+        const LevelPartition &pa = ia->partitions()[i];
+        const LevelPartition &pb = ib->partitions()[i];
+        QCOMPARE(pb.start, pa.start);
+        QCOMPARE(pb.width, pa.width);
+        QCOMPARE(pb.entries, pa.entries);
+        QCOMPARE(pb.halfWidth, pa.halfWidth);
+    }
+    QString difference;
+    QVERIFY2(DerivationRecord::of(*ia, 0, ia->size())
+                 .agreesWith(DerivationRecord::of(*ib, 0, ib->size()), 1e-12, &difference),
+             qPrintable(difference));
+
+    // The same answers to held-out queries, compared by source.
+    for (const QString &file : queries) {
+        const Take query = loadTake(file.toStdString(), auslanOptions());
+        for (SearchMode mode : {SearchMode::Exact, SearchMode::Tree}) {
+            QueryOptions options;
+            options.topK = 10;
+            options.mode = mode;
+            const auto oa = a.query(query.frames, options);
+            const auto ob = b.query(query.frames, options);
+            QVERIFY(oa && ob);
+            QVERIFY2(oa->hasResult(), qPrintable(oa->error));
+            QVERIFY2(ob->hasResult(), qPrintable(ob->error));
+            const QueryResult &ra = oa->result;
+            const QueryResult &rb = ob->result;
+            const QString where = QStringLiteral("%1, %2").arg(QFileInfo(file).fileName(),
+                                                               QLatin1String(searchModeName(mode)));
+            QVERIFY2(!ra.matches.empty(), qPrintable(where));
+            QVERIFY2(ra.matches.size() == rb.matches.size(), qPrintable(where));
+            for (std::size_t k = 0; k < ra.matches.size(); ++k) {
+                const Match &ma = ra.matches[k];
+                const Match &mb = rb.matches[k];
+                QVERIFY2(ma.label == mb.label, qPrintable(where));
+                QVERIFY2(a.sourceOf(ma.id) == b.sourceOf(mb.id), qPrintable(where));
+                QVERIFY2(
+                    std::abs(ma.psi - mb.psi) <= 1e-12,
+                    qPrintable(
+                        QStringLiteral("%1: Ψ %2 vs %3").arg(where).arg(ma.psi, 0, 'g', 17).arg(mb.psi, 0, 'g', 17)));
+            }
+            QVERIFY2(ra.candidateCount == rb.candidateCount, qPrintable(QStringLiteral("%1: %2 vs %3 candidates")
+                                                                            .arg(where)
+                                                                            .arg(ra.candidateCount)
+                                                                            .arg(rb.candidateCount)));
+            QVERIFY2(ra.verdict.kind == rb.verdict.kind && ra.verdict.label == rb.verdict.label, qPrintable(where));
+            QVERIFY2(std::abs(ra.verdict.score - rb.verdict.score) <= 1e-12, qPrintable(where));
+        }
+    }
+}
+
+void TestSessionLibrary::batchedImportsGiveTheIndexOfOneImport()
+{
+    for (const char *session : {"tctodd1", "tctodd2", "tctodd3", "tctodd4"})
+        MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/") + QLatin1String(session));
+    const std::size_t total = auslanFiles("tctodd1").size() + auslanFiles("tctodd2").size()
+                              + auslanFiles("tctodd3").size();
+    QVERIFY(total > 800);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+
+    // One import of the three sessions.
+    Library once(dir.filePath(QStringLiteral("once.motiondex")));
+    QVERIFY2(once.waitOpened(), qPrintable(once->failure()));
+    const auto all = once.import({auslanDir("tctodd1"), auslanDir("tctodd2"), auslanDir("tctodd3")});
+    QVERIFY(all);
+    QCOMPARE(std::size_t(all->count(ImportItem::Status::Imported)), total);
+    QVERIFY(once.waitUpToDate(total));
+
+    // Three requests queued at once: tctodd1, tctodd3, tctodd2.
+    Library queued(dir.filePath(QStringLiteral("queued.motiondex")));
+    QVERIFY2(queued.waitOpened(), qPrintable(queued->failure()));
+    const quint64 q1 = queued->importPaths({auslanDir("tctodd1")}, auslanOptions()).id;
+    const quint64 q3 = queued->importPaths({auslanDir("tctodd3")}, auslanOptions()).id;
+    const quint64 q2 = queued->importPaths({auslanDir("tctodd2")}, auslanOptions()).id;
+    std::size_t imported = 0;
+    for (quint64 request : {q1, q3, q2}) {
+        const auto report = queued.waitImport(request);
+        QVERIFY(report);
+        QVERIFY2(report->count(ImportItem::Status::Imported) == report->items.size(), qPrintable(describe(*report)));
+        imported += std::size_t(report->count(ImportItem::Status::Imported));
+    }
+    QCOMPARE(imported, total);
+    QVERIFY(queued.waitUpToDate(total));
+
+    // Another order, each batch indexed before the next: tctodd2, tctodd1, tctodd3.
+    Library stepwise(dir.filePath(QStringLiteral("stepwise.motiondex")));
+    QVERIFY2(stepwise.waitOpened(), qPrintable(stepwise->failure()));
+    std::size_t sofar = 0;
+    for (const char *session : {"tctodd2", "tctodd1", "tctodd3"}) {
+        const auto report = stepwise.import({auslanDir(session)});
+        QVERIFY(report);
+        sofar += std::size_t(report->count(ImportItem::Status::Imported));
+        QVERIFY2(stepwise.waitUpToDate(sofar), session);
+    }
+    QCOMPARE(sofar, total);
+
+    // 30 held-out takes of tctodd4, spread over its signs.
+    const QStringList tctodd4 = auslanFiles("tctodd4");
+    QStringList queries;
+    for (int i = 0; i < 30; ++i)
+        queries << tctodd4.at(i * tctodd4.size() / 30);
+
+    compareIndexes(once, queued, queries);
+    if (QTest::currentTestFailed())
+        return;
+    compareIndexes(once, stepwise, queries);
+}
+
+// ---- re-derivation ------------------------------------------------------------
+
+void TestSessionLibrary::indexIsRederivedAsTheLibraryGrows()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
+    QTemporaryDir dir;
+    Library lib(dir.filePath(QStringLiteral("grow.motiondex")));
+    QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+    QCOMPARE(lib->summary().state, IndexSummary::State::Empty);
+
+    const QStringList files = auslanFiles("tctodd5");
+    const auto report = lib.import(files.mid(0, 12));
+    QVERIFY(report);
+    QCOMPARE(report->count(ImportItem::Status::Imported), 12);
+    QVERIFY(lib.waitUpToDate(12));
+    QCOMPARE(lib->summary().stats.takesSinceBuild, std::size_t(0));
+    QCOMPARE(lib->summary().unindexed, std::size_t(0));
+    QCOMPARE(lib->takes()->totalCount(), 12);
+    for (const TakeInfo &t : lib->takes()->takes())
+        QVERIFY2(t.indexed && t.reason.isEmpty(), qPrintable(t.source + QStringLiteral(": ") + t.reason));
+    const quint64 generation = lib->summary().generation;
+    const auto firstZ = lib->snapshot()->featureSpace().basis();
+
+    // A few takes enrolled one request later: the index is derived again over all of them.
+    std::vector<Take> more;
+    for (int i = 12; i < 15; ++i)
+        more.push_back(loadTake(files.at(i).toStdString(), auslanOptions()));
+    const auto enrolled = lib.waitImport(lib->enroll(std::move(more)));
+    QVERIFY(enrolled);
+    QCOMPARE(enrolled->count(ImportItem::Status::Imported), 3);
+    QVERIFY(lib.waitUpToDate(15));
+    const IndexSummary &s = lib->summary();
+    QVERIFY(s.generation > generation);
+    QCOMPARE(s.derivedTakes, std::size_t(15));
+    QCOMPARE(s.changesSinceDerivation, std::size_t(0));
+    QCOMPARE(s.stats.takesSinceBuild, std::size_t(0)); // in the derivation, not the overlay
+    QCOMPARE(lib->takes()->totalCount(), 15);
+    for (const TakeInfo &t : lib->takes()->takes())
+        QVERIFY2(t.indexed && t.reason.isEmpty(), qPrintable(t.source + QStringLiteral(": ") + t.reason));
+    // A new Z, from the 15 takes.
+    QVERIFY((lib->snapshot()->featureSpace().basis() - firstZ).cwiseAbs().maxCoeff() > 0.0);
+}
+
+void TestSessionLibrary::openingIsNotUpToDateBeforeTheDerivation()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("reopen.motiondex"));
+    {
+        Library lib(path);
+        QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+        QVERIFY(lib.import(auslanFiles("tctodd5").mid(40, 9)));
+        QVERIFY(lib.waitUpToDate(9));
+    }
+    // Reopened: every summary the session shows, from the first, says "up to date"
+    // only of an index that holds the library's takes. (Waiting for "not rebuilding"
+    // after opened() is how motiondex-cli knows the index is ready.)
+    LibrarySession session(path);
+    QList<IndexSummary> summaries;
+    IndexSummary atOpen;
+    connect(&session, &LibrarySession::indexChanged, this, [&](const IndexSummary &s) { summaries << s; });
+    connect(&session, &LibrarySession::opened, this, [&] { atOpen = session.summary(); });
+    QTRY_VERIFY_WITH_TIMEOUT(session.isReady(), kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        session.summary().state == IndexSummary::State::UpToDate && session.summary().stats.takes == 9, kWaitMs);
+    QVERIFY2(
+        atOpen.state != IndexSummary::State::UpToDate,
+        qPrintable(
+            QStringLiteral("at opened(): %1 with %2 take(s) indexed").arg(atOpen.stateText()).arg(atOpen.stats.takes)));
+    for (const IndexSummary &s : summaries)
+        if (s.state == IndexSummary::State::UpToDate)
+            QVERIFY2(s.stats.takes == 9,
+                     qPrintable(QStringLiteral("up to date with %1 take(s) indexed").arg(s.stats.takes)));
+}
+
+// ---- channel layouts ----------------------------------------------------------
+
+void TestSessionLibrary::anotherChannelLayoutIsRefused()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
+    MOTIONDEX_REQUIRE_SHARED_DATA("hugadb/HuGaDB_v1_walking_01_00.txt");
+    QTemporaryDir dir;
+    Library lib(dir.filePath(QStringLiteral("layout.motiondex")));
+    QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+    QVERIFY(lib.import(auslanFiles("tctodd1").mid(0, 6)));
+    QVERIFY(lib.waitUpToDate(6));
+    QCOMPARE(lib->layout().count(), 22);
+    const quint64 generation = lib->summary().generation;
+
+    const auto report = lib.import({hugadbWalk()});
+    QVERIFY(report);
+    QCOMPARE(report->items.size(), 1);
+    const ImportItem &item = report->items.front();
+    QCOMPARE(item.status, ImportItem::Status::Refused);
+    QCOMPARE(item.file, hugadbWalk());
+    QCOMPARE(item.id, qint64(0));
+    QVERIFY2(item.reason.contains(QLatin1String("38 channel")) && item.reason.contains(QLatin1String("22 channel")),
+             qPrintable(item.reason));
+    const QString summary = report->summary();
+    QVERIFY2(summary.contains(QFileInfo(hugadbWalk()).fileName()) && summary.contains(QLatin1String("38 channel"))
+                 && summary.contains(QLatin1String("22 channel")),
+             qPrintable(summary));
+
+    // The same through enroll(): a recording of the other layout.
+    Take walk = loadTake(hugadbWalk().toStdString());
+    walk.frames.conservativeResize(300, Eigen::NoChange);
+    const auto enrolled = lib.waitImport(lib->enroll({walk}));
+    QVERIFY(enrolled);
+    QCOMPARE(enrolled->count(ImportItem::Status::Refused), 1);
+    QCOMPARE(enrolled->count(ImportItem::Status::Imported), 0);
+
+    // Nothing came in, so nothing is "in the library but not searchable".
+    QTest::qWait(200);
+    QCOMPARE(lib->takes()->totalCount(), 6);
+    QCOMPARE(lib->summary().unindexed, std::size_t(0));
+    QCOMPARE(lib->summary().stats.takes, std::size_t(6));
+    QCOMPARE(lib->summary().generation, generation);
+    QCOMPARE(lib->layout().count(), 22);
+    for (const TakeInfo &t : lib->takes()->takes()) {
+        QVERIFY2(t.indexed, qPrintable(t.source + QStringLiteral(": ") + t.reason));
+        QCOMPARE(t.attributes, 22);
+    }
+    lib.close();
+    int rows = -1;
+    QVERIFY(withDatabase(dir.filePath(QStringLiteral("layout.motiondex")), [&](QSqlDatabase &db) {
+        QSqlQuery q(db);
+        if (!q.exec(QStringLiteral("SELECT COUNT(*) FROM takes")) || !q.next())
+            return false;
+        rows = q.value(0).toInt();
+        return true;
+    }));
+    QCOMPARE(rows, 6);
+}
+
+void TestSessionLibrary::olderLibraryWithTwoLayoutsMigrates()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd2");
+    MOTIONDEX_REQUIRE_SHARED_DATA("hugadb/HuGaDB_v1_walking_01_00.txt");
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("old.motiondex"));
+
+    // Five Auslan takes and one HuGaDB walk, as a schema-1 MotionDex wrote them
+    // (no checksum column, no channel layout in meta).
+    std::vector<Take> takes;
+    for (const QString &file : auslanFiles("tctodd2").mid(30, 5))
+        takes.push_back(loadTake(file.toStdString(), auslanOptions()));
+    Take walk = loadTake(hugadbWalk().toStdString());
+    walk.frames.conservativeResize(300, Eigen::NoChange);
+    takes.push_back(walk);
+    QVERIFY(withDatabase(path, [&](QSqlDatabase &db) {
+        if (!exec(db, QStringLiteral("CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)"))
+            || !exec(
+                db,
+                QStringLiteral(
+                    "CREATE TABLE takes(id INTEGER PRIMARY KEY AUTOINCREMENT, label TEXT NOT NULL, "
+                    "performer TEXT NOT NULL DEFAULT '', source TEXT NOT NULL DEFAULT '', created TEXT NOT NULL, "
+                    "frame_rate REAL NOT NULL, rows INTEGER NOT NULL, cols INTEGER NOT NULL, channels TEXT NOT NULL, "
+                    "frames BLOB NOT NULL)"))
+            || !exec(db, QStringLiteral("INSERT INTO meta(key, value) VALUES('schema_version', '1')")))
+            return false;
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral(
+            "INSERT INTO takes(label, performer, source, created, frame_rate, rows, cols, channels, frames) "
+            "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+        for (const Take &t : takes) {
+            q.addBindValue(QString::fromStdString(t.label));
+            q.addBindValue(QString::fromStdString(t.performer));
+            q.addBindValue(QString::fromStdString(t.source));
+            q.addBindValue(QStringLiteral("2024-05-01T10:00:00"));
+            q.addBindValue(t.frameRate);
+            q.addBindValue(qint64(t.frames.rows()));
+            q.addBindValue(qint64(t.frames.cols()));
+            q.addBindValue(channelsJson(t));
+            q.addBindValue(encode(t.frames));
+            if (!q.exec()) {
+                qWarning("%s", qPrintable(q.lastError().text()));
+                return false;
+            }
+        }
+        return true;
+    }));
+
+    {
+        Library lib(path);
+        QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+        QVERIFY(lib.waitUpToDate(5));
+        QCOMPARE(lib->takes()->totalCount(), 6);
+        QCOMPARE(lib->layout().count(), 22);
+        QCOMPARE(lib->summary().unindexed, std::size_t(1));
+        for (qint64 id = 1; id <= 6; ++id) {
+            const TakeInfo *t = lib.info(id);
+            QVERIFY(t);
+            if (id == 6) {
+                QVERIFY(!t->indexed);
+                QVERIFY2(t->reason.contains(QLatin1String("38 channel"))
+                             && t->reason.contains(QLatin1String("22 channel")),
+                         qPrintable(t->reason));
+            } else {
+                QVERIFY2(t->indexed && t->reason.isEmpty(), qPrintable(t->reason));
+            }
+        }
+        // The frames read back bit for bit from the old encoding.
+        const auto back = lib.fetch(2);
+        QVERIFY(back);
+        QVERIFY(back->frames == takes[1].frames);
+        QCOMPARE(back->label, takes[1].label);
+        const auto odd = lib.fetch(6);
+        QVERIFY(odd);
+        QVERIFY(odd->frames == walk.frames);
+    }
+
+    // Migrated: schema 2, every row with the checksum of its frames.
+    QString version;
+    int rows = 0;
+    bool checksumsRight = true;
+    QVERIFY(withDatabase(path, [&](QSqlDatabase &db) {
+        QSqlQuery q(db);
+        if (!q.exec(QStringLiteral("SELECT value FROM meta WHERE key='schema_version'")) || !q.next())
+            return false;
+        version = q.value(0).toString();
+        if (!q.exec(QStringLiteral("SELECT frames, checksum FROM takes ORDER BY id")))
+            return false;
+        while (q.next()) {
+            ++rows;
+            checksumsRight = checksumsRight && !q.value(1).isNull()
+                             && quint64(q.value(1).toLongLong()) == LibraryStore::checksum(q.value(0).toByteArray());
+        }
+        return true;
+    }));
+    QCOMPARE(version, QStringLiteral("2"));
+    QCOMPARE(rows, 6);
+    QVERIFY(checksumsRight);
+}
+
+// ---- cancel -------------------------------------------------------------------
+
+void TestSessionLibrary::cancelledQueuedImportImportsNothing()
+{
+    for (const char *session : {"tctodd1", "tctodd2", "tctodd3", "tctodd6"})
+        MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/") + QLatin1String(session));
+    QTemporaryDir dir;
+    Library lib(dir.filePath(QStringLiteral("cancel.motiondex")));
+    QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+
+    const auto large = lib->importPaths({auslanDir("tctodd1"), auslanDir("tctodd2"), auslanDir("tctodd3")},
+                                        auslanOptions());
+    const auto queued = lib->importPaths({auslanDir("tctodd6")}, auslanOptions());
+    queued.cancel->store(true); // long before the worker is done with the first
+    QVERIFY(large.id != queued.id);
+
+    const auto second = lib.waitImport(queued.id);
+    QVERIFY(second);
+    QVERIFY(second->cancelled);
+    QVERIFY2(second->items.isEmpty(), qPrintable(describe(*second)));
+    QCOMPARE(second->count(ImportItem::Status::Imported), 0);
+
+    const auto first = lib.waitImport(large.id);
+    QVERIFY(first);
+    QVERIFY(!first->cancelled);
+    const int total = int(auslanFiles("tctodd1").size() + auslanFiles("tctodd2").size()
+                          + auslanFiles("tctodd3").size());
+    QCOMPARE(first->count(ImportItem::Status::Imported), total);
+    QVERIFY(lib.waitUpToDate(std::size_t(total)));
+    QCOMPARE(lib->takes()->totalCount(), total);
+    for (const TakeInfo &t : lib->takes()->takes())
+        QVERIFY2(!t.source.contains(QLatin1String("tctodd6")), qPrintable(t.source));
+}
+
+// ---- undo ---------------------------------------------------------------------
+
+void TestSessionLibrary::removedTakesComeBackUnderTheirIds()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd2");
+    QTemporaryDir dir;
+    Library lib(dir.filePath(QStringLiteral("undo.motiondex")));
+    QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+    const QStringList files = auslanFiles("tctodd2").mid(100, 20);
+    const auto report = lib.import(files);
+    QVERIFY(report);
+    QCOMPARE(report->count(ImportItem::Status::Imported), 20);
+    QVERIFY(lib.waitUpToDate(20));
+
+    // Three takes, with what they hold.
+    QList<qint64> ids;
+    std::map<qint64, Take> before;
+    for (int i : {2, 7, 13}) {
+        const ImportItem &item = report->items.at(i);
+        ids << item.id;
+        before[item.id] = loadTake(item.file.toStdString(), auslanOptions());
+        QCOMPARE(lib.info(item.id)->label, QString::fromStdString(before[item.id].label));
+    }
+
+    UndoPayload payload = std::make_shared<StoredTakes>();
+    const auto removed = lib.waitRequest(lib->removeTakes(ids, payload));
+    QVERIFY(removed);
+    QVERIFY2(removed->first, qPrintable(removed->second));
+    QCOMPARE(payload->size(), std::size_t(3));
+    QVERIFY(lib.waitUpToDate(17));
+    QCOMPARE(lib->takes()->totalCount(), 17);
+    for (qint64 id : ids) {
+        QVERIFY(!lib.info(id));
+        QVERIFY(!lib->snapshot()->slotOf(id));
+        QString error;
+        QVERIFY(!lib.fetch(id, &error));
+        QVERIFY2(error.contains(QString::number(id)), qPrintable(error));
+    }
+
+    const auto restored = lib.waitRequest(lib->restoreTakes(payload));
+    QVERIFY(restored);
+    QVERIFY2(restored->first, qPrintable(restored->second));
+    QVERIFY(lib.waitUpToDate(20));
+    QCOMPARE(lib->takes()->totalCount(), 20);
+    for (qint64 id : ids) {
+        const Take &was = before.at(id);
+        const TakeInfo *info = lib.info(id);
+        QVERIFY(info);
+        QCOMPARE(info->label, QString::fromStdString(was.label));
+        QCOMPARE(info->source, QString::fromStdString(was.source));
+        QVERIFY2(info->indexed, qPrintable(info->reason));
+        QVERIFY(lib->snapshot()->slotOf(id));
+        const auto back = lib.fetch(id);
+        QVERIFY(back);
+        QCOMPARE(back->label, was.label);
+        QCOMPARE(back->source, was.source);
+        QCOMPARE(back->channelNames, was.channelNames);
+        QVERIFY(back->frames == was.frames);
+    }
+    // The next import continues after the highest id ever used.
+    const auto next = lib.import(auslanFiles("tctodd2").mid(0, 1));
+    QVERIFY(next);
+    QCOMPARE(next->importedIds(), QList<qint64>{21});
+}
+
+// ---- parameters -----------------------------------------------------------------
+
+void TestSessionLibrary::parametersBelongToTheLibrary()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd3");
+    QTemporaryDir dir;
+    const QString pathA = dir.filePath(QStringLiteral("a.motiondex"));
+    const QString pathB = dir.filePath(QStringLiteral("b.motiondex"));
+    const QStringList files = auslanFiles("tctodd3");
+
+    IndexParams p;
+    p.normalisation = Normalisation::Channels;
+    p.levels = 7;
+    p.epsilon = 0.8;
+    p.psiK = 4;
+    QVERIFY(!(p == IndexParams{}));
+
+    InputNormalisation normalisationA;
+    std::vector<double> deltaA;
+    Eigen::MatrixXd basisA;
+    {
+        Library a(pathA);
+        QVERIFY2(a.waitOpened(), qPrintable(a->failure()));
+        QVERIFY(a->params() == IndexParams{});
+        QVERIFY(a.import(files.mid(0, 15)));
+        QVERIFY(a.waitUpToDate(15));
+        const quint64 generation = a->summary().generation;
+        const auto applied = a.waitRequest(a->applyParams(p));
+        QVERIFY(applied);
+        QVERIFY2(applied->first, qPrintable(applied->second));
+        QVERIFY(a->params() == p);
+        QVERIFY(QTest::qWaitFor([&] { return a->summary().generation > generation; }, kWaitMs));
+        QVERIFY(a.waitUpToDate(15));
+        QVERIFY(a->summary().params == p);
+        const auto index = a->snapshot();
+        normalisationA = index->normalisation();
+        deltaA = index->stats().delta;
+        basisA = index->featureSpace().basis().leftCols(index->featureSpace().components());
+        QVERIFY(normalisationA.kind() == Normalisation::Channels);
+        QCOMPARE(normalisationA.offset().size(), Eigen::Index(22));
+        QCOMPARE(basisA.cols(), Eigen::Index(7));
+    }
+    {
+        Library b(pathB);
+        QVERIFY2(b.waitOpened(), qPrintable(b->failure()));
+        QVERIFY(b->params() == IndexParams{});
+        QVERIFY(b.import(files.mid(15, 6)));
+        QVERIFY(b.waitUpToDate(6));
+        QVERIFY(b->summary().params == IndexParams{});
+        QVERIFY(b->snapshot()->normalisation().kind() == Normalisation::Centred);
+    }
+    {
+        Library a(pathA);
+        QVERIFY2(a.waitOpened(), qPrintable(a->failure()));
+        QVERIFY(a->params() == p);
+        QVERIFY(a.waitUpToDate(15));
+        QVERIFY(a->summary().params == p);
+        QVERIFY(a->snapshot()->normalisation() == normalisationA);
+    }
+
+    // What the library stores: its parameters and the last derivation, which round-trips.
+    LibraryStore store;
+    QString error;
+    QVERIFY2(store.open(pathA, &error), qPrintable(error));
+    const auto storedParams = store.meta(QStringLiteral("index_params"), &error);
+    QVERIFY2(storedParams, qPrintable(error));
+    const auto params = indexParamsFromJson(*storedParams, &error);
+    QVERIFY2(params, qPrintable(error));
+    QVERIFY(*params == p);
+    const auto stored = store.meta(QStringLiteral("derivation"), &error);
+    QVERIFY2(stored, qPrintable(error));
+    const auto record = derivationFromJson(*stored, &error);
+    QVERIFY2(record, qPrintable(error));
+    QCOMPARE(record->takes, std::size_t(15));
+    QVERIFY(record->params == p);
+    QVERIFY(record->normalisation == normalisationA);
+    QVERIFY(record->normalisation.offset() == normalisationA.offset());
+    QVERIFY(record->normalisation.scale() == normalisationA.scale());
+    QCOMPARE(record->delta, deltaA);
+    QVERIFY(record->basis == basisA);
+    const auto again = derivationFromJson(toJson(*record), &error);
+    QVERIFY2(again, qPrintable(error));
+    QString difference;
+    QVERIFY2(again->agreesWith(*record, 0.0, &difference), qPrintable(difference));
+    QVERIFY(again->normalisation == record->normalisation);
+    store.close();
+
+    LibraryStore storeB;
+    QVERIFY2(storeB.open(pathB, &error), qPrintable(error));
+    QVERIFY(!storeB.meta(QStringLiteral("index_params")));
+    const auto recordB = derivationFromJson(storeB.meta(QStringLiteral("derivation")).value_or(QJsonObject{}), &error);
+    QVERIFY2(recordB, qPrintable(error));
+    QVERIFY(recordB->params == IndexParams{});
+    QCOMPARE(recordB->takes, std::size_t(6));
+}
+
+// ---- files that are not (or not yet) libraries --------------------------------------
+
+void TestSessionLibrary::foreignAndNewerFilesAreLeftUntouched()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
+    QTemporaryDir dir;
+
+    // Somebody's address book.
+    const QString contacts = dir.filePath(QStringLiteral("contacts.db"));
+    QVERIFY(withDatabase(contacts, [](QSqlDatabase &db) {
+        return exec(db, QStringLiteral("CREATE TABLE contacts(name TEXT, phone TEXT)"))
+               && exec(db, QStringLiteral("INSERT INTO contacts VALUES('Ann', '555-0100')"));
+    }));
+    // A text file with a library's name.
+    const QString text = dir.filePath(QStringLiteral("notes.motiondex"));
+    {
+        QFile f(text);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("shopping: milk, eggs\n");
+    }
+    // A library written by a newer MotionDex.
+    const QString newer = dir.filePath(QStringLiteral("newer.motiondex"));
+    {
+        Library lib(newer);
+        QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+        QVERIFY(lib.import(auslanFiles("tctodd1").mid(0, 4)));
+        QVERIFY(lib.waitUpToDate(4));
+    }
+    QVERIFY(withDatabase(newer, [](QSqlDatabase &db) {
+        return exec(db, QStringLiteral("UPDATE meta SET value='99' WHERE key='schema_version'"));
+    }));
+
+    const QStringList filesBefore = QDir(dir.path()).entryList(QDir::Files, QDir::Name);
+    struct Expectation
+    {
+        QString path;
+        QStringList words;
+    };
+    const std::vector<Expectation> cases = {
+        {contacts, {QStringLiteral("not a MotionDex library"), QStringLiteral("contacts")}},
+        {text, {QStringLiteral("not a MotionDex library")}},
+        {newer, {QStringLiteral("newer"), QStringLiteral("99")}},
+    };
+    for (const Expectation &c : cases) {
+        const QByteArray bytes = fileBytes(c.path);
+        const QDateTime modified = QFileInfo(c.path).lastModified();
+        QVERIFY(!bytes.isEmpty());
+        QTest::qWait(20);
+        {
+            Library lib(c.path);
+            QVERIFY2(!lib.waitOpened(), qPrintable(c.path));
+            QCOMPARE(lib->state(), LibrarySession::State::Failed);
+            for (const QString &word : c.words)
+                QVERIFY2(lib->failure().contains(word), qPrintable(lib->failure()));
+            QCOMPARE(lib->takes()->totalCount(), 0);
+        }
+        QVERIFY2(fileBytes(c.path) == bytes, qPrintable(c.path));
+        QCOMPARE(QFileInfo(c.path).lastModified(), modified);
+    }
+    QCOMPARE(QDir(dir.path()).entryList(QDir::Files, QDir::Name), filesBefore); // no journal left behind either
+}
+
+void TestSessionLibrary::damagedBlobIsNotIndexed()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("damaged.motiondex"));
+    {
+        Library lib(path);
+        QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+        QVERIFY(lib.import(auslanFiles("tctodd1").mid(60, 8)));
+        QVERIFY(lib.waitUpToDate(8));
+    }
+    // Bytes 100..107 of take 4's frames flipped, the size and checksum left as they were.
+    const qint64 damaged = 4;
+    QVERIFY(withDatabase(path, [&](QSqlDatabase &db) {
+        QSqlQuery q(db);
+        q.prepare(QStringLiteral("SELECT frames FROM takes WHERE id=?"));
+        q.addBindValue(damaged);
+        if (!q.exec() || !q.next())
+            return false;
+        QByteArray blob = q.value(0).toByteArray();
+        for (int i = 100; i < 108; ++i)
+            blob[i] = char(~blob[i]);
+        QSqlQuery update(db);
+        update.prepare(QStringLiteral("UPDATE takes SET frames=? WHERE id=?"));
+        update.addBindValue(blob);
+        update.addBindValue(damaged);
+        return update.exec() && update.numRowsAffected() == 1;
+    }));
+
+    Library lib(path);
+    QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+    QVERIFY(lib.waitUpToDate(7));
+    QCOMPARE(lib->takes()->totalCount(), 8);
+    QCOMPARE(lib->summary().unindexed, std::size_t(1));
+    for (qint64 id = 1; id <= 8; ++id) {
+        const TakeInfo *t = lib.info(id);
+        QVERIFY(t);
+        if (id == damaged) {
+            QVERIFY(!t->indexed);
+            QVERIFY2(t->reason.contains(QLatin1String("checksum")), qPrintable(t->reason));
+        } else {
+            QVERIFY2(t->indexed, qPrintable(t->reason));
+        }
+    }
+    QString error;
+    QVERIFY(!lib.fetch(damaged, &error));
+    QVERIFY2(error.contains(QLatin1String("checksum")), qPrintable(error));
+    QVERIFY(lib.fetch(damaged + 1));
+    const auto problems = lib.check();
+    QVERIFY(problems);
+    QCOMPARE(problems->size(), 1);
+    QVERIFY2(problems->front().contains(QStringLiteral("take %1").arg(damaged))
+                 && problems->front().contains(QLatin1String("checksum")),
+             qPrintable(problems->front()));
+}
+
+// ---- SessionManager -------------------------------------------------------------
+
+void TestSessionLibrary::switchingLibrariesLeavesNothingBehind()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd2");
+    QTemporaryDir dir;
+    const QString pathA = dir.filePath(QStringLiteral("a.motiondex"));
+    const QString pathB = dir.filePath(QStringLiteral("b.motiondex"));
+    const QStringList filesA = auslanFiles("tctodd1").mid(0, 12);  // the first four signs
+    const QStringList filesB = auslanFiles("tctodd2").mid(270, 6); // two of the last signs
+    for (const auto &[path, files] : {std::pair{pathA, filesA}, std::pair{pathB, filesB}}) {
+        Library lib(path);
+        QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+        QVERIFY(lib.import(files));
+        QVERIFY(lib.waitUpToDate(std::size_t(files.size())));
+    }
+
+    SessionManager manager;
+    QSignalSpy changed(&manager, &SessionManager::currentSessionChanged);
+    LibrarySession *a = manager.open(pathA);
+    QVERIFY(a);
+    QCOMPARE(manager.current(), a);
+    QTRY_VERIFY_WITH_TIMEOUT(a->isReady(), kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(a->summary().state == IndexSummary::State::UpToDate && a->summary().stats.takes == 12
+                                 && !a->takes()->isInserting(),
+                             kWaitMs);
+    const QStringList labelsA = a->takes()->labels();
+    QCOMPARE(labelsA.size(), 4);
+    const Take queryA = loadTake(filesA.at(1).toStdString());
+    bool answered = false;
+    connect(a, &LibrarySession::queryFinished, this, [&] { answered = true; });
+    QueryOptions options;
+    options.topK = 5;
+    a->query(queryA.frames, options);
+    QTRY_VERIFY_WITH_TIMEOUT(answered, kWaitMs);
+    QCOMPARE(a->matches()->rowCount(), 5);
+    QVERIFY(a->trace()->rowCount() > 0);
+    QCOMPARE(a->matches()->matches().front().label, queryA.label); // itself
+
+    QPointer<LibrarySession> previous(a);
+    LibrarySession *b = manager.open(pathB);
+    QVERIFY(b);
+    QVERIFY(previous.isNull()); // A's session is gone whole
+    QCOMPARE(manager.current(), b);
+    QCOMPARE(changed.size(), 2);
+    QCOMPARE(changed.last().at(0).value<LibrarySession *>(), b);
+    QCOMPARE(b->path(), pathB);
+    // Before B has even opened, nothing of A shows.
+    QCOMPARE(b->matches()->rowCount(), 0);
+    QCOMPARE(b->trace()->rowCount(), 0);
+    QVERIFY(!b->lastOutcome().hasResult());
+    QVERIFY(b->takes()->labels().isEmpty());
+
+    QTRY_VERIFY_WITH_TIMEOUT(b->isReady(), kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(b->summary().state == IndexSummary::State::UpToDate && b->summary().stats.takes == 6
+                                 && !b->takes()->isInserting(),
+                             kWaitMs);
+    QCOMPARE(b->takes()->totalCount(), 6);
+    const QStringList labelsB = b->takes()->labels();
+    QCOMPARE(labelsB.size(), 2);
+    for (const QString &label : labelsA)
+        QVERIFY2(!labelsB.contains(label), qPrintable(label));
+    for (qint64 id = 7; id <= 12; ++id) { // ids only A has
+        QCOMPARE(b->takes()->rowOf(id), -1);
+        QVERIFY(b->takes()->labelOf(id).isEmpty());
+        QVERIFY(!b->snapshot()->slotOf(id));
+    }
+    QCOMPARE(b->matches()->rowCount(), 0);
+    QVERIFY(b->snapshot()->isEmpty() == false);
+    QCOMPARE(b->snapshot()->size(), std::size_t(6));
+
+    // A's query against B answers with B's takes only.
+    answered = false;
+    connect(b, &LibrarySession::queryFinished, this, [&] { answered = true; });
+    b->query(queryA.frames, options);
+    QTRY_VERIFY_WITH_TIMEOUT(answered, kWaitMs);
+    QVERIFY(b->lastOutcome().hasResult());
+    QCOMPARE(b->matches()->rowCount(), 5);
+    for (const Match &m : b->matches()->matches()) {
+        QVERIFY(labelsB.contains(QString::fromStdString(m.label)));
+        QVERIFY(m.id >= 1 && m.id <= 6);
+    }
+    bool fetched = false;
+    connect(b, &LibrarySession::takeFetched, this, [&] { fetched = true; });
+    bool failed = false;
+    const quint64 request = b->fetchTake(10);
+    connect(b, &LibrarySession::requestFinished, this, [&](quint64 id, bool ok) { failed = id == request && !ok; });
+    QTRY_VERIFY_WITH_TIMEOUT(failed, kWaitMs);
+    QVERIFY(!fetched);
+
+    manager.close();
+    QVERIFY(!manager.current());
+    QCOMPARE(changed.size(), 3);
+}
+
+QTEST_GUILESS_MAIN(TestSessionLibrary)
+#include "tst_session_library.moc"

@@ -1,0 +1,210 @@
+#include "library_panel.h"
+
+#include "chart_format.h"
+#include "library_session.h"
+
+#include <QAction>
+#include <QDir>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <QTableView>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace motiondex {
+
+QString describeIndex(const IndexSummary &s)
+{
+    const IndexStats &st = s.stats;
+    QString text = QObject::tr("<b>%1</b>").arg(s.stateText().toHtmlEscaped());
+    if (st.takes == 0) {
+        text += QObject::tr("<br>No take is indexed yet: import or record takes.");
+    } else {
+        QStringList entries;
+        for (int e : st.entriesPerLevel)
+            entries << QString::number(e);
+        const double takes = double(std::max<std::size_t>(st.takes, 1));
+        text += QObject::tr("<br><b>%1</b> takes indexed").arg(st.takes);
+        if (s.unindexed > 0)
+            text += QObject::tr(", <font color='#9a3412'>%n not indexable</font> (see the Indexed column)", nullptr,
+                                int(s.unindexed));
+        text += QObject::tr(
+                    "<br>Normalisation: %1 · search: %2<br>%3 levels, ε = %4<br>Entries per level: %5<br>"
+                    "Tree: %6 of %7 levels as nodes, %8 leaves; a take is in %9 leaves on average")
+                    .arg(QString::fromUtf8(normalisationName(s.params.normalisation)),
+                         QString::fromUtf8(searchModeName(s.params.search)))
+                    .arg(st.levels)
+                    .arg(s.params.epsilon)
+                    .arg(entries.join(QStringLiteral(" · ")))
+                    .arg(st.materialisedLevels)
+                    .arg(st.levels)
+                    .arg(st.treeLeaves)
+                    .arg(st.meanReplication, 0, 'f', 1);
+        text += QObject::tr("<br>Memory: %1 (tree %2, exact search %3, Ψ %4)")
+                    .arg(formatBytes(st.treeBytes + st.exactIndexBytes + st.signatureBytes), formatBytes(st.treeBytes),
+                         formatBytes(st.exactIndexBytes), formatBytes(st.signatureBytes));
+        text += QObject::tr("<br>Last rebuild: %1 ms for %2 takes (insert %3 µs per take, calibration %4 ms)")
+                    .arg(s.buildMs, 0, 'f', 0)
+                    .arg(s.derivedTakes)
+                    .arg(1000.0 * st.insertMs / takes, 0, 'f', 1)
+                    .arg(st.calibrationMs, 0, 'f', 0);
+        if (s.builtAt.isValid())
+            text += QObject::tr(" at %1").arg(QLocale().toString(s.builtAt.time(), QStringLiteral("HH:mm:ss")));
+    }
+    if (!s.error.isEmpty())
+        text += QObject::tr("<br><font color='#b00'>Last rebuild failed: %1</font>").arg(s.error.toHtmlEscaped());
+    return text;
+}
+
+LibraryPanel::LibraryPanel(const QList<QAction *> &actions, QWidget *parent)
+    : QWidget(parent)
+{
+    m_header = new QLabel;
+    m_header->setObjectName(QStringLiteral("libraryLabel"));
+    m_header->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_search = new QLineEdit;
+    m_search->setObjectName(QStringLiteral("searchEdit"));
+    m_search->setPlaceholderText(tr("Search label, performer, source…"));
+    m_search->setClearButtonEnabled(true);
+    m_search->setAccessibleName(tr("Search the library"));
+    connect(m_search, &QLineEdit::textChanged, this, [this](const QString &text) {
+        if (m_session)
+            m_session->setFilterText(text);
+    });
+
+    m_view = new QTableView;
+    m_view->setObjectName(QStringLiteral("takeTable"));
+    m_view->setSortingEnabled(true);
+    m_view->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_view->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    m_view->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
+    m_view->verticalHeader()->setDefaultSectionSize(22);
+    m_view->verticalHeader()->hide();
+    m_view->setAlternatingRowColors(true);
+    m_view->setAccessibleName(tr("Takes of the library"));
+    connect(m_view, &QTableView::activated, this, [this](const QModelIndex &index) {
+        if (index.column() != TakeTableModel::Label)
+            emit takeActivated(index.data(TakeTableModel::IdRole).toLongLong());
+    });
+
+    auto *toolbar = new QHBoxLayout;
+    for (QAction *action : actions) {
+        auto *button = new QToolButton;
+        button->setDefaultAction(action); // the action keeps the shortcut and the enabled state
+        button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+        toolbar->addWidget(button);
+    }
+    toolbar->addStretch();
+    toolbar->addWidget(m_search, 1);
+
+    m_stats = new QLabel;
+    m_stats->setObjectName(QStringLiteral("statsLabel"));
+    m_stats->setWordWrap(true);
+    m_stats->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *statsBox = new QGroupBox(tr("Index"));
+    auto *statsLayout = new QVBoxLayout(statsBox);
+    statsLayout->addWidget(m_stats);
+    statsLayout->addStretch();
+    statsBox->setMinimumWidth(260);
+    statsBox->setMaximumWidth(360);
+
+    auto *center = new QHBoxLayout;
+    center->addWidget(m_view, 1);
+    center->addWidget(statsBox);
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(m_header);
+    layout->addLayout(toolbar);
+    layout->addLayout(center, 1);
+    setSession(nullptr);
+}
+
+void LibraryPanel::setSession(LibrarySession *session)
+{
+    if (m_session)
+        disconnect(m_session, nullptr, this, nullptr);
+    m_session = session;
+    if (!session) {
+        m_view->setModel(nullptr);
+        m_header->setText(tr("No library is open."));
+        m_stats->setText(QString());
+        return;
+    }
+    // A new model per session: nothing of the previous library can stay in the view.
+    m_view->setModel(session->filteredTakes());
+    {
+        const QSignalBlocker block(m_search);
+        m_search->setText(session->filterText());
+    }
+    auto *header = m_view->horizontalHeader();
+    // Fixed widths: ResizeToContents measures every row, which stalls the GUI on a 10,000-take library.
+    header->resizeSection(TakeTableModel::Performer, 120);
+    header->resizeSection(TakeTableModel::Created, 140);
+    header->resizeSection(TakeTableModel::Indexed, 90);
+    header->setSectionResizeMode(TakeTableModel::Source, QHeaderView::Stretch);
+    m_view->sortByColumn(TakeTableModel::Created, Qt::AscendingOrder);
+    connect(m_view->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex &current) {
+                emit currentTakeChanged(current.isValid() ? current.data(TakeTableModel::IdRole).toLongLong() : 0);
+            });
+    connect(session->takes(), &TakeTableModel::labelEditRequested, this, &LibraryPanel::labelEdited);
+    connect(session->takes(), &QAbstractItemModel::rowsInserted, this, &LibraryPanel::updateHeader);
+    connect(session->takes(), &QAbstractItemModel::modelReset, this, &LibraryPanel::updateHeader);
+    connect(session->takes(), &QAbstractItemModel::rowsRemoved, this, &LibraryPanel::updateHeader);
+    connect(session, &LibrarySession::indexChanged, this, &LibraryPanel::showSummary);
+    connect(session, &LibrarySession::opened, this, &LibraryPanel::updateHeader);
+    connect(session, &LibrarySession::openFailed, this, &LibraryPanel::updateHeader);
+    updateHeader();
+    showSummary(session->summary());
+    emit currentTakeChanged(0);
+}
+
+void LibraryPanel::updateHeader()
+{
+    if (!m_session)
+        return;
+    const QString path = QDir::toNativeSeparators(m_session->path()).toHtmlEscaped();
+    switch (m_session->state()) {
+    case LibrarySession::State::Opening: m_header->setText(tr("Opening %1…").arg(path)); break;
+    case LibrarySession::State::Failed:
+        m_header->setText(tr("No library open: %1").arg(m_session->failure().toHtmlEscaped()));
+        break;
+    case LibrarySession::State::Ready:
+        m_header->setText(
+            tr("Library: <b>%1</b> — %n take(s)%2", nullptr, m_session->takes()->totalCount())
+                .arg(path, m_session->isReadOnly() ? tr(" (read-only: it can be searched, not changed)") : QString()));
+        break;
+    }
+}
+
+void LibraryPanel::showSummary(const IndexSummary &summary)
+{
+    m_stats->setText(describeIndex(summary));
+}
+
+QList<qint64> LibraryPanel::selectedIds() const
+{
+    QList<qint64> ids;
+    if (!m_view->selectionModel())
+        return ids;
+    for (const QModelIndex &index : m_view->selectionModel()->selectedRows())
+        ids << index.data(TakeTableModel::IdRole).toLongLong();
+    return ids;
+}
+
+qint64 LibraryPanel::currentTakeId() const
+{
+    const QModelIndex current = m_view->currentIndex();
+    return current.isValid() ? current.data(TakeTableModel::IdRole).toLongLong() : 0;
+}
+
+void LibraryPanel::focusSearch()
+{
+    m_search->setFocus();
+    m_search->selectAll();
+}
+
+} // namespace motiondex

@@ -1,0 +1,141 @@
+#pragma once
+
+#include "library_types.h"
+#include "match_model.h"
+#include "query_runner.h"
+#include "sweep.h"
+#include "take_loader.h"
+#include "take_table_model.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QThreadPool>
+
+#include <memory>
+
+class QThread;
+
+namespace motiondex {
+
+class LibraryWorker;
+
+// One open library, everything that belongs to it and nothing else (model:
+// Tiled's Document). It owns the worker thread (store, moments, index), the
+// parameters as the library stores them, the take table and its search
+// filter, the current query's matches and trace, and the last sweep.
+// Opening another library makes a new session; the old one is discarded
+// whole, so no id, result or setting of one library can show in another.
+//
+// Lives in the GUI thread (or the CLI's main thread). Every request returns
+// an id that its answer carries.
+class LibrarySession : public QObject
+{
+    Q_OBJECT
+
+public:
+    enum class State { Opening, Ready, Failed };
+
+    explicit LibrarySession(const QString &path, QObject *parent = nullptr);
+    ~LibrarySession() override;
+
+    // Sessions being closed finish their queued work (a relabel just made, a
+    // derivation) on their own thread; call before the process exits.
+    static void waitForClosedSessions();
+
+    State state() const { return m_state; }
+    bool isReady() const { return m_state == State::Ready; }
+    QString path() const { return m_path; }
+    QString displayName() const;
+    QString failure() const { return m_failure; }
+    bool isReadOnly() const { return m_readOnly; }
+    const LibraryLayout &layout() const { return m_layout; }
+
+    TakeTableModel *takes() const { return m_takes; }
+    TakeFilterModel *filteredTakes() const { return m_filter; }
+    MatchModel *matches() const { return m_matches; }
+    TraceModel *trace() const { return m_trace; }
+    QString filterText() const;
+    void setFilterText(const QString &text);
+
+    // The parameters the library stores and its index was (or is being) built with.
+    const IndexParams &params() const { return m_params; }
+    const IndexSummary &summary() const { return m_summary; }
+    std::shared_ptr<const MotionIndex> snapshot() const;
+    const QueryOutcome &lastOutcome() const { return m_lastOutcome; }
+    const SweepResult &lastSweep() const { return m_lastSweep; }
+    bool isSweeping() const;
+
+    // Requests.
+    struct ImportRequest
+    {
+        quint64 id = 0;
+        CancelToken cancel;
+    };
+    ImportRequest importPaths(const QStringList &paths, const LoadOptions &options = {}, const QString &performer = {});
+    quint64 enroll(std::vector<Take> takes);
+    quint64 removeTakes(const QList<qint64> &ids, UndoPayload payload = {});
+    quint64 restoreTakes(UndoPayload payload);
+    quint64 relabel(const QList<qint64> &ids, const QStringList &labels);
+    quint64 applyParams(const IndexParams &params, bool persist = true);
+    void rebuild();
+    quint64 fetchTake(qint64 id);
+    quint64 exportTakes(const QList<qint64> &ids, const QString &file);
+    quint64 check();
+
+    // Queries run on the current snapshot; the answer updates matches(), trace() and lastOutcome().
+    void query(Eigen::MatrixXd frames, const QueryOptions &options, qint64 newestSampleNs = 0);
+    // What an empty ranking means right now.
+    QString emptyReason() const;
+    bool isQueryBusy() const;
+
+    void runSweep();
+    void chooseForRecall(double targetRecall);
+    void cancelBackgroundWork();
+
+signals:
+    void opened();
+    void openFailed(const QString &message);
+    void indexChanged(const motiondex::IndexSummary &summary);
+    void paramsChanged(const motiondex::IndexParams &params);
+    void layoutChanged(const motiondex::LibraryLayout &layout);
+    void importProgress(quint64 request, int done, int total, const QString &file);
+    void importFinished(quint64 request, const motiondex::ImportReport &report);
+    void requestFinished(quint64 request, bool ok, const QString &error);
+    void takeFetched(quint64 request, qint64 id, const motiondex::Take &take);
+    void checkFinished(quint64 request, const QStringList &problems, const QString &derivation, bool derivationOk);
+    void queryFinished(const motiondex::QueryOutcome &outcome);
+    void sweepProgress(int done, int total);
+    void sweepFinished(const motiondex::SweepResult &result);
+    void recallChoiceFinished(const motiondex::RecallChoice &choice);
+    void notify(const motiondex::Notification &notification);
+
+private:
+    template<typename F> void post(F &&call);
+    void connectWorker();
+    void onOpened(const QString &path, const QList<TakeInfo> &takes, const IndexParams &params, bool readOnly,
+                  const LibraryLayout &layout);
+
+    QString m_path;
+    State m_state = State::Opening;
+    QString m_failure;
+    bool m_readOnly = false;
+    LibraryLayout m_layout;
+    IndexParams m_params;
+    IndexSummary m_summary;
+    QueryOutcome m_lastOutcome;
+    SweepResult m_lastSweep;
+    quint64 m_nextRequest = 1;
+
+    QThread *m_thread = nullptr;
+    LibraryWorker *m_worker = nullptr;
+    QueryRunner *m_runner = nullptr;
+    TakeTableModel *m_takes = nullptr;
+    TakeFilterModel *m_filter = nullptr;
+    MatchModel *m_matches = nullptr;
+    TraceModel *m_trace = nullptr;
+    QThreadPool m_backgroundPool; // sweeps and tuning: never the global pool painting uses
+    QFutureWatcher<SweepResult> *m_sweep = nullptr;
+    QFutureWatcher<RecallChoice> *m_recall = nullptr;
+};
+
+} // namespace motiondex

@@ -1,0 +1,157 @@
+#pragma once
+
+#include "library_params.h"
+#include "library_types.h"
+#include "take_loader.h"
+
+#include <QFutureWatcher>
+#include <QMutex>
+#include <QObject>
+#include <QThreadPool>
+
+#include <memory>
+#include <optional>
+#include <unordered_map>
+
+namespace motiondex {
+
+class LibraryStore;
+struct DerivationOutcome;
+
+// The takes of a library as the last derivation saw them (for the sweep and tuning).
+struct LibrarySnapshot
+{
+    std::vector<std::shared_ptr<const TakeMoments>> moments;
+    std::vector<std::string> labels;
+    std::vector<std::string> groups;
+};
+
+// One open library off the GUI thread: its store, every take's moments, its
+// parameters and the index derived from them. Lives on its own QThread:
+// every request is a queued call and every answer a signal. Queries never
+// come here: they run on snapshot(), the index the worker last published.
+//
+// The index is always derived from the whole library. Whenever an import
+// finishes, the parameters change, or takes were added, removed or relabelled
+// since the last derivation (every change while the library is small, a
+// tenth of it once it is large), the worker derives normalisation, Z, ranges,
+// δ, the trees and the verdict's calibration again, in the background on a
+// pool thread of its own; until it is done the previous snapshot keeps
+// serving, with single enrolls and removals applied to it as an overlay.
+// The derivation sees the takes in an order fixed by their contents, so a
+// library imported in batches in any order ends in the same index as one
+// built over the same takes at once.
+class LibraryWorker : public QObject
+{
+    Q_OBJECT
+
+public:
+    explicit LibraryWorker(QObject *parent = nullptr);
+    ~LibraryWorker() override;
+
+    // Any thread.
+    std::shared_ptr<const MotionIndex> snapshot() const;
+    std::shared_ptr<const LibrarySnapshot> librarySnapshot() const;
+
+    // A library below this many takes is re-derived after every change.
+    static constexpr std::size_t kAlwaysDeriveBelow = 2000;
+
+public slots:
+    void open(const QString &path);
+    void importFiles(quint64 request, const QStringList &paths, const motiondex::LoadOptions &options,
+                     const QString &performer, motiondex::CancelToken cancel);
+    void addTakes(quint64 request, std::vector<motiondex::Take> takes);
+    void removeTakes(quint64 request, const QList<qint64> &ids, motiondex::UndoPayload payload);
+    void restoreTakes(quint64 request, motiondex::UndoPayload payload);
+    void relabel(quint64 request, const QList<qint64> &ids, const QStringList &labels);
+    // `persist` false: only this session derives with them (a one-off query with other
+    // options); the library's stored parameters and derivation stay as they were.
+    void setParams(quint64 request, const motiondex::IndexParams &params, bool persist = true);
+    void rederive();
+    void fetchTake(quint64 request, qint64 id);
+    void exportTakes(quint64 request, const QList<qint64> &ids, const QString &file);
+    void check(quint64 request);
+    // Waits for a derivation in progress and closes the store (before the thread ends).
+    void shutdown();
+
+signals:
+    void opened(const QString &path, const QList<motiondex::TakeInfo> &takes, const motiondex::IndexParams &params,
+                bool readOnly, const motiondex::LibraryLayout &layout);
+    void openFailed(const QString &path, const QString &message);
+    void takesAdded(const QList<motiondex::TakeInfo> &takes);
+    void takesRemoved(const QList<qint64> &ids);
+    void labelsChanged(const QList<qint64> &ids, const QStringList &labels);
+    // Whether each listed take is in the index now, and why not.
+    void takeStatusChanged(const QList<motiondex::TakeInfo> &takes);
+    void layoutChanged(const motiondex::LibraryLayout &layout);
+    void paramsChanged(const motiondex::IndexParams &params);
+    void importProgress(quint64 request, int done, int total, const QString &file);
+    void importFinished(quint64 request, const motiondex::ImportReport &report);
+    // Removal, restore, relabel, parameters, export: done, or why not.
+    void requestFinished(quint64 request, bool ok, const QString &error);
+    void indexChanged(const motiondex::IndexSummary &summary);
+    void takeFetched(quint64 request, qint64 id, const motiondex::Take &take);
+    void checkFinished(quint64 request, const QStringList &problems, const QString &derivation, bool derivationOk);
+    void notify(const motiondex::Notification &notification);
+
+private:
+    struct Entry
+    {
+        std::string label;
+        std::string group;
+        std::shared_ptr<const TakeMoments> moments; // null when the frames cannot be used
+        quint64 checksum = 0;
+        LibraryLayout layout;
+        QString reason;          // why it can never be indexed (damaged, another layout)
+        QString signatureReason; // why the last derivation left it out (a still take under centring)
+
+        bool indexable() const { return moments && reason.isEmpty(); }
+    };
+
+    bool requireOpen(quint64 request);
+    Entry makeEntry(const Take &take, quint64 checksum, const QString &problem) const;
+    TakeInfo statusOf(qint64 id, TakeInfo info, const MotionIndex *index = nullptr) const;
+    QList<TakeInfo> withStatus(const std::vector<TakeInfo> &infos) const;
+    // Stores a batch; returns the new rows (or nothing, with the store's error).
+    std::optional<std::vector<TakeInfo>> storeBatch(const std::vector<Take> &takes, QString *error);
+    void enterTakes(const std::vector<TakeInfo> &infos, const std::vector<Take> &takes, bool intoSnapshot);
+    void changed(std::size_t count);
+    void scheduleDerivation();
+    void startDerivation();
+    void onDerived();
+    void publish(std::shared_ptr<const MotionIndex> index);
+    IndexSummary summary() const;
+    void emitSummary();
+    QString layoutMismatch(const LibraryLayout &layout) const;
+
+    std::unique_ptr<LibraryStore> m_store;
+    std::unordered_map<qint64, Entry> m_entries;
+    IndexParams m_params;
+    bool m_transientParams = false;
+    LibraryLayout m_layout;
+
+    // Derivation state.
+    QThreadPool m_pool;
+    QFutureWatcher<std::shared_ptr<DerivationOutcome>> m_derivation;
+    bool m_deriving = false;
+    bool m_derivationWanted = false;
+    std::size_t m_derivedTakes = 0;
+    std::size_t m_changes = 0;
+    quint64 m_generation = 0;
+    double m_lastBuildMs = 0.0;
+    QDateTime m_builtAt;
+    QString m_lastError;
+
+    // The derivation the file holds, and what was wrong with it when it was opened.
+    std::optional<DerivationRecord> m_storedRecord;
+    QString m_openMismatch;
+
+    mutable QMutex m_snapshotMutex;
+    std::shared_ptr<const MotionIndex> m_snapshot;
+    std::shared_ptr<const LibrarySnapshot> m_library;
+};
+
+} // namespace motiondex
+
+Q_DECLARE_METATYPE(motiondex::LoadOptions)
+Q_DECLARE_METATYPE(motiondex::CancelToken)
