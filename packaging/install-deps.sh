@@ -11,8 +11,10 @@ packages=(
     libqt6sql6-sqlite                              # the SQLite driver behind the take library
     libeigen3-dev                                  # the SVDs and linear algebra in core/
     libhidapi-dev                                  # HID data gloves (hidraw backend)
+    libudev-dev                                    # hot-plug events for the HID device list
     xvfb xauth fonts-dejavu-core                   # GUI tests and screenshots without a display
     clang libclang-rt-14-dev                       # libFuzzer harnesses of the readers
+    clang-format                                   # packaging/check-format.sh (clang-format 14)
 )
 
 missing=()

@@ -9,6 +9,12 @@ data=${MOTIONDEX_SHARED_DATA:-$root/../shared/data}
 seconds=${FUZZ_SECONDS:-60}
 work=${FUZZ_WORK:-$root/build-fuzz/work}
 
+# Any sanitizer report ends the run as a crash that libFuzzer keeps (the
+# harnesses are also built with -fno-sanitize-recover=all): UBSan must not
+# print and carry on, or a UB report would pass the fuzz phase.
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+export ASAN_OPTIONS=halt_on_error=1:abort_on_error=0:detect_leaks=1:symbolize=1
+
 cmake --preset fuzz -S "$root" >/dev/null
 cmake --build "$root/build-fuzz"
 
@@ -23,7 +29,11 @@ declare -A seeds=(
 status=0
 for harness in "${!seeds[@]}"; do
     binary="$root/build-fuzz/tests/fuzz/$harness"
-    [ -x "$binary" ] || continue
+    if [ ! -x "$binary" ]; then
+        echo "!! $harness was not built ($binary is missing)"
+        status=1
+        continue
+    fi
     corpus="$work/$harness/corpus"
     mkdir -p "$corpus" "$work/$harness/artifacts"
     if [ -d "$data" ]; then
