@@ -16,7 +16,15 @@ auslan=(--alias her=his_hers)
 levels=5,6,7,8,9,10,11,12
 eps=1.5,1.2,1.0,0.9,0.8,0.7,0.6,0.5
 
-run() { local name=$1; shift; echo "== $name: motiondex-cli eval $*" >&2; "$cli" eval "$@" --json "$out/$name.json" >"$out/$name.txt"; }
+# Section 6 is the paper's configuration: raw values and its one-path tree search
+# (the application's defaults are centred input and exact search, docs/make-search-results.sh).
+run() {
+    local name=$1; shift
+    local paper=(--search tree)
+    [[ " $* " == *" --normalise "* ]] || paper+=(--normalise none)
+    echo "== $name: motiondex-cli eval ${paper[*]} $*" >&2
+    "$cli" eval "${paper[@]}" "$@" --json "$out/$name.json" >"$out/$name.txt"
+}
 
 # Figure 6 (pruning at full recall against levels) and Figure 7 (ε at 7 levels).
 run auslan-levels  "$data/auslan-hq" "${auslan[@]}" --levels $levels --epsilon 1.0
