@@ -1,5 +1,6 @@
 #include "input_normalisation.h"
 
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 
@@ -39,6 +40,28 @@ std::optional<Normalisation> parseNormalisation(std::string_view name)
     if (name == "centered")
         return Normalisation::Centred;
     return std::nullopt;
+}
+
+bool isBodyCaptureSource(std::string_view sourcePath)
+{
+    // A window of a recording names it as "FILE [frames a–b]".
+    if (const auto window = sourcePath.find(" ["); window != std::string_view::npos)
+        sourcePath = sourcePath.substr(0, window);
+    const auto dot = sourcePath.find_last_of('.');
+    if (dot == std::string_view::npos || sourcePath.find_first_of("/\\", dot) != std::string_view::npos)
+        return false;
+    std::string extension(sourcePath.substr(dot + 1));
+    for (char &c : extension)
+        c = char(std::tolower(static_cast<unsigned char>(c)));
+    return extension == "bvh" || extension == "amc" || extension == "asf" || extension == "c3d";
+}
+
+Normalisation defaultNormalisationFor(const std::vector<std::string_view> &sourcePaths)
+{
+    std::size_t body = 0;
+    for (std::string_view path : sourcePaths)
+        body += isBodyCaptureSource(path) ? 1 : 0;
+    return 2 * body > sourcePaths.size() ? Normalisation::None : Normalisation::Centred;
 }
 
 void InputNormalisation::Accumulator::add(const TakeMoments &take)

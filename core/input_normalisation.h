@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace motiondex {
 
@@ -27,6 +28,15 @@ enum class Normalisation { None, Channels, Centred };
 
 const char *normalisationName(Normalisation kind); // "none", "channels", "centred"
 std::optional<Normalisation> parseNormalisation(std::string_view name);
+
+// The default for a kind of data, chosen on tuning splits (docs/results.md):
+// body capture read from BVH, ASF/AMC or C3D (positions already root-relative,
+// heading-aligned and height-scaled) keeps its raw values, where centring each
+// take lost up to 14 points of top-1; glove and sensor streams (delimited text,
+// devices) are centred, which gained 21 points on the glove data. A set of
+// sources gets the default of the majority (ties: centred).
+bool isBodyCaptureSource(std::string_view sourcePath);
+Normalisation defaultNormalisationFor(const std::vector<std::string_view> &sourcePaths);
 
 class InputNormalisation
 {

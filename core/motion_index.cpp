@@ -39,6 +39,9 @@ public:
         : m_k(k)
     {}
 
+    std::size_t capacity() const { return m_k; }
+    void offer(double psi, std::int64_t id, MotionIndex::Slot slot, int /*label*/) { offer(psi, id, slot); }
+    bool skips(double /*bound*/, int /*label*/) const { return false; }
     bool full() const { return m_k > 0 && m_heap.size() >= m_k; }
     // The score a newcomer must beat; −∞ while there is room.
     double threshold() const { return full() ? m_heap.top().psi : -std::numeric_limits<double>::infinity(); }
@@ -72,6 +75,51 @@ private:
     };
     std::size_t m_k;
     std::priority_queue<Entry, std::vector<Entry>, Worse> m_heap;
+};
+
+// The best take of the best label and the best take of any other label: what
+// the verdict scores. Full once two labels are seen; a take below the second
+// can then change neither.
+class BestTwoLabels
+{
+public:
+    struct Entry
+    {
+        double psi;
+        std::int64_t id;
+        MotionIndex::Slot slot;
+        int label;
+    };
+
+    std::size_t capacity() const { return 2; }
+    bool full() const { return second.has_value(); }
+    // A take of the best label whose bound is below that label's best cannot
+    // change either entry, whatever comes later.
+    bool skips(double bound, int label) const
+    {
+        return first && label == first->label && bound < first->psi - kBoundSlack;
+    }
+    double threshold() const { return full() ? second->psi : -std::numeric_limits<double>::infinity(); }
+    void offer(double psi, std::int64_t id, MotionIndex::Slot slot, int label)
+    {
+        const Entry e{psi, id, slot, label};
+        if (!first) {
+            first = e;
+        } else if (label == first->label) {
+            if (better(e, *first))
+                first = e;
+        } else if (better(e, *first)) {
+            second = first;
+            first = e;
+        } else if (!second || better(e, *second)) {
+            second = e;
+        }
+    }
+
+    std::optional<Entry> first, second;
+
+private:
+    static bool better(const Entry &a, const Entry &b) { return a.psi > b.psi || (a.psi == b.psi && a.id < b.id); }
 };
 
 } // namespace
@@ -134,7 +182,10 @@ struct MotionIndex::Core
     int bm = 0;
     int br = 0;
     std::vector<double> boundPoints; // bm·br per slot
-    std::vector<double> boundNorms;  // ‖fᵢ‖², bm per slot
+    // Per bounded vector i, one value per slot (column i): ‖fᵢ‖² and bᵢ, so
+    // that the bounds of all built takes are a few vector operations.
+    Eigen::MatrixXd boundNorms;
+    Eigen::MatrixXd boundWeights;
     Eigen::Index attributes = 0;
     int k = 0; // Ψ's k, ≤ attributes
     int r = 0; // feature components
@@ -357,12 +408,19 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     }
     const std::size_t dims = std::size_t(core->bm) * std::size_t(core->br);
     core->boundPoints.resize(count * dims);
+    core->boundNorms.resize(Eigen::Index(count), core->bm);
+    core->boundWeights.resize(Eigen::Index(count), core->bm);
     for (std::size_t t = 0; t < count; ++t) {
         PsiProfile view;
         view.vectors = Eigen::Map<const Eigen::MatrixXd>(core->psiVectors.data() + t * stride, n, core->k);
         const std::vector<double> point = index.boundPointOf(view);
         std::copy(point.begin(), point.end(), core->boundPoints.begin() + std::ptrdiff_t(t * dims));
-        appendNorms(point, core->br, core->boundNorms);
+        std::vector<double> norms;
+        appendNorms(point, core->br, norms);
+        for (int i = 0; i < core->bm; ++i) {
+            core->boundNorms(Eigen::Index(t), i) = norms[std::size_t(i)];
+            core->boundWeights(Eigen::Index(t), i) = core->psiWeights[t * k + std::size_t(i)];
+        }
     }
     core->exactMs = millisecondsSince(exactStart);
 
@@ -736,10 +794,11 @@ double MotionIndex::boundFromDots(const BoundQuery &q, Slot slot, const double *
     const double *weights = (inCore ? core.psiWeights.data() : m_extra->psiWeights.data())
                             + local * std::size_t(core.k);
     const double takeSum = inCore ? core.weightSum[local] : m_extra->weightSum[local];
-    const double *norms = (inCore ? core.boundNorms.data() : m_extra->boundNorms.data()) + local * std::size_t(core.bm);
     double loss = 0.0, squared = 0.0;
     for (int i = 0; i < core.bm; ++i) {
-        const double nearer = std::max(0.0, q.norms[std::size_t(i)] + norms[i] - 2.0 * std::abs(dots[i]));
+        const double norm = inCore ? core.boundNorms(Eigen::Index(local), i)
+                                   : m_extra->boundNorms[local * std::size_t(core.bm) + std::size_t(i)];
+        const double nearer = std::max(0.0, q.norms[std::size_t(i)] + norm - 2.0 * std::abs(dots[i]));
         squared += nearer;
         loss += (q.weights[std::size_t(i)] + weights[i]) * std::min(1.0, 0.5 * nearer);
     }
@@ -805,67 +864,132 @@ std::vector<Match> MotionIndex::rankSlots(const PsiProfile &query, const std::ve
     return matches;
 }
 
-std::vector<Match> MotionIndex::exactSearch(const PsiProfile &query, const QueryOptions &options,
-                                            SearchStats &stats) const
+// The bound (3) of every built take at once: per bounded vector one
+// matrix-vector product gives the dot products gᵢ·fᵢ, the rest is element-wise.
+Eigen::ArrayXd MotionIndex::builtBounds(const BoundQuery &q) const
+{
+    const Core &core = *m_core;
+    const Eigen::Index count = Eigen::Index(core.size());
+    const Eigen::Map<const Eigen::MatrixXd> points(core.boundPoints.data(), Eigen::Index(core.bm) * core.br, count);
+    Eigen::ArrayXd bounds = Eigen::Map<const Eigen::ArrayXd>(core.weightSum.data(), count) + q.weightSum;
+    Eigen::ArrayXd dots(count);
+    for (int i = 0; i < core.bm; ++i) {
+        const Eigen::Map<const Eigen::VectorXd> g(q.point.data() + std::size_t(i) * std::size_t(core.br), core.br);
+        dots.matrix().noalias() = points.middleRows(Eigen::Index(i) * core.br, core.br).transpose() * g;
+        // dᵢ² under the nearer sign, then (aᵢ + bᵢ)·min(1, dᵢ²/2).
+        const Eigen::ArrayXd nearer =
+            (q.norms[std::size_t(i)] + core.boundNorms.col(i).array() - 2.0 * dots.abs()).max(0.0);
+        bounds -= (q.weights[std::size_t(i)] + core.boundWeights.col(i).array()) * (0.5 * nearer).min(1.0);
+    }
+    return 0.5 * bounds;
+}
+
+// Ψ in decreasing order of bound into `best` (a TopK or a BestTwoLabels),
+// until no take left can change what it keeps: every take not scored has a
+// bound below its threshold.
+template<class Collector>
+void MotionIndex::boundOrderedWalk(const PsiProfile &query, const QueryOptions &options, SearchStats &stats,
+                                   Collector &best) const
 {
     const BoundQuery q = boundQuery(query);
-    TopK best(std::size_t(std::max(options.topK, 0)));
-    // Every visible take's own bound (3), then Ψ in decreasing order of bound
-    // until the next bound is below the k-th best Ψ: every take not scored has
-    // a bound at most that one (docs/exact-search.md, section 3).
-    const Core &core = *m_core;
-    std::vector<std::pair<double, Slot>> order;
-    order.reserve(slotCount());
-    // The built takes' dot products gᵢ·fᵢ in one matrix product per bounded vector.
-    const std::size_t dims = std::size_t(core.bm) * std::size_t(core.br);
-    const Eigen::Map<const Eigen::MatrixXd> points(core.boundPoints.data(), Eigen::Index(dims),
-                                                   Eigen::Index(core.size()));
-    Eigen::MatrixXd dots(core.bm, Eigen::Index(core.size()));
-    for (int i = 0; i < core.bm; ++i)
-        dots.row(i).noalias() =
-            (points.middleRows(Eigen::Index(i) * core.br, core.br).transpose()
-             * Eigen::Map<const Eigen::VectorXd>(q.point.data() + std::size_t(i) * std::size_t(core.br), core.br))
-                .transpose();
-    for (Slot slot = 0; slot < Slot(core.size()); ++slot)
-        if (visible(slot, options))
-            order.emplace_back(boundFromDots(q, slot, dots.col(Eigen::Index(slot)).data()), slot);
-    for (Slot slot = Slot(core.size()); slot < Slot(slotCount()); ++slot)
-        if (visible(slot, options))
-            order.emplace_back(takeBound(q, slot), slot);
-    stats.considered = order.size();
+    // The bound (3) of every take, then Ψ in decreasing order of bound until the
+    // next bound is below the k-th best Ψ (docs/exact-search.md, section 3).
+    const std::size_t built = m_core->size();
+    const Eigen::ArrayXd bounds = builtBounds(q);
+    const Slot total = Slot(slotCount());
+    stats.considered = m_alive;
+    std::vector<char> scored(total, 0);
+    auto boundOf = [&](Slot slot) { return slot < built ? bounds(Eigen::Index(slot)) : takeBound(q, slot); };
     // Highest bound first (ties: the smaller slot, so the order is reproducible).
     auto higher = [](const std::pair<double, Slot> &a, const std::pair<double, Slot> &b) {
         return a.first > b.first || (a.first == b.first && a.second < b.second);
     };
-    // In rounds: the m highest bounds of what is left, sorted, then Ψ in that
-    // order; every take left after a round has a bound at most the round's
-    // lowest, so the whole walk is in decreasing order of bound. Doubling m
-    // keeps the selection linear overall without sorting the whole library.
     stats.stoppedByBound = false;
-    auto begin = order.begin();
-    std::size_t round = std::size_t(std::max(options.topK, 1)) * 4 + 32;
-    while (begin != order.end() && !stats.stoppedByBound) {
-        const auto roundEnd = begin + std::ptrdiff_t(std::min<std::size_t>(round, std::size_t(order.end() - begin)));
-        std::nth_element(begin, roundEnd - 1, order.end(), higher);
-        std::sort(begin, roundEnd, higher);
-        for (; begin != roundEnd; ++begin) {
-            const auto [bound, slot] = *begin;
+    auto walk = [&](const std::vector<std::pair<double, Slot>> &ordered) {
+        for (const auto &[bound, slot] : ordered) {
             if (best.full() && bound < best.threshold() - kBoundSlack) {
                 stats.stoppedByBound = true;
-                stats.stopBound = bound;
-                stats.bounded = std::size_t(order.end() - begin);
-                break;
+                stats.stopBound = std::max(stats.stopBound, bound);
+                return;
             }
+            const int label = labelIdOf(slot);
+            if (best.skips(bound, label))
+                continue;
+            scored[slot] = 1;
             ++stats.psiEvaluated;
-            best.offer(psi(query, slot), idOf(slot), slot);
+            best.offer(psi(query, slot), idOf(slot), slot, label);
         }
-        round *= 2;
+    };
+
+    // 1. The few visible takes with the highest bounds, kept in a small heap in
+    //    one pass (most takes cost one comparison), Ψ-scored in bound order:
+    //    they set the k-th best Ψ, τ.
+    const std::size_t first = best.capacity() * 4 + 32;
+    std::vector<std::pair<double, Slot>> top;
+    top.reserve(first + 1);
+    for (Slot slot = 0; slot < total; ++slot) {
+        const double bound = boundOf(slot);
+        if ((top.size() == first && !higher({bound, slot}, top.front())) || !visible(slot, options))
+            continue;
+        top.emplace_back(bound, slot);
+        std::push_heap(top.begin(), top.end(), higher);
+        if (top.size() > first) {
+            std::pop_heap(top.begin(), top.end(), higher);
+            top.pop_back();
+        }
     }
+    std::sort(top.begin(), top.end(), higher);
+    walk(top);
+
+    // 2. Every other visible take whose bound reaches τ, in bound order. τ only
+    //    grows, so a take below it now can never enter the top-k.
+    if (!stats.stoppedByBound && top.size() == first) {
+        const double tau = best.full() ? best.threshold() - kBoundSlack : -std::numeric_limits<double>::infinity();
+        std::vector<std::pair<double, Slot>> rest;
+        for (Slot slot = 0; slot < total; ++slot) {
+            const double bound = boundOf(slot);
+            if (scored[slot])
+                continue;
+            if (bound < tau) {
+                stats.stoppedByBound = true;
+                stats.stopBound = std::max(stats.stopBound, bound);
+            } else if (visible(slot, options)) {
+                rest.emplace_back(bound, slot);
+            }
+        }
+        std::sort(rest.begin(), rest.end(), higher);
+        walk(rest);
+    }
+    stats.bounded = stats.considered - stats.psiEvaluated;
+}
+
+std::vector<Match> MotionIndex::exactSearch(const PsiProfile &query, const QueryOptions &options,
+                                            SearchStats &stats) const
+{
+    if (options.topK <= 0)
+        return {};
+    TopK best(std::size_t(options.topK));
+    boundOrderedWalk(query, options, stats, best);
     std::vector<Match> matches;
     for (const auto &e : best.takeSorted())
         matches.push_back(Match{e.id, labelOf(e.slot), e.psi});
     stats.kthBest = matches.empty() ? 0.0 : matches.back().psi;
     return matches;
+}
+
+VerdictEvidence MotionIndex::bestTwoLabels(const PsiProfile &query, const QueryOptions &options) const
+{
+    BestTwoLabels best;
+    SearchStats ignored;
+    boundOrderedWalk(query, options, ignored, best);
+    VerdictEvidence e;
+    if (!best.first)
+        return e;
+    e.found = true;
+    e.label = labelOf(best.first->slot);
+    e.psi = best.first->psi;
+    e.otherPsi = best.second ? best.second->psi : 0.0;
+    return e;
 }
 
 std::vector<MotionIndex::Slot> MotionIndex::candidateSlots(const Eigen::VectorXd &feature) const
@@ -937,11 +1061,11 @@ QueryResult MotionIndex::query(const PsiProfile &profile, const QueryOptions &op
     if (options.withTrace)
         result.trace = trace(result.feature);
     if (options.withVerdict)
-        result.verdict = judge(profile, result, options);
+        result.verdict = judge(profile, options);
     return result;
 }
 
-Verdict MotionIndex::judge(const PsiProfile &profile, const QueryResult &result, const QueryOptions &options) const
+Verdict MotionIndex::judge(const PsiProfile &profile, const QueryOptions &options) const
 {
     // The verdict always looks at the exact answer, whatever mode ranked the list.
     QueryOptions probe = options;
@@ -973,18 +1097,7 @@ Verdict MotionIndex::judge(const PsiProfile &profile, const QueryResult &result,
             }
         }
     } else {
-        std::vector<Match> top = result.matches;
-        if (top.empty() || result.search.mode != SearchMode::Exact)
-            top = exactSearch(profile, probe, ignored);
-        if (!top.empty()) {
-            evidence.found = true;
-            evidence.label = top.front().label;
-            evidence.psi = top.front().psi;
-            QueryOptions others = probe;
-            others.excludeLabels.push_back(labelId(evidence.label));
-            const auto other = exactSearch(profile, others, ignored);
-            evidence.otherPsi = other.empty() ? 0.0 : other.front().psi;
-        }
+        evidence = bestTwoLabels(profile, probe);
     }
     return calibration().judge(evidence, target);
 }
@@ -1025,26 +1138,12 @@ void MotionIndex::calibrate()
         if (group >= 0
             && std::any_of(sameLabel.begin(), sameLabel.end(), [&](Slot s) { return core.groupIds[s] != group; }))
             options.excludeGroup = group;
-        SearchStats ignored;
         VerdictSample sample;
         sample.trueLabel = core.labels[std::size_t(core.labelIds[q])];
-        auto evidenceFor = [&](QueryOptions o) {
-            VerdictEvidence e;
-            const auto top = exactSearch(profile, o, ignored);
-            if (top.empty())
-                return e;
-            e.found = true;
-            e.label = top.front().label;
-            e.psi = top.front().psi;
-            o.excludeLabels.push_back(labelId(e.label));
-            const auto other = exactSearch(profile, o, ignored);
-            e.otherPsi = other.empty() ? 0.0 : other.front().psi;
-            return e;
-        };
-        sample.evidence = evidenceFor(options);
+        sample.evidence = bestTwoLabels(profile, options);
         QueryOptions unknown = options;
         unknown.excludeLabels.push_back(core.labelIds[q]);
-        sample.unknown = evidenceFor(unknown);
+        sample.unknown = bestTwoLabels(profile, unknown);
         samples.push_back(std::move(sample));
     }
     core.calibration = VerdictCalibration::fit(samples, core.params.verdict);
@@ -1116,8 +1215,8 @@ IndexStats MotionIndex::stats() const
     s.treeLeaves = core.tree.bucketCount();
     s.treeLeafSlots = core.tree.bucketSlotCount();
     s.treeBytes = core.tree.memoryBytes();
-    s.exactIndexBytes = (core.boundPoints.capacity() + core.boundNorms.capacity() + m_extra->boundPoints.capacity()
-                         + m_extra->boundNorms.capacity())
+    s.exactIndexBytes = (core.boundPoints.capacity() + std::size_t(core.boundNorms.size() + core.boundWeights.size())
+                         + m_extra->boundPoints.capacity() + m_extra->boundNorms.capacity())
                         * sizeof(double);
     s.meanReplication = core.size() ? double(s.treeLeafSlots) / double(core.size()) : 0.0;
     s.signatureBytes = (core.psiVectors.capacity() + core.psiWeights.capacity() + m_extra->psiVectors.capacity()

@@ -82,7 +82,7 @@ struct SearchStats
 {
     SearchMode mode = SearchMode::Exact;
     std::size_t libraryTakes = 0; // live takes in the index
-    std::size_t considered = 0;   // exact: takes whose bound was computed
+    std::size_t considered = 0;   // exact: takes whose bound was computed (every live take)
     std::size_t bounded = 0;      // exact: of those, never Ψ-scored: their bound was below the k-th best
     std::size_t psiEvaluated = 0; // takes Ψ-scored
     bool stoppedByBound = false;  // exact: the highest bound left fell below the k-th best Ψ
@@ -272,12 +272,18 @@ private:
     const double *boundPoint(Slot slot) const;
     double takeBound(const BoundQuery &q, Slot slot, double *distance = nullptr) const;
     double boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance = nullptr) const;
+    Eigen::ArrayXd builtBounds(const BoundQuery &q) const;
     std::vector<double> boundPointOf(const PsiProfile &profile) const;
     std::vector<Slot> slotsOfLabel(int labelId) const;
-    Verdict judge(const PsiProfile &profile, const QueryResult &result, const QueryOptions &options) const;
+    Verdict judge(const PsiProfile &profile, const QueryOptions &options) const;
     std::vector<Match> rankSlots(const PsiProfile &query, const std::vector<Slot> &slots, const QueryOptions &options,
                                  SearchStats &stats) const;
     std::vector<Match> exactSearch(const PsiProfile &query, const QueryOptions &options, SearchStats &stats) const;
+    template<class Collector>
+    void boundOrderedWalk(const PsiProfile &query, const QueryOptions &options, SearchStats &stats,
+                          Collector &best) const;
+    // The best label's best Ψ and the best Ψ of any other label, in one walk.
+    VerdictEvidence bestTwoLabels(const PsiProfile &query, const QueryOptions &options) const;
     bool visible(Slot slot, const QueryOptions &options) const;
     void calibrate();
 

@@ -108,10 +108,9 @@ void TracePanel::refresh()
     switch (s.mode) {
     case SearchMode::Exact:
         m_search->setText(
-            tr("Exact search: the bound of each of the %1 visible takes (of %2), then Ψ in decreasing order of bound: "
-               "%3 takes Ψ-scored (%4%). %5")
+            tr("Exact search: the bound of each of the %1 takes, then Ψ in decreasing order of bound: "
+               "%2 takes Ψ-scored (%3%). %4")
                 .arg(s.considered)
-                .arg(s.libraryTakes)
                 .arg(s.psiEvaluated)
                 .arg(100.0 * double(s.psiEvaluated) / double(std::max<std::size_t>(1, s.libraryTakes)), 0, 'f', 1)
                 .arg(s.stoppedByBound

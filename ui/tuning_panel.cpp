@@ -146,11 +146,13 @@ TuningPanel::TuningPanel(QWidget *parent)
 
     m_normalisation = new QComboBox;
     m_normalisation->setObjectName(QStringLiteral("normalisationCombo"));
-    m_normalisation->addItem(tr("Centred on each take, library scale (default)"), int(Normalisation::Centred));
+    m_normalisation->addItem(tr("Centred on each take, library scale (default for gloves and sensors)"),
+                             int(Normalisation::Centred));
     m_normalisation->addItem(tr("Channels standardised over the library"), int(Normalisation::Channels));
-    m_normalisation->addItem(tr("None: raw values (the paper)"), int(Normalisation::None));
+    m_normalisation->addItem(tr("None: raw values (the paper; default for body capture)"), int(Normalisation::None));
     m_normalisation->setToolTip(
-        tr("How takes are prepared before their SVD; the same for the library and every query."));
+        tr("How takes are prepared before their SVD; the same for the library and every query. A new library "
+           "takes the default of its first import: none for BVH, ASF/AMC and C3D, centred otherwise."));
     form->addRow(tr("Input"), m_normalisation);
     m_search = new QComboBox;
     m_search->setObjectName(QStringLiteral("searchCombo"));

@@ -303,7 +303,7 @@ QJsonObject toJson(const BenchLibrary &library, const ModeRow &row, const IndexP
     o["library_takes"] = qint64(library.takes);
     o["queries"] = qint64(library.queries.size());
     o["search"] = QString::fromUtf8(searchModeName(row.mode));
-    o["normalise"] = QString::fromUtf8(normalisationName(params.normalisation));
+    o["normalise"] = QString::fromUtf8(normalisationName(library.index.params().normalisation));
     o["top_k"] = topK;
     o["levels"] = stats.levels;
     o["epsilon"] = params.epsilon;
@@ -465,8 +465,11 @@ int runBench(const QStringList &arguments)
     }
     const int topK = top->front();
 
-    out() << "normalise " << normalisationName(params->normalisation) << ", top-" << topK << ", "
-          << QString::fromStdString(std::to_string(std::thread::hardware_concurrency())) << " threads for signatures\n";
+    out() << "normalise "
+          << (parser.isSet("normalise") ? QString::fromUtf8(normalisationName(params->normalisation))
+                                        : QStringLiteral("by kind (none for body capture, else centred)"))
+          << ", top-" << topK << ", " << QString::fromStdString(std::to_string(std::thread::hardware_concurrency()))
+          << " threads for signatures\n";
     // query-µs is end to end (moments, signature, search); search-µs the search alone; sig-µs
     // the signature every mode pays; speedups are against the full scan in the same run.
     out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8 %9 %10 %11 %12 %13 %14 %15 %16 %17\n")
@@ -525,7 +528,9 @@ int runBench(const QStringList &arguments)
             QString name = QFileInfo(parser.value("library")).fileName();
             if (window > 0)
                 name += QStringLiteral("-w%1h%2").arg(window).arg(hop);
-            report(realLibrary(name, std::move(loaded.takes), window, hop, *params, std::size_t(queries->front())));
+            IndexParams realParams = *params;
+            chooseNormalisation(parser, realParams, loaded.takes);
+            report(realLibrary(name, std::move(loaded.takes), window, hop, realParams, std::size_t(queries->front())));
         } else if (parser.value("auslan") != "none") {
             const QString auslan = parser.value("auslan");
             if (QDir(auslan).exists()) {

@@ -44,7 +44,8 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
         {"normalise",
          QStringLiteral("Input normalisation: none (the paper: raw values), channels (each channel "
                         "standardised with the library's mean and spread) or centred (each take centred on "
-                        "its own means, channels scaled by the library's within-take spread) [%1].")
+                        "its own means, channels scaled by the library's within-take spread) [%1; none when "
+                        "most takes are body capture: BVH, ASF/AMC, C3D].")
              .arg(normalisationName(defaults.normalisation)),
          "none|channels|centred", normalisationName(defaults.normalisation)});
     parser.addOption({"search",
@@ -135,6 +136,17 @@ std::optional<std::vector<double>> doubleList(const QString &text, const char *w
         return std::nullopt;
     }
     return values;
+}
+
+void chooseNormalisation(const QCommandLineParser &parser, IndexParams &params, const std::vector<Take> &takes)
+{
+    if (parser.isSet("normalise"))
+        return;
+    std::vector<std::string_view> sources;
+    sources.reserve(takes.size());
+    for (const Take &take : takes)
+        sources.push_back(take.source);
+    params.normalisation = defaultNormalisationFor(sources);
 }
 
 std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)

@@ -13,6 +13,7 @@
 #include <QJsonObject>
 
 #include <functional>
+#include <memory>
 
 namespace motiondex::cli {
 
@@ -408,6 +409,21 @@ int query(const QCommandLineParser &parser, const QStringList &args)
     return 0;
 }
 
+// A library opened to change existing takes: its table is loaded and every id
+// is known. Null (after saying why) when it is not.
+std::unique_ptr<OpenLibrary> openForChange(const QString &path, const QList<qint64> &ids)
+{
+    if (!requireExisting(path))
+        return nullptr;
+    auto library = std::make_unique<OpenLibrary>(path);
+    if (!library->waitOpened())
+        return nullptr;
+    waitUntil([&] { return !library->session().takes()->isInserting(); });
+    if (unknownIds(library->session(), ids))
+        return nullptr;
+    return library;
+}
+
 int remove(const QStringList &args)
 {
     if (args.size() < 2) {
@@ -417,17 +433,10 @@ int remove(const QStringList &args)
     const auto ids = idsFrom(args.mid(1));
     if (!ids)
         return kExitUsage;
-    if (!requireExisting(args[0]))
+    const auto library = openForChange(args[0], *ids);
+    if (!library || !library->request([&] { return library->session().removeTakes(*ids); }) || !library->waitIndexed())
         return kExitInput;
-    OpenLibrary library(args[0]);
-    if (!library.waitOpened())
-        return kExitInput;
-    waitUntil([&] { return !library.session().takes()->isInserting(); });
-    if (unknownIds(library.session(), *ids))
-        return kExitInput;
-    if (!library.request([&] { return library.session().removeTakes(*ids); }) || !library.waitIndexed())
-        return kExitInput;
-    out() << "removed " << ids->size() << " take(s); " << library.session().takes()->totalCount() << " remain\n";
+    out() << "removed " << ids->size() << " take(s); " << library->session().takes()->totalCount() << " remain\n";
     return 0;
 }
 
@@ -440,16 +449,9 @@ int relabel(const QStringList &args)
     const auto ids = idsFrom({args[1]});
     if (!ids)
         return kExitUsage;
-    if (!requireExisting(args[0]))
-        return kExitInput;
-    OpenLibrary library(args[0]);
-    if (!library.waitOpened())
-        return kExitInput;
-    waitUntil([&] { return !library.session().takes()->isInserting(); });
-    if (unknownIds(library.session(), *ids))
-        return kExitInput;
-    if (!library.request([&] { return library.session().relabel(*ids, {args[2].trimmed()}); })
-        || !library.waitIndexed())
+    const auto library = openForChange(args[0], *ids);
+    if (!library || !library->request([&] { return library->session().relabel(*ids, {args[2].trimmed()}); })
+        || !library->waitIndexed())
         return kExitInput;
     out() << "take " << ids->front() << " is now \"" << args[2].trimmed() << "\"\n";
     return 0;

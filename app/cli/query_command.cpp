@@ -23,7 +23,7 @@ int runQuery(const QStringList &arguments)
         err() << "error: query takes TAKE and LIBRARY_DIR\n";
         return 2;
     }
-    const auto params = indexParamsFrom(parser);
+    auto params = indexParamsFrom(parser);
     const auto load = loadOptionsFrom(parser);
     const auto top = intList(parser.value("top"), "top");
     if (!params || !load || !top)
@@ -44,6 +44,7 @@ int runQuery(const QStringList &arguments)
         err() << "error: the library folder holds no readable takes\n";
         return 1;
     }
+    chooseNormalisation(parser, *params, library.takes);
     MotionIndex index;
     try {
         index = buildFolderIndex(library.takes, *params);

@@ -2,6 +2,7 @@
 // JSON, and its exit status on good input (0), bad input (1) and bad usage (2),
 // including libraries that are missing, foreign, damaged or locked.
 #include "shared_data.h"
+#include "sqlite_access.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -104,21 +105,6 @@ QStringList auslanFiles(const QString &session, int from, int count)
 QString hugadbWalk()
 {
     return sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_01_00.txt"));
-}
-
-bool withDatabase(const QString &path, const std::function<bool(QSqlDatabase &)> &body)
-{
-    static int counter = 0;
-    const QString name = QStringLiteral("tst-cli-%1").arg(++counter);
-    bool ok = false;
-    {
-        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        db.setDatabaseName(path);
-        ok = db.open() && body(db);
-        db.close();
-    }
-    QSqlDatabase::removeDatabase(name);
-    return ok;
 }
 
 // Flips eight bytes of one take's frames and leaves its size and checksum as they were.

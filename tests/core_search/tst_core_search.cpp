@@ -218,8 +218,10 @@ QString statsProblem(const QueryResult &r, std::size_t visible)
             .arg(s.considered)
             .arg(s.bounded)
             .arg(s.psiEvaluated);
-    if (s.considered > visible)
-        return QStringLiteral("considered %1 of %2 visible takes").arg(s.considered).arg(visible);
+    if (s.considered != s.libraryTakes)
+        return QStringLiteral("bounds of %1 of the %2 takes").arg(s.considered).arg(s.libraryTakes);
+    if (s.psiEvaluated > visible)
+        return QStringLiteral("Ψ-scored %1 of %2 visible takes").arg(s.psiEvaluated).arg(visible);
     if (r.candidateCount != s.psiEvaluated)
         return QStringLiteral("candidateCount %1 ≠ Ψ-scored %2").arg(r.candidateCount).arg(s.psiEvaluated);
     if (!r.matches.empty() && s.kthBest != r.matches.back().psi)
@@ -330,6 +332,7 @@ private slots:
     void derivationIsIndependentOfThreads();
 
     // The verdict.
+    void verdictEvidenceIsTheFullScans();
     void noiseIsNeverAMatch();
     void removedLabelsAreRarelyMatched();
     void otherChannelLayoutIsRefused();
@@ -1129,6 +1132,41 @@ void tst_CoreSearch::derivationIsIndependentOfThreads()
 }
 
 // ---- the verdict -----------------------------------------------------------------------
+
+// The verdict's evidence (the best label's Ψ and the best Ψ of any other
+// label) comes from one bound-ordered walk; it must be what a full scan says.
+void tst_CoreSearch::verdictEvidenceIsTheFullScans()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd6");
+    const TakeSet &set = auslan();
+    const MotionIndex &index = auslanIndex(Normalisation::Centred);
+    for (std::size_t q : auslanSplit().queries) {
+        const PsiProfile profile = index.describe(set.moments[q]);
+        for (bool unknown : {false, true}) {
+            QueryOptions options = plain(int(index.size()), SearchMode::Scan);
+            if (unknown) // as the calibration asks for an unknown motion: its own label left out
+                options.excludeLabels.push_back(index.labelId(set.takes[q].label));
+            const auto scan = index.query(profile, options).matches;
+            QVERIFY(!scan.empty());
+            double other = 0.0;
+            for (const Match &m : scan)
+                if (m.label != scan.front().label) {
+                    other = m.psi;
+                    break;
+                }
+            options.topK = 1;
+            options.mode = SearchMode::Exact;
+            options.withVerdict = true;
+            const Verdict v = index.query(profile, options).verdict;
+            const QString where = QString::fromStdString(set.takes[q].source) + (unknown ? " (own label out)" : "");
+            QVERIFY2(v.psi == scan.front().psi, qPrintable(where));
+            const double expected = index.calibration().score(
+                VerdictEvidence{scan.front().label, scan.front().psi, other, true});
+            QVERIFY2(v.score == expected,
+                     qPrintable(where + QStringLiteral(": score %1, scan says %2").arg(v.score).arg(expected)));
+        }
+    }
+}
 
 void tst_CoreSearch::noiseIsNeverAMatch()
 {

@@ -1,4 +1,5 @@
 #include "feature_space.h"
+#include "input_normalisation.h"
 #include "motion_signature.h"
 #include "psi_similarity.h"
 
@@ -12,6 +13,7 @@ class tst_CoreSignature : public QObject
     Q_OBJECT
 
 private slots:
+    void defaultNormalisationFollowsTheKindOfData();
     void signatureMatchesJacobiSvd_data();
     void signatureMatchesJacobiSvd();
     void knownDecomposition();
@@ -175,6 +177,20 @@ void tst_CoreSignature::psiIgnoresVectorSigns()
     flipped.vectors.col(0) *= -1;
     flipped.vectors.col(3) *= -1;
     QVERIFY(std::abs(psiSimilarity(a, flipped, 5) - 1.0) < 1e-12);
+}
+
+void tst_CoreSignature::defaultNormalisationFollowsTheKindOfData()
+{
+    QVERIFY(isBodyCaptureSource("a/walk_001.bvh"));
+    QVERIFY(isBodyCaptureSource("a/HDM_bd_01.AMC"));
+    QVERIFY(isBodyCaptureSource("a/Eb015pi.c3d [frames 1–128]"));
+    QVERIFY(!isBodyCaptureSource("tctodd1/hello-1.tsd"));
+    QVERIFY(!isBodyCaptureSource("HuGaDB_v1_walking_01_00.txt [frames 1–128]"));
+    QVERIFY(!isBodyCaptureSource("my.bvh.d/take"));
+    QVERIFY(!isBodyCaptureSource("P5 Glove"));
+    QVERIFY(defaultNormalisationFor({"x.bvh", "y.bvh", "z.tsd"}) == Normalisation::None);
+    QVERIFY(defaultNormalisationFor({"x.bvh", "z.tsd"}) == Normalisation::Centred);
+    QVERIFY(defaultNormalisationFor({}) == Normalisation::Centred);
 }
 
 QTEST_APPLESS_MAIN(tst_CoreSignature)

@@ -8,6 +8,7 @@
 #include "library_store.h"
 #include "session_manager.h"
 #include "shared_data.h"
+#include "sqlite_access.h"
 #include "take_loader.h"
 
 #include <QDir>
@@ -84,32 +85,6 @@ QString channelsJson(const Take &take)
     for (const std::string &name : take.channelNames)
         quoted << QLatin1Char('"') + QString::fromStdString(name) + QLatin1Char('"');
     return QLatin1Char('[') + quoted.join(QLatin1Char(',')) + QLatin1Char(']');
-}
-
-// Runs `body` on a connection of its own to `path`, then closes it.
-bool withDatabase(const QString &path, const std::function<bool(QSqlDatabase &)> &body)
-{
-    static int counter = 0;
-    const QString name = QStringLiteral("tst-session-%1").arg(++counter);
-    bool ok = false;
-    {
-        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        db.setDatabaseName(path);
-        ok = db.open() && body(db);
-        db.close();
-    }
-    QSqlDatabase::removeDatabase(name);
-    return ok;
-}
-
-bool exec(QSqlDatabase &db, const QString &sql)
-{
-    QSqlQuery q(db);
-    if (!q.exec(sql)) {
-        qWarning("%s: %s", qPrintable(sql), qPrintable(q.lastError().text()));
-        return false;
-    }
-    return true;
 }
 
 // One LibrarySession and the answers to its requests, by request id.
@@ -255,6 +230,7 @@ private slots:
     void cancelledQueuedImportImportsNothing();
     void removedTakesComeBackUnderTheirIds();
     void parametersBelongToTheLibrary();
+    void bodyCaptureLibraryKeepsRawValues();
     void foreignAndNewerFilesAreLeftUntouched();
     void damagedBlobIsNotIndexed();
     void switchingLibrariesLeavesNothingBehind();
@@ -843,6 +819,50 @@ void TestSessionLibrary::parametersBelongToTheLibrary()
 }
 
 // ---- files that are not (or not yet) libraries --------------------------------------
+
+// A new library takes the input normalisation of its first takes' kind (body
+// capture: none), stores it, and never overrides what the user chose.
+void TestSessionLibrary::bodyCaptureLibraryKeepsRawValues()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("bandai-namco-ds2");
+    const QString folder = sharedDataPath(
+        QStringLiteral("bandai-namco-ds2/dataset/Bandai-Namco-Research-Motiondataset-2/data"));
+    QStringList files;
+    for (const QString &name :
+         {QStringLiteral("dataset-2_run_normal_001.bvh"), QStringLiteral("dataset-2_run_normal_002.bvh"),
+          QStringLiteral("dataset-2_walk-turn-left_normal_001.bvh")})
+        files << folder + QLatin1Char('/') + name;
+    QTemporaryDir dir;
+    const QString pathA = dir.filePath(QStringLiteral("body.motiondex"));
+    {
+        Library a(pathA);
+        QVERIFY2(a.waitOpened(), qPrintable(a->failure()));
+        QVERIFY(a->params().normalisation == Normalisation::Centred);
+        const auto report = a.waitImport(a->importPaths(files, LoadOptions{}).id);
+        QVERIFY(report);
+        QCOMPARE(report->importedIds().size(), qsizetype(3));
+        QVERIFY(a.waitUpToDate(3));
+        QVERIFY(a->params().normalisation == Normalisation::None);
+        QVERIFY(a->snapshot()->normalisation().kind() == Normalisation::None);
+    }
+    {
+        Library reopened(pathA);
+        QVERIFY2(reopened.waitOpened(), qPrintable(reopened->failure()));
+        QVERIFY(reopened->params().normalisation == Normalisation::None);
+    }
+    // Chosen by hand before the first import: kept.
+    const QString pathB = dir.filePath(QStringLiteral("chosen.motiondex"));
+    Library b(pathB);
+    QVERIFY2(b.waitOpened(), qPrintable(b->failure()));
+    IndexParams centred;
+    centred.levels = 7;
+    const auto applied = b.waitRequest(b->applyParams(centred));
+    QVERIFY(applied && applied->first);
+    QVERIFY(b.waitImport(b->importPaths(files, LoadOptions{}).id));
+    QVERIFY(b.waitUpToDate(3));
+    QVERIFY(b->params().normalisation == Normalisation::Centred);
+    QVERIFY(b->snapshot()->normalisation().kind() == Normalisation::Centred);
+}
 
 void TestSessionLibrary::foreignAndNewerFilesAreLeftUntouched()
 {

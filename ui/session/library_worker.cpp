@@ -152,7 +152,8 @@ void LibraryWorker::open(const QString &path)
         return;
     }
     IndexParams params;
-    if (const auto stored = store->meta(QStringLiteral("index_params"), &error)) {
+    const auto storedParams = store->meta(QStringLiteral("index_params"), &error);
+    if (const auto &stored = storedParams) {
         const auto parsed = indexParamsFromJson(*stored, &error);
         if (!parsed) {
             emit notify({Notification::Severity::Warning,
@@ -190,6 +191,7 @@ void LibraryWorker::open(const QString &path)
     m_store = std::move(store);
     m_entries = std::move(entries);
     m_params = params;
+    m_paramsChosen = storedParams.has_value() || !m_entries.empty();
     m_layout = layout;
     if (!m_store->isReadOnly() && !m_layout.isEmpty() && !m_store->meta(QStringLiteral("channel_layout")))
         m_store->setMeta(QStringLiteral("channel_layout"), toJson(m_layout), &error);
@@ -283,8 +285,34 @@ std::optional<std::vector<TakeInfo>> LibraryWorker::storeBatch(const std::vector
     return added;
 }
 
+// A new library's input normalisation follows the kind of its first takes
+// (defaultNormalisationFor: body capture keeps raw values, glove and sensor
+// streams are centred), unless the user has set the parameters.
+void LibraryWorker::chooseDefaultsFor(const std::vector<Take> &takes)
+{
+    if (m_paramsChosen || !m_entries.empty() || takes.empty())
+        return;
+    m_paramsChosen = true;
+    std::vector<std::string_view> sources;
+    for (const Take &take : takes)
+        sources.push_back(take.source);
+    const Normalisation chosen = defaultNormalisationFor(sources);
+    if (chosen == m_params.normalisation)
+        return;
+    m_params.normalisation = chosen;
+    QString error;
+    if (!m_store->isReadOnly() && !m_transientParams)
+        m_store->setMeta(QStringLiteral("index_params"), toJson(m_params), &error);
+    emit paramsChanged(m_params);
+    emit notify({Notification::Severity::Info,
+                 tr("These takes are body capture: the library's input normalisation is set to \"%1\", which measured "
+                    "best for body capture (docs/results.md). Change it on the Tuning tab.")
+                     .arg(QString::fromUtf8(normalisationName(chosen)))});
+}
+
 void LibraryWorker::enterTakes(const std::vector<TakeInfo> &infos, const std::vector<Take> &takes, bool intoSnapshot)
 {
+    chooseDefaultsFor(takes);
     std::shared_ptr<MotionIndex> next;
     const auto current = snapshot();
     if (intoSnapshot && current && !current->isEmpty())
@@ -537,6 +565,7 @@ void LibraryWorker::setParams(quint64 request, const IndexParams &params, bool p
     }
     m_params = params;
     m_transientParams = !persist;
+    m_paramsChosen = true;
     scheduleDerivation();
     emit paramsChanged(m_params);
     emit requestFinished(request, true, {});

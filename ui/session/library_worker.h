@@ -114,6 +114,7 @@ private:
     QList<TakeInfo> withStatus(const std::vector<TakeInfo> &infos) const;
     // Stores a batch; returns the new rows (or nothing, with the store's error).
     std::optional<std::vector<TakeInfo>> storeBatch(const std::vector<Take> &takes, QString *error);
+    void chooseDefaultsFor(const std::vector<Take> &takes);
     void enterTakes(const std::vector<TakeInfo> &infos, const std::vector<Take> &takes, bool intoSnapshot);
     void changed(std::size_t count);
     void scheduleDerivation();
@@ -128,6 +129,9 @@ private:
     std::unordered_map<qint64, Entry> m_entries;
     IndexParams m_params;
     bool m_transientParams = false;
+    // False until the library's parameters are set by hand or the first import
+    // chose the default for its kind of data (chooseDefaultsFor).
+    bool m_paramsChosen = false;
     LibraryLayout m_layout;
 
     // Derivation state.
