@@ -953,7 +953,7 @@ void MotionIndex::boundOrderedWalk(const PsiProfile &query, const QueryOptions &
             if (bound < tau) {
                 stats.stoppedByBound = true;
                 stats.stopBound = std::max(stats.stopBound, bound);
-            } else if (visible(slot, options)) {
+            } else if (visible(slot, options) && !best.skips(bound, labelIdOf(slot))) {
                 rest.emplace_back(bound, slot);
             }
         }

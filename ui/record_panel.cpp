@@ -135,7 +135,7 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     m_mode = new QComboBox;
     m_mode->setObjectName(QStringLiteral("searchMode"));
     m_mode->setAccessibleName(tr("Search mode"));
-    m_mode->addItem(tr("Exact (the full scan's answer, fast)"), int(SearchMode::Exact));
+    m_mode->addItem(tr("Exact (the full scan's answer)"), int(SearchMode::Exact));
     m_mode->addItem(tr("Tree (the paper's one-path search)"), int(SearchMode::Tree));
     m_mode->addItem(tr("Full scan"), int(SearchMode::Scan));
     m_target = new QComboBox;
