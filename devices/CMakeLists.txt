@@ -3,6 +3,7 @@
 
 add_library(motiondex-devices STATIC
     calibration.cpp calibration.h
+    call_inbox.cpp call_inbox.h
     device_profile.cpp device_profile.h
     device_monitor.cpp device_monitor.h
     device_profiles.qrc

@@ -143,8 +143,9 @@ DeviceMonitor::DeviceMonitor(QObject *parent)
 DeviceMonitor::DeviceMonitor(Enumerator enumerator, QObject *parent)
     : QObject(parent)
     , m_enumerate(enumerator ? std::move(enumerator) : Enumerator(&HidapiTransport::enumerate))
+    , m_fromWorker(new CallInbox(this))
 {
-    // The lists cross from the monitor's thread to this one in queued signals.
+    // Lists of devices are signal arguments (devicesChanged).
     qRegisterMetaType<motiondex::HidDeviceInfo>();
     qRegisterMetaType<QList<motiondex::HidDeviceInfo>>();
 }
@@ -166,12 +167,16 @@ void DeviceMonitor::start()
     m_thread = new QThread;
     m_thread->setObjectName(QStringLiteral("hid-monitor"));
     m_worker = new Worker(m_enumerate, m_pollIntervalMs, ++m_generation);
+    m_toWorker = (new CallInbox(m_worker))->poster(); // moves with the worker
     m_worker->moveToThread(m_thread);
     connect(m_thread, &QThread::started, m_worker, &Worker::begin);
     // Deferred deletions still run as the thread finishes, in that thread,
     // which is where the timers and the notifier have to be destroyed.
     connect(m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
-    connect(m_worker, &Worker::scanned, this, &DeviceMonitor::onScanned, Qt::QueuedConnection);
+    m_fromWorker->relay(m_worker, &Worker::scanned,
+                        [this](quint64 generation, const QList<HidDeviceInfo> &devices, const QString &error) {
+                            onScanned(generation, devices, error);
+                        });
     m_thread->start();
 }
 
@@ -186,21 +191,20 @@ void DeviceMonitor::stop()
     delete m_thread;
     m_thread = nullptr;
     m_worker = nullptr;
+    m_toWorker = {};
 }
 
 void DeviceMonitor::rescanNow()
 {
     if (m_worker)
-        QMetaObject::invokeMethod(
-            m_worker, [w = m_worker] { w->requestScan(0); }, Qt::QueuedConnection);
+        m_toWorker.post([w = m_worker] { w->requestScan(0); });
 }
 
 void DeviceMonitor::setPollInterval(int milliseconds)
 {
     m_pollIntervalMs = std::max(0, milliseconds);
     if (m_worker)
-        QMetaObject::invokeMethod(
-            m_worker, [w = m_worker, ms = m_pollIntervalMs] { w->setPollInterval(ms); }, Qt::QueuedConnection);
+        m_toWorker.post([w = m_worker, ms = m_pollIntervalMs] { w->setPollInterval(ms); });
 }
 
 void DeviceMonitor::onScanned(quint64 generation, const QList<HidDeviceInfo> &devices, const QString &error)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "call_inbox.h"
 #include "hid_device_info.h" // also declares the metatypes of HidDeviceInfo and its QList
 
 #include <QList>
@@ -72,6 +73,8 @@ private:
     int m_pollIntervalMs = DefaultPollIntervalMs;
     QThread *m_thread = nullptr;
     Worker *m_worker = nullptr; // lives in m_thread; deleted there when it finishes
+    CallInbox::Poster m_toWorker;
+    CallInbox *m_fromWorker; // the worker's scans, delivered here
     // Results of an earlier start() that were still queued are told apart by this.
     quint64 m_generation = 0;
     QList<HidDeviceInfo> m_devices;

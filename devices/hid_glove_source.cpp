@@ -162,7 +162,7 @@ void HidGloveSource::readLoop()
                 connected = true;
                 ++m_reconnects;
                 postState(State::Running);
-                QMetaObject::invokeMethod(this, &HidGloveSource::reconnected, Qt::QueuedConnection);
+                post([this] { emit reconnected(); });
             }
             continue;
         }
@@ -177,7 +177,7 @@ void HidGloveSource::readLoop()
             ++m_disconnects;
             postError(QStringLiteral("%1 disconnected: %2").arg(m_info.displayName(), reason));
             postState(State::Disconnected);
-            QMetaObject::invokeMethod(this, &HidGloveSource::disconnected, Qt::QueuedConnection);
+            post([this] { emit disconnected(); });
             continue;
         }
         const qint64 timestamp = monotonicNowNs();
@@ -194,9 +194,7 @@ void HidGloveSource::readLoop()
                               .arg(n)
                               .arg(expected));
             break;
-        case ReportDecoder::Result::OtherReport:
-            ++m_otherReports;
-            break;
+        case ReportDecoder::Result::OtherReport: ++m_otherReports; break;
         }
     }
 }

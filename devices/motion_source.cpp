@@ -1,11 +1,10 @@
 #include "motion_source.h"
 
-#include <QMetaObject>
-
 namespace motiondex {
 
 MotionSource::MotionSource(QObject *parent)
     : QObject(parent)
+    , m_inbox(new CallInbox(this))
 {}
 
 MotionSource::~MotionSource() = default;
@@ -22,7 +21,7 @@ void MotionSource::pushFrame(qint64 timestampNs, const double *values, std::size
     // One queued call in flight at most: a GUI that is busy for a second
     // receives one notification, not a second's worth of them.
     if (!m_notifyPending.exchange(true, std::memory_order_acq_rel))
-        QMetaObject::invokeMethod(this, &MotionSource::deliverFrames, Qt::QueuedConnection);
+        post([this] { deliverFrames(); });
 }
 
 void MotionSource::deliverFrames()
@@ -38,12 +37,12 @@ void MotionSource::deliverFrames()
 
 void MotionSource::postState(State state)
 {
-    QMetaObject::invokeMethod(this, [this, state] { setState(state); }, Qt::QueuedConnection);
+    post([this, state] { setState(state); });
 }
 
 void MotionSource::postError(const QString &message)
 {
-    QMetaObject::invokeMethod(this, [this, message] { reportError(message); }, Qt::QueuedConnection);
+    post([this, message] { reportError(message); });
 }
 
 void MotionSource::setState(State state)

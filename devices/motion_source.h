@@ -1,5 +1,6 @@
 #pragma once
 
+#include "call_inbox.h"
 #include "rate_meter.h"
 #include "sample_buffer.h"
 
@@ -62,6 +63,8 @@ protected:
     // Any thread: the change is applied and signalled in the object's thread.
     void postState(State state);
     void postError(const QString &message);
+    // Any thread: `call` runs in the object's thread (call_inbox.h).
+    void post(CallInbox::Call call) { m_inbox->post(std::move(call)); }
     // Object's thread only.
     void setState(State state);
     void reportError(const QString &message);
@@ -70,6 +73,7 @@ protected:
 private:
     void deliverFrames();
 
+    CallInbox *m_inbox; // a child: the producing thread is joined before it goes
     SampleBuffer m_buffer;
     RateMeter m_rate;
     State m_state = State::Stopped;

@@ -4,8 +4,8 @@
 #include <reader_registry.h>
 
 #include <QFileInfo>
-#include <QThread>
 #include <QtConcurrent/QtConcurrentRun>
+#include <QThread>
 
 #include <chrono>
 #include <thread>
@@ -189,12 +189,12 @@ void ReplaySource::play(quint64 generation)
         ++due;
         if (++frame == frames) {
             if (!m_looping) {
-                QMetaObject::invokeMethod(this, [this, generation] { onPlaybackEnded(generation); }, Qt::QueuedConnection);
+                post([this, generation] { onPlaybackEnded(generation); });
                 return;
             }
             frame = 0;
             ++loops;
-            QMetaObject::invokeMethod(this, [this, loops] { emit looped(loops); }, Qt::QueuedConnection);
+            post([this, loops] { emit looped(loops); });
         }
     }
 }

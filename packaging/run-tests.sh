@@ -15,10 +15,10 @@
 #
 #   FUZZ_SECONDS=N  seconds per fuzz harness (default 60; 0 skips fuzzing,
 #                   which the summary reports as skipped)
-#   SANITIZERS=1    also run the asan and tsan phases (they take the longest:
-#                   two more full builds). Not part of CI yet: they still report
-#                   findings in the ui/devices suites (issue 13), and the three
-#                   builds do not fit CI's 90 minutes on two cores.
+#   SANITIZERS=1    also run the asan and tsan phases (two more builds: about
+#                   30 minutes on two cores). Not in CI yet: CI's run would then
+#                   take about 50 of its 90 minutes, and the tsan preset still
+#                   leaves four suites out (tests/sanitizers/README.md).
 #   CI=true         what CI sets: the ci preset (warnings are errors), and tests
 #                   that need ../shared/data fail instead of skipping.
 set -euo pipefail
@@ -129,9 +129,9 @@ if [ "$sanitizers" = "1" ]; then
         skip_phase asan-tests "the asan build failed"
         failed=1
     fi
-    if phase tsan-build "build-tsan, ui+devices suites" bash -c "cmake --preset tsan && cmake --build --preset tsan"; then
+    if phase tsan-build "build-tsan" bash -c "cmake --preset tsan && cmake --build --preset tsan"; then
         ctest_wrap=("${tsan_wrap[@]}")
-        phase tsan-tests "ui_*, devices_*, session_*${tsan_wrap:+ (ASLR off)}" run_ctest "$logs/ctest-tsan.log" --preset tsan || true
+        phase tsan-tests "devices_* suites TSan can judge${tsan_wrap:+ (ASLR off)}" run_ctest "$logs/ctest-tsan.log" --preset tsan || true
         ctest_wrap=()
         nr=$(ctest_not_run "$logs/ctest-tsan.log")
         summary[-1]+="; $(ctest_line "$logs/ctest-tsan.log")${nr:+; skipped: $nr}"

@@ -16,4 +16,4 @@ add_library(motiondex-session STATIC
     take_table_model.cpp take_table_model.h
 )
 target_include_directories(motiondex-session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motiondex-session PUBLIC motiondex-core Qt6::Core Qt6::Gui Qt6::Sql Qt6::Concurrent)
+target_link_libraries(motiondex-session PUBLIC motiondex-core motiondex-devices Qt6::Core Qt6::Gui Qt6::Sql Qt6::Concurrent)

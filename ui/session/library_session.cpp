@@ -34,7 +34,9 @@ LibrarySession::LibrarySession(const QString &path, QObject *parent)
     m_thread = new QThread;
     m_thread->setObjectName(QStringLiteral("library worker"));
     m_worker = new LibraryWorker;
+    m_toWorker = (new CallInbox(m_worker))->poster(); // moves to the thread with the worker
     m_worker->moveToThread(m_thread);
+    m_fromWorker = new CallInbox(this);
     // Deliberately not at a lower priority: measured under competing load, a
     // niced worker made the GUI thread wait longer (priority inversion on the
     // locks both take: malloc arenas, event queues, the snapshot mutex).
@@ -65,7 +67,9 @@ LibrarySession::~LibrarySession()
         m_recall->waitForFinished();
     delete m_runner; // waits for a query in flight
     m_runner = nullptr;
-    disconnect(m_worker, nullptr, this, nullptr);
+    // Nothing the worker still sends reaches this session's models.
+    delete m_fromWorker;
+    m_fromWorker = nullptr;
     // The worker finishes what is queued (a relabel just made stays made), then
     // waits for its derivation and closes the store on its own thread; the GUI
     // thread does not wait for it.
@@ -75,7 +79,7 @@ LibrarySession::~LibrarySession()
         QMutexLocker lock(&closingMutex);
         closingThreads.append(thread);
     }
-    QMetaObject::invokeMethod(worker, [worker, thread] {
+    m_toWorker.post([worker, thread] {
         worker->shutdown();
         worker->deleteLater(); // deleted as its thread finishes
         thread->quit();
@@ -105,7 +109,7 @@ void LibrarySession::waitForClosedSessions()
 
 template<typename F> void LibrarySession::post(F &&call)
 {
-    QMetaObject::invokeMethod(m_worker, std::forward<F>(call), Qt::QueuedConnection);
+    m_toWorker.post(std::forward<F>(call));
 }
 
 QString LibrarySession::displayName() const
@@ -157,34 +161,43 @@ QString LibrarySession::emptyReason() const
 
 void LibrarySession::connectWorker()
 {
-    connect(m_worker, &LibraryWorker::opened, this, &LibrarySession::onOpened);
-    connect(m_worker, &LibraryWorker::openFailed, this, [this](const QString &, const QString &message) {
+    // The worker's signals arrive through this session's inbox (call_inbox.h: why not queued connections).
+    const auto reemit = [this](auto signal) {
+        return [this, signal](const auto &...args) { (this->*signal)(args...); };
+    };
+    CallInbox *in = m_fromWorker;
+    in->relay(m_worker, &LibraryWorker::opened,
+              [this](const QString &path, const QList<TakeInfo> &takes, const IndexParams &params, bool readOnly,
+                     const LibraryLayout &layout) { onOpened(path, takes, params, readOnly, layout); });
+    in->relay(m_worker, &LibraryWorker::openFailed, [this](const QString &, const QString &message) {
         m_state = State::Failed;
         m_failure = message;
         emit openFailed(message);
     });
-    connect(m_worker, &LibraryWorker::takesAdded, m_takes, &TakeTableModel::add);
-    connect(m_worker, &LibraryWorker::takesRemoved, m_takes, &TakeTableModel::remove);
-    connect(m_worker, &LibraryWorker::labelsChanged, m_takes, &TakeTableModel::setLabels);
-    connect(m_worker, &LibraryWorker::takeStatusChanged, m_takes, &TakeTableModel::setStatus);
-    connect(m_worker, &LibraryWorker::layoutChanged, this, [this](const LibraryLayout &layout) {
+    TakeTableModel *takes = m_takes;
+    in->relay(m_worker, &LibraryWorker::takesAdded, [takes](const QList<TakeInfo> &t) { takes->add(t); });
+    in->relay(m_worker, &LibraryWorker::takesRemoved, [takes](const QList<qint64> &ids) { takes->remove(ids); });
+    in->relay(m_worker, &LibraryWorker::labelsChanged,
+              [takes](const QList<qint64> &ids, const QStringList &labels) { takes->setLabels(ids, labels); });
+    in->relay(m_worker, &LibraryWorker::takeStatusChanged, [takes](const QList<TakeInfo> &t) { takes->setStatus(t); });
+    in->relay(m_worker, &LibraryWorker::layoutChanged, [this](const LibraryLayout &layout) {
         m_layout = layout;
         emit layoutChanged(layout);
     });
-    connect(m_worker, &LibraryWorker::paramsChanged, this, [this](const IndexParams &params) {
+    in->relay(m_worker, &LibraryWorker::paramsChanged, [this](const IndexParams &params) {
         m_params = params;
         emit paramsChanged(params);
     });
-    connect(m_worker, &LibraryWorker::indexChanged, this, [this](const IndexSummary &summary) {
+    in->relay(m_worker, &LibraryWorker::indexChanged, [this](const IndexSummary &summary) {
         m_summary = summary;
         emit indexChanged(summary);
     });
-    connect(m_worker, &LibraryWorker::importProgress, this, &LibrarySession::importProgress);
-    connect(m_worker, &LibraryWorker::importFinished, this, &LibrarySession::importFinished);
-    connect(m_worker, &LibraryWorker::requestFinished, this, &LibrarySession::requestFinished);
-    connect(m_worker, &LibraryWorker::takeFetched, this, &LibrarySession::takeFetched);
-    connect(m_worker, &LibraryWorker::checkFinished, this, &LibrarySession::checkFinished);
-    connect(m_worker, &LibraryWorker::notify, this, &LibrarySession::notify);
+    in->relay(m_worker, &LibraryWorker::importProgress, reemit(&LibrarySession::importProgress));
+    in->relay(m_worker, &LibraryWorker::importFinished, reemit(&LibrarySession::importFinished));
+    in->relay(m_worker, &LibraryWorker::requestFinished, reemit(&LibrarySession::requestFinished));
+    in->relay(m_worker, &LibraryWorker::takeFetched, reemit(&LibrarySession::takeFetched));
+    in->relay(m_worker, &LibraryWorker::checkFinished, reemit(&LibrarySession::checkFinished));
+    in->relay(m_worker, &LibraryWorker::notify, reemit(&LibrarySession::notify));
 }
 
 void LibrarySession::onOpened(const QString &, const QList<TakeInfo> &takes, const IndexParams &params, bool readOnly,

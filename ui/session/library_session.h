@@ -1,5 +1,6 @@
 #pragma once
 
+#include "call_inbox.h"
 #include "library_types.h"
 #include "match_model.h"
 #include "query_runner.h"
@@ -128,6 +129,8 @@ private:
 
     QThread *m_thread = nullptr;
     LibraryWorker *m_worker = nullptr;
+    CallInbox::Poster m_toWorker;      // requests, run in the worker's thread in order
+    CallInbox *m_fromWorker = nullptr; // the worker's signals, delivered here
     QueryRunner *m_runner = nullptr;
     TakeTableModel *m_takes = nullptr;
     TakeFilterModel *m_filter = nullptr;

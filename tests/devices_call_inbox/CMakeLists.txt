@@ -1,0 +1,3 @@
+motiondex_add_test(devices_call_inbox
+    SOURCES tst_call_inbox.cpp
+    LIBRARIES motiondex-devices)
