@@ -7,8 +7,8 @@
 #             .clang-format-base must be clang-formatted
 #   fuzz      tests/fuzz/run-fuzzers.sh: each libFuzzer harness for FUZZ_SECONDS
 #   tests     every QTest suite through CTest
-#   asan      build-asan/ (ASan + UBSan, assertions on), every suite (SANITIZERS=1)
-#   tsan      build-tsan/ (TSan), the ui_*, devices_* and session_* suites (SANITIZERS=1)
+#   asan      build-asan/ (ASan + UBSan, assertions on), every suite (CI=true or SANITIZERS=1)
+#   tsan      build-tsan/ (TSan), the ui_*, devices_*, session_* suites and tsan_canary (CI=true or SANITIZERS=1)
 # Every phase runs even when an earlier one failed (a phase whose build failed
 # says so instead of testing); the end prints each phase's result and time,
 # and the exit status is non-zero if any phase failed.
@@ -16,11 +16,11 @@
 #   FUZZ_SECONDS=N  seconds per fuzz harness (default 60; 0 skips fuzzing,
 #                   which the summary reports as skipped)
 #   SANITIZERS=1    also run the asan and tsan phases (two more builds: about
-#                   30 minutes on two cores). Not in CI yet: CI's run would then
-#                   take about 50 of its 90 minutes, and the tsan preset still
-#                   leaves four suites out (tests/sanitizers/README.md).
-#   CI=true         what CI sets: the ci preset (warnings are errors), and tests
-#                   that need ../shared/data fail instead of skipping.
+#                   30 minutes on two cores). On by default under CI=true
+#                   (SANITIZERS=0 turns them off there), off otherwise.
+#   CI=true         what CI sets: the ci preset (warnings are errors), the
+#                   sanitizer phases, and tests that need ../shared/data fail
+#                   instead of skipping.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -29,7 +29,7 @@ ci=false
 [ "${CI:-}" = "true" ] && ci=true
 preset=default
 $ci && preset=ci
-sanitizers=${SANITIZERS:-0}
+sanitizers=${SANITIZERS:-$($ci && echo 1 || echo 0)}
 fuzz_seconds=${FUZZ_SECONDS:-60}
 # The sanitizer options come from tests/CMakeLists.txt (and run-fuzzers.sh);
 # under CI nothing from the environment is appended to them.
@@ -129,9 +129,9 @@ if [ "$sanitizers" = "1" ]; then
         skip_phase asan-tests "the asan build failed"
         failed=1
     fi
-    if phase tsan-build "build-tsan" bash -c "cmake --preset tsan && cmake --build --preset tsan"; then
+    if phase tsan-build "build-tsan, threaded suites" bash -c "cmake --preset tsan && cmake --build --preset tsan"; then
         ctest_wrap=("${tsan_wrap[@]}")
-        phase tsan-tests "devices_* suites TSan can judge${tsan_wrap:+ (ASLR off)}" run_ctest "$logs/ctest-tsan.log" --preset tsan || true
+        phase tsan-tests "ui_*, devices_*, session_*, tsan_canary${tsan_wrap:+ (ASLR off)}" run_ctest "$logs/ctest-tsan.log" --preset tsan || true
         ctest_wrap=()
         nr=$(ctest_not_run "$logs/ctest-tsan.log")
         summary[-1]+="; $(ctest_line "$logs/ctest-tsan.log")${nr:+; skipped: $nr}"

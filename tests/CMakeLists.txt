@@ -32,7 +32,7 @@ if(MOTIONDEX_SANITIZE STREQUAL "address")
         "LSAN_OPTIONS=string_prepend:suppressions=${MOTIONDEX_SANITIZER_DIR}/lsan.supp:print_suppressions=0:")
 elseif(MOTIONDEX_SANITIZE STREQUAL "thread")
     set(MOTIONDEX_SANITIZER_ENVIRONMENT
-        "TSAN_OPTIONS=string_prepend:halt_on_error=1:second_deadlock_stack=1:suppressions=${MOTIONDEX_SANITIZER_DIR}/tsan.supp:print_suppressions=0:")
+        "TSAN_OPTIONS=string_prepend:halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1:suppressions=${MOTIONDEX_SANITIZER_DIR}/tsan.supp:print_suppressions=0:")
 endif()
 
 function(motiondex_add_test name)
@@ -49,7 +49,7 @@ function(motiondex_add_test name)
     # Build targets for the sanitizer presets: every suite, and the suites the
     # tsan preset runs (the threaded ui_*, devices_* and session_* ones).
     add_dependencies(motiondex-test-suites tst_${name})
-    if(name MATCHES "^(ui|devices|session)_")
+    if(name MATCHES "^(ui|devices|session|tsan)_")
         add_dependencies(motiondex-ui-devices-test-suites tst_${name})
     endif()
 endfunction()
