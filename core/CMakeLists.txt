@@ -33,6 +33,7 @@ add_library(motiondex-core STATIC
     synthetic_motion.cpp
     take_loader.cpp
     take_moments.cpp
+    input_limits.h
     take_validation.cpp
     verdict.cpp
     ${MOTIONDEX_READER_SOURCES}

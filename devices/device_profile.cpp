@@ -24,7 +24,9 @@ namespace {
 class ProfileReader
 {
 public:
-    explicit ProfileReader(QString file) : m_file(std::move(file)) {}
+    explicit ProfileReader(QString file)
+        : m_file(std::move(file))
+    {}
 
     [[noreturn]] void fail(const QString &field, const QString &reason) const
     {
@@ -33,8 +35,8 @@ public:
 
     // Numbers may be written as JSON numbers or as "0x..." strings (ids read
     // better in hex).
-    qint64 integer(const QJsonObject &object, const QString &key, const QString &field,
-                   qint64 minimum, qint64 maximum, std::optional<qint64> fallback = std::nullopt) const
+    qint64 integer(const QJsonObject &object, const QString &key, const QString &field, qint64 minimum, qint64 maximum,
+                   std::optional<qint64> fallback = std::nullopt) const
     {
         const QJsonValue value = object.value(key);
         qint64 result = 0;
@@ -45,8 +47,11 @@ public:
         }
         if (value.isDouble()) {
             const double d = value.toDouble();
-            if (d != double(qint64(d)))
+            if (d != std::trunc(d))
                 fail(field, QStringLiteral("must be an integer"));
+            // Checked before the cast: a double beyond qint64 (1e30) makes it undefined.
+            if (d < double(minimum) || d > double(maximum))
+                fail(field, QStringLiteral("%1 is outside %2..%3").arg(d, 0, 'g', 17).arg(minimum).arg(maximum));
             result = qint64(d);
         } else if (value.isString()) {
             bool ok = false;
@@ -128,11 +133,14 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
     if (match.contains(QStringLiteral("vendorId")) != match.contains(QStringLiteral("productId")))
         r.fail(QStringLiteral("match"), QStringLiteral("vendorId and productId go together"));
     if (match.contains(QStringLiteral("vendorId"))) {
-        profile.vendorId = quint16(r.integer(match, QStringLiteral("vendorId"), QStringLiteral("match.vendorId"), 0, 0xFFFF));
-        profile.productId = quint16(r.integer(match, QStringLiteral("productId"), QStringLiteral("match.productId"), 0, 0xFFFF));
+        profile.vendorId = quint16(
+            r.integer(match, QStringLiteral("vendorId"), QStringLiteral("match.vendorId"), 0, 0xFFFF));
+        profile.productId = quint16(
+            r.integer(match, QStringLiteral("productId"), QStringLiteral("match.productId"), 0, 0xFFFF));
     }
     if (match.contains(QStringLiteral("usagePage"))) {
-        const quint16 page = quint16(r.integer(match, QStringLiteral("usagePage"), QStringLiteral("match.usagePage"), 0, 0xFFFF));
+        const quint16 page = quint16(
+            r.integer(match, QStringLiteral("usagePage"), QStringLiteral("match.usagePage"), 0, 0xFFFF));
         const QJsonValue usages = match.value(QStringLiteral("usages"));
         if (!usages.isArray() || usages.toArray().isEmpty())
             r.fail(QStringLiteral("match.usages"), QStringLiteral("must be a non-empty array of usages"));
@@ -140,7 +148,8 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
         for (qsizetype i = 0; i < array.size(); ++i) {
             QJsonObject wrapper{{QStringLiteral("u"), array[i]}};
             profile.applicationUsages.emplace_back(
-                page, quint16(r.integer(wrapper, QStringLiteral("u"), QStringLiteral("match.usages[%1]").arg(i), 0, 0xFFFF)));
+                page,
+                quint16(r.integer(wrapper, QStringLiteral("u"), QStringLiteral("match.usages[%1]").arg(i), 0, 0xFFFF)));
         }
     }
     if (!profile.vendorId && profile.applicationUsages.empty())
@@ -152,7 +161,8 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
     else if (layout == QLatin1String("descriptor"))
         profile.layout = Layout::Descriptor;
     else
-        r.fail(QStringLiteral("layout"), QStringLiteral("\"%1\" is neither \"channels\" nor \"descriptor\"").arg(layout));
+        r.fail(QStringLiteral("layout"),
+               QStringLiteral("\"%1\" is neither \"channels\" nor \"descriptor\"").arg(layout));
 
     if (profile.layout == Layout::Descriptor) {
         const QJsonValue include = root.value(QStringLiteral("include"));
@@ -165,15 +175,19 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
                 r.fail(field, QStringLiteral("must be an object"));
             const QJsonObject o = array[i].toObject();
             ReportDecoder::DescriptorFilter::Range range;
-            range.usagePage = quint16(r.integer(o, QStringLiteral("usagePage"), field + QStringLiteral(".usagePage"), 0, 0xFFFF));
-            range.usageMinimum = quint32(r.integer(o, QStringLiteral("usageMin"), field + QStringLiteral(".usageMin"), 0, 0xFFFF));
-            range.usageMaximum = quint32(r.integer(o, QStringLiteral("usageMax"), field + QStringLiteral(".usageMax"), range.usageMinimum, 0xFFFF));
+            range.usagePage = quint16(
+                r.integer(o, QStringLiteral("usagePage"), field + QStringLiteral(".usagePage"), 0, 0xFFFF));
+            range.usageMinimum = quint32(
+                r.integer(o, QStringLiteral("usageMin"), field + QStringLiteral(".usageMin"), 0, 0xFFFF));
+            range.usageMaximum = quint32(r.integer(o, QStringLiteral("usageMax"), field + QStringLiteral(".usageMax"),
+                                                   range.usageMinimum, 0xFFFF));
             profile.filter.include.push_back(range);
         }
         return profile;
     }
 
-    const int defaultReportId = int(r.integer(root, QStringLiteral("reportId"), QStringLiteral("reportId"), -1, 255, -1));
+    const int defaultReportId = int(
+        r.integer(root, QStringLiteral("reportId"), QStringLiteral("reportId"), -1, 255, -1));
     const QJsonValue channels = root.value(QStringLiteral("channels"));
     if (!channels.isArray() || channels.toArray().isEmpty())
         r.fail(QStringLiteral("channels"), QStringLiteral("is required and must be a non-empty array"));
@@ -185,7 +199,8 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
         const QJsonObject o = array[i].toObject();
         ChannelLayout c;
         c.name = r.string(o, QStringLiteral("name"), field + QStringLiteral(".name"), true);
-        c.reportId = int(r.integer(o, QStringLiteral("reportId"), field + QStringLiteral(".reportId"), -1, 255, defaultReportId));
+        c.reportId = int(
+            r.integer(o, QStringLiteral("reportId"), field + QStringLiteral(".reportId"), -1, 255, defaultReportId));
         c.byteOffset = quint32(r.integer(o, QStringLiteral("byte"), field + QStringLiteral(".byte"), 0, 4095));
         c.bitOffset = quint32(r.integer(o, QStringLiteral("bit"), field + QStringLiteral(".bit"), 0, 7, 0));
         c.bitSize = quint32(r.integer(o, QStringLiteral("bits"), field + QStringLiteral(".bits"), 1, 32));
@@ -196,14 +211,16 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
         else if (endian == QLatin1String("big"))
             c.endian = ChannelLayout::Endian::Big;
         else
-            r.fail(field + QStringLiteral(".endian"), QStringLiteral("\"%1\" is neither \"little\" nor \"big\"").arg(endian));
+            r.fail(field + QStringLiteral(".endian"),
+                   QStringLiteral("\"%1\" is neither \"little\" nor \"big\"").arg(endian));
         const QString type = r.string(o, QStringLiteral("type"), field + QStringLiteral(".type"), false);
         if (type.isEmpty() || type == QLatin1String("int"))
             c.type = ChannelLayout::Type::Integer;
         else if (type == QLatin1String("float32"))
             c.type = ChannelLayout::Type::Float32;
         else
-            r.fail(field + QStringLiteral(".type"), QStringLiteral("\"%1\" is neither \"int\" nor \"float32\"").arg(type));
+            r.fail(field + QStringLiteral(".type"),
+                   QStringLiteral("\"%1\" is neither \"int\" nor \"float32\"").arg(type));
         if (c.type == ChannelLayout::Type::Float32 && (c.bitSize != 32 || c.bitOffset != 0))
             r.fail(field + QStringLiteral(".bits"), QStringLiteral("a float32 channel is 32 bits at bit 0"));
         c.scale = r.real(o, QStringLiteral("scale"), field + QStringLiteral(".scale"), 1.0);
@@ -304,7 +321,8 @@ const DeviceProfile *DeviceProfileLibrary::find(const QString &name) const
     return nullptr;
 }
 
-const DeviceProfile *DeviceProfileLibrary::bestMatch(const HidDeviceInfo &info, const ReportDescriptor *descriptor) const
+const DeviceProfile *DeviceProfileLibrary::bestMatch(const HidDeviceInfo &info,
+                                                     const ReportDescriptor *descriptor) const
 {
     const DeviceProfile *best = nullptr;
     int bestScore = 0;

@@ -2,6 +2,7 @@
 
 #include "input_error.h"
 
+#include <QHash>
 #include <QSet>
 
 #include <algorithm>
@@ -73,6 +74,7 @@ ReportDecoder ReportDecoder::fromDescriptor(const ReportDescriptor &descriptor, 
 {
     std::vector<ChannelLayout> channels;
     QSet<QString> names;
+    QHash<QString, int> nextSuffix;
     const std::uint32_t idBits = descriptor.usesReportIds ? 8 : 0;
     for (const ReportField &field : descriptor.fields) {
         if (field.kind != ReportField::Kind::Input || field.isConstant() || !field.isVariable())
@@ -92,12 +94,16 @@ ReportDecoder ReportDecoder::fromDescriptor(const ReportDescriptor &descriptor, 
             }
             ChannelLayout c;
             QString name = hidUsageName(page, id);
-            // Two X axes (two thumbsticks) must stay distinguishable.
+            // Two X axes (two thumbsticks) must stay distinguishable. The next
+            // suffix to try is kept per name, so 32,768 same-named inputs cost
+            // linear time, not quadratic (issue 13: 104 s on the GUI thread).
             if (names.contains(name)) {
-                int n = 2;
+                int &n = nextSuffix[name];
+                if (n < 2)
+                    n = 2;
                 while (names.contains(name + QStringLiteral(" (%1)").arg(n)))
                     ++n;
-                name += QStringLiteral(" (%1)").arg(n);
+                name += QStringLiteral(" (%1)").arg(n++);
             }
             names.insert(name);
             c.name = name;

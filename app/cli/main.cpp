@@ -5,6 +5,8 @@
 #include <QCoreApplication>
 #include <QTextStream>
 
+#include <exception>
+
 using namespace motiondex::cli;
 
 static void printUsage(QTextStream &stream)
@@ -31,16 +33,27 @@ int main(int argc, char *argv[])
         return arguments.size() < 2 ? 2 : 0;
     }
     const QString command = arguments.takeAt(1);
+    // Each subcommand reports bad input itself (exit 1, naming the file); this
+    // is the net under them, so that an error nobody anticipated is a message
+    // and exit 1, not std::terminate's abort (exit 134).
+    const auto run = [&](int (*subcommand)(const QStringList &)) {
+        try {
+            return subcommand(arguments);
+        } catch (const std::exception &error) {
+            err() << "error: " << command << ": " << error.what() << "\n";
+            return 1;
+        }
+    };
     if (command == "eval")
-        return runEval(arguments);
+        return run(runEval);
     if (command == "query")
-        return runQuery(arguments);
+        return run(runQuery);
     if (command == "bench")
-        return runBench(arguments);
+        return run(runBench);
     if (command == "info")
-        return runInfo(arguments);
+        return run(runInfo);
     if (command == "library")
-        return runLibrary(arguments);
+        return run(runLibrary);
     err() << "error: unknown command '" << command << "'\n\n";
     printUsage(err());
     return 2;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <unordered_map>
@@ -94,8 +95,8 @@ Eigen::Matrix3d fixedAxesRotation(std::string_view order, const Eigen::Vector3d 
 {
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     for (std::size_t i = 0; i < 3; ++i) {
-        const char axis = char(std::tolower((unsigned char) order[i]));
-        const ChannelKind kind = axis == 'x' ? ChannelKind::RotationX
+        const char axis = char(std::tolower((unsigned char)order[i]));
+        const ChannelKind kind = axis == 'x'   ? ChannelKind::RotationX
                                  : axis == 'y' ? ChannelKind::RotationY
                                                : ChannelKind::RotationZ;
         rotation = axisRotation(kind, degrees[Eigen::Index(i)]) * rotation;
@@ -185,8 +186,9 @@ AsfSkeleton parseAsf(std::string_view text, const std::string &fileName)
         const std::string keyword = lowerCase(fields[0]);
         if (keyword.starts_with(':')) {
             if (bone)
-                throw InputError(fileName, where, "section " + excerpt(fields[0]) + " inside the bone begun in "
-                                                      + lineRef(bone->line) + ": missing 'end'");
+                throw InputError(fileName, where,
+                                 "section " + excerpt(fields[0]) + " inside the bone begun in " + lineRef(bone->line)
+                                     + ": missing 'end'");
             section = keyword == ":units"       ? Section::Units
                       : keyword == ":root"      ? Section::Root
                       : keyword == ":bonedata"  ? Section::BoneData
@@ -233,7 +235,8 @@ AsfSkeleton parseAsf(std::string_view text, const std::string &fileName)
                 if (bone->name.empty())
                     throw InputError(fileName, lineRef(bone->line), "a bone without a name");
                 if (asf.byName.count(bone->name))
-                    throw InputError(fileName, lineRef(bone->line), "bone " + excerpt(bone->name) + " is defined twice");
+                    throw InputError(fileName, lineRef(bone->line),
+                                     "bone " + excerpt(bone->name) + " is defined twice");
                 asf.byName[bone->name] = int(asf.bones.size());
                 asf.bones.push_back(std::move(*bone));
                 bone.reset();
@@ -251,7 +254,8 @@ AsfSkeleton parseAsf(std::string_view text, const std::string &fileName)
                 bone->axis = readVector(fields, 1, fileName, where);
                 if (fields.size() >= 5) {
                     if (!isAxisOrder(fields[4]))
-                        throw InputError(fileName, where, "the axis order must be such as XYZ, not " + excerpt(fields[4]));
+                        throw InputError(fileName, where,
+                                         "the axis order must be such as XYZ, not " + excerpt(fields[4]));
                     bone->axisOrder = std::string(fields[4]);
                 }
             } else if (keyword == "dof") {
@@ -287,8 +291,7 @@ AsfSkeleton parseAsf(std::string_view text, const std::string &fileName)
             }
             break;
         }
-        case Section::Other:
-            break;
+        case Section::Other: break;
         }
     }
     if (bone)
@@ -356,8 +359,8 @@ BuiltSkeleton buildSkeleton(const AsfSkeleton &asf, const std::string &fileName)
     }
     for (const Bone &bone : asf.bones)
         if (!built.jointByName.count(bone.name))
-            throw InputError(fileName, lineRef(bone.line), "bone " + excerpt(bone.name)
-                                                               + " is not connected to the root in :hierarchy");
+            throw InputError(fileName, lineRef(bone.line),
+                             "bone " + excerpt(bone.name) + " is not connected to the root in :hierarchy");
     return built;
 }
 
@@ -383,9 +386,10 @@ Eigen::MatrixXd parseAmc(std::string_view text, const std::string &fileName, con
             return;
         for (std::size_t j = 0; j < joints.size(); ++j)
             if (!given[j] && !joints[j].channels.empty())
-                throw InputError(fileName, where, "frame " + std::to_string(lastNumber) + " (" + lineRef(frameLine)
-                                                      + ") has no values for " + excerpt(joints[j].name)
-                                                      + ": truncated or not fully specified");
+                throw InputError(fileName, where,
+                                 "frame " + std::to_string(lastNumber) + " (" + lineRef(frameLine)
+                                     + ") has no values for " + excerpt(joints[j].name)
+                                     + ": truncated or not fully specified");
     };
 
     LineCursor lines(text);
@@ -408,9 +412,11 @@ Eigen::MatrixXd parseAmc(std::string_view text, const std::string &fileName, con
         if (fields.size() == 1) {
             if (const auto number = toInteger(fields[0])) {
                 finishFrame(where);
-                if (frames > 0 && *number != lastNumber + 1)
-                    throw InputError(fileName, where, "frame " + std::to_string(*number) + " follows frame "
-                                                          + std::to_string(lastNumber) + ": frames are missing or out of order");
+                // The first test keeps lastNumber + 1 from overflowing (frame 9223372036854775807).
+                if (frames > 0 && (lastNumber == std::numeric_limits<long long>::max() || *number != lastNumber + 1))
+                    throw InputError(fileName, where,
+                                     "frame " + std::to_string(*number) + " follows frame " + std::to_string(lastNumber)
+                                         + ": frames are missing or out of order");
                 lastNumber = *number;
                 frameLine = lines.number();
                 ++frames;
@@ -426,13 +432,14 @@ Eigen::MatrixXd parseAmc(std::string_view text, const std::string &fileName, con
             throw InputError(fileName, where, "unknown bone " + excerpt(fields[0]) + " (not in the skeleton)");
         const Joint &joint = joints[std::size_t(found->second)];
         if (given[std::size_t(found->second)])
-            throw InputError(fileName, where, "bone " + excerpt(joint.name) + " appears twice in frame "
-                                                  + std::to_string(lastNumber));
+            throw InputError(fileName, where,
+                             "bone " + excerpt(joint.name) + " appears twice in frame " + std::to_string(lastNumber));
         given[std::size_t(found->second)] = 1;
         if (fields.size() - 1 != joint.channels.size())
-            throw InputError(fileName, where, "bone " + excerpt(joint.name) + " has " + std::to_string(fields.size() - 1)
-                                                  + " values but the skeleton gives it "
-                                                  + std::to_string(joint.channels.size()) + " degrees of freedom");
+            throw InputError(fileName, where,
+                             "bone " + excerpt(joint.name) + " has " + std::to_string(fields.size() - 1)
+                                 + " values but the skeleton gives it " + std::to_string(joint.channels.size())
+                                 + " degrees of freedom");
         double *row = values.data() + (frames - 1) * channelCount + std::size_t(joint.firstChannel);
         for (std::size_t c = 0; c < joint.channels.size(); ++c) {
             const auto value = toNumber(fields[c + 1]);
@@ -502,9 +509,9 @@ std::filesystem::path AsfAmcReader::findSkeletonFile(const std::filesystem::path
         return *best;
     if (skeletons.size() == 1)
         return skeletons.front();
-    throw InputError(amcFile.string(), {}, skeletons.empty()
-                                               ? "no .asf skeleton beside the motion file"
-                                               : "several .asf skeletons beside the motion file and none matches its name");
+    throw InputError(amcFile.string(), {},
+                     skeletons.empty() ? "no .asf skeleton beside the motion file"
+                                       : "several .asf skeletons beside the motion file and none matches its name");
 }
 
 double AsfAmcReader::frameRateFor(const std::filesystem::path &amcFile)
@@ -512,7 +519,8 @@ double AsfAmcReader::frameRateFor(const std::filesystem::path &amcFile)
     const std::string stem = amcFile.stem().string();
     if (lowerCase(stem).starts_with("hdm_")) {
         const auto underscore = stem.rfind('_');
-        if (const auto rate = toInteger(std::string_view(stem).substr(underscore + 1)); rate && *rate > 0 && *rate <= 10000)
+        if (const auto rate = toInteger(std::string_view(stem).substr(underscore + 1));
+            rate && *rate > 0 && *rate <= 10000)
             return double(*rate);
     }
     return defaultFrameRate;

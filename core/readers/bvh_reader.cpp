@@ -1,6 +1,7 @@
 #include "bvh_reader.h"
 
 #include "input_error.h"
+#include "input_limits.h"
 #include "reader_support.h"
 #include "skeleton/body_normalisation.h"
 #include "skeleton/skeleton.h"
@@ -56,7 +57,7 @@ std::optional<ChannelKind> channelKind(std::string_view name)
         if (name.size() == spelling.size()) {
             bool same = true;
             for (std::size_t i = 0; i < name.size() && same; ++i)
-                same = std::tolower((unsigned char) name[i]) == std::tolower((unsigned char) spelling[i]);
+                same = std::tolower((unsigned char)name[i]) == std::tolower((unsigned char)spelling[i]);
             if (same)
                 return kind;
         }
@@ -77,8 +78,8 @@ Hierarchy parseHierarchy(LineCursor &cursor, const std::string &fileName)
     Hierarchy hierarchy;
     std::vector<int> open;
     bool seenHeader = false;
-    bool closed = false;    // the ROOT block has ended
-    int pendingBrace = -1;  // joint declared, its '{' not yet seen
+    bool closed = false;   // the ROOT block has ended
+    int pendingBrace = -1; // joint declared, its '{' not yet seen
     std::size_t pendingLine = 0;
 
     std::string_view line;
@@ -94,10 +95,20 @@ Hierarchy parseHierarchy(LineCursor &cursor, const std::string &fileName)
                 ++i;
                 continue;
             }
+            // Three attributes per joint or End Site at least (its position):
+            // past the limit the take could never be indexed, so stop here.
+            const auto admitJoint = [&](const std::string &at) {
+                if (3 * (hierarchy.joints.size() + 1) > limits::kMaxAttributes)
+                    throw InputError(fileName, at,
+                                     "more than " + std::to_string(limits::kMaxAttributes / 3)
+                                         + " joints: their positions exceed the limit of "
+                                         + std::to_string(limits::kMaxAttributes) + " channels per take");
+            };
             if (pendingBrace >= 0) {
                 if (word != "{")
-                    throw InputError(fileName, where, "expected '{' to open the joint declared in "
-                                                          + lineRef(pendingLine) + ", found " + excerpt(word));
+                    throw InputError(fileName, where,
+                                     "expected '{' to open the joint declared in " + lineRef(pendingLine) + ", found "
+                                         + excerpt(word));
                 open.push_back(pendingBrace);
                 pendingBrace = -1;
                 ++i;
@@ -105,8 +116,9 @@ Hierarchy parseHierarchy(LineCursor &cursor, const std::string &fileName)
             }
             if (word == "MOTION") {
                 if (!open.empty())
-                    throw InputError(fileName, where, "MOTION while " + std::to_string(open.size())
-                                                          + " joint block(s) are still open: unbalanced braces");
+                    throw InputError(fileName, where,
+                                     "MOTION while " + std::to_string(open.size())
+                                         + " joint block(s) are still open: unbalanced braces");
                 if (hierarchy.joints.empty())
                     throw InputError(fileName, where, "MOTION before any ROOT");
                 if (hierarchy.channelCount == 0)
@@ -116,8 +128,9 @@ Hierarchy parseHierarchy(LineCursor &cursor, const std::string &fileName)
             if (closed && word == "}")
                 throw InputError(fileName, where, "'}' without a matching '{': unbalanced braces");
             if (closed)
-                throw InputError(fileName, where, "expected MOTION after the ROOT block, found " + excerpt(word)
-                                                      + (word == "ROOT" ? " (several ROOTs are not supported)" : ""));
+                throw InputError(fileName, where,
+                                 "expected MOTION after the ROOT block, found " + excerpt(word)
+                                     + (word == "ROOT" ? " (several ROOTs are not supported)" : ""));
             if (word == "ROOT" || word == "JOINT") {
                 if (word == "ROOT" && !open.empty())
                     throw InputError(fileName, where, "ROOT inside another joint");
@@ -132,6 +145,12 @@ Hierarchy parseHierarchy(LineCursor &cursor, const std::string &fileName)
                     throw InputError(fileName, where, std::string(word) + " without a name");
                 const char *begin = fields[i + 1].data();
                 const char *end = fields[last - 1].data() + fields[last - 1].size();
+                if (std::size_t(end - begin) > limits::kMaxNameLength)
+                    throw InputError(fileName, where,
+                                     std::string(word) + " name of " + std::to_string(end - begin)
+                                         + " bytes: longer than the limit of "
+                                         + std::to_string(limits::kMaxNameLength));
+                admitJoint(where);
                 Joint joint;
                 joint.name.assign(begin, std::size_t(end - begin));
                 joint.parent = open.empty() ? -1 : open.back();
@@ -151,6 +170,7 @@ Hierarchy parseHierarchy(LineCursor &cursor, const std::string &fileName)
                     throw InputError(fileName, where, "expected 'End Site'");
                 if (open.empty())
                     throw InputError(fileName, where, "End Site outside the ROOT block");
+                admitJoint(where);
                 Joint joint;
                 joint.parent = open.back();
                 joint.name = hierarchy.joints[std::size_t(joint.parent)].name + "_end";
@@ -178,8 +198,9 @@ Hierarchy parseHierarchy(LineCursor &cursor, const std::string &fileName)
                 for (int axis = 0; axis < 3; ++axis) {
                     const auto value = toNumber(fields[i + 1 + std::size_t(axis)]);
                     if (!value || !std::isfinite(*value))
-                        throw InputError(fileName, where, "OFFSET value is not a finite number: "
-                                                              + excerpt(fields[i + 1 + std::size_t(axis)]));
+                        throw InputError(fileName, where,
+                                         "OFFSET value is not a finite number: "
+                                             + excerpt(fields[i + 1 + std::size_t(axis)]));
                     joint.offset[axis] = *value;
                 }
                 i += 4;
@@ -199,8 +220,9 @@ Hierarchy parseHierarchy(LineCursor &cursor, const std::string &fileName)
                     throw InputError(fileName, where, "CHANNELS count is not a whole number: " + excerpt(countField));
                 const std::size_t listed = fields.size() - (i + 2);
                 if (count != listed)
-                    throw InputError(fileName, where, "CHANNELS declares " + std::to_string(count)
-                                                          + " channels but lists " + std::to_string(listed));
+                    throw InputError(fileName, where,
+                                     "CHANNELS declares " + std::to_string(count) + " channels but lists "
+                                         + std::to_string(listed));
                 for (std::size_t c = 0; c < count; ++c) {
                     const std::string_view name = fields[i + 2 + c];
                     const auto kind = channelKind(name);
@@ -283,15 +305,21 @@ Take BvhReader::parse(std::string_view text, const std::string &fileName, const 
     // the file cannot hold is rejected before anything is allocated for it.
     const std::size_t room = (cursor.remainingBytes() + 1) / (2 * channelCount);
     if (declared > room)
-        throw InputError(fileName, lineRef(framesLine), "declares " + std::to_string(declared)
-                                                           + " frames but the rest of the file can hold at most "
-                                                           + std::to_string(room) + ": truncated or corrupt");
+        throw InputError(fileName, lineRef(framesLine),
+                         "declares " + std::to_string(declared) + " frames but the rest of the file can hold at most "
+                             + std::to_string(room) + ": truncated or corrupt");
 
     if (!nextNonBlank(cursor, fields) || fields.size() < 2 || fields[0] != "Frame" || fields[1].substr(0, 4) != "Time")
         throw InputError(fileName, lineRef(cursor.number()), "expected 'Frame Time:' after 'Frames:'");
     const auto frameTime = toNumber(fields.back());
     if (!frameTime || !std::isfinite(*frameTime) || *frameTime <= 0)
-        throw InputError(fileName, lineRef(cursor.number()), "the frame time is not a positive number: " + excerpt(fields.back()));
+        throw InputError(fileName, lineRef(cursor.number()),
+                         "the frame time is not a positive number: " + excerpt(fields.back()));
+    if (!(1.0 / *frameTime >= limits::kMinFrameRate && 1.0 / *frameTime <= limits::kMaxFrameRate))
+        throw InputError(fileName, lineRef(cursor.number()),
+                         "the frame time " + excerpt(fields.back()) + " s is outside "
+                             + std::to_string(1.0 / limits::kMaxFrameRate) + "–"
+                             + std::to_string(1.0 / limits::kMinFrameRate) + " s (one frame per 100 s to 10^6 per s)");
 
     std::vector<double> values;
     values.reserve(declared * channelCount);
@@ -299,32 +327,35 @@ Take BvhReader::parse(std::string_view text, const std::string &fileName, const 
     while (nextNonBlank(cursor, fields)) {
         const std::string where = lineRef(cursor.number());
         if (frames == declared)
-            throw InputError(fileName, where, "more frame lines than the " + std::to_string(declared)
-                                                  + " declared in " + lineRef(framesLine));
+            throw InputError(fileName, where,
+                             "more frame lines than the " + std::to_string(declared) + " declared in "
+                                 + lineRef(framesLine));
         if (fields.size() != channelCount)
-            throw InputError(fileName, where, "frame " + std::to_string(frames + 1) + " has " + std::to_string(fields.size())
-                                                  + " values but the hierarchy has " + std::to_string(channelCount)
-                                                  + " channels");
+            throw InputError(fileName, where,
+                             "frame " + std::to_string(frames + 1) + " has " + std::to_string(fields.size())
+                                 + " values but the hierarchy has " + std::to_string(channelCount) + " channels");
         for (std::size_t c = 0; c < fields.size(); ++c) {
             const auto value = toNumber(fields[c]);
             if (!value)
-                throw InputError(fileName, where + ", value " + std::to_string(c + 1), "not a number: " + excerpt(fields[c]));
+                throw InputError(fileName, where + ", value " + std::to_string(c + 1),
+                                 "not a number: " + excerpt(fields[c]));
             if (!std::isfinite(*value))
-                throw InputError(fileName, where + ", value " + std::to_string(c + 1), "value is not finite: " + excerpt(fields[c]));
+                throw InputError(fileName, where + ", value " + std::to_string(c + 1),
+                                 "value is not finite: " + excerpt(fields[c]));
             values.push_back(*value);
         }
         ++frames;
     }
     if (frames < declared)
-        throw InputError(fileName, lineRef(cursor.number()), "the file ends after " + std::to_string(frames) + " of the "
-                                                                + std::to_string(declared) + " frames declared in "
-                                                                + lineRef(framesLine) + ": truncated");
+        throw InputError(fileName, lineRef(cursor.number()),
+                         "the file ends after " + std::to_string(frames) + " of the " + std::to_string(declared)
+                             + " frames declared in " + lineRef(framesLine) + ": truncated");
 
     Skeleton skeleton;
     for (Joint &joint : hierarchy.joints)
         skeleton.addJoint(std::move(joint));
-    const Eigen::MatrixXd channels
-        = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+    const Eigen::MatrixXd channels =
+        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
             values.data(), Eigen::Index(frames), Eigen::Index(channelCount));
     return takeFromSkeleton(skeleton, channels, rateFromFrameTime(*frameTime), options, fileName, text.size());
 }

@@ -1,6 +1,7 @@
 #include "c3d_reader.h"
 
 #include "input_error.h"
+#include "input_limits.h"
 #include "reader_support.h"
 #include "take_validation.h"
 
@@ -20,7 +21,6 @@ namespace {
 constexpr std::size_t blockSize = 512;
 constexpr unsigned char pointDataKey = 0x50;
 // Resampling a file that claims a tiny rate could otherwise ask for billions of frames.
-constexpr double maxResampledValues = 2.0e8;
 
 enum class Processor { Intel, Dec, Mips };
 
@@ -109,8 +109,8 @@ Processor processorFromByte(unsigned value, std::size_t at, const std::string &f
     case 85: return Processor::Dec;
     case 86: return Processor::Mips;
     default:
-        throw InputError(fileName, byteAt(at), "unknown processor type " + std::to_string(value)
-                                                   + " (expected 84 Intel, 85 DEC or 86 MIPS)");
+        throw InputError(fileName, byteAt(at),
+                         "unknown processor type " + std::to_string(value) + " (expected 84 Intel, 85 DEC or 86 MIPS)");
     }
 }
 
@@ -119,21 +119,26 @@ Header readHeader(std::string_view bytes, const std::string &fileName)
     if (bytes.empty())
         throw InputError(fileName, {}, "the file is empty");
     if (bytes.size() < blockSize)
-        throw InputError(fileName, byteAt(0), "the file has only " + std::to_string(bytes.size())
-                                                  + " bytes, less than the 512-byte C3D header");
+        throw InputError(fileName, byteAt(0),
+                         "the file has only " + std::to_string(bytes.size())
+                             + " bytes, less than the 512-byte C3D header");
     if (std::uint8_t(bytes[1]) != pointDataKey)
-        throw InputError(fileName, byteAt(1), "not a C3D file: the second byte is "
-                                                  + std::to_string(std::uint8_t(bytes[1])) + ", not 80 (0x50)");
+        throw InputError(fileName, byteAt(1),
+                         "not a C3D file: the second byte is " + std::to_string(std::uint8_t(bytes[1]))
+                             + ", not 80 (0x50)");
     Header header;
     header.parameterBlock = std::uint8_t(bytes[0]);
     if (header.parameterBlock < 2)
-        throw InputError(fileName, byteAt(0), "the parameter section pointer is block "
-                                                  + std::to_string(header.parameterBlock) + "; it must follow the header");
+        throw InputError(fileName, byteAt(0),
+                         "the parameter section pointer is block " + std::to_string(header.parameterBlock)
+                             + "; it must follow the header");
     header.parameterStart = (header.parameterBlock - 1) * blockSize;
     if (header.parameterStart + 4 > bytes.size())
-        throw InputError(fileName, byteAt(0), "the parameter section starts at byte " + std::to_string(header.parameterStart)
-                                                  + " but the file has only " + std::to_string(bytes.size()) + " bytes");
-    header.processor = processorFromByte(std::uint8_t(bytes[header.parameterStart + 3]), header.parameterStart + 3, fileName);
+        throw InputError(fileName, byteAt(0),
+                         "the parameter section starts at byte " + std::to_string(header.parameterStart)
+                             + " but the file has only " + std::to_string(bytes.size()) + " bytes");
+    header.processor = processorFromByte(std::uint8_t(bytes[header.parameterStart + 3]), header.parameterStart + 3,
+                                         fileName);
 
     // Header numbers use the processor's encoding too.
     const Decoder decoder(bytes, header.processor);
@@ -215,8 +220,8 @@ private:
     {
         if (at > m_end || size > m_end - at)
             throw InputError(m_fileName, byteAt(entry),
-                             std::string("the parameter entry's ") + what + " runs past the end of the parameter section (byte "
-                                 + std::to_string(m_end) + ")");
+                             std::string("the parameter entry's ") + what
+                                 + " runs past the end of the parameter section (byte " + std::to_string(m_end) + ")");
     }
 
     // Returns where the next entry starts, or nothing at the end of the chain.
@@ -231,8 +236,9 @@ private:
         need(at + 2, nameLength + 2, at, "name");
         const std::string_view name = m_bytes.substr(at + 2, nameLength);
         if (!isPrintableName(name))
-            throw InputError(m_fileName, byteAt(at), std::string(id < 0 ? "group" : "parameter")
-                                                         + " name holds unprintable bytes: the parameter section is damaged");
+            throw InputError(m_fileName, byteAt(at),
+                             std::string(id < 0 ? "group" : "parameter")
+                                 + " name holds unprintable bytes: the parameter section is damaged");
         const std::size_t offsetField = at + 2 + nameLength;
         const int offset = m_decoder.i16(offsetField);
 
@@ -265,8 +271,9 @@ private:
         Parameter parameter;
         parameter.type = m_decoder.i8(at);
         if (parameter.type != -1 && parameter.type != 1 && parameter.type != 2 && parameter.type != 4)
-            throw InputError(m_fileName, byteAt(at), "parameter " + std::string(name) + " has type "
-                                                         + std::to_string(parameter.type) + " (expected -1, 1, 2 or 4)");
+            throw InputError(m_fileName, byteAt(at),
+                             "parameter " + std::string(name) + " has type " + std::to_string(parameter.type)
+                                 + " (expected -1, 1, 2 or 4)");
         const std::size_t dimensionCount = m_decoder.u8(at + 1);
         need(at + 2, dimensionCount, entry, "dimensions");
         // At most 7 dimensions of at most 255: the product fits easily in 64 bits.
@@ -456,11 +463,13 @@ std::size_t resolveDataOffset(const Header &header, const Parameters &parameters
         return (*block - 1) * blockSize;
     if (usable(header.dataStartBlock))
         return (header.dataStartBlock - 1) * blockSize;
-    throw InputError(fileName, byteAt(16), "the 3D data section pointer (block " + std::to_string(header.dataStartBlock)
-                                               + ") does not point past the parameter section into the file");
+    throw InputError(fileName, byteAt(16),
+                     "the 3D data section pointer (block " + std::to_string(header.dataStartBlock)
+                         + ") does not point past the parameter section into the file");
 }
 
-Layout resolveLayout(const Header &header, const Parameters &parameters, std::size_t fileSize, const std::string &fileName)
+Layout resolveLayout(const Header &header, const Parameters &parameters, std::size_t fileSize,
+                     const std::string &fileName)
 {
     Layout layout;
     const auto used = parameters.count("POINT:USED");
@@ -471,21 +480,26 @@ Layout resolveLayout(const Header &header, const Parameters &parameters, std::si
     std::string scaleWhere;
     layout.scale = resolveScale(header, parameters, scaleWhere);
     if (!std::isfinite(layout.scale) || layout.scale == 0)
-        throw InputError(fileName, scaleWhere, "the point scale factor is zero or not finite, so the data form is unknown");
+        throw InputError(fileName, scaleWhere,
+                         "the point scale factor is zero or not finite, so the data form is unknown");
     layout.floatForm = layout.scale < 0;
     layout.wordSize = layout.floatForm ? 4 : 2;
 
     const auto rate = parameters.number("POINT:RATE");
     layout.frameRate = rate ? *rate : header.frameRate;
-    if (!std::isfinite(layout.frameRate) || layout.frameRate < 0)
-        throw InputError(fileName, rate ? parameterAt("POINT:RATE") : byteAt(20), "the frame rate is negative or not finite");
+    if (!(layout.frameRate >= limits::kMinFrameRate && layout.frameRate <= limits::kMaxFrameRate))
+        throw InputError(fileName, rate ? parameterAt("POINT:RATE") : byteAt(20),
+                         "the frame rate " + std::to_string(layout.frameRate) + " is outside "
+                             + std::to_string(limits::kMinFrameRate) + "–" + std::to_string(limits::kMaxFrameRate)
+                             + " frames/s");
 
     layout.dataOffset = resolveDataOffset(header, parameters, fileSize, fileName);
 
     const std::vector<Candidate> frames = frameCandidates(header, parameters);
     if (frames.empty())
-        throw InputError(fileName, byteAt(6), "the header's frame range " + std::to_string(header.firstFrame) + "–"
-                                                  + std::to_string(header.lastFrame) + " is empty");
+        throw InputError(fileName, byteAt(6),
+                         "the header's frame range " + std::to_string(header.firstFrame) + "–"
+                             + std::to_string(header.lastFrame) + " is empty");
     const std::vector<Candidate> analog = analogCandidates(header, parameters, layout.frameRate);
     const std::size_t available = fileSize - layout.dataOffset;
     for (const Candidate &frameCount : frames) {
@@ -502,8 +516,9 @@ Layout resolveLayout(const Header &header, const Parameters &parameters, std::si
     throw InputError(fileName, frames.front().where,
                      "declares " + std::to_string(layout.frameCount) + " frames × " + std::to_string(layout.pointCount)
                          + " points (+ " + std::to_string(layout.analogPerFrame) + " analog samples a frame) of "
-                         + std::to_string(layout.wordSize) + "-byte words from byte " + std::to_string(layout.dataOffset)
-                         + ", " + std::to_string(std::uint64_t(layout.frameCount) * layout.frameBytes())
+                         + std::to_string(layout.wordSize) + "-byte words from byte "
+                         + std::to_string(layout.dataOffset) + ", "
+                         + std::to_string(std::uint64_t(layout.frameCount) * layout.frameBytes())
                          + " bytes, but the file has only " + std::to_string(fileSize) + " bytes");
 }
 
@@ -512,10 +527,13 @@ struct MarkerData
 {
     std::size_t frameCount = 0;
     std::size_t pointCount = 0;
-    std::vector<double> xyz;          // ((frame * pointCount) + point) * 3 + axis
-    std::vector<std::uint8_t> valid;  // frame * pointCount + point
+    std::vector<double> xyz;         // ((frame * pointCount) + point) * 3 + axis
+    std::vector<std::uint8_t> valid; // frame * pointCount + point
 
-    double &at(std::size_t frame, std::size_t point, std::size_t axis) { return xyz[(frame * pointCount + point) * 3 + axis]; }
+    double &at(std::size_t frame, std::size_t point, std::size_t axis)
+    {
+        return xyz[(frame * pointCount + point) * 3 + axis];
+    }
     bool isValid(std::size_t frame, std::size_t point) const { return valid[frame * pointCount + point] != 0; }
 };
 
@@ -614,8 +632,8 @@ std::vector<std::string> pointLabels(const Parameters &parameters, std::size_t p
     return labels;
 }
 
-std::vector<std::size_t> visiblePoints(MarkerData &data, const ReadOptions &options, const std::vector<std::string> &labels,
-                                       const std::string &fileName)
+std::vector<std::size_t> visiblePoints(MarkerData &data, const ReadOptions &options,
+                                       const std::vector<std::string> &labels, const std::string &fileName)
 {
     std::vector<std::size_t> kept;
     for (std::size_t point = 0; point < data.pointCount; ++point) {
@@ -663,11 +681,12 @@ void subtractCentroid(Eigen::MatrixXd &frames, const MarkerData &data, const std
 Eigen::MatrixXd resampled(const Eigen::MatrixXd &frames, double fromRate, double toRate, const std::string &fileName)
 {
     if (!(fromRate > 0))
-        throw InputError(fileName, parameterAt("POINT:RATE"), "the file gives no frame rate, so it cannot be resampled");
+        throw InputError(fileName, parameterAt("POINT:RATE"),
+                         "the file gives no frame rate, so it cannot be resampled");
     const double span = double(frames.rows() - 1) * toRate / fromRate;
-    if (!std::isfinite(span) || (span + 1) * double(frames.cols()) > maxResampledValues)
-        throw InputError(fileName, parameterAt("POINT:RATE"), "resampling from " + std::to_string(fromRate) + " to "
-                                                                  + std::to_string(toRate) + " frames/s would make too many frames");
+    if (const std::string refusal = limits::resampleRefusal(frames.rows(), frames.cols(), fromRate, toRate);
+        !refusal.empty())
+        throw InputError(fileName, parameterAt("POINT:RATE"), refusal);
     // A hair of tolerance keeps the last frame when the span is a whole number.
     const Eigen::Index count = Eigen::Index(std::floor(span + 1e-9)) + 1;
     Eigen::MatrixXd result(count, frames.cols());

@@ -1,6 +1,7 @@
 #include "delimited_text_reader.h"
 
 #include "input_error.h"
+#include "input_limits.h"
 #include "reader_support.h"
 #include "take_validation.h"
 
@@ -122,6 +123,10 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
         const auto fields = splitFields(line);
         if (fields.empty() || fields.front().starts_with('#'))
             continue;
+        if (fields.size() > limits::kMaxAttributes)
+            throw InputError(fileName, "line " + std::to_string(lineNumber),
+                             std::to_string(fields.size()) + " columns: more than the limit of "
+                                 + std::to_string(limits::kMaxAttributes) + " channels per take");
 
         const bool numeric = std::all_of(fields.begin(), fields.end(), looksNumeric);
         if (!numeric && frameCount == 0 && header.empty()) {
@@ -135,8 +140,8 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
             firstDataLine = lineNumber;
             if (!header.empty() && header.size() != columnCount)
                 throw InputError(fileName, "line " + std::to_string(lineNumber),
-                                 "the header names " + std::to_string(header.size()) + " columns but the first frame has "
-                                     + std::to_string(columnCount));
+                                 "the header names " + std::to_string(header.size())
+                                     + " columns but the first frame has " + std::to_string(columnCount));
         } else if (fields.size() != columnCount) {
             throw InputError(fileName, "line " + std::to_string(lineNumber),
                              "ragged row: " + std::to_string(fields.size()) + " values where line "
@@ -157,17 +162,19 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
     }
 
     if (frameCount == 0)
-        throw InputError(fileName, {}, text.find_first_not_of(" \t\r\n") == std::string_view::npos
-                                           ? "the file is empty"
-                                           : "the file holds no numeric frames");
+        throw InputError(fileName, {},
+                         text.find_first_not_of(" \t\r\n") == std::string_view::npos
+                             ? "the file is empty"
+                             : "the file holds no numeric frames");
 
     // Which columns become channels.
     std::vector<int> keep;
     if (!options.columns.empty()) {
         for (int c : options.columns) {
             if (c < 0 || std::size_t(c) >= columnCount)
-                throw InputError(fileName, {}, "column " + std::to_string(c) + " was asked for but the file has "
-                                                   + std::to_string(columnCount) + " columns");
+                throw InputError(fileName, {},
+                                 "column " + std::to_string(c) + " was asked for but the file has "
+                                     + std::to_string(columnCount) + " columns");
             keep.push_back(c);
         }
     } else {

@@ -2,6 +2,7 @@
 
 #include "builtin_readers.h"
 #include "input_error.h"
+#include "input_limits.h"
 #include "reader_support.h"
 
 #include <algorithm>
@@ -55,13 +56,40 @@ const TakeReader *ReaderRegistry::readerFor(const std::filesystem::path &file) c
 
 Take ReaderRegistry::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-        throw InputError(file.string(), {}, "no such file");
+    checkReadableFile(file);
     const TakeReader *reader = readerFor(file);
     if (!reader)
         throw InputError(file.string(), {}, "no reader recognises this file's extension or content");
     return reader->read(file, options);
+}
+
+void checkReadableFile(const std::filesystem::path &file)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status status = fs::status(file, ec);
+    if (!fs::exists(status)) {
+        if (fs::is_symlink(fs::symlink_status(file, ec)))
+            throw InputError(file.string(), {},
+                             "a symbolic link to a missing file (" + fs::read_symlink(file, ec).string() + ")");
+        throw InputError(file.string(), {}, "no such file");
+    }
+    if (fs::is_directory(status))
+        throw InputError(file.string(), {}, "a folder, not a take file (import the folder to read the takes in it)");
+    if (!fs::is_regular_file(status))
+        throw InputError(file.string(), {},
+                         std::string("not a regular file but a ")
+                             + (fs::is_fifo(status)             ? "FIFO"
+                                : fs::is_socket(status)         ? "socket"
+                                : fs::is_block_file(status)     ? "block device"
+                                : fs::is_character_file(status) ? "character device"
+                                                                : "special file")
+                             + "; only files are read");
+    const std::uintmax_t size = fs::file_size(file, ec);
+    if (!ec && size > limits::kMaxFileBytes)
+        throw InputError(file.string(), {},
+                         "the file is " + std::to_string(size) + " bytes, more than the limit of "
+                             + std::to_string(limits::kMaxFileBytes) + " for one take; cut the recording into takes");
 }
 
 std::string readFileHead(const std::filesystem::path &file, std::size_t bytes)

@@ -27,6 +27,11 @@ private:
 };
 
 // Reads up to `bytes` bytes of the start of a file (for content sniffing).
+// Throws InputError unless `file` is a regular file (or a link to one) within
+// limits::kMaxFileBytes: says what it is instead (missing, a dangling link, a
+// folder, a FIFO or device), without opening it.
+void checkReadableFile(const std::filesystem::path &file);
+
 std::string readFileHead(const std::filesystem::path &file, std::size_t bytes = 512);
 
 } // namespace motiondex

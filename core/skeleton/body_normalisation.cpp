@@ -1,6 +1,7 @@
 #include "body_normalisation.h"
 
 #include "input_error.h"
+#include "input_limits.h"
 #include "take_validation.h"
 
 #include <Eigen/Geometry>
@@ -44,15 +45,16 @@ Eigen::MatrixXd normaliseBody(const BodyMotion &motion, const ReadOptions &optio
         }
     }
     if (options.alignHeading) {
-        const Eigen::Matrix3d turn
-            = Eigen::AngleAxisd(-headingAngle(motion.heading), Eigen::Vector3d::UnitY()).toRotationMatrix();
+        const Eigen::Matrix3d turn =
+            Eigen::AngleAxisd(-headingAngle(motion.heading), Eigen::Vector3d::UnitY()).toRotationMatrix();
         for (Eigen::Index r = 0; r < result.rows(); ++r)
             for (Eigen::Index j = 0; j < joints; ++j)
                 result.block<1, 3>(r, 3 * j) = (turn * result.block<1, 3>(r, 3 * j).transpose()).transpose();
     }
     if (options.scaleByHeight) {
         if (!(motion.height > 0.0) || !std::isfinite(motion.height))
-            throw InputError(fileName, "skeleton", "the body has no size (all bones have zero length): cannot scale by height");
+            throw InputError(fileName, "skeleton",
+                             "the body has no size (all bones have zero length): cannot scale by height");
         result /= motion.height;
     }
     return result;
@@ -66,8 +68,9 @@ Eigen::MatrixXd resampleFrames(const Eigen::MatrixXd &frames, double fromRate, d
     if (frames.rows() < 2)
         return frames;
     const double span = double(frames.rows() - 1) * toRate / fromRate;
-    if (span * double(frames.cols()) > double(std::size_t(1) << 28))
-        throw InputError(fileName, {}, "resampling to " + std::to_string(toRate) + " frames/s would make too many frames");
+    if (const std::string refusal = limits::resampleRefusal(frames.rows(), frames.cols(), fromRate, toRate);
+        !refusal.empty())
+        throw InputError(fileName, {}, refusal);
     const Eigen::Index count = Eigen::Index(std::floor(span + 1e-9)) + 1;
     Eigen::MatrixXd result(count, frames.cols());
     for (Eigen::Index i = 0; i < count; ++i) {
@@ -123,9 +126,10 @@ Take takeFromSkeleton(const Skeleton &skeleton, const Eigen::MatrixXd &channels,
         }
         const double values = double(channels.rows()) * 3.0 * double(kept.size());
         if (values > double(inputBytes) * double(valuesPerInputByte) + double(valueAllowance))
-            throw InputError(fileName, {}, "the skeleton has " + std::to_string(kept.size()) + " joints for "
-                                               + std::to_string(channels.rows())
-                                               + " frames: far more positions than the file's size can justify");
+            throw InputError(fileName, {},
+                             "the skeleton has " + std::to_string(kept.size()) + " joints for "
+                                 + std::to_string(channels.rows())
+                                 + " frames: far more positions than the file's size can justify");
 
         BodyMotion motion;
         motion.rootJoint = rootColumn;

@@ -93,8 +93,8 @@ std::string bodyAsf(double scale)
     out << ":version 1.10\n:name body\n:units\n  mass 1.0\n  length 0.45\n  angle deg\n:root\n"
            "  order TX TY TZ RZ RX RY\n  axis XYZ\n  position 0 0 0\n  orientation 0 0 0\n:bonedata\n";
     const auto bone = [&](int id, const char *name, const char *direction, double length, const char *axis) {
-        out << "  begin\n    id " << id << "\n    name " << name << "\n    direction " << direction
-            << "\n    length " << length * scale << "\n    axis " << axis << " XYZ\n    dof rx ry rz\n  end\n";
+        out << "  begin\n    id " << id << "\n    name " << name << "\n    direction " << direction << "\n    length "
+            << length * scale << "\n    axis " << axis << " XYZ\n    dof rx ry rz\n  end\n";
     };
     bone(1, "lfemur", "0.342 -0.940 0", 7, "0 0 20");
     bone(2, "ltibia", "0 -1 0", 7, "0 0 0");
@@ -107,8 +107,8 @@ std::string bodyAsf(double scale)
 
 std::string bodyAmc(double yawDegrees, const Eigen::Vector3d &shift, double scale, bool radians = false)
 {
-    const Eigen::Matrix3d turn
-        = Eigen::AngleAxisd(yawDegrees * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(yawDegrees * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
     const double unit = radians ? std::numbers::pi / 180.0 : 1.0;
     std::ostringstream out;
     out.precision(17);
@@ -166,7 +166,8 @@ private slots:
         QVERIFY((degrees.frames - radians.frames).cwiseAbs().maxCoeff() < 1e-5);
 
         const Take body = AsfAmcReader::parse(bodyAsf(1), "b.asf", bodyAmc(0, Eigen::Vector3d::Zero(), 1), "b.amc", {});
-        const Take bodyRad = AsfAmcReader::parse(bodyAsf(1), "b.asf", bodyAmc(0, Eigen::Vector3d::Zero(), 1, true), "b.amc", {});
+        const Take bodyRad = AsfAmcReader::parse(bodyAsf(1), "b.asf", bodyAmc(0, Eigen::Vector3d::Zero(), 1, true),
+                                                 "b.amc", {});
         QVERIFY((body.frames - bodyRad.frames).cwiseAbs().maxCoeff() < 1e-9);
     }
 
@@ -198,11 +199,14 @@ private slots:
         QFETCH(double, dx);
         QFETCH(double, dz);
         QFETCH(double, scale);
-        const Take reference = AsfAmcReader::parse(bodyAsf(1), "a.asf", bodyAmc(0, Eigen::Vector3d::Zero(), 1), "a.amc", {});
+        const Take reference = AsfAmcReader::parse(bodyAsf(1), "a.asf", bodyAmc(0, Eigen::Vector3d::Zero(), 1), "a.amc",
+                                                   {});
         const Take other = AsfAmcReader::parse(bodyAsf(scale), "b.asf", bodyAmc(yaw, {dx, 0, dz}, scale), "b.amc", {});
         QVERIFY((reference.frames - other.frames).cwiseAbs().maxCoeff() < 1e-9);
-        const Take rawA = AsfAmcReader::parse(bodyAsf(1), "a.asf", bodyAmc(0, Eigen::Vector3d::Zero(), 1), "a.amc", rawPositions());
-        const Take rawB = AsfAmcReader::parse(bodyAsf(scale), "b.asf", bodyAmc(yaw, {dx, 0, dz}, scale), "b.amc", rawPositions());
+        const Take rawA = AsfAmcReader::parse(bodyAsf(1), "a.asf", bodyAmc(0, Eigen::Vector3d::Zero(), 1), "a.amc",
+                                              rawPositions());
+        const Take rawB = AsfAmcReader::parse(bodyAsf(scale), "b.asf", bodyAmc(yaw, {dx, 0, dz}, scale), "b.amc",
+                                              rawPositions());
         QVERIFY((rawA.frames - rawB.frames).cwiseAbs().maxCoeff() > 0.5);
     }
 
@@ -222,14 +226,18 @@ private slots:
         QTest::addColumn<QString>("amcFile");
         QTest::addColumn<QString>("expected"); // empty: no skeleton is found
         QTest::addColumn<double>("rate");
-        QTest::newRow("same stem") << QStringList{"walk.asf", "other.asf"} << "walk.amc" << "walk.asf" << 120.0;
-        QTest::newRow("upper-case .AMC") << QStringList{"walk.asf", "other.asf"} << "walk.AMC" << "walk.asf" << 120.0;
+        QTest::newRow("same stem") << QStringList{"walk.asf", "other.asf"} << "walk.amc"
+                                   << "walk.asf" << 120.0;
+        QTest::newRow("upper-case .AMC") << QStringList{"walk.asf", "other.asf"} << "walk.AMC"
+                                         << "walk.asf" << 120.0;
         QTest::newRow("HDM05 actor") << QStringList{"HDM_bd.asf", "HDM_bk.asf"} << "HDM_bd_kickLFront1Reps_001_120.amc"
                                      << "HDM_bd.asf" << 120.0;
         QTest::newRow("HDM05 rate from the name") << QStringList{"HDM_bk.asf"} << "HDM_bk_squat_002_60.amc"
                                                   << "HDM_bk.asf" << 60.0;
-        QTest::newRow("CMU subject") << QStringList{"01.asf", "02.asf"} << "01_09.amc" << "01.asf" << 120.0;
-        QTest::newRow("only one") << QStringList{"skeleton.asf"} << "take.amc" << "skeleton.asf" << 120.0;
+        QTest::newRow("CMU subject") << QStringList{"01.asf", "02.asf"} << "01_09.amc"
+                                     << "01.asf" << 120.0;
+        QTest::newRow("only one") << QStringList{"skeleton.asf"} << "take.amc"
+                                  << "skeleton.asf" << 120.0;
         QTest::newRow("none") << QStringList{} << "take.amc" << QString() << 120.0;
         QTest::newRow("ambiguous") << QStringList{"a.asf", "b.asf"} << "take.amc" << QString() << 120.0;
     }
@@ -265,16 +273,30 @@ private slots:
         QTest::addColumn<QString>("where");
         QTest::addColumn<QString>("reason");
         const QByteArray good(chainAmc);
-        QTest::newRow("unknown bone") << QByteArray(good).replace("lower 90", "knee 90") << "line 11" << "unknown bone";
-        QTest::newRow("truncated: bone missing") << good.left(good.indexOf("lower 90")) << "line 11" << "frame 2 (line 8) has no values for 'lower'";
-        QTest::newRow("too few values") << QByteArray(good).replace("upper 90 0", "upper 90") << "line 10" << "1 values";
-        QTest::newRow("too many values") << QByteArray(good).replace("lower 90", "lower 90 1") << "line 11" << "2 values";
-        QTest::newRow("non-numeric") << QByteArray(good).replace("upper 90 0", "upper 90 O") << "line 10, value 2" << "not a number";
-        QTest::newRow("NaN") << QByteArray(good).replace("upper 90 0", "upper nan 0") << "line 10, value 1" << "not finite";
-        QTest::newRow("infinite") << QByteArray(good).replace("upper 90 0", "upper 1e999 0") << "line 10, value 1" << "not a number";
-        QTest::newRow("bone twice") << QByteArray(good).replace("lower 90", "upper 1 2") << "line 11" << "twice";
-        QTest::newRow("values before a frame") << QByteArray(good).replace(":DEGREES\n1\n", ":DEGREES\n") << "line 4" << "before the first frame";
-        QTest::newRow("frame skipped") << QByteArray(good).replace("\n2\n", "\n3\n") << "line 8" << "follows frame 1";
+        QTest::newRow("unknown bone") << QByteArray(good).replace("lower 90", "knee 90") << "line 11"
+                                      << "unknown bone";
+        QTest::newRow("truncated: bone missing") << good.left(good.indexOf("lower 90")) << "line 11"
+                                                 << "frame 2 (line 8) has no values for 'lower'";
+        QTest::newRow("too few values") << QByteArray(good).replace("upper 90 0", "upper 90") << "line 10"
+                                        << "1 values";
+        QTest::newRow("too many values") << QByteArray(good).replace("lower 90", "lower 90 1") << "line 11"
+                                         << "2 values";
+        QTest::newRow("non-numeric") << QByteArray(good).replace("upper 90 0", "upper 90 O") << "line 10, value 2"
+                                     << "not a number";
+        QTest::newRow("NaN") << QByteArray(good).replace("upper 90 0", "upper nan 0") << "line 10, value 1"
+                             << "not finite";
+        QTest::newRow("infinite") << QByteArray(good).replace("upper 90 0", "upper 1e999 0") << "line 10, value 1"
+                                  << "not a number";
+        QTest::newRow("bone twice") << QByteArray(good).replace("lower 90", "upper 1 2") << "line 11"
+                                    << "twice";
+        QTest::newRow("values before a frame") << QByteArray(good).replace(":DEGREES\n1\n", ":DEGREES\n") << "line 4"
+                                               << "before the first frame";
+        QTest::newRow("frame skipped") << QByteArray(good).replace("\n2\n", "\n3\n") << "line 8"
+                                       << "follows frame 1";
+        // Issue 13: lastNumber + 1 overflowed here (undefined; UBSan in the asan preset aborts on it).
+        QTest::newRow("last frame number")
+            << QByteArray(good).replace(":DEGREES\n1\n", ":DEGREES\n9223372036854775807\n") << "line 8"
+            << "frame 2 follows frame 9223372036854775807";
         QTest::newRow("no frames") << QByteArray(":FULLY-SPECIFIED\n:DEGREES\n") << QString() << "no frames";
         QTest::newRow("one frame") << good.left(good.indexOf("\n2\n") + 1) << QString() << "single frame";
     }
@@ -300,16 +322,28 @@ private slots:
         QTest::addColumn<QString>("where");
         QTest::addColumn<QString>("reason");
         const QByteArray good(chainAsf);
-        QTest::newRow("bone not in hierarchy") << QByteArray(good).replace("    upper lower\n", "") << "line 26" << "not connected";
-        QTest::newRow("parent loop") << QByteArray(good).replace("    root upper\n", "    lower upper\n") << "line 16" << "not connected";
-        QTest::newRow("unknown bone in hierarchy") << QByteArray(good).replace("upper lower\n", "upper shin\n") << "line 38" << "unknown bone";
-        QTest::newRow("second parent") << QByteArray(good).replace("upper lower\n", "upper lower\n    root lower\n") << "line 39" << "second parent";
-        QTest::newRow("missing end") << QByteArray(good).replace("    limits (-10.0 170.0)\n  end\n", "") << "line 33" << "missing 'end'";
-        QTest::newRow("duplicate bone") << QByteArray(good).replace("name lower", "name upper") << "line 26" << "twice";
-        QTest::newRow("unknown dof") << QByteArray(good).replace("dof rx ry", "dof rx rw") << "line 22" << "unknown degree";
-        QTest::newRow("bad axis order") << QByteArray(good).replace("0 0 90  XYZ", "0 0 90 XXY") << "line 21" << "axis order";
-        QTest::newRow("non-numeric length") << QByteArray(good).replace("length 10", "length ten") << "line 20" << "finite number";
-        QTest::newRow("bad angle unit") << QByteArray(good).replace("angle deg", "angle grad") << "line 7" << "angle unit";
+        QTest::newRow("bone not in hierarchy") << QByteArray(good).replace("    upper lower\n", "") << "line 26"
+                                               << "not connected";
+        QTest::newRow("parent loop") << QByteArray(good).replace("    root upper\n", "    lower upper\n") << "line 16"
+                                     << "not connected";
+        QTest::newRow("unknown bone in hierarchy")
+            << QByteArray(good).replace("upper lower\n", "upper shin\n") << "line 38"
+            << "unknown bone";
+        QTest::newRow("second parent") << QByteArray(good).replace("upper lower\n", "upper lower\n    root lower\n")
+                                       << "line 39"
+                                       << "second parent";
+        QTest::newRow("missing end") << QByteArray(good).replace("    limits (-10.0 170.0)\n  end\n", "") << "line 33"
+                                     << "missing 'end'";
+        QTest::newRow("duplicate bone") << QByteArray(good).replace("name lower", "name upper") << "line 26"
+                                        << "twice";
+        QTest::newRow("unknown dof") << QByteArray(good).replace("dof rx ry", "dof rx rw") << "line 22"
+                                     << "unknown degree";
+        QTest::newRow("bad axis order") << QByteArray(good).replace("0 0 90  XYZ", "0 0 90 XXY") << "line 21"
+                                        << "axis order";
+        QTest::newRow("non-numeric length") << QByteArray(good).replace("length 10", "length ten") << "line 20"
+                                            << "finite number";
+        QTest::newRow("bad angle unit") << QByteArray(good).replace("angle deg", "angle grad") << "line 7"
+                                        << "angle unit";
         QTest::newRow("empty") << QByteArray() << QString() << "empty";
     }
     void badSkeleton()
@@ -343,7 +377,8 @@ private slots:
             QCOMPARE(take.attributeCount(), Eigen::Index(31 * 3)); // root and 30 bone ends
             QVERIFY2(take.frames.cwiseAbs().maxCoeff() <= 1.0, qPrintable(path));
             QVERIFY2(take.performer.starts_with("HDM_"), qPrintable(path));
-            QVERIFY2(QFileInfo(path).fileName().startsWith(QString::fromStdString(take.performer) + '_'), qPrintable(path));
+            QVERIFY2(QFileInfo(path).fileName().startsWith(QString::fromStdString(take.performer) + '_'),
+                     qPrintable(path));
             upperCase += path.endsWith(QStringLiteral(".AMC"));
             ++count;
         }

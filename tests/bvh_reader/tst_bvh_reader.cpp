@@ -61,8 +61,8 @@ Frame Time: 0.1
 // the vertical axis.
 std::string bodyBvh(double yawDegrees, const Eigen::Vector3d &shift, double scale)
 {
-    const Eigen::Matrix3d turn
-        = Eigen::AngleAxisd(yawDegrees * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(yawDegrees * std::numbers::pi / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
     std::ostringstream out;
     out.precision(17);
     out << "HIERARCHY\nROOT hips\n{\n OFFSET 0 0 0\n"
@@ -84,8 +84,8 @@ std::string bodyBvh(double yawDegrees, const Eigen::Vector3d &shift, double scal
     out << "}\nMOTION\nFrames: 4\nFrame Time: 0.0333333\n";
     for (int f = 0; f < 4; ++f) {
         const Eigen::Vector3d root = turn * (scale * Eigen::Vector3d(3.0 + f, 17.0 + 0.5 * f, -4.0 + 2 * f)) + shift;
-        out << root.x() << ' ' << root.y() << ' ' << root.z() << ' ' << 25.0 + 7 * f + yawDegrees << ' '
-            << 10.0 - 3 * f << ' ' << 20.0 + f;
+        out << root.x() << ' ' << root.y() << ' ' << root.z() << ' ' << 25.0 + 7 * f + yawDegrees << ' ' << 10.0 - 3 * f
+            << ' ' << 20.0 + f;
         for (int j = 0; j < 5; ++j)
             out << ' ' << 5.0 * j - f << ' ' << 30.0 - 4 * j + 2 * f << ' ' << -7.0 + j * f;
         out << '\n';
@@ -196,44 +196,73 @@ private slots:
     void badInput_data()
     {
         QTest::addColumn<QByteArray>("text");
-        QTest::addColumn<QString>("where");   // start of InputError::where()
-        QTest::addColumn<QString>("reason");  // part of InputError::reason()
+        QTest::addColumn<QString>("where");  // start of InputError::where()
+        QTest::addColumn<QString>("reason"); // part of InputError::reason()
 
         const QByteArray good(twoJointBvh);
         QTest::newRow("empty") << QByteArray() << QString() << "empty";
-        QTest::newRow("no HIERARCHY") << QByteArray("ROOT hips\n{\n}\n") << "line 1" << "HIERARCHY";
-        QTest::newRow("truncated frames")
-            << QByteArray(good).replace("Frames: 2", "Frames: 3") << "line 26" << "truncated";
+        QTest::newRow("no HIERARCHY") << QByteArray("ROOT hips\n{\n}\n") << "line 1"
+                                      << "HIERARCHY";
+        QTest::newRow("truncated frames") << QByteArray(good).replace("Frames: 2", "Frames: 3") << "line 26"
+                                          << "truncated";
         QTest::newRow("short frame line")
-            << QByteArray(good).replace("1 2 3 90 90 0 0 90 0 0", "1 2 3 90 90 0 0 90") << "line 25" << "8 values";
-        QTest::newRow("long frame line")
-            << QByteArray(good).replace("1 2 3 90 90 0 0 90 0 0", "1 2 3 90 90 0 0 90 0 0 7") << "line 25" << "11 values";
-        QTest::newRow("cut inside a frame")
-            << good.left(good.size() - 8) << "line 25" << "values";
-        QTest::newRow("more frames than declared")
-            << QByteArray(good).replace("Frames: 2", "Frames: 1") << "line 25" << "more frame lines";
-        QTest::newRow("channel count")
-            << QByteArray(good).replace("CHANNELS 3 Zrotation", "CHANNELS 4 Zrotation") << "line 9" << "declares 4";
-        QTest::newRow("unknown channel")
-            << QByteArray(good).replace("CHANNELS 1 Xrotation", "CHANNELS 1 Wrotation") << "line 13" << "unknown channel";
+            << QByteArray(good).replace("1 2 3 90 90 0 0 90 0 0", "1 2 3 90 90 0 0 90") << "line 25"
+            << "8 values";
+        QTest::newRow("long frame line") << QByteArray(good).replace("1 2 3 90 90 0 0 90 0 0",
+                                                                     "1 2 3 90 90 0 0 90 0 0 7")
+                                         << "line 25"
+                                         << "11 values";
+        QTest::newRow("cut inside a frame") << good.left(good.size() - 8) << "line 25"
+                                            << "values";
+        QTest::newRow("more frames than declared") << QByteArray(good).replace("Frames: 2", "Frames: 1") << "line 25"
+                                                   << "more frame lines";
+        QTest::newRow("channel count") << QByteArray(good).replace("CHANNELS 3 Zrotation", "CHANNELS 4 Zrotation")
+                                       << "line 9"
+                                       << "declares 4";
+        QTest::newRow("unknown channel") << QByteArray(good).replace("CHANNELS 1 Xrotation", "CHANNELS 1 Wrotation")
+                                         << "line 13"
+                                         << "unknown channel";
         QTest::newRow("frames far beyond the file")
-            << QByteArray(good).replace("Frames: 2", "Frames: 4000000000000") << "line 22" << "at most";
-        QTest::newRow("unbalanced: missing }")
-            << QByteArray(good).replace("}\nMOTION", "MOTION") << "line 20" << "unbalanced";
-        QTest::newRow("unbalanced: extra }")
-            << QByteArray(good).replace("}\nMOTION", "}\n}\nMOTION") << "line 21" << "unbalanced";
-        QTest::newRow("unbalanced: cut in hierarchy") << good.left(120) << "line" << "unbalanced";
+            << QByteArray(good).replace("Frames: 2", "Frames: 4000000000000") << "line 22"
+            << "at most";
+        QTest::newRow("unbalanced: missing }") << QByteArray(good).replace("}\nMOTION", "MOTION") << "line 20"
+                                               << "unbalanced";
+        QTest::newRow("unbalanced: extra }") << QByteArray(good).replace("}\nMOTION", "}\n}\nMOTION") << "line 21"
+                                             << "unbalanced";
+        QTest::newRow("unbalanced: cut in hierarchy") << good.left(120) << "line"
+                                                      << "unbalanced";
         QTest::newRow("non-numeric value")
-            << QByteArray(good).replace("1 2 3 90 90", "1 2 x3 90 90") << "line 25, value 3" << "not a number";
-        QTest::newRow("NaN value")
-            << QByteArray(good).replace("1 2 3 90 90", "1 2 nan 90 90") << "line 25, value 3" << "not finite";
-        QTest::newRow("non-numeric offset")
-            << QByteArray(good).replace("OFFSET 0 -10 0", "OFFSET 0 ten 0") << "line 8" << "OFFSET";
-        QTest::newRow("zero frame time")
-            << QByteArray(good).replace("Frame Time: 0.1", "Frame Time: 0") << "line 23" << "frame time";
-        QTest::newRow("no MOTION") << good.left(good.indexOf("MOTION")) << "line" << "MOTION";
-        QTest::newRow("JOINT outside ROOT")
-            << QByteArray("HIERARCHY\nJOINT a\n{\n}\n") << "line 2" << "outside";
+            << QByteArray(good).replace("1 2 3 90 90", "1 2 x3 90 90") << "line 25, value 3"
+            << "not a number";
+        QTest::newRow("NaN value") << QByteArray(good).replace("1 2 3 90 90", "1 2 nan 90 90") << "line 25, value 3"
+                                   << "not finite";
+        QTest::newRow("non-numeric offset") << QByteArray(good).replace("OFFSET 0 -10 0", "OFFSET 0 ten 0") << "line 8"
+                                            << "OFFSET";
+        QTest::newRow("zero frame time") << QByteArray(good).replace("Frame Time: 0.1", "Frame Time: 0") << "line 23"
+                                         << "frame time";
+        QTest::newRow("no MOTION") << good.left(good.indexOf("MOTION")) << "line"
+                                   << "MOTION";
+        QTest::newRow("JOINT outside ROOT") << QByteArray("HIERARCHY\nJOINT a\n{\n}\n") << "line 2"
+                                            << "outside";
+        // Issue 13: a long ROOT name was copied into every End Site's name
+        // (1.5 GiB from 1 MB), and a million joints loaded 3 million attributes.
+        QTest::newRow("name too long") << QByteArray(good).replace("ROOT hips", "ROOT " + QByteArray(1025, 'h'))
+                                       << "line 2"
+                                       << "ROOT name of 1025 bytes: longer than the limit of 1024";
+        QByteArray manyJoints("HIERARCHY\nROOT hips\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n");
+        for (int j = 0; j < 3400; ++j)
+            manyJoints += "JOINT j" + QByteArray::number(j) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Xrotation\n}\n";
+        manyJoints += "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n";
+        // Issue 13: Frame Time 298261.615 (or 1e6) with a resample to 100 Hz
+        // made 2^28 values and crashed the store; such a rate is refused.
+        QTest::newRow("frame time of days")
+            << QByteArray(good).replace("Frame Time: 0.1", "Frame Time: 298261.615") << "line 23"
+            << "outside 0.000001–100.000000 s";
+        QTest::newRow("frame time of picoseconds")
+            << QByteArray(good).replace("Frame Time: 0.1", "Frame Time: 1e-12") << "line 23"
+            << "outside";
+        QTest::newRow("too many joints") << manyJoints << "line 16666"
+                                         << "more than 3333 joints: their positions exceed the limit of 10000";
     }
     void badInput()
     {
@@ -248,6 +277,25 @@ private slots:
             QVERIFY2(QString::fromStdString(error.where()).startsWith(where), error.what());
             QVERIFY2(QString::fromStdString(error.reason()).contains(reason), error.what());
         }
+    }
+
+    // The resampled size is checked before it is allocated.
+    void resamplingBeyondTheLimitIsRefused()
+    {
+        const QByteArray slow = QByteArray(twoJointBvh).replace("Frame Time: 0.1", "Frame Time: 100");
+        ReadOptions options;
+        options.resampleRate = 1e6; // 2 frames 100 s apart become 10^8 frames
+        try {
+            BvhReader::parse(std::string_view(slow.constData(), std::size_t(slow.size())), "slow.bvh", options);
+            QFAIL("the resample was made");
+        } catch (const InputError &error) {
+            QVERIFY2(QString::fromStdString(error.reason()).contains("more than the limit of 33554432 values per take"),
+                     error.what());
+        }
+        options.resampleRate = 1000; // 100001 frames: within the limit
+        const Take take = BvhReader::parse(std::string_view(slow.constData(), std::size_t(slow.size())), "slow.bvh",
+                                           options);
+        QCOMPARE(take.frameCount(), Eigen::Index(100001));
     }
 
     void registeredForBvh()
@@ -265,7 +313,8 @@ private slots:
     void bandaiNamcoFiles()
     {
         MOTIONDEX_REQUIRE_SHARED_DATA(bandaiFolder());
-        QStringList files = QDir(sharedDataPath(bandaiFolder())).entryList({QStringLiteral("*_normal_*.bvh")}, QDir::Files, QDir::Name);
+        QStringList files =
+            QDir(sharedDataPath(bandaiFolder())).entryList({QStringLiteral("*_normal_*.bvh")}, QDir::Files, QDir::Name);
         QVERIFY(files.size() >= 20);
         files = files.mid(0, 20);
         for (const QString &name : files) {
@@ -285,8 +334,8 @@ private slots:
     void bandaiNamcoJointAngles()
     {
         MOTIONDEX_REQUIRE_SHARED_DATA(bandaiFolder());
-        const QString name = QDir(sharedDataPath(bandaiFolder())).filePath(
-            QStringLiteral("dataset-2_raise-up-both-hands_normal_001.bvh"));
+        const QString name = QDir(sharedDataPath(bandaiFolder()))
+                                 .filePath(QStringLiteral("dataset-2_raise-up-both-hands_normal_001.bvh"));
         ReadOptions options;
         options.skeletal = SkeletalAttributes::JointAngles;
         const Take take = ReaderRegistry::instance().read(name.toStdString(), options);

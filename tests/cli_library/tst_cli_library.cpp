@@ -17,6 +17,7 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextStream>
 
 #include <cmath>
 #include <functional>
@@ -38,13 +39,19 @@ struct Run
     }
 };
 
-std::unique_ptr<QProcess> start(const QStringList &arguments)
+// motiondex-cli ARGS... (the whole command line)
+std::unique_ptr<QProcess> startCommand(const QStringList &arguments)
 {
     auto process = std::make_unique<QProcess>();
     process->setProgram(QStringLiteral(MOTIONDEX_CLI));
-    process->setArguments(QStringList{QStringLiteral("library")} + arguments);
+    process->setArguments(arguments);
     process->start();
     return process;
+}
+
+std::unique_ptr<QProcess> start(const QStringList &arguments)
+{
+    return startCommand(QStringList{QStringLiteral("library")} + arguments);
 }
 
 Run finish(QProcess &process, const QElapsedTimer &timer)
@@ -71,6 +78,14 @@ Run cli(const QStringList &arguments)
     QElapsedTimer timer;
     timer.start();
     auto process = start(arguments);
+    return finish(*process, timer);
+}
+
+Run command(const QStringList &arguments)
+{
+    QElapsedTimer timer;
+    timer.start();
+    auto process = startCommand(arguments);
     return finish(*process, timer);
 }
 
@@ -154,6 +169,7 @@ private slots:
     void configure();
     void missingForeignAndLockedLibraries();
     void usageErrors();
+    void valuesBeyondTheLimitsAreRefused();
 
 private:
     // A copy of the prepared library (all of tctodd1), for a test to change.
@@ -725,4 +741,56 @@ void TestCliLibrary::usageErrors()
 }
 
 QTEST_GUILESS_MAIN(TestCliLibrary)
+
+// Issue 13: a take of 1e200 or 1e-200 passed `info`, then aborted `query` and
+// `eval` (exit 134) or failed the whole library. Now it is refused at load,
+// naming the file, the place and the limit, and the other takes go on.
+void TestCliLibrary::valuesBeyondTheLimitsAreRefused()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString folder = dir.filePath(QStringLiteral("takes"));
+    QVERIFY(QDir().mkpath(folder));
+    const auto write = [](const QString &file, double scale, int seed) {
+        QFile f(file);
+        if (!f.open(QIODevice::WriteOnly))
+            return false;
+        QTextStream text(&f);
+        text << "a,b,c\n";
+        for (int r = 0; r < 12; ++r)
+            text << QString::number(scale * (1 + (r * 7 + seed) % 5), 'g', 17) << ','
+                 << QString::number(scale * (1 + (r * 3 + seed) % 4), 'g', 17) << ','
+                 << QString::number(scale * (r % 3 + seed), 'g', 17) << '\n';
+        return true;
+    };
+    const QString big = QDir(folder).filePath(QStringLiteral("big-1.csv"));
+    const QString tiny = dir.filePath(QStringLiteral("tiny-1.csv"));
+    QVERIFY(write(big, 1e200, 1));
+    QVERIFY(write(tiny, 1e-200, 2));
+    for (int i = 0; i < 4; ++i)
+        QVERIFY(write(QDir(folder).filePath(QStringLiteral("wave-%1.csv").arg(i + 1)), 1.0, i));
+
+    const Run info = command({QStringLiteral("info"), big});
+    QVERIFY2(info.code == 1, qPrintable(info.text()));
+    QVERIFY2(
+        info.err.contains(QStringLiteral("big-1.csv: frame 1, column 1: value 2e+200 is beyond the limit of ±1e+100")),
+        qPrintable(info.text()));
+
+    const Run tinyQuery = command({QStringLiteral("query"), tiny, folder});
+    QVERIFY2(tinyQuery.code == 1, qPrintable(tinyQuery.text()));
+    QVERIFY2(
+        tinyQuery.err.contains(QStringLiteral("tiny-1.csv: the largest value is 5e-200, below the limit of 1e-100")),
+        qPrintable(tinyQuery.text()));
+
+    // The library folder holds the big take: it is named and left out, the rest answer.
+    const Run query = command({QStringLiteral("query"), QDir(folder).filePath(QStringLiteral("wave-1.csv")), folder});
+    QVERIFY2(query.code == 0, qPrintable(query.text()));
+    QVERIFY2(query.err.contains(QStringLiteral("big-1.csv")), qPrintable(query.text()));
+    QVERIFY2(query.out.contains(QStringLiteral("rank")), qPrintable(query.text()));
+
+    const Run eval = command({QStringLiteral("eval"), folder});
+    QVERIFY2(eval.code == 0, qPrintable(eval.text()));
+    QVERIFY2(eval.err.contains(QStringLiteral("big-1.csv")), qPrintable(eval.text()));
+}
+
 #include "tst_cli_library.moc"

@@ -1,12 +1,17 @@
 #include "delimited_text_reader.h"
 #include "input_error.h"
+#include "reader_registry.h"
 #include "shared_data.h"
 #include "take_loader.h"
 
+#include <QDir>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <fstream>
+
+#include <sys/stat.h>
 
 using namespace motiondex;
 
@@ -24,6 +29,7 @@ private slots:
     void labelFromFileName();
     void folderLoadSkipsBadFilesAndGoesOn();
     void readsEveryAuslanSession();
+    void whatIsNotATakeFileIsNamed();
     void readsHugadb();
 };
 
@@ -47,6 +53,13 @@ void tst_CoreDelimitedReader::badInput_data()
                                   << "single frame";
     QTest::newRow("all zeros") << "0 0\n0.0 -0\n0 0\n"
                                << "every value is zero";
+    QTest::newRow("value too large") << "1 2\n3 -1e200\n"
+                                     << "frame 2, column 2: value -1e+200 is beyond the limit of ±1e+100";
+    QTest::newRow("values too small") << "1e-200 2e-200\n3e-200 0\n"
+                                      << "the largest value is 3e-200, below the limit of 1e-100";
+    // Issue 13: 10^7 columns loaded (904 MiB).
+    QTest::newRow("too many columns") << QString(QStringLiteral("1 ").repeated(10001) + QStringLiteral("\n"))
+                                      << "line 1: 10001 columns: more than the limit of 10000 channels per take";
     QTest::newRow("header only") << "a b c\n"
                                  << "no numeric frames";
     QTest::newRow("missing csv value") << "1,2,3\n4,,6\n"
@@ -161,4 +174,45 @@ void tst_CoreDelimitedReader::readsHugadb()
 }
 
 QTEST_APPLESS_MAIN(tst_CoreDelimitedReader)
+
+// Issue 13: folders, FIFOs, devices and dangling links all said "no such
+// file", and a 2 GiB file was read whole before anything looked at it.
+void tst_CoreDelimitedReader::whatIsNotATakeFileIsNamed()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const auto refusal = [](const QString &path) {
+        try {
+            ReaderRegistry::instance().read(path.toStdString(), {});
+            return QStringLiteral("(read)");
+        } catch (const InputError &error) {
+            return QString::fromUtf8(error.what());
+        }
+    };
+    const QString folder = dir.filePath(QStringLiteral("takes.csv"));
+    QVERIFY(QDir().mkdir(folder));
+    QVERIFY2(refusal(folder).contains(QStringLiteral("takes.csv: a folder, not a take file")),
+             qPrintable(refusal(folder)));
+    const QString fifo = dir.filePath(QStringLiteral("pipe.csv"));
+    QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+    QVERIFY2(refusal(fifo).contains(QStringLiteral("not a regular file but a FIFO")), qPrintable(refusal(fifo)));
+    QVERIFY2(refusal(QStringLiteral("/dev/null")).contains(QStringLiteral("character device")),
+             qPrintable(refusal(QStringLiteral("/dev/null"))));
+    const QString dangling = dir.filePath(QStringLiteral("gone.csv"));
+    QVERIFY(QFile::link(dir.filePath(QStringLiteral("missing.csv")), dangling));
+    QVERIFY2(refusal(dangling).contains(QStringLiteral("a symbolic link to a missing file")),
+             qPrintable(refusal(dangling)));
+    QVERIFY2(refusal(dir.filePath(QStringLiteral("none.csv"))).endsWith(QStringLiteral("no such file")),
+             qPrintable(refusal(dir.filePath(QStringLiteral("none.csv")))));
+    // Sparse: 600 MiB of size, no blocks written.
+    const QString huge = dir.filePath(QStringLiteral("huge.csv"));
+    {
+        QFile f(huge);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        QVERIFY(f.resize(qint64(600) << 20));
+    }
+    QVERIFY2(refusal(huge).contains(QStringLiteral("the file is 629145600 bytes, more than the limit of 536870912")),
+             qPrintable(refusal(huge)));
+}
+
 #include "tst_core_delimited_reader.moc"

@@ -6,6 +6,10 @@
 #include <report_decoder.h>
 #include <report_descriptor_parser.h>
 
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
+#include <QSet>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -21,19 +25,18 @@ using Bytes = std::vector<std::uint8_t>;
 // 10-bit bend axes (X Y Z Rx Ry, logical 0..1023) padded to 64 bits, then
 // 4 buttons and 4 bits of padding.
 const Bytes DiyGloveDescriptor = {
-    0x05, 0x01, 0x09, 0x04, 0xA1, 0x01,       // Generic Desktop / Joystick / Application
-    0x85, 0x03,                               // Report ID 3
-    0xA1, 0x00,                               // Physical
-    0x05, 0x01, 0x09, 0x30, 0x09, 0x31, 0x09, 0x32, 0x09, 0x33, 0x09, 0x34,
-    0x15, 0x00, 0x26, 0xFF, 0x03,             // logical 0..1023
-    0x75, 0x0A, 0x95, 0x05, 0x81, 0x02,       // 5 x 10 bits, Input (Data,Var,Abs)
-    0x75, 0x0E, 0x95, 0x01, 0x81, 0x03,       // 14 bits padding (Cnst)
+    0x05, 0x01, 0x09, 0x04, 0xA1, 0x01, // Generic Desktop / Joystick / Application
+    0x85, 0x03,                         // Report ID 3
+    0xA1, 0x00,                         // Physical
+    0x05, 0x01, 0x09, 0x30, 0x09, 0x31, 0x09, 0x32, 0x09, 0x33, 0x09, 0x34, 0x15, 0x00, 0x26, 0xFF,
+    0x03,                               // logical 0..1023
+    0x75, 0x0A, 0x95, 0x05, 0x81, 0x02, // 5 x 10 bits, Input (Data,Var,Abs)
+    0x75, 0x0E, 0x95, 0x01, 0x81, 0x03, // 14 bits padding (Cnst)
     0xC0,
-    0xA4,                                     // Push
-    0x05, 0x09, 0x19, 0x01, 0x29, 0x04, 0x15, 0x00, 0x25, 0x01,
-    0x75, 0x01, 0x95, 0x04, 0x81, 0x02,       // buttons 1-4
-    0xB4,                                     // Pop
-    0x75, 0x04, 0x95, 0x01, 0x81, 0x03,       // padding
+    0xA4,                                                                                           // Push
+    0x05, 0x09, 0x19, 0x01, 0x29, 0x04, 0x15, 0x00, 0x25, 0x01, 0x75, 0x01, 0x95, 0x04, 0x81, 0x02, // buttons 1-4
+    0xB4,                                                                                           // Pop
+    0x75, 0x04, 0x95, 0x01, 0x81, 0x03,                                                             // padding
     0x09, 0x01, 0x75, 0x08, 0x95, 0x02, 0xB1, 0x02, // a feature report (not channels)
     0xC0,
 };
@@ -41,11 +44,10 @@ const Bytes DiyGloveDescriptor = {
 // A gamepad without report ids whose maximum is written the sloppy way
 // (0x25 0xFF meaning 255), with signed 8-bit hat-less sticks.
 const Bytes SloppyGamepadDescriptor = {
-    0x05, 0x01, 0x09, 0x05, 0xA1, 0x01,
-    0x09, 0x30, 0x09, 0x31, 0x15, 0x00, 0x25, 0xFF, 0x75, 0x08, 0x95, 0x02, 0x81, 0x02, // X Y 0..255
+    0x05, 0x01, 0x09, 0x05, 0xA1, 0x01, 0x09, 0x30, 0x09, 0x31, 0x15, 0x00, 0x25, 0xFF, 0x75, 0x08, 0x95,
+    0x02, 0x81, 0x02,                                                                   // X Y 0..255
     0x09, 0x32, 0x09, 0x35, 0x15, 0x81, 0x25, 0x7F, 0x75, 0x08, 0x95, 0x02, 0x81, 0x02, // Z Rz -127..127
-    0x05, 0x09, 0x19, 0x01, 0x29, 0x08, 0x15, 0x00, 0x25, 0x01, 0x75, 0x01, 0x95, 0x08, 0x81, 0x02,
-    0xC0,
+    0x05, 0x09, 0x19, 0x01, 0x29, 0x08, 0x15, 0x00, 0x25, 0x01, 0x75, 0x01, 0x95, 0x08, 0x81, 0x02, 0xC0,
 };
 
 Bytes packLittle(const std::vector<std::pair<std::uint32_t, int>> &values, std::size_t bytes, std::uint8_t id)
@@ -64,7 +66,8 @@ Bytes packLittle(const std::vector<std::pair<std::uint32_t, int>> &values, std::
     return out;
 }
 
-std::vector<double> decodeAll(const ReportDecoder &decoder, const Bytes &report, ReportDecoder::Result expected = ReportDecoder::Result::Decoded)
+std::vector<double> decodeAll(const ReportDecoder &decoder, const Bytes &report,
+                              ReportDecoder::Result expected = ReportDecoder::Result::Decoded)
 {
     std::vector<double> out(decoder.channelCount(), -999);
     const auto result = decoder.decode(report.data(), report.size(), out.data());
@@ -121,10 +124,12 @@ private slots:
     {
         const ReportDescriptor d = ReportDescriptorParser::parse(DiyGloveDescriptor.data(), DiyGloveDescriptor.size());
         const ReportDecoder decoder = ReportDecoder::fromDescriptor(d);
-        QCOMPARE(decoder.channelNames(), (QStringList{"X", "Y", "Z", "Rx", "Ry", "Button 1", "Button 2", "Button 3", "Button 4"}));
+        QCOMPARE(decoder.channelNames(),
+                 (QStringList{"X", "Y", "Z", "Rx", "Ry", "Button 1", "Button 2", "Button 3", "Button 4"}));
         // Recorded report: bends 0, 512, 1023, 100, 777; buttons 1 and 3.
         const Bytes report = {0x03, 0x00, 0x00, 0xF8, 0x3F, 0x19, 0x09, 0x03, 0x00, 0x05};
-        QCOMPARE(report, packLittle({{0, 10}, {512, 10}, {1023, 10}, {100, 10}, {777, 10}, {0, 14}, {0b0101, 4}}, 10, 3));
+        QCOMPARE(report,
+                 packLittle({{0, 10}, {512, 10}, {1023, 10}, {100, 10}, {777, 10}, {0, 14}, {0b0101, 4}}, 10, 3));
         QCOMPARE(decodeAll(decoder, report), (std::vector<double>{0, 512, 1023, 100, 777, 1, 0, 1, 0}));
         QCOMPARE(decoder.channels()[0].rangeMaximum, 1023.0);
         QCOMPARE(decoder.requiredLength(3), std::size_t(10));
@@ -149,7 +154,8 @@ private slots:
 
     void sloppyLogicalMaximumAndSignedFields()
     {
-        const ReportDescriptor d = ReportDescriptorParser::parse(SloppyGamepadDescriptor.data(), SloppyGamepadDescriptor.size());
+        const ReportDescriptor d = ReportDescriptorParser::parse(SloppyGamepadDescriptor.data(),
+                                                                 SloppyGamepadDescriptor.size());
         QVERIFY(!d.usesReportIds);
         QCOMPARE(d.inputFields()[0].logicalMaximum, 255);
         QCOMPARE(d.inputFields()[1].logicalMinimum, -127);
@@ -164,20 +170,49 @@ private slots:
         QCOMPARE(v[11], 1.0);
     }
 
+    // Issue 13: a 30-byte descriptor declaring 32,768 inputs of one usage took
+    // 104 s to name its channels (each name searched every earlier suffix).
+    void manySameNamedInputsGetDistinctNames()
+    {
+        ReportDescriptor d;
+        ReportField field;
+        field.bitSize = 1;
+        field.count = 32768;
+        field.usagePage = 0x09; // buttons
+        field.usages.assign(field.count, 0x090001);
+        field.logicalMaximum = 1;
+        field.flags = 0x2;
+        d.fields.push_back(field);
+        const QStringList names = ReportDecoder::fromDescriptor(d).channelNames();
+        QCOMPARE(names.size(), 32768);
+        QCOMPARE(QSet<QString>(names.begin(), names.end()).size(), 32768);
+        QCOMPARE(names[1], names[0] + QStringLiteral(" (2)"));
+        QCOMPARE(names[32767], names[0] + QStringLiteral(" (32768)"));
+    }
+
     void malformedDescriptorsNameTheByte_data()
     {
         QTest::addColumn<QByteArray>("descriptor");
         QTest::addColumn<QString>("where");
         QTest::addColumn<QString>("reason");
-        QTest::newRow("truncated item") << QByteArray("\x05\x01\x09\x04\xA1\x01\x26\xFF", 8) << "byte 6" << "data bytes";
-        QTest::newRow("unclosed collection") << QByteArray("\x05\x01\xA1\x01", 4) << "byte 4" << "not closed";
-        QTest::newRow("stray end collection") << QByteArray("\x05\x01\xC0", 3) << "byte 2" << "End Collection";
-        QTest::newRow("pop without push") << QByteArray("\x05\x01\xB4", 3) << "byte 2" << "Pop";
-        QTest::newRow("report id 0") << QByteArray("\x85\x00", 2) << "byte 0" << "Report ID";
-        QTest::newRow("huge count") << QByteArray("\x75\x08\x96\xFF\xFF\x81\x02", 7) << "byte 5" << "Report Count";
-        QTest::newRow("usage max below min") << QByteArray("\x19\x05\x29\x01\x75\x01\x95\x01\x81\x02", 10) << "byte 8" << "Usage Maximum";
-        QTest::newRow("long item cut") << QByteArray("\xFE\x10\x00\x01", 4) << "byte 0" << "long item";
-        QTest::newRow("reserved type") << QByteArray("\x0C", 1) << "byte 0" << "reserved";
+        QTest::newRow("truncated item") << QByteArray("\x05\x01\x09\x04\xA1\x01\x26\xFF", 8) << "byte 6"
+                                        << "data bytes";
+        QTest::newRow("unclosed collection") << QByteArray("\x05\x01\xA1\x01", 4) << "byte 4"
+                                             << "not closed";
+        QTest::newRow("stray end collection") << QByteArray("\x05\x01\xC0", 3) << "byte 2"
+                                              << "End Collection";
+        QTest::newRow("pop without push") << QByteArray("\x05\x01\xB4", 3) << "byte 2"
+                                          << "Pop";
+        QTest::newRow("report id 0") << QByteArray("\x85\x00", 2) << "byte 0"
+                                     << "Report ID";
+        QTest::newRow("huge count") << QByteArray("\x75\x08\x96\xFF\xFF\x81\x02", 7) << "byte 5"
+                                    << "Report Count";
+        QTest::newRow("usage max below min") << QByteArray("\x19\x05\x29\x01\x75\x01\x95\x01\x81\x02", 10) << "byte 8"
+                                             << "Usage Maximum";
+        QTest::newRow("long item cut") << QByteArray("\xFE\x10\x00\x01", 4) << "byte 0"
+                                       << "long item";
+        QTest::newRow("reserved type") << QByteArray("\x0C", 1) << "byte 0"
+                                       << "reserved";
     }
 
     void malformedDescriptorsNameTheByte()
@@ -186,7 +221,8 @@ private slots:
         QFETCH(QString, where);
         QFETCH(QString, reason);
         try {
-            ReportDescriptorParser::parse(descriptor, QStringLiteral("/sys/class/hidraw/hidraw9/device/report_descriptor"));
+            ReportDescriptorParser::parse(descriptor,
+                                          QStringLiteral("/sys/class/hidraw/hidraw9/device/report_descriptor"));
             QFAIL("no error");
         } catch (const InputError &e) {
             QCOMPARE(QString::fromStdString(e.where()), where);
@@ -205,7 +241,8 @@ private slots:
         QCOMPARE(decoder.channelCount(), std::size_t(8));
         // Recorded-style 24-byte reports: id 1, fingers, buttons, IR slots.
         const std::vector<Bytes> reports = {
-            {0x01, 0x29, 0x47, 0xA3, 0xFC, 0x5F, 0xF8, 0x12, 0x34, 0x56, 0x78, 0x9A, 0xBC, 0xDE, 0xF0, 0x11, 0x22, 0x33, 0x44, 0x55, 0x66, 0x77, 0x88, 0x99},
+            {0x01, 0x29, 0x47, 0xA3, 0xFC, 0x5F, 0xF8, 0x12, 0x34, 0x56, 0x78, 0x9A,
+             0xBC, 0xDE, 0xF0, 0x11, 0x22, 0x33, 0x44, 0x55, 0x66, 0x77, 0x88, 0x99},
             {0x01, 0x00, 0x00, 0x00, 0x00, 0x0F, 0xFF, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0},
             {0x01, 0xFF, 0xFF, 0xFF, 0xFC, 0xAF, 0xFF, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17},
         };
@@ -281,16 +318,32 @@ private slots:
         QTest::addColumn<QString>("where");
         const QByteArray head = R"("name": "x", "match": {"vendorId": 1, "productId": 2})";
         QTest::newRow("syntax") << QByteArray("{\"name\": }") << "byte 10";
-        QTest::newRow("no name") << QByteArray(R"({"match": {"vendorId": 1, "productId": 2}, "channels": []})") << "field name";
-        QTest::newRow("no match") << QByteArray(R"({"name": "x", "channels": [{"name": "a", "byte": 0, "bits": 8}]})") << "field match";
+        QTest::newRow("no name") << QByteArray(R"({"match": {"vendorId": 1, "productId": 2}, "channels": []})")
+                                 << "field name";
+        QTest::newRow("no match") << QByteArray(R"({"name": "x", "channels": [{"name": "a", "byte": 0, "bits": 8}]})")
+                                  << "field match";
         QTest::newRow("half match") << QByteArray(R"({"name": "x", "match": {"vendorId": 1}})") << "field match";
-        QTest::newRow("no channels") << "{" + head + "}" << "field channels";
-        QTest::newRow("bits") << "{" + head + R"(, "channels": [{"name": "a", "byte": 0, "bits": 8}, {"name": "b", "byte": 1, "bits": 33}]})" << "field channels[1].bits";
-        QTest::newRow("endian") << "{" + head + R"(, "channels": [{"name": "a", "byte": 0, "bits": 8, "endian": "middle"}]})" << "field channels[0].endian";
-        QTest::newRow("byte type") << "{" + head + R"(, "channels": [{"name": "a", "byte": "zero", "bits": 8}]})" << "field channels[0].byte";
-        QTest::newRow("vid range") << QByteArray(R"({"name": "x", "match": {"vendorId": 70000, "productId": 2}})") << "field match.vendorId";
-        QTest::newRow("layout") << "{" + head + R"(, "layout": "magic"})" << "field layout";
-        QTest::newRow("float bits") << "{" + head + R"(, "channels": [{"name": "a", "byte": 0, "bits": 16, "type": "float32"}]})" << "field channels[0].bits";
+        QTest::newRow("no channels") << "{" + head + "}"
+                                     << "field channels";
+        QTest::newRow("bits")
+            << "{" + head
+                   + R"(, "channels": [{"name": "a", "byte": 0, "bits": 8}, {"name": "b", "byte": 1, "bits": 33}]})"
+            << "field channels[1].bits";
+        QTest::newRow("endian") << "{" + head
+                                       + R"(, "channels": [{"name": "a", "byte": 0, "bits": 8, "endian": "middle"}]})"
+                                << "field channels[0].endian";
+        QTest::newRow("byte type") << "{" + head + R"(, "channels": [{"name": "a", "byte": "zero", "bits": 8}]})"
+                                   << "field channels[0].byte";
+        QTest::newRow("vid range") << QByteArray(R"({"name": "x", "match": {"vendorId": 70000, "productId": 2}})")
+                                   << "field match.vendorId";
+        // Issue 13: 1e30 was cast to qint64 (undefined) before the range check.
+        QTest::newRow("vid beyond qint64")
+            << QByteArray(R"({"name": "x", "match": {"vendorId": 1e30, "productId": 2}})") << "field match.vendorId";
+        QTest::newRow("layout") << "{" + head + R"(, "layout": "magic"})"
+                                << "field layout";
+        QTest::newRow("float bits")
+            << "{" + head + R"(, "channels": [{"name": "a", "byte": 0, "bits": 16, "type": "float32"}]})"
+            << "field channels[0].bits";
     }
 
     void badProfilesNameFileAndField()
@@ -302,8 +355,40 @@ private slots:
             QFAIL("no error");
         } catch (const InputError &e) {
             QCOMPARE(QString::fromStdString(e.where()), where);
-            QCOMPARE(QString::fromStdString(e.file()), QStringLiteral("/home/u/.local/share/MotionDex/devices/mine.json"));
+            QCOMPARE(QString::fromStdString(e.file()),
+                     QStringLiteral("/home/u/.local/share/MotionDex/devices/mine.json"));
         }
+    }
+
+    // Issue 13: the rule granted every hidraw node of five hobbyist vendors,
+    // keyboards included. Every rule names a vendor and a product, and each
+    // pair is a shipped profile's or the uhid test device's (1209:4d44).
+    void udevRuleGrantsOnlyProfiledDevices()
+    {
+        QFile rules(QStringLiteral(MOTIONDEX_UDEV_RULES));
+        QVERIFY2(rules.open(QIODevice::ReadOnly | QIODevice::Text), MOTIONDEX_UDEV_RULES);
+        QSet<QString> known{QStringLiteral("1209:4d44")};
+        for (const QString &name : QDir(QStringLiteral(":/motiondex/devices")).entryList({QStringLiteral("*.json")})) {
+            const DeviceProfile p = DeviceProfile::load(QStringLiteral(":/motiondex/devices/") + name);
+            if (p.vendorId && p.productId)
+                known.insert(QStringLiteral("%1:%2")
+                                 .arg(*p.vendorId, 4, 16, QLatin1Char('0'))
+                                 .arg(*p.productId, 4, 16, QLatin1Char('0')));
+        }
+        const QRegularExpression vendor(QStringLiteral(R"re(ATTRS\{idVendor\}=="([0-9a-f]{4})")re"));
+        const QRegularExpression product(QStringLiteral(R"re(ATTRS\{idProduct\}=="([0-9a-f]{4})")re"));
+        int ruleLines = 0;
+        for (const QString &line : QString::fromUtf8(rules.readAll()).split(QLatin1Char('\n'))) {
+            if (line.trimmed().isEmpty() || line.trimmed().startsWith(QLatin1Char('#')))
+                continue;
+            ++ruleLines;
+            const auto v = vendor.match(line);
+            const auto p = product.match(line);
+            QVERIFY2(v.hasMatch() && p.hasMatch(), qPrintable(QStringLiteral("no vendor and product id: ") + line));
+            const QString pair = v.captured(1) + QLatin1Char(':') + p.captured(1);
+            QVERIFY2(known.contains(pair), qPrintable(QStringLiteral("no profile names ") + pair));
+        }
+        QVERIFY(ruleLines >= 2);
     }
 
     void userFolderOverridesAndReportsBadFiles()
