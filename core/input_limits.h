@@ -48,6 +48,14 @@ inline constexpr double kMaxFrameRate = 1e6;
 // past this is refused before it is read (a 2 GiB sparse file took 2 GiB).
 inline constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(512) << 20;
 
+// A HID device: input channels of one profile (gloves have 5–30, gamepads a
+// few dozen), the bytes of one report (what HidGloveSource reads at a time),
+// and the scale and offset a profile may give a channel (32-bit raw values
+// times 1e12 stay far inside kMaxAbsValue).
+inline constexpr std::size_t kMaxDeviceChannels = 1024;
+inline constexpr std::size_t kMaxReportBytes = 4096;
+inline constexpr double kMaxChannelScale = 1e12;
+
 // Whether resampling `frames` × `columns` values from `fromRate` to `toRate`
 // stays within kMaxValuesPerTake; if not, why (for an InputError).
 inline std::string resampleRefusal(std::int64_t frames, std::int64_t columns, double fromRate, double toRate)

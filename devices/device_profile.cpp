@@ -1,9 +1,11 @@
 #include "device_profile.h"
 
 #include "input_error.h"
+#include "input_limits.h"
 
 #include <QDir>
 #include <QFile>
+#include <QHash>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -192,6 +194,11 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
     if (!channels.isArray() || channels.toArray().isEmpty())
         r.fail(QStringLiteral("channels"), QStringLiteral("is required and must be a non-empty array"));
     const QJsonArray array = channels.toArray();
+    if (std::size_t(array.size()) > limits::kMaxDeviceChannels)
+        r.fail(
+            QStringLiteral("channels"),
+            QStringLiteral("%1 channels, more than the limit of %2").arg(array.size()).arg(limits::kMaxDeviceChannels));
+    QHash<QString, qsizetype> channelByName;
     for (qsizetype i = 0; i < array.size(); ++i) {
         const QString field = QStringLiteral("channels[%1]").arg(i);
         if (!array[i].isObject())
@@ -223,8 +230,25 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
                    QStringLiteral("\"%1\" is neither \"int\" nor \"float32\"").arg(type));
         if (c.type == ChannelLayout::Type::Float32 && (c.bitSize != 32 || c.bitOffset != 0))
             r.fail(field + QStringLiteral(".bits"), QStringLiteral("a float32 channel is 32 bits at bit 0"));
+        // The whole channel within one report as HidGloveSource reads it.
+        if (c.byteOffset + (c.bitOffset + c.bitSize + 7) / 8 > limits::kMaxReportBytes)
+            r.fail(field + QStringLiteral(".byte"),
+                   QStringLiteral("a %1-bit channel at byte %2 ends past the %3 bytes of a report")
+                       .arg(c.bitSize)
+                       .arg(c.byteOffset)
+                       .arg(limits::kMaxReportBytes));
+        if (const auto other = channelByName.constFind(c.name); other != channelByName.cend())
+            r.fail(field + QStringLiteral(".name"),
+                   QStringLiteral("\"%1\" is already the name of channels[%2]").arg(c.name).arg(*other));
+        channelByName.insert(c.name, i);
         c.scale = r.real(o, QStringLiteral("scale"), field + QStringLiteral(".scale"), 1.0);
         c.offset = r.real(o, QStringLiteral("offset"), field + QStringLiteral(".offset"), 0.0);
+        if (!(std::abs(c.scale) <= limits::kMaxChannelScale) || c.scale == 0.0)
+            r.fail(field + QStringLiteral(".scale"),
+                   QStringLiteral("%1 is not a non-zero number within ±%2").arg(c.scale).arg(limits::kMaxChannelScale));
+        if (!(std::abs(c.offset) <= limits::kMaxChannelScale))
+            r.fail(field + QStringLiteral(".offset"),
+                   QStringLiteral("%1 is not within ±%2").arg(c.offset).arg(limits::kMaxChannelScale));
         // Default range: what the raw bits can hold, scaled.
         double rawMin = c.isSigned ? -std::ldexp(1.0, int(c.bitSize) - 1) : 0.0;
         double rawMax = c.isSigned ? std::ldexp(1.0, int(c.bitSize) - 1) - 1 : std::ldexp(1.0, int(c.bitSize)) - 1;

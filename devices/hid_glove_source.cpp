@@ -2,6 +2,7 @@
 
 #include "hidapi_transport.h"
 #include "input_error.h"
+#include "input_limits.h"
 
 #include <QThread>
 
@@ -145,7 +146,7 @@ HidGloveSource::Statistics HidGloveSource::statistics() const
 void HidGloveSource::readLoop()
 {
     // hidraw delivers whole reports of at most HID_MAX_BUFFER_SIZE bytes.
-    std::vector<std::uint8_t> buffer(4096);
+    std::vector<std::uint8_t> buffer(limits::kMaxReportBytes); // profiles are checked against this size
     std::vector<double> values(m_decoder.channelCount(), 0.0);
     bool connected = m_transport->isOpen();
     const std::size_t expected = m_decoder.requiredLength(m_decoder.channels().front().reportId);

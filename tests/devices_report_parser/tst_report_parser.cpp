@@ -336,6 +336,23 @@ private slots:
                                    << "field channels[0].byte";
         QTest::newRow("vid range") << QByteArray(R"({"name": "x", "match": {"vendorId": 70000, "productId": 2}})")
                                    << "field match.vendorId";
+        // Issue 13: these loaded. A channel ending past the 4,096 bytes read,
+        // a scale that overflows, two channels of one name, 200,000 channels.
+        QTest::newRow("past the report") << "{" + head + R"(, "channels": [{"name": "a", "byte": 4095, "bits": 16}]})"
+                                         << "field channels[0].byte";
+        QTest::newRow("scale overflows")
+            << "{" + head + R"(, "channels": [{"name": "a", "byte": 0, "bits": 8, "scale": 1e308}]})"
+            << "field channels[0].scale";
+        QTest::newRow("duplicate name")
+            << "{" + head
+                   + R"(, "channels": [{"name": "a", "byte": 0, "bits": 8}, {"name": "a", "byte": 1, "bits": 8}]})"
+            << "field channels[1].name";
+        QByteArray many = "{" + head + R"(, "channels": [)";
+        for (int i = 0; i < 200000; ++i)
+            many += QByteArray(i ? "," : "") + "{\"name\": \"c" + QByteArray::number(i)
+                    + "\", \"byte\": 0, \"bits\": 8}";
+        QTest::newRow("200000 channels") << many + "]}"
+                                         << "field channels";
         // Issue 13: 1e30 was cast to qint64 (undefined) before the range check.
         QTest::newRow("vid beyond qint64")
             << QByteArray(R"({"name": "x", "match": {"vendorId": 1e30, "productId": 2}})") << "field match.vendorId";
