@@ -1,4 +1,5 @@
 #include "feature_space.h"
+#include "small_side_svd.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -55,16 +56,39 @@ FeatureSpace FeatureSpace::fromGram(const Eigen::MatrixXd &gram, int components)
     FeatureSpace space;
     space.m_basis = solver.eigenvectors().rowwise().reverse();
     space.m_singularValues = solver.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
-    // Z's columns have arbitrary signs; fix them so that rebuilding the same
-    // library gives the same tree.
-    for (Eigen::Index j = 0; j < n; ++j) {
-        Eigen::Index largest = 0;
-        space.m_basis.col(j).cwiseAbs().maxCoeff(&largest);
-        if (space.m_basis(largest, j) < 0)
-            space.m_basis.col(j) *= -1.0;
-    }
+    space.fixSigns();
     space.m_components = int(std::min<Eigen::Index>(components, n));
     return space;
+}
+
+FeatureSpace FeatureSpace::fromRows(const Eigen::MatrixXd &rows, int components)
+{
+    const Eigen::Index n = rows.cols();
+    if (rows.rows() >= n) // the n×n side is the small one
+        return fromGram(rows.transpose() * rows, components);
+    if (components < 1)
+        throw std::invalid_argument("a feature space needs at least one component");
+    if (!rows.allFinite())
+        throw std::invalid_argument("the library's first singular vectors hold a NaN or Inf");
+    if (!(rows.squaredNorm() > 0.0))
+        throw std::invalid_argument("a feature space needs at least one take");
+    SmallSideSvd svd = smallSideSvd(rows);
+    FeatureSpace space;
+    space.m_components = int(std::min<Eigen::Index>(components, n));
+    space.m_basis = completeOrthonormal(svd.vectors, std::max<Eigen::Index>(space.m_components, svd.vectors.cols()));
+    space.m_singularValues = svd.squares.cwiseSqrt();
+    space.fixSigns();
+    return space;
+}
+
+void FeatureSpace::fixSigns()
+{
+    for (Eigen::Index j = 0; j < m_basis.cols(); ++j) {
+        Eigen::Index largest = 0;
+        m_basis.col(j).cwiseAbs().maxCoeff(&largest);
+        if (m_basis(largest, j) < 0)
+            m_basis.col(j) *= -1.0;
+    }
 }
 
 Eigen::VectorXd FeatureSpace::project(const Eigen::VectorXd &firstVector) const

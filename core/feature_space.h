@@ -26,18 +26,27 @@ public:
     static FeatureSpace fromFirstVectors(const std::vector<Eigen::VectorXd> &firstVectors, int components);
     // The same from AᵀA = Σ u₁u₁ᵀ (n×n), accumulated by the caller.
     static FeatureSpace fromGram(const Eigen::MatrixXd &gram, int components);
+    // The same from A itself (N×n), on its small side when N < n (a library of
+    // fewer takes than attributes): O(N²·n) instead of an n×n eigensolve.
+    static FeatureSpace fromRows(const Eigen::MatrixXd &rows, int components);
 
     Eigen::VectorXd project(const Eigen::VectorXd &firstVector) const;
-    // Rebuilds a stored space (Z with orthonormal columns, n×n; its singular values).
+    // Rebuilds a stored space (Z with orthonormal columns, n×n; its singular values of length n).
     static FeatureSpace fromParts(Eigen::MatrixXd basis, Eigen::VectorXd singularValues, int components);
 
     int components() const { return m_components; }
     Eigen::Index attributes() const { return m_basis.rows(); }
     bool isEmpty() const { return m_components == 0; }
-    const Eigen::MatrixXd &basis() const { return m_basis; }                   // Z, n×n
-    const Eigen::VectorXd &singularValues() const { return m_singularValues; } // Σ of A
+    // Z, n×c with components() ≤ c ≤ n: all of it from an n×n eigensolve, the
+    // leading columns from the small side (the rest span A's null space).
+    const Eigen::MatrixXd &basis() const { return m_basis; }
+    const Eigen::VectorXd &singularValues() const { return m_singularValues; } // Σ of A, length n
 
 private:
+    // Z's columns have arbitrary signs; fix them so that rebuilding the same
+    // library gives the same tree.
+    void fixSigns();
+
     Eigen::MatrixXd m_basis;
     Eigen::VectorXd m_singularValues;
     int m_components = 0;

@@ -56,6 +56,17 @@ inline constexpr std::size_t kMaxDeviceChannels = 1024;
 inline constexpr std::size_t kMaxReportBytes = 4096;
 inline constexpr double kMaxChannelScale = 1e12;
 
+// Whether `rate` (frames or samples per second, as a file gives it) is
+// within kMinFrameRate–kMaxFrameRate; if not, why (for an InputError). NaN
+// fails both comparisons and is refused too. One wording for every reader.
+inline std::string frameRateRefusal(double rate)
+{
+    if (rate >= kMinFrameRate && rate <= kMaxFrameRate)
+        return {};
+    return "the rate " + std::to_string(rate) + " per second is outside the " + std::to_string(kMinFrameRate) + "–"
+           + std::to_string(kMaxFrameRate) + " a recording can have";
+}
+
 // Whether resampling `frames` × `columns` values from `fromRate` to `toRate`
 // stays within kMaxValuesPerTake; if not, why (for an InputError).
 inline std::string resampleRefusal(std::int64_t frames, std::int64_t columns, double fromRate, double toRate)

@@ -69,7 +69,7 @@ void InputNormalisation::Accumulator::add(const TakeMoments &take)
     if (take.frames <= 0)
         return;
     const double n = double(take.frames);
-    const Eigen::VectorXd within = take.centredGram.diagonal();
+    const Eigen::VectorXd within = take.centredSquares();
     if (m_takes == 0) {
         m_frames = n;
         m_mean = take.mean;
@@ -150,25 +150,36 @@ void InputNormalisation::checkChannels(Eigen::Index channels) const
                                     + " channels; the library's normalisation has " + std::to_string(m_scale.size()));
 }
 
+Eigen::VectorXd InputNormalisation::shift(const TakeMoments &take) const
+{
+    switch (m_kind) {
+    case Normalisation::None: return take.mean;
+    case Normalisation::Channels: return take.mean - m_offset;
+    case Normalisation::Centred: break;
+    }
+    return {};
+}
+
 Eigen::MatrixXd InputNormalisation::gram(const TakeMoments &take) const
 {
     checkChannels(take.channels());
-    const double m = double(take.frames);
-    switch (m_kind) {
-    case Normalisation::None: {
-        Eigen::MatrixXd g = take.centredGram;
-        g.noalias() += m * take.mean * take.mean.transpose();
-        return g;
-    }
-    case Normalisation::Channels: {
-        const Eigen::VectorXd shift = take.mean - m_offset;
-        Eigen::MatrixXd g = take.centredGram;
-        g.noalias() += m * shift * shift.transpose();
-        return m_scale.asDiagonal() * g * m_scale.asDiagonal();
-    }
-    case Normalisation::Centred: return m_scale.asDiagonal() * take.centredGram * m_scale.asDiagonal();
-    }
-    return take.centredGram;
+    Eigen::MatrixXd g = take.fullCentredGram();
+    if (const Eigen::VectorXd s = shift(take); s.size() > 0)
+        g.noalias() += double(take.frames) * s * s.transpose();
+    return m_kind == Normalisation::None ? g : Eigen::MatrixXd(m_scale.asDiagonal() * g * m_scale.asDiagonal());
+}
+
+Eigen::MatrixXd InputNormalisation::factor(const TakeMoments &take) const
+{
+    checkChannels(take.channels());
+    if (!take.isThin())
+        throw std::invalid_argument("only a take with fewer frames than channels keeps its centred frames");
+    const Eigen::VectorXd s = shift(take);
+    Eigen::MatrixXd f(take.centredFrames.rows() + (s.size() > 0 ? 1 : 0), take.channels());
+    f.topRows(take.centredFrames.rows()) = take.centredFrames;
+    if (s.size() > 0)
+        f.bottomRows(1) = std::sqrt(double(take.frames)) * s.transpose();
+    return m_kind == Normalisation::None ? f : Eigen::MatrixXd(f * m_scale.asDiagonal());
 }
 
 Eigen::MatrixXd InputNormalisation::apply(const Eigen::MatrixXd &frames) const
@@ -186,12 +197,14 @@ MotionSignature InputNormalisation::signature(const TakeMoments &take) const
 {
     if (take.isEmpty())
         throw std::invalid_argument("cannot decompose an empty motion matrix");
-    const Eigen::MatrixXd g = gram(take);
-    if (!(g.trace() > 0.0))
+    // A take with fewer frames than channels is decomposed on the frames' side.
+    const Eigen::MatrixXd square = take.isThin() ? factor(take) : gram(take);
+    const double energy = take.isThin() ? square.squaredNorm() : square.trace();
+    if (!(energy > 0.0))
         throw std::invalid_argument(m_kind == Normalisation::Centred
                                         ? "the take does not move: every channel is constant"
                                         : "the motion matrix is all zeros");
-    return signatureFromGram(g);
+    return take.isThin() ? signatureFromFactor(square) : signatureFromGram(square);
 }
 
 } // namespace motiondex

@@ -74,7 +74,11 @@ public:
     // MᵀM of the normalised take. Throws std::invalid_argument when the
     // take's channel count differs from the statistics'.
     Eigen::MatrixXd gram(const TakeMoments &take) const;
-    // The normalised frames themselves (plots, tests); the index needs only gram().
+    // F with FᵀF = gram(take), for a thin take (fewer frames than channels):
+    // its centred frames, and for None and Channels one more row √m·(μ − c)ᵀ,
+    // scaled by D. (m+1)×n instead of n×n.
+    Eigen::MatrixXd factor(const TakeMoments &take) const;
+    // The normalised frames themselves (plots, tests); the index needs only gram() or factor().
     Eigen::MatrixXd apply(const Eigen::MatrixXd &frames) const;
     // The take's SVD facts after normalisation. Throws std::invalid_argument
     // when nothing is left to decompose: all zeros, or (Centred) a take in which
@@ -85,6 +89,9 @@ public:
 
 private:
     void checkChannels(Eigen::Index channels) const;
+    // μ − c: the take mean's offset from the normalisation's (the mean itself
+    // for None); empty for Centred, which removes each take's own mean.
+    Eigen::VectorXd shift(const TakeMoments &take) const;
 
     Normalisation m_kind = Normalisation::None;
     Eigen::VectorXd m_offset;

@@ -24,6 +24,27 @@ double millisecondsSince(std::chrono::steady_clock::time_point start)
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The SVD of the library's vectors (the first, or the i-th for a bound), one
+// per take: from Σ vvᵀ (n×n) without holding them, or from the N×n rows on
+// their small side when the library has fewer takes than attributes (a
+// library of four takes of 2,000 channels would otherwise eigen-solve a
+// 2,000×2,000 matrix per space).
+template<typename VectorOf>
+FeatureSpace librarySpace(std::size_t count, Eigen::Index n, int components, const VectorOf &vectorOf)
+{
+    if (Eigen::Index(count) < n) {
+        Eigen::MatrixXd rows(Eigen::Index(count), n);
+        for (std::size_t t = 0; t < count; ++t)
+            rows.row(Eigen::Index(t)) = vectorOf(t).transpose();
+        return FeatureSpace::fromRows(rows, components);
+    }
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(n, n);
+    for (std::size_t t = 0; t < count; ++t)
+        gram.selfadjointView<Eigen::Lower>().rankUpdate(vectorOf(t));
+    gram = gram.selfadjointView<Eigen::Lower>();
+    return FeatureSpace::fromGram(gram, components);
+}
+
 // Best k by Ψ descending, ties by id ascending; the worst of them on top.
 class TopK
 {
@@ -332,11 +353,7 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
 
     // The library SVD from Σ u₁u₁ᵀ, without holding the N×n matrix A.
     const auto svdStart = std::chrono::steady_clock::now();
-    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(n, n);
-    for (std::size_t t = 0; t < count; ++t)
-        gram.selfadjointView<Eigen::Lower>().rankUpdate(firstVector(t));
-    gram = gram.selfadjointView<Eigen::Lower>();
-    core->space = FeatureSpace::fromGram(gram, params.levels);
+    core->space = librarySpace(count, n, params.levels, firstVector);
     core->r = core->space.components();
     const int r = core->r;
     core->features.resize(count * std::size_t(r));
@@ -399,12 +416,10 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     core->bm = int(std::min<Eigen::Index>({Eigen::Index(params.boundVectors), Eigen::Index(core->k), n}));
     core->br = int(std::min<Eigen::Index>(params.boundComponents, n));
     for (int i = 0; i < core->bm; ++i) {
-        Eigen::MatrixXd vectorGram = Eigen::MatrixXd::Zero(n, n);
-        for (std::size_t t = 0; t < count; ++t)
-            vectorGram.selfadjointView<Eigen::Lower>().rankUpdate(Eigen::Map<const Eigen::VectorXd>(
-                core->psiVectors.data() + t * stride + std::size_t(i) * std::size_t(n), n));
-        vectorGram = vectorGram.selfadjointView<Eigen::Lower>();
-        core->boundSpaces.push_back(FeatureSpace::fromGram(vectorGram, core->br));
+        core->boundSpaces.push_back(librarySpace(count, n, core->br, [&](std::size_t t) {
+            return Eigen::Map<const Eigen::VectorXd>(
+                core->psiVectors.data() + t * stride + std::size_t(i) * std::size_t(n), n);
+        }));
     }
     const std::size_t dims = std::size_t(core->bm) * std::size_t(core->br);
     core->boundPoints.resize(count * dims);

@@ -9,16 +9,26 @@ namespace motiondex {
 // singular vectors and its eigenvalues (= its singular values, MᵀM being
 // positive semi-definite) are the squares of M's singular values. Psi, as
 // published, weights by the singular values of the square matrix, so those are
-// what is kept. n is small (22–100) while m is not, so this costs one m·n²
-// product and an n×n symmetric eigensolve instead of an SVD of M.
+// what is kept. For a take with many frames and few attributes (22–100) this
+// costs one m·n² product and an n×n symmetric eigensolve instead of an SVD of
+// M. A take with fewer frames than attributes is decomposed on its small side
+// instead (signatureFromFactor): the m×m matrix MMᵀ has the same non-zero
+// eigenvalues, and each right singular vector is Mᵀu/σ.
 struct MotionSignature
 {
-    Eigen::VectorXd eigenvalues; // of MᵀM, descending, clamped at 0
-    Eigen::MatrixXd vectors;     // n×n; column i pairs with eigenvalues(i)
+    Eigen::VectorXd eigenvalues; // n, of MᵀM, descending, clamped at 0
+    // n×c, c ≤ n: column i pairs with eigenvalues(i). A signature decomposed on
+    // the frames' side holds only the vectors of its non-zero eigenvalues; the
+    // rest span MᵀM's null space, where any orthonormal basis is as right as
+    // another (an n×n eigensolver returns an arbitrary one too).
+    Eigen::MatrixXd vectors;
 
     Eigen::Index attributes() const { return vectors.rows(); }
     // The first right singular vector u₁ of M (unit length; its sign is arbitrary).
     Eigen::VectorXd firstVector() const { return vectors.col(0); }
+    // The first `count` (≤ n) right singular vectors; those past vectors.cols()
+    // complete the basis with an orthonormal basis of the null space.
+    Eigen::MatrixXd leadingVectors(Eigen::Index count) const;
     // σ₁/Σσ of M itself (Figure 2 of the paper plots this share).
     double firstSingularValueShare() const;
 };
@@ -31,5 +41,9 @@ MotionSignature computeSignature(const Eigen::MatrixXd &frames);
 // The signature of the take whose MᵀM is `gram` (n×n, symmetric, positive
 // semi-definite). Throws std::invalid_argument when it is zero or non-finite.
 MotionSignature signatureFromGram(const Eigen::MatrixXd &gram);
+
+// The signature of the take whose MᵀM is FᵀF, computed on F's row side
+// (r×r for F of r×n), for r < n. Throws like signatureFromGram.
+MotionSignature signatureFromFactor(const Eigen::MatrixXd &factor);
 
 } // namespace motiondex

@@ -10,7 +10,7 @@ PsiProfile PsiProfile::fromSignature(const MotionSignature &signature, int k)
     const Eigen::Index used = std::clamp<Eigen::Index>(k, 1, n);
     const double total = signature.eigenvalues.sum();
     PsiProfile profile;
-    profile.vectors = signature.vectors.leftCols(used);
+    profile.vectors = signature.leadingVectors(used);
     profile.weights = total > 0 ? Eigen::VectorXd(signature.eigenvalues.head(used) / total)
                                 : Eigen::VectorXd::Zero(used);
     return profile;

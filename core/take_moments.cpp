@@ -4,6 +4,17 @@
 
 namespace motiondex {
 
+Eigen::VectorXd TakeMoments::centredSquares() const
+{
+    return isThin() ? Eigen::VectorXd(centredFrames.colwise().squaredNorm().transpose())
+                    : Eigen::VectorXd(centredGram.diagonal());
+}
+
+Eigen::MatrixXd TakeMoments::fullCentredGram() const
+{
+    return isThin() ? Eigen::MatrixXd(centredFrames.transpose() * centredFrames) : centredGram;
+}
+
 TakeMoments TakeMoments::of(const Eigen::MatrixXd &frames)
 {
     if (frames.rows() == 0 || frames.cols() == 0)
@@ -19,7 +30,13 @@ TakeMoments TakeMoments::of(const Eigen::MatrixXd &frames)
     for (Eigen::Index c = 0; c < frames.cols(); ++c)
         if (frames.col(c).minCoeff() == frames.col(c).maxCoeff())
             moments.mean(c) = frames(0, c);
-    const Eigen::MatrixXd centred = frames.rowwise() - moments.mean.transpose();
+    Eigen::MatrixXd centred = frames.rowwise() - moments.mean.transpose();
+    if (frames.rows() < frames.cols()) {
+        if (!centred.colwise().squaredNorm().allFinite())
+            throw std::invalid_argument("the motion matrix's values are too large to square");
+        moments.centredFrames = std::move(centred);
+        return moments;
+    }
     moments.centredGram = Eigen::MatrixXd::Zero(frames.cols(), frames.cols());
     moments.centredGram.selfadjointView<Eigen::Lower>().rankUpdate(centred.transpose());
     moments.centredGram = moments.centredGram.selfadjointView<Eigen::Lower>();

@@ -23,6 +23,16 @@ namespace motiondex {
 
 namespace {
 
+// A profile is a few kilobytes; 1,024 channels (the limit) take about 150 KB.
+// Any *.json of a profile folder is read, so the size is checked before the
+// file is read whole.
+constexpr qint64 MaxProfileBytes = qint64(1) << 20;
+// The match and include lists of a profile name a few usages (the generic
+// joystick profile: 3 and 2). The include list is searched for every element
+// of a descriptor, so its length multiplies the cost of building a decoder.
+constexpr qsizetype MaxMatchUsages = 256;
+constexpr qsizetype MaxIncludeRanges = 256;
+
 class ProfileReader
 {
 public:
@@ -91,6 +101,34 @@ public:
         return value.toString();
     }
 
+    // A name: the profile's, or a channel's, which becomes a take's attribute
+    // name, so it is held to the same length as the readers' names.
+    QString name(const QJsonObject &object, const QString &key, const QString &field) const
+    {
+        const QString value = string(object, key, field, true);
+        if (std::size_t(value.toUtf8().size()) > limits::kMaxNameLength)
+            fail(field, QStringLiteral("%1 bytes long, more than the limit of %2")
+                            .arg(value.toUtf8().size())
+                            .arg(limits::kMaxNameLength));
+        return value;
+    }
+
+    // An array of at most `maximum` entries (`required`: and at least one).
+    QJsonArray array(const QJsonObject &object, const QString &key, const QString &field, bool required,
+                     qsizetype maximum) const
+    {
+        const QJsonValue value = object.value(key);
+        if (value.isUndefined() && !required)
+            return {};
+        if (!value.isArray() || (required && value.toArray().isEmpty()))
+            fail(field, required ? QStringLiteral("is required and must be a non-empty array")
+                                 : QStringLiteral("must be an array"));
+        const QJsonArray result = value.toArray();
+        if (result.size() > maximum)
+            fail(field, QStringLiteral("%1 entries, more than the limit of %2").arg(result.size()).arg(maximum));
+        return result;
+    }
+
     bool boolean(const QJsonObject &object, const QString &key, const QString &field, bool fallback) const
     {
         const QJsonValue value = object.value(key);
@@ -112,6 +150,10 @@ private:
 DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &file)
 {
     const ProfileReader r(file);
+    if (json.size() > MaxProfileBytes)
+        throw InputError(file.toStdString(), "size",
+                         std::to_string(json.size()) + " bytes, more than the limit of "
+                             + std::to_string(MaxProfileBytes) + " for a device profile");
     QJsonParseError error;
     const QJsonDocument document = QJsonDocument::fromJson(json, &error);
     if (error.error != QJsonParseError::NoError)
@@ -122,10 +164,10 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
 
     DeviceProfile profile;
     profile.file = file;
-    profile.name = r.string(root, QStringLiteral("name"), QStringLiteral("name"), true);
+    profile.name = r.name(root, QStringLiteral("name"), QStringLiteral("name"));
     profile.documentation = r.string(root, QStringLiteral("documentation"), QStringLiteral("documentation"), false);
     profile.nominalRate = r.real(root, QStringLiteral("nominalRate"), QStringLiteral("nominalRate"), 0.0);
-    if (profile.nominalRate < 0 || profile.nominalRate > 100000)
+    if (!(profile.nominalRate >= 0 && profile.nominalRate <= 100000)) // NaN too
         r.fail(QStringLiteral("nominalRate"), QStringLiteral("must be between 0 and 100000"));
 
     const QJsonValue matchValue = root.value(QStringLiteral("match"));
@@ -143,10 +185,8 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
     if (match.contains(QStringLiteral("usagePage"))) {
         const quint16 page = quint16(
             r.integer(match, QStringLiteral("usagePage"), QStringLiteral("match.usagePage"), 0, 0xFFFF));
-        const QJsonValue usages = match.value(QStringLiteral("usages"));
-        if (!usages.isArray() || usages.toArray().isEmpty())
-            r.fail(QStringLiteral("match.usages"), QStringLiteral("must be a non-empty array of usages"));
-        const QJsonArray array = usages.toArray();
+        const QJsonArray array = r.array(match, QStringLiteral("usages"), QStringLiteral("match.usages"), true,
+                                         MaxMatchUsages);
         for (qsizetype i = 0; i < array.size(); ++i) {
             QJsonObject wrapper{{QStringLiteral("u"), array[i]}};
             profile.applicationUsages.emplace_back(
@@ -167,10 +207,8 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
                QStringLiteral("\"%1\" is neither \"channels\" nor \"descriptor\"").arg(layout));
 
     if (profile.layout == Layout::Descriptor) {
-        const QJsonValue include = root.value(QStringLiteral("include"));
-        if (!include.isUndefined() && !include.isArray())
-            r.fail(QStringLiteral("include"), QStringLiteral("must be an array"));
-        const QJsonArray array = include.toArray();
+        const QJsonArray array = r.array(root, QStringLiteral("include"), QStringLiteral("include"), false,
+                                         MaxIncludeRanges);
         for (qsizetype i = 0; i < array.size(); ++i) {
             const QString field = QStringLiteral("include[%1]").arg(i);
             if (!array[i].isObject())
@@ -205,7 +243,7 @@ DeviceProfile DeviceProfile::fromJson(const QByteArray &json, const QString &fil
             r.fail(field, QStringLiteral("must be an object"));
         const QJsonObject o = array[i].toObject();
         ChannelLayout c;
-        c.name = r.string(o, QStringLiteral("name"), field + QStringLiteral(".name"), true);
+        c.name = r.name(o, QStringLiteral("name"), field + QStringLiteral(".name"));
         c.reportId = int(
             r.integer(o, QStringLiteral("reportId"), field + QStringLiteral(".reportId"), -1, 255, defaultReportId));
         c.byteOffset = quint32(r.integer(o, QStringLiteral("byte"), field + QStringLiteral(".byte"), 0, 4095));
@@ -266,7 +304,9 @@ DeviceProfile DeviceProfile::load(const QString &file)
     QFile f(file);
     if (!f.open(QIODevice::ReadOnly))
         throw InputError(file.toStdString(), "", f.errorString().toStdString());
-    return fromJson(f.readAll(), file);
+    // One byte past the limit is enough for fromJson() to refuse it, whatever
+    // the file's real size (or a size the file system does not report).
+    return fromJson(f.read(MaxProfileBytes + 1), file);
 }
 
 int DeviceProfile::matchScore(const HidDeviceInfo &info, const ReportDescriptor *descriptor) const

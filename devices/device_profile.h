@@ -31,7 +31,10 @@ struct DeviceProfile
     std::vector<ChannelLayout> channels;
     ReportDecoder::DescriptorFilter filter;
 
-    // Throws InputError naming `file` and the JSON field.
+    // Throws InputError naming `file` and the JSON field. Bounded: at most
+    // 1 MiB of JSON, limits::kMaxDeviceChannels channels within
+    // limits::kMaxReportBytes, names of limits::kMaxNameLength bytes, 256
+    // match usages and 256 include ranges.
     static DeviceProfile fromJson(const QByteArray &json, const QString &file);
     static DeviceProfile load(const QString &file);
 

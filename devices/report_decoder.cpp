@@ -1,6 +1,7 @@
 #include "report_decoder.h"
 
 #include "input_error.h"
+#include "input_limits.h"
 
 #include <QHash>
 #include <QSet>
@@ -25,11 +26,19 @@ constexpr std::size_t NoIdGroup = 256;
 ReportDecoder::ReportDecoder(std::vector<ChannelLayout> channels, const QString &origin)
     : m_channels(std::move(channels))
 {
+    // Profiles and parsed descriptors are bounded before they get here; this
+    // holds for layouts built any other way.
+    if (m_channels.size() > limits::kMaxDeviceChannels)
+        fail(origin, limits::kMaxDeviceChannels,
+             std::to_string(m_channels.size()) + " channels, more than the limit of "
+                 + std::to_string(limits::kMaxDeviceChannels));
     bool anyId = false;
     bool anyNoId = false;
     for (std::size_t i = 0; i < m_channels.size(); ++i) {
         ChannelLayout &c = m_channels[i];
-        c.byteOffset += c.bitOffset / 8;
+        // In 64 bits: a byte offset near 2^32 plus a bit offset of 8 or more
+        // wrapped round to the start of the report.
+        const std::uint64_t byte = std::uint64_t(c.byteOffset) + c.bitOffset / 8;
         c.bitOffset %= 8;
         if (c.type == ChannelLayout::Type::Float32 && (c.bitSize != 32 || c.bitOffset != 0))
             fail(origin, i, "a float32 channel must be 32 bits at a byte boundary");
@@ -37,8 +46,13 @@ ReportDecoder::ReportDecoder(std::vector<ChannelLayout> channels, const QString 
             fail(origin, i, "bit size " + std::to_string(c.bitSize) + " is outside 1..32");
         if (c.reportId > 255 || c.reportId < -1)
             fail(origin, i, "report id " + std::to_string(c.reportId) + " is outside 0..255");
-        if (c.byteOffset > 65535)
-            fail(origin, i, "byte offset " + std::to_string(c.byteOffset) + " is beyond any HID report");
+        // HidGloveSource reads kMaxReportBytes at a time: a channel ending
+        // past them could never be decoded.
+        if (byte + (c.bitOffset + c.bitSize + 7) / 8 > limits::kMaxReportBytes)
+            fail(origin, i,
+                 "a " + std::to_string(c.bitSize) + "-bit channel at byte " + std::to_string(byte)
+                     + " ends past the limit of " + std::to_string(limits::kMaxReportBytes) + " bytes of a report");
+        c.byteOffset = std::uint32_t(byte);
         (c.reportId >= 0 ? anyId : anyNoId) = true;
     }
     if (anyId && anyNoId)
@@ -72,10 +86,25 @@ ReportDecoder::ReportDecoder(std::vector<ChannelLayout> channels, const QString 
 
 ReportDecoder ReportDecoder::fromDescriptor(const ReportDescriptor &descriptor, const DescriptorFilter &filter)
 {
+    // Counted before any channel is made: the parser refuses descriptors
+    // with more, but a ReportDescriptor can be built by hand (a field of
+    // 2^32 elements would be 2^32 channels). Filtered-out elements count too,
+    // so the check costs one pass over the fields, not over the elements.
+    std::uint64_t declared = 0;
+    for (const ReportField &field : descriptor.fields) {
+        if (field.kind == ReportField::Kind::Input && !field.isConstant() && field.isVariable() && field.bitSize >= 1
+            && field.bitSize <= 32)
+            declared += field.count;
+    }
+    if (declared > limits::kMaxDeviceChannels)
+        throw InputError("report descriptor", "input fields",
+                         std::to_string(declared) + " input channels, more than the limit of "
+                             + std::to_string(limits::kMaxDeviceChannels));
     std::vector<ChannelLayout> channels;
+    channels.reserve(std::size_t(declared));
     QSet<QString> names;
     QHash<QString, int> nextSuffix;
-    const std::uint32_t idBits = descriptor.usesReportIds ? 8 : 0;
+    const std::uint64_t idBits = descriptor.usesReportIds ? 8 : 0;
     for (const ReportField &field : descriptor.fields) {
         if (field.kind != ReportField::Kind::Input || field.isConstant() || !field.isVariable())
             continue;
@@ -108,9 +137,15 @@ ReportDecoder ReportDecoder::fromDescriptor(const ReportDescriptor &descriptor, 
             names.insert(name);
             c.name = name;
             c.reportId = descriptor.usesReportIds ? field.reportId : -1;
-            const std::uint32_t bit = idBits + field.bitOffset + i * field.bitSize;
-            c.byteOffset = bit / 8;
-            c.bitOffset = bit % 8;
+            // In 64 bits, and checked before it is narrowed to the layout's
+            // 32: a hand-built field may sit anywhere.
+            const std::uint64_t bit = idBits + field.bitOffset + std::uint64_t(i) * field.bitSize;
+            if (bit + field.bitSize > std::uint64_t(limits::kMaxReportBytes) * 8)
+                fail(QStringLiteral("report descriptor"), channels.size(),
+                     "a " + std::to_string(field.bitSize) + "-bit input at bit " + std::to_string(bit)
+                         + " ends past the limit of " + std::to_string(limits::kMaxReportBytes) + " bytes of a report");
+            c.byteOffset = std::uint32_t(bit / 8);
+            c.bitOffset = std::uint32_t(bit % 8);
             c.bitSize = field.bitSize;
             c.isSigned = field.logicalMinimum < 0;
             c.rangeMinimum = field.logicalMinimum;

@@ -25,7 +25,7 @@ struct ChannelLayout
     enum class Type { Integer, Float32 };
 
     QString name;
-    int reportId = -1;           // -1: the only report the device sends
+    int reportId = -1; // -1: the only report the device sends
     std::uint32_t byteOffset = 0;
     std::uint32_t bitOffset = 0; // 0..7 within the first byte (larger values are folded into byteOffset)
     std::uint32_t bitSize = 8;   // 1..32
@@ -50,15 +50,24 @@ public:
     enum class Result { Decoded, ShortReport, OtherReport };
 
     ReportDecoder() = default;
-    // Throws InputError (origin, "channel N", reason) for impossible layouts.
+    // Throws InputError (origin, "channel N", reason) for impossible layouts:
+    // more than limits::kMaxDeviceChannels channels, or a channel ending past
+    // limits::kMaxReportBytes (what HidGloveSource reads at a time).
     explicit ReportDecoder(std::vector<ChannelLayout> channels, const QString &origin = QStringLiteral("layout"));
 
     struct DescriptorFilter
     {
         // Empty: every variable, non-constant input element becomes a channel.
-        struct Range { std::uint16_t usagePage; std::uint32_t usageMinimum; std::uint32_t usageMaximum; };
+        struct Range
+        {
+            std::uint16_t usagePage;
+            std::uint32_t usageMinimum;
+            std::uint32_t usageMaximum;
+        };
         std::vector<Range> include;
     };
+    // Throws InputError when the descriptor declares more input channels than
+    // limits::kMaxDeviceChannels (counted before any is made).
     static ReportDecoder fromDescriptor(const ReportDescriptor &descriptor, const DescriptorFilter &filter = {});
 
     const std::vector<ChannelLayout> &channels() const { return m_channels; }

@@ -34,6 +34,16 @@ ImportOptionsDialog::ImportOptionsDialog(const LoadOptions &options, QWidget *pa
     m_fillGaps = new QCheckBox(tr("Interpolate missing markers (C3D)"));
     m_fillGaps->setChecked(options.read.fillGaps);
 
+    m_c3dContent = new QComboBox;
+    m_c3dContent->setObjectName(QStringLiteral("c3dContent"));
+    m_c3dContent->addItems({tr("3D points (markers)"), tr("Analog channels")});
+    m_c3dContent->setToolTip(
+        tr("What a C3D file gives: its markers' positions, or its analog channels (force "
+           "plates, EMG) at their own sample rate. A file with only analog channels needs "
+           "\"Analog channels\"."));
+    m_c3dContent->setAccessibleName(tr("C3D content: points or analog channels"));
+    m_c3dContent->setCurrentIndex(options.read.c3dContent == C3dContent::Analog ? 1 : 0);
+
     m_resample = new QDoubleSpinBox;
     m_resample->setRange(0, 10000);
     m_resample->setDecimals(1);
@@ -62,6 +72,7 @@ ImportOptionsDialog::ImportOptionsDialog(const LoadOptions &options, QWidget *pa
     form->addRow(QString(), m_alignHeading);
     form->addRow(QString(), m_scaleByHeight);
     form->addRow(QString(), m_fillGaps);
+    form->addRow(tr("C3D"), m_c3dContent);
     form->addRow(tr("Resample to"), m_resample);
     form->addRow(tr("Rate of delimited text"), m_textRate);
     form->addRow(tr("Columns of delimited text"), m_columns);
@@ -77,11 +88,12 @@ LoadOptions ImportOptionsDialog::options() const
     LoadOptions options;
     options.labelSource = m_labelSource->currentIndex() == 1 ? LabelSource::Folder : LabelSource::FileName;
     options.read.skeletal = m_attributes->currentIndex() == 1 ? SkeletalAttributes::JointAngles
-                                                               : SkeletalAttributes::JointPositions;
+                                                              : SkeletalAttributes::JointPositions;
     options.read.rootRelative = m_rootRelative->isChecked();
     options.read.alignHeading = m_alignHeading->isChecked();
     options.read.scaleByHeight = m_scaleByHeight->isChecked();
     options.read.fillGaps = m_fillGaps->isChecked();
+    options.read.c3dContent = m_c3dContent->currentIndex() == 1 ? C3dContent::Analog : C3dContent::Points;
     options.read.resampleRate = m_resample->value();
     options.read.defaultFrameRate = m_textRate->value();
     for (const QString &part : m_columns->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
@@ -99,12 +111,15 @@ LoadOptions ImportOptionsDialog::fromSettings()
     LoadOptions o;
     o.labelSource = s.value(QStringLiteral("import/labelFromFolder"), false).toBool() ? LabelSource::Folder
                                                                                       : LabelSource::FileName;
-    o.read.skeletal = s.value(QStringLiteral("import/jointAngles"), false).toBool() ? SkeletalAttributes::JointAngles
-                                                                                    : SkeletalAttributes::JointPositions;
+    o.read.skeletal = s.value(QStringLiteral("import/jointAngles"), false).toBool()
+                          ? SkeletalAttributes::JointAngles
+                          : SkeletalAttributes::JointPositions;
     o.read.rootRelative = s.value(QStringLiteral("import/rootRelative"), o.read.rootRelative).toBool();
     o.read.alignHeading = s.value(QStringLiteral("import/alignHeading"), o.read.alignHeading).toBool();
     o.read.scaleByHeight = s.value(QStringLiteral("import/scaleByHeight"), o.read.scaleByHeight).toBool();
     o.read.fillGaps = s.value(QStringLiteral("import/fillGaps"), o.read.fillGaps).toBool();
+    o.read.c3dContent = s.value(QStringLiteral("import/c3dAnalog"), false).toBool() ? C3dContent::Analog
+                                                                                    : C3dContent::Points;
     o.read.resampleRate = s.value(QStringLiteral("import/resampleRate"), o.read.resampleRate).toDouble();
     o.read.defaultFrameRate = s.value(QStringLiteral("import/textRate"), o.read.defaultFrameRate).toDouble();
     for (const QVariant &c : s.value(QStringLiteral("import/columns")).toList())
@@ -121,6 +136,7 @@ void ImportOptionsDialog::toSettings(const LoadOptions &o)
     s.setValue(QStringLiteral("import/alignHeading"), o.read.alignHeading);
     s.setValue(QStringLiteral("import/scaleByHeight"), o.read.scaleByHeight);
     s.setValue(QStringLiteral("import/fillGaps"), o.read.fillGaps);
+    s.setValue(QStringLiteral("import/c3dAnalog"), o.read.c3dContent == C3dContent::Analog);
     s.setValue(QStringLiteral("import/resampleRate"), o.read.resampleRate);
     s.setValue(QStringLiteral("import/textRate"), o.read.defaultFrameRate);
     QVariantList columns;

@@ -13,7 +13,8 @@ namespace motiondex {
 
 // The reader options of an import (the same ones motiondex-cli takes): where
 // labels come from, joint positions or angles, the body normalisations, gap
-// filling, resampling and the columns of delimited text.
+// filling, what a C3D file gives (points or analog channels), resampling and
+// the columns of delimited text.
 class ImportOptionsDialog : public QDialog
 {
     Q_OBJECT
@@ -33,6 +34,7 @@ private:
     QCheckBox *m_alignHeading = nullptr;
     QCheckBox *m_scaleByHeight = nullptr;
     QCheckBox *m_fillGaps = nullptr;
+    QComboBox *m_c3dContent = nullptr;
     QDoubleSpinBox *m_resample = nullptr;
     QDoubleSpinBox *m_textRate = nullptr;
     QLineEdit *m_columns = nullptr;

@@ -98,6 +98,10 @@ void addLoadOptions(QCommandLineParser &parser)
     parser.addOption({"no-scale-height", "Skeletal formats: do not divide positions by the body's height."});
     parser.addOption({"resample", "Resample every take to HZ frames per second [keep the file's rate].", "HZ"});
     parser.addOption({"no-fill-gaps", "C3D: a missing marker is an error instead of being interpolated."});
+    parser.addOption({"c3d",
+                      "C3D: read the 3D points (markers) or the analog channels (force plates, EMG) at their own "
+                      "rate [points].",
+                      "points|analog", "points"});
 }
 
 std::optional<std::vector<int>> intList(const QString &text, const char *what)
@@ -275,6 +279,12 @@ std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser)
     options.read.alignHeading = !parser.isSet("no-align-heading");
     options.read.scaleByHeight = !parser.isSet("no-scale-height");
     options.read.fillGaps = !parser.isSet("no-fill-gaps");
+    const QString c3d = parser.value("c3d");
+    if (c3d != "points" && c3d != "analog") {
+        err() << "error: --c3d is points or analog, got '" << c3d << "'\n";
+        return std::nullopt;
+    }
+    options.read.c3dContent = c3d == "analog" ? C3dContent::Analog : C3dContent::Points;
     if (parser.isSet("resample")) {
         const auto resample = doubleList(parser.value("resample"), "resample");
         if (!resample)

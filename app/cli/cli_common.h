@@ -43,6 +43,7 @@ bool parseSubcommand(QCommandLineParser &parser, const QStringList &arguments, c
 int runEval(const QStringList &arguments);
 int runQuery(const QStringList &arguments);
 int runBench(const QStringList &arguments);
+int runHostileBench(const QStringList &arguments);
 int runInfo(const QStringList &arguments);
 int runLibrary(const QStringList &arguments);
 

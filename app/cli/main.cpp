@@ -16,6 +16,7 @@ static void printUsage(QTextStream &stream)
               "  eval DIR     the paper's section-6 experiment on every take under DIR\n"
               "  query TAKE LIBRARY_DIR   top-k Psi matches of TAKE with the per-level trace\n"
               "  bench        search, insertion, feature and top-k timings on real and synthetic libraries\n"
+              "  bench hostile   time and memory of the answer to each hostile input (1 s, 256 MiB)\n"
               "  info FILE    format, frames, rate and channels of a take file\n"
               "  library ACTION FILE ...   create, import into, list, query, remove, relabel, check or configure a "
               "library\n\n"
@@ -48,6 +49,10 @@ int main(int argc, char *argv[])
         return run(runEval);
     if (command == "query")
         return run(runQuery);
+    if (command == "bench" && arguments.value(1) == "hostile") {
+        arguments.removeAt(1);
+        return run(runHostileBench);
+    }
     if (command == "bench")
         return run(runBench);
     if (command == "info")

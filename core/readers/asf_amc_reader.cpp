@@ -529,8 +529,8 @@ double AsfAmcReader::frameRateFor(const std::filesystem::path &amcFile)
 Take AsfAmcReader::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
     const std::filesystem::path asfFile = findSkeletonFile(file);
-    const std::string asfText = readWholeFile(asfFile);
-    const std::string amcText = readWholeFile(file);
+    const FileBytes asfText = readWholeFile(asfFile);
+    const FileBytes amcText = readWholeFile(file);
     Take take = parse(asfText, asfFile.string(), amcText, file.string(), options, frameRateFor(file));
     // The skeleton is the performer's body: HDM_bd.asf is actor bd, 01.asf CMU subject 01.
     take.performer = asfFile.stem().string();

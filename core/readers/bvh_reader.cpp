@@ -315,7 +315,7 @@ Take BvhReader::parse(std::string_view text, const std::string &fileName, const 
     if (!frameTime || !std::isfinite(*frameTime) || *frameTime <= 0)
         throw InputError(fileName, lineRef(cursor.number()),
                          "the frame time is not a positive number: " + excerpt(fields.back()));
-    if (!(1.0 / *frameTime >= limits::kMinFrameRate && 1.0 / *frameTime <= limits::kMaxFrameRate))
+    if (!limits::frameRateRefusal(1.0 / *frameTime).empty())
         throw InputError(fileName, lineRef(cursor.number()),
                          "the frame time " + excerpt(fields.back()) + " s is outside "
                              + std::to_string(1.0 / limits::kMaxFrameRate) + "–"

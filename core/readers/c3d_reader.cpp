@@ -2,6 +2,7 @@
 
 #include "input_error.h"
 #include "input_limits.h"
+#include "reader_registry.h"
 #include "reader_support.h"
 #include "take_validation.h"
 
@@ -20,7 +21,6 @@ namespace {
 
 constexpr std::size_t blockSize = 512;
 constexpr unsigned char pointDataKey = 0x50;
-// Resampling a file that claims a tiny rate could otherwise ask for billions of frames.
 
 enum class Processor { Intel, Dec, Mips };
 
@@ -93,7 +93,8 @@ struct Header
     std::size_t parameterStart = 0;
     Processor processor = Processor::Intel;
     unsigned pointCount = 0;
-    unsigned analogPerFrame = 0; // analog channels × samples per 3D frame
+    unsigned analogPerFrame = 0;        // analog channels × samples per 3D frame
+    unsigned analogSamplesPerFrame = 0; // of each channel
     unsigned firstFrame = 0;
     unsigned lastFrame = 0;
     double scale = 0.0;
@@ -114,6 +115,17 @@ Processor processorFromByte(unsigned value, std::size_t at, const std::string &f
     }
 }
 
+// Checks the head (the first bytes) of a would-be C3D file: the second byte of
+// the header is the 3D data key 0x50. Shared by parse() and read(), which
+// checks it before reading the whole file.
+void checkPointDataKey(std::string_view head, const std::string &fileName)
+{
+    if (head.size() >= 2 && std::uint8_t(head[1]) != pointDataKey)
+        throw InputError(fileName, byteAt(1),
+                         "not a C3D file: the second byte is " + std::to_string(std::uint8_t(head[1]))
+                             + ", not 80 (0x50)");
+}
+
 Header readHeader(std::string_view bytes, const std::string &fileName)
 {
     if (bytes.empty())
@@ -122,10 +134,7 @@ Header readHeader(std::string_view bytes, const std::string &fileName)
         throw InputError(fileName, byteAt(0),
                          "the file has only " + std::to_string(bytes.size())
                              + " bytes, less than the 512-byte C3D header");
-    if (std::uint8_t(bytes[1]) != pointDataKey)
-        throw InputError(fileName, byteAt(1),
-                         "not a C3D file: the second byte is " + std::to_string(std::uint8_t(bytes[1]))
-                             + ", not 80 (0x50)");
+    checkPointDataKey(bytes, fileName);
     Header header;
     header.parameterBlock = std::uint8_t(bytes[0]);
     if (header.parameterBlock < 2)
@@ -148,6 +157,7 @@ Header readHeader(std::string_view bytes, const std::string &fileName)
     header.lastFrame = decoder.u16(8);
     header.scale = decoder.f32(12);
     header.dataStartBlock = decoder.u16(16);
+    header.analogSamplesPerFrame = decoder.u16(18);
     header.frameRate = decoder.f32(20);
     return header;
 }
@@ -326,15 +336,20 @@ public:
     bool has(std::string_view key) const { return m_map.find(key) != m_map.end(); }
 
     // The first element as a number; nothing for strings, empty arrays and absent keys.
-    std::optional<double> number(std::string_view key) const
+    std::optional<double> number(std::string_view key) const { return numberAt(key, 0); }
+
+    // Element `index` of a numeric array; nothing past its end. `unsignedInt16`
+    // reads int16 elements as 0–65535 (ANALOG:OFFSET of UNSIGNED analog data).
+    std::optional<double> numberAt(std::string_view key, std::size_t index, bool unsignedInt16 = false) const
     {
         const Parameter *parameter = find(key);
-        if (!parameter || parameter->elementCount == 0)
+        if (!parameter || index >= parameter->elementCount)
             return std::nullopt;
+        const std::size_t at = parameter->dataOffset + index * std::size_t(std::abs(parameter->type));
         switch (parameter->type) {
-        case 1: return double(m_decoder.u8(parameter->dataOffset));
-        case 2: return double(m_decoder.i16(parameter->dataOffset));
-        case 4: return m_decoder.f32(parameter->dataOffset);
+        case 1: return double(m_decoder.u8(at));
+        case 2: return unsignedInt16 ? double(m_decoder.u16(at)) : double(m_decoder.i16(at));
+        case 4: return m_decoder.f32(at);
         default: return std::nullopt;
         }
     }
@@ -393,20 +408,31 @@ private:
 struct Layout
 {
     std::size_t pointCount = 0;
+    std::string pointCountWhere;
     std::size_t frameCount = 0;
-    std::size_t analogPerFrame = 0;
+    std::size_t analogChannels = 0;
+    std::size_t analogRatio = 1; // analog samples of each channel per 3D frame
+    std::string analogWhere;
     std::size_t dataOffset = 0;
     std::size_t wordSize = 2;
     bool floatForm = false;
     double scale = 1.0;
     double frameRate = 0.0;
 
-    std::size_t frameBytes() const { return (pointCount * 4 + analogPerFrame) * wordSize; }
+    std::size_t analogPerFrame() const { return analogChannels * analogRatio; }
+    std::size_t frameBytes() const { return (pointCount * 4 + analogPerFrame()) * wordSize; }
 };
 
 struct Candidate
 {
     std::size_t value;
+    std::string where;
+};
+
+struct AnalogCandidate
+{
+    std::size_t channels;
+    std::size_t ratio;
     std::string where;
 };
 
@@ -424,31 +450,77 @@ std::vector<Candidate> frameCandidates(const Header &header, const Parameters &p
     return candidates;
 }
 
-std::vector<Candidate> analogCandidates(const Header &header, const Parameters &parameters, double pointRate)
+// The standard calls POINT:USED the master copy of the point count, but what
+// the data section holds is laid out with the header's word 2: writers fill
+// both from one count, and where they differ (a POINT:USED of 12 over 11
+// labels and a header of 11) the header is the one the frames fit, which is
+// also how ezc3d reads the data. So a disagreement tries the header first and
+// POINT:USED second; the file size decides (resolveLayout), and missing labels
+// get generated names. A header of 0 with a POINT:USED says the header was not
+// filled in, so then POINT:USED goes first.
+std::vector<Candidate> pointCandidates(const Header &header, const Parameters &parameters)
 {
-    std::vector<Candidate> candidates;
+    const auto used = parameters.count("POINT:USED");
+    if (!used)
+        return {{header.pointCount, byteAt(2)}};
+    if (*used == header.pointCount)
+        return {{*used, parameterAt("POINT:USED")}};
+    if (header.pointCount == 0)
+        return {{*used, parameterAt("POINT:USED")}, {0, byteAt(2)}};
+    return {{header.pointCount, byteAt(2)}, {*used, parameterAt("POINT:USED")}};
+}
+
+std::vector<AnalogCandidate> analogCandidates(const Header &header, const Parameters &parameters, double pointRate)
+{
+    std::vector<AnalogCandidate> candidates;
     const auto used = parameters.count("ANALOG:USED");
     const auto analogRate = parameters.number("ANALOG:RATE");
     if (used && *used == 0) {
-        candidates.push_back({0, parameterAt("ANALOG:USED")});
+        candidates.push_back({0, 1, parameterAt("ANALOG:USED")});
     } else if (used && analogRate && pointRate > 0 && std::isfinite(*analogRate) && *analogRate > 0) {
         const double ratio = *analogRate / pointRate;
         const double rounded = std::round(ratio);
         if (rounded >= 1 && rounded <= 65535 && std::abs(ratio - rounded) < 1e-3 * rounded)
-            candidates.push_back({*used * std::size_t(rounded), parameterAt("ANALOG:USED")});
+            candidates.push_back({*used, std::size_t(rounded), parameterAt("ANALOG:USED")});
     }
-    candidates.push_back({header.analogPerFrame, byteAt(4)});
+    // Header word 3 is channels × samples per 3D frame, word 10 the samples per
+    // 3D frame; when they do not divide, the channels are unknown but the frame
+    // stride (all that the points need) still is.
+    const std::size_t total = header.analogPerFrame;
+    const std::size_t ratio = header.analogSamplesPerFrame;
+    if (total == 0)
+        candidates.push_back({0, 1, byteAt(4)});
+    else if (ratio > 0 && total % ratio == 0)
+        candidates.push_back({total / ratio, ratio, byteAt(4)});
+    else
+        candidates.push_back({total, 1, byteAt(4)});
     return candidates;
 }
 
-double resolveScale(const Header &header, const Parameters &parameters, std::string &where)
+// Whether the data are scaled int16 or float, and the scale of int16 data.
+// POINT:SCALE is the master copy; the header's word 7–8 is used only when the
+// parameter is absent (BTS, sample28). A POINT:SCALE that is there but NaN,
+// +Inf or zero is refused rather than replaced by the header's copy: writers
+// fill both from one value, so a damaged master copy leaves no reason to trust
+// the other, and a wrong scale would silently give every coordinate the wrong
+// size (a wrong form would give noise) where a refusal names the parameter.
+// Float data (a negative scale) are stored in their units and ignore the
+// magnitude, so there only the sign matters and -Inf is as good as -1.
+double resolveScale(const Header &header, const Parameters &parameters, const std::string &fileName)
 {
-    where = byteAt(12);
-    double scale = header.scale;
-    if (const auto value = parameters.number("POINT:SCALE"); value && std::isfinite(*value) && *value != 0) {
-        scale = *value;
-        where = parameterAt("POINT:SCALE");
-    }
+    const auto parameter = parameters.number("POINT:SCALE");
+    const double scale = parameter ? *parameter : header.scale;
+    const std::string where = parameter ? parameterAt("POINT:SCALE") : byteAt(12);
+    if (std::isnan(scale))
+        throw InputError(fileName, where,
+                         "the point scale factor is not a number, so neither the data form (int16 or float) nor "
+                         "the scale of int16 data is known");
+    if (scale == 0)
+        throw InputError(fileName, where,
+                         "the point scale factor is zero, so the data form (int16 or float) is unknown");
+    if (scale > 0 && !std::isfinite(scale))
+        throw InputError(fileName, where,
+                         "the point scale factor of the int16 data is infinite, so every coordinate would be too");
     return scale;
 }
 
@@ -472,54 +544,72 @@ Layout resolveLayout(const Header &header, const Parameters &parameters, std::si
                      const std::string &fileName)
 {
     Layout layout;
-    const auto used = parameters.count("POINT:USED");
-    layout.pointCount = used ? *used : header.pointCount;
-    if (layout.pointCount == 0)
-        throw InputError(fileName, used ? parameterAt("POINT:USED") : byteAt(2), "the file declares no 3D points");
-
-    std::string scaleWhere;
-    layout.scale = resolveScale(header, parameters, scaleWhere);
-    if (!std::isfinite(layout.scale) || layout.scale == 0)
-        throw InputError(fileName, scaleWhere,
-                         "the point scale factor is zero or not finite, so the data form is unknown");
+    layout.scale = resolveScale(header, parameters, fileName);
     layout.floatForm = layout.scale < 0;
     layout.wordSize = layout.floatForm ? 4 : 2;
 
+    // Analog-only files have 3D frames too: they set the analog samples' stride.
     const auto rate = parameters.number("POINT:RATE");
     layout.frameRate = rate ? *rate : header.frameRate;
-    if (!(layout.frameRate >= limits::kMinFrameRate && layout.frameRate <= limits::kMaxFrameRate))
-        throw InputError(fileName, rate ? parameterAt("POINT:RATE") : byteAt(20),
-                         "the frame rate " + std::to_string(layout.frameRate) + " is outside "
-                             + std::to_string(limits::kMinFrameRate) + "–" + std::to_string(limits::kMaxFrameRate)
-                             + " frames/s");
+    if (const std::string refusal = limits::frameRateRefusal(layout.frameRate); !refusal.empty())
+        throw InputError(fileName, rate ? parameterAt("POINT:RATE") : byteAt(20), "the 3D frame rate: " + refusal);
 
     layout.dataOffset = resolveDataOffset(header, parameters, fileSize, fileName);
 
+    const std::vector<Candidate> points = pointCandidates(header, parameters);
     const std::vector<Candidate> frames = frameCandidates(header, parameters);
     if (frames.empty())
         throw InputError(fileName, byteAt(6),
                          "the header's frame range " + std::to_string(header.firstFrame) + "–"
                              + std::to_string(header.lastFrame) + " is empty");
-    const std::vector<Candidate> analog = analogCandidates(header, parameters, layout.frameRate);
+    const std::vector<AnalogCandidate> analog = analogCandidates(header, parameters, layout.frameRate);
     const std::size_t available = fileSize - layout.dataOffset;
-    for (const Candidate &frameCount : frames) {
-        for (const Candidate &analogCount : analog) {
-            layout.frameCount = frameCount.value;
-            layout.analogPerFrame = analogCount.value;
-            // At most 65535 frames of (65535 × 4 + 65535 × 65535) × 4 bytes: no overflow.
-            if (std::uint64_t(layout.frameCount) * layout.frameBytes() <= available)
-                return layout;
+    const auto take = [&](const Candidate &pointCount, const Candidate &frameCount,
+                          const AnalogCandidate &analogCount) {
+        layout.pointCount = pointCount.value;
+        layout.pointCountWhere = pointCount.where;
+        layout.frameCount = frameCount.value;
+        layout.analogChannels = analogCount.channels;
+        layout.analogRatio = analogCount.ratio;
+        layout.analogWhere = analogCount.where;
+    };
+    for (const Candidate &pointCount : points) {
+        for (const Candidate &frameCount : frames) {
+            for (const AnalogCandidate &analogCount : analog) {
+                take(pointCount, frameCount, analogCount);
+                // At most 65535 frames of (65535 × 4 + 65535 × 65535) × 4 bytes: no overflow.
+                if (std::uint64_t(layout.frameCount) * layout.frameBytes() <= available)
+                    return layout;
+            }
         }
     }
-    layout.frameCount = frames.front().value;
-    layout.analogPerFrame = analog.front().value;
+    take(points.front(), frames.front(), analog.front());
+    std::string pointsWhere = points.front().where;
+    if (points.size() > 1)
+        pointsWhere += " (and " + points.back().where + ": " + std::to_string(points.back().value) + ")";
     throw InputError(fileName, frames.front().where,
                      "declares " + std::to_string(layout.frameCount) + " frames × " + std::to_string(layout.pointCount)
-                         + " points (+ " + std::to_string(layout.analogPerFrame) + " analog samples a frame) of "
-                         + std::to_string(layout.wordSize) + "-byte words from byte "
+                         + " points (" + pointsWhere + ") (+ " + std::to_string(layout.analogPerFrame())
+                         + " analog samples a frame) of " + std::to_string(layout.wordSize) + "-byte words from byte "
                          + std::to_string(layout.dataOffset) + ", "
                          + std::to_string(std::uint64_t(layout.frameCount) * layout.frameBytes())
                          + " bytes, but the file has only " + std::to_string(fileSize) + " bytes");
+}
+
+// Refuses, before anything is allocated, a take past the channel or value
+// limits (input_limits.h); `where` is what declared the count.
+void checkTakeSize(std::size_t rows, std::size_t columns, const std::string &what, const std::string &where,
+                   const std::string &fileName)
+{
+    if (columns > limits::kMaxAttributes)
+        throw InputError(fileName, where,
+                         std::to_string(columns) + " " + what + " columns are more than the limit of "
+                             + std::to_string(limits::kMaxAttributes) + " channels per take");
+    if (double(rows) * double(columns) > limits::kMaxValuesPerTake)
+        throw InputError(fileName, where,
+                         std::to_string(rows) + " rows × " + std::to_string(columns) + " " + what
+                             + " columns are more than the limit of "
+                             + std::to_string(std::int64_t(limits::kMaxValuesPerTake)) + " values per take");
 }
 
 // Point samples, frame-major; invalid samples are NaN until gaps are handled.
@@ -602,18 +692,23 @@ bool fillPointGaps(MarkerData &data, std::size_t point)
     return true;
 }
 
-std::vector<std::string> pointLabels(const Parameters &parameters, std::size_t pointCount)
+// Names of `count` channels from GROUP:LABELS, continued in LABELS2, LABELS3,
+// ... (a char array holds at most 255 names); a missing or empty label gets
+// `prefix` and its 1-based number ("POINT12", "ANALOG3"), as ezc3d and BTK
+// name them. Labels past `count` (sample01 lists 32 for 16 analog channels)
+// are not channels.
+std::vector<std::string> channelLabels(const Parameters &parameters, const std::string &group, std::size_t count,
+                                       const std::string &prefix)
 {
-    // Files with more than 255 points continue the list in LABELS2, LABELS3, ...
-    std::vector<std::string> labels = parameters.strings("POINT:LABELS");
-    for (int part = 2; labels.size() < pointCount && parameters.has("POINT:LABELS" + std::to_string(part)); ++part) {
-        const auto more = parameters.strings("POINT:LABELS" + std::to_string(part));
+    std::vector<std::string> labels = parameters.strings(group + ":LABELS");
+    for (int part = 2; labels.size() < count && parameters.has(group + ":LABELS" + std::to_string(part)); ++part) {
+        const auto more = parameters.strings(group + ":LABELS" + std::to_string(part));
         labels.insert(labels.end(), more.begin(), more.end());
     }
-    labels.resize(pointCount);
-    for (std::size_t i = 0; i < pointCount; ++i) {
+    labels.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
         if (labels[i].empty())
-            labels[i] = "POINT" + std::to_string(i + 1);
+            labels[i] = prefix + std::to_string(i + 1);
     }
     // Channel names must tell the columns apart; some writers repeat labels (sample28).
     // Remembering the last suffix per label keeps this linear for 65535 equal labels.
@@ -678,15 +773,15 @@ void subtractCentroid(Eigen::MatrixXd &frames, const MarkerData &data, const std
     }
 }
 
-Eigen::MatrixXd resampled(const Eigen::MatrixXd &frames, double fromRate, double toRate, const std::string &fileName)
+Eigen::MatrixXd resampled(const Eigen::MatrixXd &frames, double fromRate, double toRate, const std::string &rateWhere,
+                          const std::string &fileName)
 {
     if (!(fromRate > 0))
-        throw InputError(fileName, parameterAt("POINT:RATE"),
-                         "the file gives no frame rate, so it cannot be resampled");
+        throw InputError(fileName, rateWhere, "the file gives no frame rate, so it cannot be resampled");
     const double span = double(frames.rows() - 1) * toRate / fromRate;
     if (const std::string refusal = limits::resampleRefusal(frames.rows(), frames.cols(), fromRate, toRate);
         !refusal.empty())
-        throw InputError(fileName, parameterAt("POINT:RATE"), refusal);
+        throw InputError(fileName, rateWhere, refusal);
     // A hair of tolerance keeps the last frame when the span is a whole number.
     const Eigen::Index count = Eigen::Index(std::floor(span + 1e-9)) + 1;
     Eigen::MatrixXd result(count, frames.cols());
@@ -700,27 +795,125 @@ Eigen::MatrixXd resampled(const Eigen::MatrixXd &frames, double fromRate, double
     return result;
 }
 
-} // namespace
-
-bool C3dReader::recognises(std::string_view head) const
+// ANALOG:RATE when the file gives it, else the 3D rate times the samples per
+// frame; either must be a rate a recording can have.
+double analogRate(const Layout &layout, const Parameters &parameters, std::string &where, const std::string &fileName)
 {
-    return head.size() >= 2 && std::uint8_t(head[1]) == pointDataKey;
+    const auto rate = parameters.number("ANALOG:RATE");
+    where = rate ? parameterAt("ANALOG:RATE") : byteAt(18);
+    const double value = rate ? *rate : layout.frameRate * double(layout.analogRatio);
+    if (const std::string refusal = limits::frameRateRefusal(value); !refusal.empty())
+        throw InputError(fileName, where, "the analog sample rate: " + refusal);
+    return value;
 }
 
-Take C3dReader::read(const std::filesystem::path &file, const ReadOptions &options) const
+// One analog channel's conversion, value = (raw − offset) × scale × GEN_SCALE.
+struct AnalogScaling
 {
-    return parse(readWholeFile(file), file.string(), options);
+    std::vector<double> offset;
+    std::vector<double> factor; // SCALE[i] × GEN_SCALE
+    bool unsignedRaw = false;
+};
+
+AnalogScaling analogScaling(const Parameters &parameters, std::size_t channels, const std::string &fileName)
+{
+    AnalogScaling scaling;
+    // ANALOG:FORMAT matters for int16 storage only: UNSIGNED raw words (and
+    // their offsets, e.g. 32768) run 0–65535.
+    const auto format = parameters.strings("ANALOG:FORMAT");
+    scaling.unsignedRaw = !format.empty() && upperCase(format.front()) == "UNSIGNED";
+    // Some writers leave out GEN_SCALE, SCALE or OFFSET, or give fewer values
+    // than channels; 1 and 0 then keep the raw values, which is what such a
+    // writer meant by leaving them out. Non-finite factors are refused: they
+    // would turn every sample of the channel into Inf or NaN.
+    const auto general = parameters.number("ANALOG:GEN_SCALE");
+    const double generalScale = general ? *general : 1.0;
+    if (!std::isfinite(generalScale))
+        throw InputError(fileName, parameterAt("ANALOG:GEN_SCALE"),
+                         "the analog general scale factor is not a finite number");
+    for (std::size_t c = 0; c < channels; ++c) {
+        const double scale = parameters.numberAt("ANALOG:SCALE", c).value_or(1.0);
+        const double offset = parameters.numberAt("ANALOG:OFFSET", c, scaling.unsignedRaw).value_or(0.0);
+        if (!std::isfinite(scale))
+            throw InputError(fileName, parameterAt("ANALOG:SCALE"),
+                             "the scale factor of analog channel " + std::to_string(c + 1) + " is not a finite number");
+        if (!std::isfinite(offset))
+            throw InputError(fileName, parameterAt("ANALOG:OFFSET"),
+                             "the offset of analog channel " + std::to_string(c + 1) + " is not a finite number");
+        scaling.offset.push_back(offset);
+        scaling.factor.push_back(scale * generalScale);
+    }
+    return scaling;
 }
 
-Take C3dReader::parse(std::string_view bytes, const std::string &fileName, const ReadOptions &options)
+// The analog channels as a take: each 3D frame holds `analogRatio` samples of
+// every channel after its points, sample by sample ([s0: c0 c1 ...][s1: ...]).
+Take readAnalog(const Decoder &decoder, const Layout &layout, const Parameters &parameters, const ReadOptions &options,
+                const std::string &fileName)
 {
-    const Header header = readHeader(bytes, fileName);
-    const Decoder decoder(bytes, header.processor);
-    const Parameters parameters(ParameterSectionReader(bytes, decoder, fileName).read(header), bytes, decoder);
-    const Layout layout = resolveLayout(header, parameters, bytes.size(), fileName);
+    if (layout.analogChannels == 0)
+        throw InputError(fileName, layout.analogWhere,
+                         "the file has no analog channels; read its 3D points instead (the C3D content option "
+                         "'points')");
+    std::string rateWhere;
+    const double rate = analogRate(layout, parameters, rateWhere, fileName);
+    const std::size_t rows = layout.frameCount * layout.analogRatio;
+    checkTakeSize(rows, layout.analogChannels, "analog", layout.analogWhere, fileName);
+    if (options.resampleRate > 0 && rows > 1)
+        if (const std::string refusal = limits::resampleRefusal(std::int64_t(rows), std::int64_t(layout.analogChannels),
+                                                                rate, options.resampleRate);
+            !refusal.empty())
+            throw InputError(fileName, rateWhere, refusal);
+    const AnalogScaling scaling = analogScaling(parameters, layout.analogChannels, fileName);
+
+    Take take;
+    take.source = fileName;
+    take.frameRate = rate;
+    take.channelNames = channelLabels(parameters, "ANALOG", layout.analogChannels, "ANALOG");
+    take.frames.resize(Eigen::Index(rows), Eigen::Index(layout.analogChannels));
+    const std::size_t word = layout.wordSize;
+    for (std::size_t frame = 0; frame < layout.frameCount; ++frame) {
+        const std::size_t analogStart = layout.dataOffset + frame * layout.frameBytes() + layout.pointCount * 4 * word;
+        for (std::size_t sample = 0; sample < layout.analogRatio; ++sample) {
+            const std::size_t row = frame * layout.analogRatio + sample;
+            for (std::size_t c = 0; c < layout.analogChannels; ++c) {
+                const std::size_t at = analogStart + (sample * layout.analogChannels + c) * word;
+                const double raw = layout.floatForm      ? decoder.f32(at)
+                                   : scaling.unsignedRaw ? double(decoder.u16(at))
+                                                         : double(decoder.i16(at));
+                const double value = (raw - scaling.offset[c]) * scaling.factor[c];
+                if (!std::isfinite(value))
+                    throw InputError(fileName,
+                                     byteAt(at) + " (frame " + std::to_string(frame + 1) + ", analog channel "
+                                         + take.channelNames[c] + ")",
+                                     "the analog sample is not a finite number");
+                take.frames(Eigen::Index(row), Eigen::Index(c)) = value;
+            }
+        }
+    }
+    if (options.resampleRate > 0 && take.frames.rows() > 1) {
+        take.frames = resampled(take.frames, rate, options.resampleRate, rateWhere, fileName);
+        take.frameRate = options.resampleRate;
+    }
+    validateTake(take);
+    return take;
+}
+
+Take readMarkers(const Decoder &decoder, const Layout &layout, const Parameters &parameters, const ReadOptions &options,
+                 const std::string &fileName)
+{
+    if (layout.pointCount == 0) {
+        if (layout.analogChannels > 0)
+            throw InputError(fileName, layout.pointCountWhere,
+                             "the file has no 3D points, only " + std::to_string(layout.analogChannels)
+                                 + " analog channels; to read them choose the C3D content 'analog channels' "
+                                   "(motiondex-cli --c3d analog, or C3D in the import options)");
+        throw InputError(fileName, layout.pointCountWhere, "the file declares no 3D points");
+    }
+    checkTakeSize(layout.frameCount, 3 * layout.pointCount, "point coordinate", layout.pointCountWhere, fileName);
 
     MarkerData data = readPoints(decoder, layout);
-    const std::vector<std::string> labels = pointLabels(parameters, layout.pointCount);
+    const std::vector<std::string> labels = channelLabels(parameters, "POINT", layout.pointCount, "POINT");
     const std::vector<std::size_t> kept = visiblePoints(data, options, labels, fileName);
 
     Take take;
@@ -737,11 +930,37 @@ Take C3dReader::parse(std::string_view bytes, const std::string &fileName, const
     if (options.rootRelative)
         subtractCentroid(take.frames, data, kept);
     if (options.resampleRate > 0 && take.frames.rows() > 1) {
-        take.frames = resampled(take.frames, layout.frameRate, options.resampleRate, fileName);
+        take.frames = resampled(take.frames, layout.frameRate, options.resampleRate, parameterAt("POINT:RATE"),
+                                fileName);
         take.frameRate = options.resampleRate;
     }
     validateTake(take);
     return take;
+}
+
+} // namespace
+
+bool C3dReader::recognises(std::string_view head) const
+{
+    return head.size() >= 2 && std::uint8_t(head[1]) == pointDataKey;
+}
+
+Take C3dReader::read(const std::filesystem::path &file, const ReadOptions &options) const
+{
+    // A file named .c3d may be anything up to the file size limit: its header
+    // says whether it is C3D, so that is read before the rest.
+    checkPointDataKey(readFileHead(file, blockSize), file.string());
+    return parse(readWholeFile(file), file.string(), options);
+}
+
+Take C3dReader::parse(std::string_view bytes, const std::string &fileName, const ReadOptions &options)
+{
+    const Header header = readHeader(bytes, fileName);
+    const Decoder decoder(bytes, header.processor);
+    const Parameters parameters(ParameterSectionReader(bytes, decoder, fileName).read(header), bytes, decoder);
+    const Layout layout = resolveLayout(header, parameters, bytes.size(), fileName);
+    return options.c3dContent == C3dContent::Analog ? readAnalog(decoder, layout, parameters, options, fileName)
+                                                    : readMarkers(decoder, layout, parameters, options, fileName);
 }
 
 } // namespace motiondex

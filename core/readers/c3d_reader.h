@@ -6,8 +6,12 @@ namespace motiondex {
 
 // C3D (c3d.org): the 512-byte header, the parameter section and the 3D point
 // data, in all three processor encodings (Intel, DEC/VAX, MIPS/SGI) and both
-// storage forms (scaled int16, float). Each used point becomes three columns
-// "<LABEL>.x/.y/.z"; analog samples are skipped.
+// storage forms (scaled int16, float). By default each used point becomes three
+// columns "<LABEL>.x/.y/.z" and analog samples are skipped; with
+// ReadOptions::c3dContent = Analog the analog channels are the take instead,
+// one column per channel named from ANALOG:LABELS, at ANALOG:RATE, each value
+// (raw − ANALOG:OFFSET) × ANALOG:SCALE × ANALOG:GEN_SCALE (rootRelative and
+// fillGaps do not apply to them).
 //
 // C3D carries markers, not a skeleton, so of the skeletal options only
 // rootRelative applies, as "relative to the centroid of the markers visible in

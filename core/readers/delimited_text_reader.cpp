@@ -9,6 +9,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 namespace motiondex {
 
@@ -32,8 +33,11 @@ std::string_view trimmed(std::string_view field)
 }
 
 // A line with a comma or semicolon is split on those (an empty field is a
-// missing value); any other line on runs of white space.
-std::vector<std::string_view> splitFields(std::string_view line)
+// missing value); any other line on runs of white space. Splitting stops after
+// `limit` + 1 fields: a line of ten million fields is refused for its count
+// without first holding ten million of them.
+std::vector<std::string_view> splitFields(std::string_view line,
+                                          std::size_t limit = std::numeric_limits<std::size_t>::max() - 1)
 {
     std::vector<std::string_view> fields;
     line = trimmed(line);
@@ -44,14 +48,14 @@ std::vector<std::string_view> splitFields(std::string_view line)
         while (true) {
             const std::size_t end = line.find_first_of(",;", start);
             fields.push_back(trimmed(line.substr(start, end == std::string_view::npos ? end : end - start)));
-            if (end == std::string_view::npos)
+            if (end == std::string_view::npos || fields.size() > limit)
                 break;
             start = end + 1;
         }
         return fields;
     }
     std::size_t i = 0;
-    while (i < line.size()) {
+    while (i < line.size() && fields.size() <= limit) {
         while (i < line.size() && isSeparator(line[i]))
             ++i;
         std::size_t end = i;
@@ -120,13 +124,13 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
         start = end + 1;
         ++lineNumber;
 
-        const auto fields = splitFields(line);
+        const auto fields = splitFields(line, limits::kMaxAttributes);
         if (fields.empty() || fields.front().starts_with('#'))
             continue;
         if (fields.size() > limits::kMaxAttributes)
             throw InputError(fileName, "line " + std::to_string(lineNumber),
-                             std::to_string(fields.size()) + " columns: more than the limit of "
-                                 + std::to_string(limits::kMaxAttributes) + " channels per take");
+                             "more than " + std::to_string(limits::kMaxAttributes)
+                                 + " columns (the limit of channels per take)");
 
         const bool numeric = std::all_of(fields.begin(), fields.end(), looksNumeric);
         if (!numeric && frameCount == 0 && header.empty()) {

@@ -8,20 +8,24 @@
 
 namespace motiondex {
 
-std::string readWholeFile(const std::filesystem::path &file)
+FileBytes::FileBytes(const std::filesystem::path &file)
 {
     std::ifstream in(file, std::ios::binary | std::ios::ate);
     if (!in)
         throw InputError(file.string(), {}, "cannot open the file for reading");
-    // One read of the whole file: a stringstream copy costs more than the parse.
     const std::streamoff size = in.tellg();
     if (size < 0)
         throw InputError(file.string(), {}, "cannot tell the file's size");
-    std::string bytes(std::size_t(size), '\0');
+    m_size = std::size_t(size);
+    m_data.reset(new char[std::max<std::size_t>(m_size, 1)]); // default-initialised: no zero-fill
     in.seekg(0);
-    if (!in.read(bytes.data(), size))
-        throw InputError(file.string(), {}, "reading the file failed");
-    return bytes;
+    if (!in.read(m_data.get(), size))
+        throw InputError(file.string(), {}, "reading the file failed (it may have been shortened while it was read)");
+}
+
+FileBytes readWholeFile(const std::filesystem::path &file)
+{
+    return FileBytes(file);
 }
 
 std::optional<double> toNumber(std::string_view field)

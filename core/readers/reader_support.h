@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -8,8 +9,24 @@
 // Small helpers every reader uses, kept in one place so that they fail alike.
 namespace motiondex {
 
-// The whole file in one read; throws InputError naming the file.
-std::string readWholeFile(const std::filesystem::path &file);
+// A file's bytes in memory, read in one go into a buffer that is not zero-filled
+// first (for a 100 MB file the zero-fill cost as much as the read).
+class FileBytes
+{
+public:
+    explicit FileBytes(const std::filesystem::path &file);
+    std::string_view view() const { return {m_data.get(), m_size}; }
+    operator std::string_view() const { return view(); }
+    std::size_t size() const { return m_size; }
+
+private:
+    std::unique_ptr<char[]> m_data;
+    std::size_t m_size = 0;
+};
+
+// The whole file in one read; throws InputError naming the file. The registry
+// has checked its size against limits::kMaxFileBytes before a reader gets it.
+FileBytes readWholeFile(const std::filesystem::path &file);
 
 // A decimal or scientific number taking the whole field ("+1.5" allowed), or nullopt.
 std::optional<double> toNumber(std::string_view field);

@@ -12,6 +12,10 @@ namespace motiondex {
 // What the skeletal readers (BVH, ASF/AMC, C3D) turn a body into.
 enum class SkeletalAttributes { JointPositions, JointAngles };
 
+// What a C3D file gives as a take: its 3D points (markers) or its analog
+// channels (force plates, EMG), which are sampled at their own rate.
+enum class C3dContent { Points, Analog };
+
 // Options every reader understands; each uses the ones that apply to it.
 // The defaults are what the evaluation uses.
 struct ReadOptions
@@ -23,11 +27,13 @@ struct ReadOptions
 
     // Skeletal formats.
     SkeletalAttributes skeletal = SkeletalAttributes::JointPositions;
-    bool rootRelative = true;    // positions relative to the root joint, frame by frame
-    bool alignHeading = true;    // rotate so the first frame's heading (yaw) is zero
-    bool scaleByHeight = true;   // divide positions by the body's height
-    double resampleRate = 0.0;   // frames per second; 0 keeps the file's rate
-    bool fillGaps = true;        // interpolate missing markers (C3D)
+    bool rootRelative = true;  // positions relative to the root joint, frame by frame
+    bool alignHeading = true;  // rotate so the first frame's heading (yaw) is zero
+    bool scaleByHeight = true; // divide positions by the body's height
+    double resampleRate = 0.0; // frames per second; 0 keeps the file's rate
+    bool fillGaps = true;      // interpolate missing markers (C3D)
+
+    C3dContent c3dContent = C3dContent::Points; // C3D: markers or analog channels
 };
 
 // One file format. Readers are chosen by extension first and by content when

@@ -1,10 +1,15 @@
 #include "c3d_reader.h"
 #include "input_error.h"
+#include "input_limits.h"
+#include "reader_registry.h"
 #include "shared_data.h" // motiondex_add_test adds the suite's own common/, not tests/common
 
 #include <QDirIterator>
+#include <QElapsedTimer>
+#include <QFile>
 #include <QFileInfo>
 #include <QObject>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <array>
@@ -12,9 +17,14 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
+
+#ifdef Q_OS_LINUX
+#include <sys/resource.h>
+#endif
 
 using namespace motiondex;
 
@@ -28,8 +38,7 @@ ReadOptions rawOptions()
     return options;
 }
 
-template<typename Function>
-std::optional<InputError> inputErrorFrom(Function &&function)
+template<typename Function> std::optional<InputError> inputErrorFrom(Function &&function)
 {
     try {
         function();
@@ -166,8 +175,7 @@ private:
         return body;
     }
 
-    template<typename Function>
-    std::string encoded(Function &&function)
+    template<typename Function> std::string encoded(Function &&function)
     {
         const std::string saved = m_out;
         m_out.clear();
@@ -286,6 +294,7 @@ class TestC3dReader : public QObject
     Q_OBJECT
 
 private slots:
+    void foreignFileRefusedFromItsHeader(); // first: it watches the peak memory
     void recognises();
     void rejectsEmptyAndForeignInput();
 
@@ -315,6 +324,17 @@ private slots:
     void knownSharedFiles();
     void encodingsAgree_data();
     void encodingsAgree();
+
+    void frameRateRefusalNamesTheRange();
+    void pointCountDisagreement();
+    void pointScaleMustBeUsable_data();
+    void pointScaleMustBeUsable();
+    void zeroRatesAreRefused();
+    void readsAnalogChannels_data();
+    void readsAnalogChannels();
+    void analogLabelsAreUnique();
+    void readsAnalogOnlyFile();
+    void analogLimits();
 };
 
 void TestC3dReader::recognises()
@@ -532,7 +552,8 @@ void TestC3dReader::rejectsDeclaredSizeFarBeyondFile()
     builder.headerLastFrame = 65535;
     const auto error = inputErrorFrom([&] { C3dReader::parse(builder.build(), "huge.c3d", rawOptions()); });
     QVERIFY(error);
-    QVERIFY2(QString::fromStdString(error->reason()).contains(QStringLiteral("65535 frames × 255 points")), error->what());
+    QVERIFY2(QString::fromStdString(error->reason()).contains(QStringLiteral("65535 frames × 255 points")),
+             error->what());
 }
 
 void TestC3dReader::rejectsParameterPastSectionEnd()
@@ -560,7 +581,8 @@ void TestC3dReader::rejectsParameterChainLoop()
     C3dBuilder builder = smallTake(3, {"A"});
     std::string bytes = builder.build();
     // The LABELS offset points back to the first entry: following it would loop forever.
-    putI16At(bytes, builder.labelsOffsetField, std::int16_t(std::ptrdiff_t(builder.firstEntry) - std::ptrdiff_t(builder.labelsOffsetField)));
+    putI16At(bytes, builder.labelsOffsetField,
+             std::int16_t(std::ptrdiff_t(builder.firstEntry) - std::ptrdiff_t(builder.labelsOffsetField)));
     auto error = inputErrorFrom([&] { C3dReader::parse(bytes, "loop.c3d", rawOptions()); });
     QVERIFY(error);
     QCOMPARE(error->where(), "byte " + std::to_string(builder.labelsOffsetField));
@@ -578,8 +600,8 @@ namespace {
 QStringList sharedC3dFiles()
 {
     QStringList files;
-    QDirIterator it(sharedDataPath(QStringLiteral("c3d")), {QStringLiteral("*.c3d"), QStringLiteral("*.C3D")}, QDir::Files,
-                    QDirIterator::Subdirectories);
+    QDirIterator it(sharedDataPath(QStringLiteral("c3d")), {QStringLiteral("*.c3d"), QStringLiteral("*.C3D")},
+                    QDir::Files, QDirIterator::Subdirectories);
     while (it.hasNext())
         files << it.next();
     files.sort();
@@ -589,6 +611,109 @@ QStringList sharedC3dFiles()
 bool isKnownBad(const QString &file)
 {
     return file.endsWith(QLatin1String("bad_parameter_section.c3d")) || file.endsWith(QLatin1String("Empty.c3d"));
+}
+
+} // namespace
+
+namespace {
+
+QByteArray sharedFileBytes(const QString &relative)
+{
+    QFile file(sharedDataPath(relative));
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+std::string sharedBytes(const QString &relative)
+{
+    const QByteArray bytes = sharedFileBytes(relative);
+    return std::string(bytes.constData(), std::size_t(bytes.size()));
+}
+
+// A parameter as the test finds it, independently of the reader: enough to
+// damage a real file's parameter in place. Intel and DEC (little-endian) files.
+struct RawParameter
+{
+    int type = 0;
+    std::size_t dimensionsAt = 0; // the first dimension's byte
+    std::vector<int> dimensions;
+    std::size_t dataAt = 0;
+};
+
+std::uint16_t le16(const std::string &bytes, std::size_t at)
+{
+    return std::uint16_t(std::uint8_t(bytes[at]) | (std::uint8_t(bytes[at + 1]) << 8));
+}
+
+std::map<std::string, RawParameter> rawParameters(const std::string &bytes)
+{
+    std::map<std::string, RawParameter> found;
+    std::map<int, std::string> groups;
+    std::vector<std::pair<int, std::pair<std::string, RawParameter>>> pending;
+    std::size_t at = (std::size_t{std::uint8_t(bytes[0])} - 1) * 512 + 4;
+    while (at + 2 < bytes.size()) {
+        const int nameLength = std::abs(int(std::int8_t(bytes[at])));
+        const int id = std::int8_t(bytes[at + 1]);
+        if (nameLength == 0)
+            break;
+        const std::string name = bytes.substr(at + 2, std::size_t(nameLength));
+        const std::size_t offsetAt = at + 2 + std::size_t(nameLength);
+        const int offset = std::int16_t(le16(bytes, offsetAt));
+        if (id < 0) {
+            groups[-id] = name;
+        } else {
+            RawParameter p;
+            p.type = std::int8_t(bytes[offsetAt + 2]);
+            const int count = std::uint8_t(bytes[offsetAt + 3]);
+            p.dimensionsAt = offsetAt + 4;
+            for (int d = 0; d < count; ++d)
+                p.dimensions.push_back(std::uint8_t(bytes[p.dimensionsAt + std::size_t(d)]));
+            p.dataAt = p.dimensionsAt + std::size_t(count);
+            pending.push_back({id, {name, p}});
+        }
+        if (offset == 0)
+            break;
+        at = offsetAt + std::size_t(offset);
+    }
+    for (const auto &[id, entry] : pending)
+        found[groups[id] + ":" + entry.first] = entry.second;
+    return found;
+}
+
+void putF32At(std::string &bytes, std::size_t at, float value)
+{
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(value);
+    for (int i = 0; i < 4; ++i)
+        bytes[at + std::size_t(i)] = char((bits >> (8 * i)) & 0xff);
+}
+
+float intelF32(const std::string &bytes, std::size_t at)
+{
+    std::uint32_t bits = 0;
+    for (int i = 3; i >= 0; --i)
+        bits = (bits << 8) | std::uint8_t(bytes[at + std::size_t(i)]);
+    return std::bit_cast<float>(bits);
+}
+
+// VAX F: 16-bit little-endian words, the high word first; the IEEE reading of
+// those bits is 4 times the value.
+double vaxF32(const std::string &bytes, std::size_t at)
+{
+    const std::uint32_t bits = (std::uint32_t(le16(bytes, at)) << 16) | le16(bytes, at + 2);
+    return bits == 0 ? 0.0 : double(std::bit_cast<float>(bits)) / 4.0;
+}
+
+ReadOptions analogOptions()
+{
+    ReadOptions options = rawOptions();
+    options.c3dContent = C3dContent::Analog;
+    return options;
+}
+
+bool sameTake(const Take &a, const Take &b)
+{
+    return a.frames.rows() == b.frames.rows() && a.frames.cols() == b.frames.cols()
+           && (a.frames.array() == b.frames.array()).all() && a.channelNames == b.channelNames
+           && a.frameRate == b.frameRate;
 }
 
 } // namespace
@@ -640,7 +765,8 @@ void TestC3dReader::rejectsBadSharedFiles_data()
     QTest::newRow("empty") << "c3d/others/Empty.c3d" << QString() << "the file is empty";
     // The entry at 5771 is a "group" named with NUL bytes whose offset (-1) points back into itself.
     QTest::newRow("bad parameter section") << "c3d/c3d.org/sample18/bad_parameter_section.c3d"
-                                           << "byte 5771" << "parameter section is damaged";
+                                           << "byte 5771"
+                                           << "parameter section is damaged";
 }
 
 void TestC3dReader::rejectsBadSharedFiles()
@@ -689,26 +815,40 @@ void TestC3dReader::encodingsAgree_data()
     // floats). Otherwise one is int: C3D does not say whether writers round or
     // truncate to the |scale| grid, so an int file is only within one step of the data.
     QTest::addColumn<bool>("exact");
+    QTest::addColumn<bool>("analog");
     const QString one = QStringLiteral("c3d/c3d.org/sample01/");
     for (const char *name : {"Eb015si", "Eb015vi"})
-        QTest::newRow(name) << one + "Eb015pi.c3d" << one + name + ".c3d" << true;
+        QTest::newRow(name) << one + "Eb015pi.c3d" << one + name + ".c3d" << true << false;
     for (const char *name : {"Eb015sr", "Eb015vr"})
-        QTest::newRow(name) << one + "Eb015pr.c3d" << one + name + ".c3d" << true;
+        QTest::newRow(name) << one + "Eb015pr.c3d" << one + name + ".c3d" << true << false;
     for (const char *name : {"Eb015pi", "Eb015si", "Eb015vi"})
-        QTest::addRow("Eb015pr vs %s", name) << one + "Eb015pr.c3d" << one + name + ".c3d" << false;
+        QTest::addRow("Eb015pr vs %s", name) << one + "Eb015pr.c3d" << one + name + ".c3d" << false << false;
 
     const QString two = QStringLiteral("c3d/c3d.org/sample02/");
-    QTest::newRow("sgi_int.c3d") << two + "pc_int.c3d" << two + "sgi_int.c3d" << true;
+    QTest::newRow("sgi_int.c3d") << two + "pc_int.c3d" << two + "sgi_int.c3d" << true << false;
     for (const char *name : {"sgi_real.c3d", "Dec_real.c3d"})
-        QTest::newRow(name) << two + "pc_real.c3d" << two + name << true;
+        QTest::newRow(name) << two + "pc_real.c3d" << two + name << true << false;
     // pc_int and sgi_int truncate where DEC_INT rounds (1845.9999 steps -> 1845 vs 1846).
     for (const char *name : {"pc_int.c3d", "sgi_int.c3d", "DEC_INT.C3D"})
-        QTest::addRow("pc_real vs %s", name) << two + "pc_real.c3d" << two + name << false;
+        QTest::addRow("pc_real vs %s", name) << two + "pc_real.c3d" << two + name << false << false;
+
+    // DEC_INT against its Intel twin: one int step apart where they round differently.
+    QTest::newRow("pc_int vs DEC_INT.C3D") << two + "pc_int.c3d" << two + "DEC_INT.C3D" << false << false;
+
+    // The analog channels, in every encoding, against the Intel file.
+    for (const char *name : {"Eb015si", "Eb015vi"})
+        QTest::addRow("analog %s", name) << one + "Eb015pi.c3d" << one + name + ".c3d" << true << true;
+    for (const char *name : {"Eb015sr", "Eb015vr"})
+        QTest::addRow("analog %s", name) << one + "Eb015pr.c3d" << one + name + ".c3d" << true << true;
+    for (const char *name : {"sgi_int.c3d", "DEC_INT.C3D"})
+        QTest::addRow("analog %s", name) << two + "pc_int.c3d" << two + name << true << true;
+    for (const char *name : {"sgi_real.c3d", "Dec_real.c3d"})
+        QTest::addRow("analog %s", name) << two + "pc_real.c3d" << two + name << true << true;
 
     // sample08: the same 3D data as Eb015pi, with sections moved around.
     const QString eight = QStringLiteral("c3d/c3d.org/sample08/");
     for (const char *name : {"TESTAPI.c3d", "TESTBPI.c3d", "TESTCPI.c3d", "TESTDPI.c3d"})
-        QTest::newRow(name) << one + "Eb015pi.c3d" << eight + name << true;
+        QTest::newRow(name) << one + "Eb015pi.c3d" << eight + name << true << false;
 }
 
 void TestC3dReader::encodingsAgree()
@@ -716,10 +856,12 @@ void TestC3dReader::encodingsAgree()
     QFETCH(QString, reference);
     QFETCH(QString, other);
     QFETCH(bool, exact);
+    QFETCH(bool, analog);
     MOTIONDEX_REQUIRE_SHARED_DATA(reference);
     MOTIONDEX_REQUIRE_SHARED_DATA(other);
-    const Take a = C3dReader().read(sharedDataPath(reference).toStdString(), rawOptions());
-    const Take b = C3dReader().read(sharedDataPath(other).toStdString(), rawOptions());
+    const ReadOptions options = analog ? analogOptions() : rawOptions();
+    const Take a = C3dReader().read(sharedDataPath(reference).toStdString(), options);
+    const Take b = C3dReader().read(sharedDataPath(other).toStdString(), options);
     QCOMPARE(b.frameCount(), a.frameCount());
     QCOMPARE(b.channelNames, a.channelNames);
     QCOMPARE(b.frameRate, a.frameRate);
@@ -738,6 +880,292 @@ void TestC3dReader::encodingsAgree()
         }
     }
     QVERIFY2(worst <= 0, qPrintable(QStringLiteral("exceeds one scale step by %1").arg(worst)));
+}
+
+void TestC3dReader::frameRateRefusalNamesTheRange()
+{
+    QVERIFY(limits::frameRateRefusal(100.0).empty());
+    QVERIFY(limits::frameRateRefusal(limits::kMinFrameRate).empty());
+    for (double bad : {0.0, -50.0, 1e-3, 2e6, std::nan(""), double(INFINITY)})
+        QVERIFY2(!limits::frameRateRefusal(bad).empty(), qPrintable(QString::number(bad)));
+    QVERIFY(QString::fromStdString(limits::frameRateRefusal(0)).contains(QLatin1String("outside")));
+}
+
+// Issue: "the C3D reader trusts POINT:USED (say 12) over the header and
+// POINT:LABELS (11)". The frames are laid out with the header's count; the
+// file size decides when the two disagree, and labels that are missing get
+// generated names.
+void TestC3dReader::pointCountDisagreement()
+{
+    const QString relative = QStringLiteral("c3d/c3d.org/sample01/Eb015pi.c3d");
+    MOTIONDEX_REQUIRE_SHARED_DATA(relative);
+    const std::string original = sharedBytes(relative);
+    const auto parameters = rawParameters(original);
+    const Take reference = C3dReader::parse(original, "Eb015pi.c3d", rawOptions());
+    QCOMPARE(reference.attributeCount(), Eigen::Index(78));
+    const std::size_t used = parameters.at("POINT:USED").dataAt;
+
+    std::string bytes = original;
+    putI16At(bytes, used, 27); // one more than the header's 26 (and than the data hold)
+    QVERIFY(sameTake(C3dReader::parse(bytes, "used27.c3d", rawOptions()), reference));
+
+    bytes = original;
+    putI16At(bytes, 2, 27); // the header says one more than POINT:USED: the frames do not fit it
+    QVERIFY(sameTake(C3dReader::parse(bytes, "header27.c3d", rawOptions()), reference));
+
+    bytes = original;
+    bytes[parameters.at("POINT:LABELS").dimensionsAt + 1] = char(25); // 25 labels for 26 points
+    Take take = C3dReader::parse(bytes, "labels25.c3d", rawOptions());
+    QCOMPARE(take.channelNames[75], std::string("POINT26.x"));
+    QCOMPARE(take.channelNames[72], reference.channelNames[72]);
+    QVERIFY((take.frames.array() == reference.frames.array()).all());
+
+    // Neither count fits the data: refused, naming both.
+    bytes = original;
+    putI16At(bytes, used, 27);
+    putI16At(bytes, 2, 28);
+    const auto error = inputErrorFrom([&] { C3dReader::parse(bytes, "neither.c3d", rawOptions()); });
+    QVERIFY(error);
+    QCOMPARE(error->file(), std::string("neither.c3d"));
+    QCOMPARE(error->where(), std::string("parameter POINT:FRAMES"));
+    QVERIFY2(QString::fromStdString(error->reason()).contains(QLatin1String("byte 2")), error->what());
+    QVERIFY2(QString::fromStdString(error->reason()).contains(QLatin1String("POINT:USED: 27")), error->what());
+}
+
+// POINT:SCALE that is NaN, infinite or zero is refused, naming the parameter,
+// instead of silently replaced by the header's copy; float data only use its sign.
+void TestC3dReader::pointScaleMustBeUsable_data()
+{
+    QTest::addColumn<QString>("relative");
+    QTest::addColumn<float>("scale");
+    QTest::addColumn<bool>("refused");
+    const QString intFile = QStringLiteral("c3d/c3d.org/sample02/pc_int.c3d");
+    const QString floatFile = QStringLiteral("c3d/c3d.org/sample02/pc_real.c3d");
+    QTest::newRow("int NaN") << intFile << std::nanf("") << true;
+    QTest::newRow("int +Inf") << intFile << float(INFINITY) << true;
+    QTest::newRow("int zero") << intFile << 0.0f << true;
+    QTest::newRow("float NaN") << floatFile << std::nanf("") << true;
+    QTest::newRow("float zero") << floatFile << -0.0f << true;
+    QTest::newRow("float -Inf") << floatFile << -float(INFINITY) << false;
+    QTest::newRow("float -1000") << floatFile << -1000.0f << false;
+}
+
+void TestC3dReader::pointScaleMustBeUsable()
+{
+    QFETCH(QString, relative);
+    QFETCH(float, scale);
+    QFETCH(bool, refused);
+    MOTIONDEX_REQUIRE_SHARED_DATA(relative);
+    const std::string original = sharedBytes(relative);
+    std::string bytes = original;
+    putF32At(bytes, rawParameters(bytes).at("POINT:SCALE").dataAt, scale);
+    if (!refused) {
+        QVERIFY(sameTake(C3dReader::parse(bytes, "scale.c3d", rawOptions()),
+                         C3dReader::parse(original, "scale.c3d", rawOptions())));
+        return;
+    }
+    const auto error = inputErrorFrom([&] { C3dReader::parse(bytes, "scale.c3d", rawOptions()); });
+    QVERIFY(error);
+    QCOMPARE(error->file(), std::string("scale.c3d"));
+    QCOMPARE(error->where(), std::string("parameter POINT:SCALE"));
+}
+
+void TestC3dReader::zeroRatesAreRefused()
+{
+    const QString relative = QStringLiteral("c3d/c3d.org/sample01/Eb015pi.c3d");
+    MOTIONDEX_REQUIRE_SHARED_DATA(relative);
+    const std::string original = sharedBytes(relative);
+    const auto parameters = rawParameters(original);
+    std::string bytes = original;
+    putF32At(bytes, parameters.at("POINT:RATE").dataAt, 0.0f);
+    for (const ReadOptions &options : {rawOptions(), analogOptions()}) {
+        const auto error = inputErrorFrom([&] { C3dReader::parse(bytes, "rate0.c3d", options); });
+        QVERIFY(error);
+        QCOMPARE(error->where(), std::string("parameter POINT:RATE"));
+        QVERIFY2(QString::fromStdString(error->reason()).contains(QLatin1String("outside")), error->what());
+    }
+    bytes = original;
+    putF32At(bytes, parameters.at("ANALOG:RATE").dataAt, 0.0f);
+    const auto error = inputErrorFrom([&] { C3dReader::parse(bytes, "analog0.c3d", analogOptions()); });
+    QVERIFY(error);
+    QCOMPARE(error->where(), std::string("parameter ANALOG:RATE"));
+    QVERIFY(C3dReader::parse(bytes, "analog0.c3d", rawOptions()).frameCount() == 450); // the points need no analog rate
+}
+
+// Analog channels of a real file against a decode of the raw bytes done here:
+// value = (raw − ANALOG:OFFSET[c]) × ANALOG:SCALE[c] × ANALOG:GEN_SCALE.
+void TestC3dReader::readsAnalogChannels_data()
+{
+    QTest::addColumn<QString>("relative");
+    QTest::addColumn<int>("points");
+    QTest::addColumn<int>("channels");
+    QTest::addColumn<int>("perFrame");
+    QTest::addColumn<int>("frames");
+    QTest::addColumn<double>("rate");
+    QTest::addColumn<QString>("firstLabel");
+    QTest::newRow("Eb015pi (Intel int)") << "c3d/c3d.org/sample01/Eb015pi.c3d" << 26 << 16 << 4 << 450 << 200.0
+                                         << "FX1";
+    QTest::newRow("Gait (DEC int)") << "c3d/others/Gait.c3d" << 33 << 28 << 10 << 487 << 1000.0 << "F1X";
+}
+
+void TestC3dReader::readsAnalogChannels()
+{
+    QFETCH(QString, relative);
+    QFETCH(int, points);
+    QFETCH(int, channels);
+    QFETCH(int, perFrame);
+    QFETCH(int, frames);
+    QFETCH(double, rate);
+    QFETCH(QString, firstLabel);
+    MOTIONDEX_REQUIRE_SHARED_DATA(relative);
+    const std::string bytes = sharedBytes(relative);
+    const auto parameters = rawParameters(bytes);
+    const bool dec = std::uint8_t(bytes[512 + 3]) == 85;
+    const auto f32 = [&](std::size_t at) { return dec ? vaxF32(bytes, at) : double(intelF32(bytes, at)); };
+
+    const Take take = C3dReader().read(sharedDataPath(relative).toStdString(), analogOptions());
+    QCOMPARE(take.attributeCount(), Eigen::Index(channels));
+    QCOMPARE(take.frameCount(), Eigen::Index(frames * perFrame));
+    QCOMPARE(take.frameRate, rate);
+    QCOMPARE(take.channelNames.size(), std::size_t(channels));
+    QCOMPARE(QString::fromStdString(take.channelNames.front()), firstLabel);
+    QVERIFY(take.frames.allFinite());
+
+    const std::size_t dataStart = (std::size_t(le16(bytes, parameters.at("POINT:DATA_START").dataAt)) - 1) * 512;
+    const std::size_t frameBytes = std::size_t(points * 4 + channels * perFrame) * 2;
+    const double general = f32(parameters.at("ANALOG:GEN_SCALE").dataAt);
+    for (int row : {0, 1, perFrame + 3, frames * perFrame - 1}) {
+        for (int c : {0, 2, channels - 1}) {
+            const int frame = row / perFrame;
+            const int sample = row % perFrame;
+            const std::size_t at = dataStart + std::size_t(frame) * frameBytes + std::size_t(points) * 8
+                                   + std::size_t(sample * channels + c) * 2;
+            const double raw = std::int16_t(le16(bytes, at));
+            const double offset = std::int16_t(le16(bytes, parameters.at("ANALOG:OFFSET").dataAt + 2 * std::size_t(c)));
+            const double scale = f32(parameters.at("ANALOG:SCALE").dataAt + 4 * std::size_t(c));
+            QCOMPARE(take.frames(row, c), (raw - offset) * scale * general);
+        }
+    }
+}
+
+// Labels: repeats made unique, blanks generated.
+void TestC3dReader::analogLabelsAreUnique()
+{
+    const QString relative = QStringLiteral("c3d/c3d.org/sample01/Eb015pi.c3d");
+    MOTIONDEX_REQUIRE_SHARED_DATA(relative);
+    std::string bytes = sharedBytes(relative);
+    const std::size_t labels = rawParameters(bytes).at("ANALOG:LABELS").dataAt; // 4 characters each
+    bytes.replace(labels, 8, "FY1 FY1 ");
+    bytes.replace(labels + 8, 4, "    ");
+    const Take take = C3dReader::parse(bytes, "labels.c3d", analogOptions());
+    QCOMPARE(take.channelNames[0], std::string("FY1"));
+    QCOMPARE(take.channelNames[1], std::string("FY1_2"));
+    QCOMPARE(take.channelNames[2], std::string("ANALOG3"));
+    QCOMPARE(take.channelNames[3], std::string("MX1"));
+}
+
+namespace {
+
+// Eb015pi without its 3D points: POINT:USED and header word 2 are 0 and each
+// frame holds only its 64 analog words.
+std::string analogOnly(const std::string &original)
+{
+    const auto parameters = rawParameters(original);
+    std::string bytes = original.substr(0, 5120);
+    putI16At(bytes, parameters.at("POINT:USED").dataAt, 0);
+    putI16At(bytes, 2, 0);
+    for (std::size_t frame = 0; frame < 450; ++frame)
+        bytes += original.substr(5120 + frame * 336 + 26 * 8, 128);
+    bytes.resize((bytes.size() + 511) / 512 * 512, '\0');
+    return bytes;
+}
+
+} // namespace
+
+void TestC3dReader::readsAnalogOnlyFile()
+{
+    const QString relative = QStringLiteral("c3d/c3d.org/sample01/Eb015pi.c3d");
+    MOTIONDEX_REQUIRE_SHARED_DATA(relative);
+    const std::string original = sharedBytes(relative);
+    const std::string bytes = analogOnly(original);
+    QVERIFY(sameTake(C3dReader::parse(bytes, "analog-only.c3d", analogOptions()),
+                     C3dReader::parse(original, "analog-only.c3d", analogOptions())));
+
+    const auto error = inputErrorFrom([&] { C3dReader::parse(bytes, "analog-only.c3d", rawOptions()); });
+    QVERIFY(error);
+    QCOMPARE(error->file(), std::string("analog-only.c3d"));
+    QCOMPARE(error->where(), std::string("parameter POINT:USED"));
+    const QString reason = QString::fromStdString(error->reason());
+    QVERIFY2(reason.contains(QLatin1String("only 16 analog channels")), error->what());
+    QVERIFY2(reason.contains(QLatin1String("--c3d analog")), error->what());
+
+    // A file with points and no analog channels says so when analog is asked for.
+    C3dBuilder builder = smallTake(3, {"A"});
+    const auto none = inputErrorFrom([&] { C3dReader::parse(builder.build(), "points.c3d", analogOptions()); });
+    QVERIFY(none);
+    QVERIFY2(QString::fromStdString(none->reason()).contains(QLatin1String("no analog channels")), none->what());
+}
+
+// The limits hold for analog takes and are checked before the samples are allocated.
+void TestC3dReader::analogLimits()
+{
+    const QString relative = QStringLiteral("c3d/c3d.org/sample01/Eb015pi.c3d");
+    MOTIONDEX_REQUIRE_SHARED_DATA(relative);
+    const std::string original = analogOnly(sharedBytes(relative));
+    const auto parameters = rawParameters(original);
+
+    ReadOptions options = analogOptions();
+    options.resampleRate = 1e6; // 1800 samples at 200 Hz become 9 million rows of 16 channels
+    auto error = inputErrorFrom([&] { C3dReader::parse(original, "fast.c3d", options); });
+    QVERIFY(error);
+    QCOMPARE(error->where(), std::string("parameter ANALOG:RATE"));
+    QVERIFY2(QString::fromStdString(error->reason()).contains(QLatin1String("values per take")), error->what());
+
+    // 10001 channels of one sample a frame, in 2 frames: fits the file, not the channel limit.
+    std::string bytes = original;
+    putI16At(bytes, parameters.at("ANALOG:USED").dataAt, 10001);
+    putF32At(bytes, parameters.at("ANALOG:RATE").dataAt, 50.0f);
+    putI16At(bytes, parameters.at("POINT:FRAMES").dataAt, 2);
+    putI16At(bytes, 8, 2);
+    error = inputErrorFrom([&] { C3dReader::parse(bytes, "wide.c3d", analogOptions()); });
+    QVERIFY(error);
+    QCOMPARE(error->where(), std::string("parameter ANALOG:USED"));
+    QVERIFY2(QString::fromStdString(error->reason()).contains(QLatin1String("limit of 10000 channels")), error->what());
+}
+
+// Issue: "check the magic first". A 64 MiB file named .c3d that is not C3D is
+// refused from its header: the reader must not read (and hold) the whole file.
+void TestC3dReader::foreignFileRefusedFromItsHeader()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("x.c3d"));
+    {
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        QVERIFY(file.write("HIERARCHY\nROOT hips\n") > 0);
+        QVERIFY(file.resize(qint64(64) << 20)); // sparse: no disk used
+    }
+#ifdef Q_OS_LINUX
+    rusage before{};
+    getrusage(RUSAGE_SELF, &before);
+#endif
+    QElapsedTimer timer;
+    timer.start();
+    const auto error = inputErrorFrom([&] { ReaderRegistry::instance().read(path.toStdString(), rawOptions()); });
+    const qint64 elapsed = timer.elapsed();
+    QVERIFY(error);
+    QCOMPARE(error->file(), path.toStdString());
+    QCOMPARE(error->where(), std::string("byte 1")); // offsets count from 0: the second byte
+    QVERIFY2(QString::fromStdString(error->reason()).contains(QLatin1String("the second byte is 73")), error->what());
+#ifdef Q_OS_LINUX
+    rusage after{};
+    getrusage(RUSAGE_SELF, &after);
+    // Reading the whole file would raise the peak by its 64 MiB (ru_maxrss is in KiB).
+    QVERIFY2(after.ru_maxrss - before.ru_maxrss < 16 * 1024,
+             qPrintable(QStringLiteral("peak memory grew by %1 KiB").arg(after.ru_maxrss - before.ru_maxrss)));
+#endif
+    QVERIFY2(elapsed < 2000, qPrintable(QStringLiteral("%1 ms").arg(elapsed)));
 }
 
 QTEST_GUILESS_MAIN(TestC3dReader)

@@ -170,6 +170,7 @@ private slots:
     void missingForeignAndLockedLibraries();
     void usageErrors();
     void valuesBeyondTheLimitsAreRefused();
+    void c3dContentOption();
 
 private:
     // A copy of the prepared library (all of tctodd1), for a test to change.
@@ -791,6 +792,25 @@ void TestCliLibrary::valuesBeyondTheLimitsAreRefused()
     const Run eval = command({QStringLiteral("eval"), folder});
     QVERIFY2(eval.code == 0, qPrintable(eval.text()));
     QVERIFY2(eval.err.contains(QStringLiteral("big-1.csv")), qPrintable(eval.text()));
+}
+
+// --c3d analog reads a C3D file's analog channels instead of its markers.
+void TestCliLibrary::c3dContentOption()
+{
+    const QString relative = QStringLiteral("c3d/others/Gait.c3d");
+    MOTIONDEX_REQUIRE_SHARED_DATA(relative);
+    const QString gait = sharedDataPath(relative);
+    const Run analog = command({QStringLiteral("info"), gait, QStringLiteral("--c3d"), QStringLiteral("analog")});
+    QVERIFY2(analog.code == 0, qPrintable(analog.text()));
+    QVERIFY2(analog.out.contains(QLatin1String("attributes: 28\n")), qPrintable(analog.text()));
+    QVERIFY2(analog.out.contains(QLatin1String("rate:       1000 Hz")), qPrintable(analog.text()));
+    QVERIFY2(analog.out.contains(QLatin1String(" F1X F1Y F1Z")), qPrintable(analog.text()));
+    const Run points = command({QStringLiteral("info"), gait, QStringLiteral("--c3d"), QStringLiteral("points")});
+    QVERIFY2(points.code == 0 && points.out.contains(QLatin1String("rate:       100 Hz")), qPrintable(points.text()));
+    const Run bad = command({QStringLiteral("info"), gait, QStringLiteral("--c3d"), QStringLiteral("sideways")});
+    QVERIFY2(bad.code == 2 && bad.err.contains(QLatin1String("--c3d is points or analog")), qPrintable(bad.text()));
+    const Run help = command({QStringLiteral("info"), QStringLiteral("--help")});
+    QVERIFY2(help.out.contains(QLatin1String("--c3d <points|analog>")), qPrintable(help.text()));
 }
 
 #include "tst_cli_library.moc"

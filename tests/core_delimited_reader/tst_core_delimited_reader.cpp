@@ -59,7 +59,7 @@ void tst_CoreDelimitedReader::badInput_data()
                                       << "the largest value is 3e-200, below the limit of 1e-100";
     // Issue 13: 10^7 columns loaded (904 MiB).
     QTest::newRow("too many columns") << QString(QStringLiteral("1 ").repeated(10001) + QStringLiteral("\n"))
-                                      << "line 1: 10001 columns: more than the limit of 10000 channels per take";
+                                      << "line 1: more than 10000 columns (the limit of channels per take)";
     QTest::newRow("header only") << "a b c\n"
                                  << "no numeric frames";
     QTest::newRow("missing csv value") << "1,2,3\n4,,6\n"

@@ -1017,8 +1017,8 @@ void tst_CoreSearch::stillTakeHasNoCentredSignature()
     for (const Eigen::RowVectorXd &posture : postures) {
         for (int frames : {1, 2, 80, 333}) {
             const TakeMoments moments = TakeMoments::of(posture.replicate(frames, 1));
-            QVERIFY2(moments.centredGram.cwiseAbs().maxCoeff() == 0.0,
-                     qPrintable(QString::number(moments.centredGram.cwiseAbs().maxCoeff())));
+            const Eigen::MatrixXd gram = moments.fullCentredGram();
+            QVERIFY2(gram.cwiseAbs().maxCoeff() == 0.0, qPrintable(QString::number(gram.cwiseAbs().maxCoeff())));
             QVERIFY(bitEqual(Eigen::VectorXd(moments.mean), Eigen::VectorXd(posture.transpose())));
             QVERIFY_THROWS_EXCEPTION(std::invalid_argument, centred.normalisation().signature(moments));
             QVERIFY_THROWS_EXCEPTION(std::invalid_argument, centred.describe(moments));

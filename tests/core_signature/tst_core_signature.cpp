@@ -20,6 +20,8 @@ private slots:
     void rejectsDegenerateMatrices();
     void signatureFromGramMatchesFrames();
     void constantChannelIsFinite();
+    void thinTakesAreDecomposedOnTheFramesSide_data();
+    void thinTakesAreDecomposedOnTheFramesSide();
     void featureSignRule();
     void featureSpaceIsFixedUntilRebuild();
     void psiOfIdenticalTakesIsOne();
@@ -96,6 +98,67 @@ void tst_CoreSignature::signatureFromGramMatchesFrames()
     Eigen::MatrixXd infinite = Eigen::MatrixXd::Identity(3, 3);
     infinite(0, 1) = std::numeric_limits<double>::infinity();
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, signatureFromGram(infinite));
+}
+
+void tst_CoreSignature::thinTakesAreDecomposedOnTheFramesSide_data()
+{
+    QTest::addColumn<int>("frames");
+    QTest::addColumn<int>("attributes");
+    QTest::newRow("5x22") << 5 << 22;
+    QTest::newRow("1x22") << 1 << 22;
+    QTest::newRow("21x22") << 21 << 22;
+    QTest::newRow("3x600") << 3 << 600;
+}
+
+void tst_CoreSignature::thinTakesAreDecomposedOnTheFramesSide()
+{
+    // Fewer frames than attributes: the moments keep the m×n centred frames, not
+    // an n×n Gram matrix, and the signature holds only the vectors of non-zero
+    // eigenvalues. It must agree with the n×n decomposition wherever that is
+    // unique, under every normalisation.
+    QFETCH(int, frames);
+    QFETCH(int, attributes);
+    std::srand(unsigned(frames * 7 + attributes));
+    const Eigen::MatrixXd m = Eigen::MatrixXd::Random(frames, attributes).array() + 2.0;
+    const TakeMoments moments = TakeMoments::of(m);
+    QVERIFY(moments.isThin());
+    QCOMPARE(moments.centredFrames.rows(), Eigen::Index(frames));
+    QCOMPARE(moments.centredGram.size(), Eigen::Index(0));
+    InputNormalisation::Accumulator accumulator;
+    accumulator.add(moments);
+    accumulator.add(TakeMoments::of(Eigen::MatrixXd::Random(40, attributes)));
+    for (Normalisation kind : {Normalisation::None, Normalisation::Channels, Normalisation::Centred}) {
+        const QString where = QString::fromLatin1(normalisationName(kind));
+        const InputNormalisation normalisation = accumulator.finish(kind);
+        if (kind == Normalisation::Centred && frames == 1) {
+            // One frame does not move: no signature, as on the n×n side.
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, normalisation.signature(moments));
+            continue;
+        }
+        const MotionSignature thin = normalisation.signature(moments);
+        const MotionSignature square = signatureFromGram(normalisation.gram(moments));
+        QVERIFY2(thin.vectors.cols() <= frames + 1, qPrintable(where));
+        QCOMPARE(thin.eigenvalues.size(), Eigen::Index(attributes));
+        QVERIFY2((thin.eigenvalues - square.eigenvalues).cwiseAbs().maxCoeff() <= 1e-9 * square.eigenvalues(0),
+                 qPrintable(where));
+        for (Eigen::Index i = 0; i < thin.vectors.cols(); ++i) {
+            const bool distinct = (i == 0 || square.eigenvalues(i - 1) > 1.001 * square.eigenvalues(i))
+                                  && square.eigenvalues(i) > 1.001 * square.eigenvalues(i + 1);
+            if (distinct)
+                QVERIFY2(std::abs(std::abs(thin.vectors.col(i).dot(square.vectors.col(i))) - 1.0) < 1e-6,
+                         qPrintable(where + QStringLiteral(" vector %1").arg(i)));
+        }
+        // Completed to any count, the vectors stay orthonormal.
+        const Eigen::Index count = std::min<Eigen::Index>(attributes, frames + 6);
+        const Eigen::MatrixXd leading = thin.leadingVectors(count);
+        QVERIFY2((leading.transpose() * leading - Eigen::MatrixXd::Identity(count, count)).cwiseAbs().maxCoeff() < 1e-9,
+                 qPrintable(where));
+        QVERIFY(leading.leftCols(thin.vectors.cols()).isApprox(thin.vectors));
+        // Psi over every non-zero eigenvalue of a take with itself is 1; on the
+        // first vector the two decompositions give the same Psi.
+        QVERIFY2(std::abs(psiSimilarity(thin, thin, int(count)) - 1.0) < 1e-9, qPrintable(where));
+        QVERIFY2(std::abs(psiSimilarity(thin, square, 1) - psiSimilarity(square, square, 1)) < 1e-6, qPrintable(where));
+    }
 }
 
 void tst_CoreSignature::constantChannelIsFinite()

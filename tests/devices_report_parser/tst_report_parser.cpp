@@ -3,10 +3,12 @@
 
 #include <device_profile.h>
 #include <input_error.h>
+#include <input_limits.h>
 #include <report_decoder.h>
 #include <report_descriptor_parser.h>
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QRegularExpression>
 #include <QSet>
@@ -86,6 +88,21 @@ void p5Reference(const Bytes &d, int finger[5], int &buttons)
     finger[3] = d[3] & 0x3F;
     finger[4] = d[4] >> 2;
     buttons = d[5] >> 4;
+}
+
+// A descriptor built by hand: `count` one-bit variable inputs, all Button 1.
+ReportDescriptor buttonDescriptor(std::uint32_t count)
+{
+    ReportDescriptor d;
+    ReportField field;
+    field.bitSize = 1;
+    field.count = count;
+    field.usagePage = 0x09; // buttons
+    field.usages.assign(field.count, 0x090001);
+    field.logicalMaximum = 1;
+    field.flags = 0x2;
+    d.fields.push_back(field);
+    return d;
 }
 
 } // namespace
@@ -172,22 +189,213 @@ private slots:
 
     // Issue 13: a 30-byte descriptor declaring 32,768 inputs of one usage took
     // 104 s to name its channels (each name searched every earlier suffix).
+    // Such a descriptor is now refused (below); names stay distinct and linear
+    // up to the limit of channels.
     void manySameNamedInputsGetDistinctNames()
     {
-        ReportDescriptor d;
-        ReportField field;
-        field.bitSize = 1;
-        field.count = 32768;
-        field.usagePage = 0x09; // buttons
-        field.usages.assign(field.count, 0x090001);
-        field.logicalMaximum = 1;
-        field.flags = 0x2;
-        d.fields.push_back(field);
+        const ReportDescriptor d = buttonDescriptor(std::uint32_t(limits::kMaxDeviceChannels));
         const QStringList names = ReportDecoder::fromDescriptor(d).channelNames();
-        QCOMPARE(names.size(), 32768);
-        QCOMPARE(QSet<QString>(names.begin(), names.end()).size(), 32768);
+        QCOMPARE(names.size(), qsizetype(limits::kMaxDeviceChannels));
+        QCOMPARE(QSet<QString>(names.begin(), names.end()).size(), names.size());
         QCOMPARE(names[1], names[0] + QStringLiteral(" (2)"));
-        QCOMPARE(names[32767], names[0] + QStringLiteral(" (32768)"));
+        QCOMPARE(names.back(), names[0] + QStringLiteral(" (%1)").arg(limits::kMaxDeviceChannels));
+    }
+
+    // Hostile-input issue: a descriptor built by hand (not by the parser) with
+    // 32,768 inputs made 32,768 channels; the decoder counts them before
+    // allocating any.
+    void decoderRefusesMoreChannelsThanTheLimit()
+    {
+        try {
+            ReportDecoder::fromDescriptor(buttonDescriptor(32768));
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("32768")), e.what());
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("1024")), e.what());
+        }
+        std::vector<ChannelLayout> layouts(limits::kMaxDeviceChannels + 1);
+        for (std::size_t i = 0; i < layouts.size(); ++i)
+            layouts[i].name = QString::number(i);
+        QVERIFY_THROWS_EXCEPTION(InputError, (void)ReportDecoder(layouts));
+        layouts.pop_back();
+        QCOMPARE(ReportDecoder(layouts).channelCount(), limits::kMaxDeviceChannels);
+    }
+
+    // Hostile-input issue: a channel past the bytes HidGloveSource reads could
+    // never be decoded, and a byte offset near 2^32 plus a bit offset of 8 or
+    // more wrapped round to byte 0 and was accepted.
+    void decoderRefusesChannelsPastTheReport()
+    {
+        ChannelLayout c;
+        c.name = QStringLiteral("a");
+        c.byteOffset = std::uint32_t(limits::kMaxReportBytes) - 1;
+        c.bitSize = 16;
+        QVERIFY_THROWS_EXCEPTION(InputError, (void)ReportDecoder({c}));
+        c.bitSize = 8;
+        QCOMPARE(ReportDecoder({c}).requiredLength(), limits::kMaxReportBytes);
+        c.byteOffset = 0xFFFFFFFFu;
+        c.bitOffset = 8;
+        QVERIFY_THROWS_EXCEPTION(InputError, (void)ReportDecoder({c}));
+    }
+
+    // Hostile-input issue: 29 bytes declaring 8 Input items of 4,096 one-bit
+    // buttons (32,768 channels in a 4,096-byte report) parsed, and the decoder
+    // then made 32,768 channels. Refused at the first Input item that passes
+    // the limit, before any channel exists.
+    void tinyDescriptorWithThousandsOfInputsIsRefused()
+    {
+        const Bytes d = {
+            0x05, 0x09,                                     // Usage Page (Button)
+            0x09, 0x01,                                     // Usage (Button 1)
+            0x15, 0x00,                                     // Logical Minimum 0
+            0x25, 0x01,                                     // Logical Maximum 1
+            0x75, 0x01,                                     // Report Size 1
+            0x96, 0x00, 0x10,                               // Report Count 4096
+            0x81, 0x02, 0x81, 0x02, 0x81, 0x02, 0x81, 0x02, // 8 x Input (Data,Var,Abs)
+            0x81, 0x02, 0x81, 0x02, 0x81, 0x02, 0x81, 0x02,
+        };
+        QCOMPARE(d.size(), std::size_t(29));
+        QElapsedTimer timer;
+        timer.start();
+        try {
+            ReportDescriptorParser::parse(d.data(), d.size(),
+                                          QStringLiteral("/sys/class/hidraw/hidraw9/device/report_descriptor"));
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QCOMPARE(QString::fromStdString(e.file()),
+                     QStringLiteral("/sys/class/hidraw/hidraw9/device/report_descriptor"));
+            QCOMPARE(QString::fromStdString(e.where()), QStringLiteral("byte 13"));
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("4096")), e.what());
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("limit of 1024")), e.what());
+        }
+        QVERIFY(timer.elapsed() < 1000);
+    }
+
+    // The boundary: 1024 inputs are a device; one more is refused, naming the
+    // item that made it 1025.
+    void inputChannelLimitBoundary()
+    {
+        // Buttons 1..1024 as 1024 one-bit inputs (128 bytes, no report id).
+        Bytes d = {0x05, 0x09, 0x19, 0x01, 0x2A, 0x00, 0x04, 0x15, 0x00,
+                   0x25, 0x01, 0x75, 0x01, 0x96, 0x00, 0x04, 0x81, 0x02};
+        const ReportDescriptor accepted = ReportDescriptorParser::parse(d.data(), d.size());
+        const ReportDecoder decoder = ReportDecoder::fromDescriptor(accepted);
+        QCOMPARE(decoder.channelCount(), std::size_t(1024));
+        QCOMPARE(decoder.channelNames().back(), QStringLiteral("Button 1024"));
+        QCOMPARE(decoder.requiredLength(), std::size_t(128));
+        Bytes report(128, 0);
+        report[127] = 0x80;
+        const std::vector<double> v = decodeAll(decoder, report);
+        QCOMPARE(v[1023], 1.0);
+        QCOMPARE(v[1022], 0.0);
+
+        const std::size_t second = d.size();
+        d.insert(d.end(), {0x95, 0x01, 0x81, 0x02}); // one more button
+        try {
+            ReportDescriptorParser::parse(d.data(), d.size());
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QCOMPARE(QString::fromStdString(e.where()), QStringLiteral("byte %1").arg(second + 2));
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("1025")), e.what());
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("limit of 1024")), e.what());
+        }
+        // Constant (padding) and array inputs are not channels.
+        const Bytes padded = {0x75, 0x01, 0x96, 0x00, 0x10, 0x81, 0x03, 0x05, 0x07, 0x19,
+                              0x00, 0x29, 0xFF, 0x75, 0x08, 0x95, 0x06, 0x81, 0x00};
+        QCOMPARE(ReportDescriptorParser::parse(padded.data(), padded.size()).fields.size(), std::size_t(2));
+    }
+
+    // Hostile-input issue: an input report of 4,096 payload bytes plus its id
+    // byte was accepted, but HidGloveSource reads at most kMaxReportBytes, so
+    // every report came back short.
+    void inputReportsLongerThanTheReadAreRefused()
+    {
+        // Report ID 1, 4096 constant bytes: 4097 bytes with the id.
+        const Bytes withId = {0x85, 0x01, 0x75, 0x08, 0x96, 0x00, 0x10, 0x81, 0x03};
+        try {
+            ReportDescriptorParser::parse(withId.data(), withId.size(), QStringLiteral("fake"));
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QCOMPARE(QString::fromStdString(e.where()), QStringLiteral("byte 7"));
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("4097")), e.what());
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("limit of 4096")), e.what());
+        }
+        // Without an id, 4096 bytes is exactly the limit.
+        const Bytes noId(withId.begin() + 2, withId.end());
+        QCOMPARE(ReportDescriptorParser::parse(noId.data(), noId.size()).inputReportBits.at(0), 4096u * 8);
+        // With an id, 4095 payload bytes are.
+        const Bytes id4095 = {0x85, 0x01, 0x75, 0x08, 0x96, 0xFF, 0x0F, 0x81, 0x03};
+        QCOMPARE(ReportDescriptorParser::parse(id4095.data(), id4095.size()).inputReportBits.at(1), 4095u * 8);
+    }
+
+    // Hostile-input issue: nesting cost nothing to declare and was unbounded;
+    // real descriptors nest a handful deep.
+    void deepCollectionsAreRefused()
+    {
+        Bytes d;
+        for (int i = 0; i < 64; ++i)
+            d.insert(d.end(), {0xA1, 0x00});
+        for (int i = 0; i < 64; ++i)
+            d.push_back(0xC0);
+        QCOMPARE(ReportDescriptorParser::parse(d.data(), d.size()).fields.size(), std::size_t(0));
+        d.insert(d.begin(), {0xA1, 0x00});
+        d.push_back(0xC0);
+        try {
+            ReportDescriptorParser::parse(d.data(), d.size());
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QCOMPARE(QString::fromStdString(e.where()), QStringLiteral("byte 128"));
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("64")), e.what());
+        }
+    }
+
+    // Hostile-input issue: every (kind, report id) had its own 4,096-byte
+    // budget, so 2 bytes per extra report id added 4,095 stored usages (255 ids
+    // of feature reports: a million usages from ~600 bytes). All fields share
+    // one budget of elements.
+    void storedUsagesAreBoundedAcrossReports()
+    {
+        Bytes d = {0x06, 0x00, 0xFF, 0x75, 0x08, 0x96, 0xFF, 0x0F}; // vendor page, 4095 x 8 bits
+        for (std::uint8_t id = 1; id <= 64; ++id)
+            d.insert(d.end(), {0x85, id, 0x09, 0x01, 0xB1, 0x02}); // Report ID n, Usage 1, Feature (Data,Var)
+        try {
+            ReportDescriptorParser::parse(d.data(), d.size());
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("elements")), e.what());
+        }
+    }
+
+    // Hostile-input issue: every byte can be a main item (one ReportField), so
+    // memory grew with the descriptor whatever its length; HID descriptors are
+    // at most 65,535 bytes (their length is a 16-bit field).
+    void oversizedDescriptorsAreRefused()
+    {
+        Bytes d;
+        while (d.size() <= 65535) { // long items of 255 ignored bytes
+            d.insert(d.end(), {0xFE, 0xFF, 0x00});
+            d.insert(d.end(), 255, 0x00);
+        }
+        try {
+            ReportDescriptorParser::parse(d.data(), d.size());
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("65535")), e.what());
+        }
+    }
+
+    // Usage Minimum 0 .. Maximum 2^32 - 1 gives one usage per element, never
+    // 2^32 of them.
+    void hugeUsageRangesStayBounded()
+    {
+        const Bytes d = {0x1B, 0x00, 0x00, 0x00, 0x00, 0x2B, 0xFF, 0xFF, 0xFF,
+                         0xFF, 0x75, 0x01, 0x96, 0x00, 0x04, 0x81, 0x02, // 1024 variable inputs
+                         0x1B, 0x00, 0x00, 0x00, 0x00, 0x2B, 0xFF, 0xFF, 0xFF,
+                         0xFF, 0x75, 0x08, 0x95, 0x01, 0x81, 0x00}; // one array input
+        const ReportDescriptor r = ReportDescriptorParser::parse(d.data(), d.size());
+        QCOMPARE(r.fields.size(), std::size_t(2));
+        QCOMPARE(r.fields[0].usages.size(), std::size_t(1024));
+        QVERIFY(r.fields[1].usages.size() <= 4096);
     }
 
     void malformedDescriptorsNameTheByte_data()
@@ -207,6 +415,12 @@ private slots:
                                      << "Report ID";
         QTest::newRow("huge count") << QByteArray("\x75\x08\x96\xFF\xFF\x81\x02", 7) << "byte 5"
                                     << "Report Count";
+        QTest::newRow("count 2^32 - 1") << QByteArray("\x75\x01\x97\xFF\xFF\xFF\xFF\x81\x02", 9) << "byte 7"
+                                        << "Report Count";
+        QTest::newRow("size 2^32 - 1 padding") << QByteArray("\x77\xFF\xFF\xFF\xFF\x96\x00\x10\x81\x03", 10) << "byte 8"
+                                               << "limit of 4096";
+        QTest::newRow("push too deep") << QByteArray(65, '\xA4') << "byte 64"
+                                       << "Push";
         QTest::newRow("usage max below min") << QByteArray("\x19\x05\x29\x01\x75\x01\x95\x01\x81\x02", 10) << "byte 8"
                                              << "Usage Maximum";
         QTest::newRow("long item cut") << QByteArray("\xFE\x10\x00\x01", 4) << "byte 0"
@@ -347,15 +561,39 @@ private slots:
             << "{" + head
                    + R"(, "channels": [{"name": "a", "byte": 0, "bits": 8}, {"name": "a", "byte": 1, "bits": 8}]})"
             << "field channels[1].name";
+        // (2,000 channels: 200,000 would now be refused by size, 7 MB.)
         QByteArray many = "{" + head + R"(, "channels": [)";
-        for (int i = 0; i < 200000; ++i)
+        for (int i = 0; i < 2000; ++i)
             many += QByteArray(i ? "," : "") + "{\"name\": \"c" + QByteArray::number(i)
                     + "\", \"byte\": 0, \"bits\": 8}";
-        QTest::newRow("200000 channels") << many + "]}"
-                                         << "field channels";
+        QTest::newRow("2000 channels") << many + "]}"
+                                       << "field channels";
         // Issue 13: 1e30 was cast to qint64 (undefined) before the range check.
         QTest::newRow("vid beyond qint64")
             << QByteArray(R"({"name": "x", "match": {"vendorId": 1e30, "productId": 2}})") << "field match.vendorId";
+        // Hostile-input issue: the usage and include lists were unbounded (the
+        // include list is searched for every channel of a descriptor), and
+        // names of any length became channel and take attribute names.
+        QByteArray usages = R"({"name": "x", "match": {"usagePage": 1, "usages": [4)";
+        for (int i = 0; i < 1000; ++i)
+            usages += ",5";
+        QTest::newRow("1000 usages") << usages + "]}}"
+                                     << "field match.usages";
+        QByteArray include =
+            R"({"name": "x", "match": {"usagePage": 1, "usages": [4]}, "layout": "descriptor", "include": [)";
+        for (int i = 0; i < 1000; ++i)
+            include += QByteArray(i ? "," : "") + R"({"usagePage": 1, "usageMin": 48, "usageMax": 56})";
+        QTest::newRow("1000 includes") << include + "]}"
+                                       << "field include";
+        const QByteArray longName(2000, 'n');
+        // (Built by replace(): moc misreads a raw string that ends in a quote.)
+        QTest::newRow("long channel name")
+            << QByteArray("{" + head + R"(, "channels": [{"name": "NAME", "byte": 0, "bits": 8}]})")
+                   .replace("NAME", longName)
+            << "field channels[0].name";
+        QTest::newRow("long profile name")
+            << QByteArray(R"({"name": "NAME", "match": {"vendorId": 1, "productId": 2}})").replace("NAME", longName)
+            << "field name";
         QTest::newRow("layout") << "{" + head + R"(, "layout": "magic"})"
                                 << "field layout";
         QTest::newRow("float bits")
@@ -374,6 +612,37 @@ private slots:
             QCOMPARE(QString::fromStdString(e.where()), where);
             QCOMPARE(QString::fromStdString(e.file()),
                      QStringLiteral("/home/u/.local/share/MotionDex/devices/mine.json"));
+        }
+    }
+
+    // Hostile-input issue: load() read a profile file whole, whatever its
+    // size (a profile folder is the user's, and any *.json in it is read).
+    void oversizedProfileFilesAreRefused()
+    {
+        QTemporaryDir dir;
+        QFile big(dir.filePath(QStringLiteral("big.json")));
+        QVERIFY(big.open(QIODevice::WriteOnly));
+        big.write(
+            R"({"name": "big", "match": {"vendorId": 1, "productId": 2}, "channels": [{"name": "a", "byte": 0, "bits": 8}]})");
+        big.write(QByteArray(2 << 20, ' '));
+        big.close();
+        try {
+            DeviceProfile::load(big.fileName());
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QCOMPARE(QString::fromStdString(e.file()), big.fileName());
+            QVERIFY2(QString::fromStdString(e.reason()).contains(QLatin1String("limit")), e.what());
+        }
+        // From bytes too: issue 13's 200,000 channels are 7 MB.
+        QByteArray many = R"({"name": "x", "match": {"vendorId": 1, "productId": 2}, "channels": [)";
+        for (int i = 0; i < 200000; ++i)
+            many += QByteArray(i ? "," : "") + "{\"name\": \"c" + QByteArray::number(i)
+                    + "\", \"byte\": 0, \"bits\": 8}";
+        try {
+            DeviceProfile::fromJson(many + "]}", QStringLiteral("many.json"));
+            QFAIL("no error");
+        } catch (const InputError &e) {
+            QCOMPARE(QString::fromStdString(e.where()), QStringLiteral("size"));
         }
     }
 

@@ -24,6 +24,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <set>
@@ -105,6 +106,9 @@ public:
         QObject::connect(
             s, &LibrarySession::checkFinished, s,
             [this](quint64 id, const QStringList &problems, const QString &, bool) { m_checks.insert(id, problems); });
+        QObject::connect(s, &LibrarySession::notify, s, [this](const Notification &n) {
+            m_notifications.append(n.text + QLatin1Char('\n') + n.details);
+        });
     }
     ~Library() { close(); }
     Library(const Library &) = delete;
@@ -189,6 +193,9 @@ public:
         return outcome;
     }
 
+    // Every notification's text and details so far.
+    const QStringList &notifications() const { return m_notifications; }
+
     const TakeInfo *info(qint64 id) const
     {
         const int row = m_session->takes()->rowOf(id);
@@ -206,6 +213,7 @@ private:
     QHash<quint64, std::pair<bool, QString>> m_requests;
     std::map<quint64, Take> m_fetched;
     QHash<quint64, QStringList> m_checks;
+    QStringList m_notifications;
 };
 
 QString describe(const ImportReport &report)
@@ -953,28 +961,59 @@ void TestSessionLibrary::damagedBlobIsNotIndexed()
         return update.exec() && update.numRowsAffected() == 1;
     }));
 
+    // Take 6 claims a negative row count; take 7 holds a NaN under a checksum
+    // that matches it (so only the value check can catch it).
+    const qint64 negative = 6, notANumber = 7;
+    QVERIFY(withDatabase(path, [&](QSqlDatabase &db) {
+        QSqlQuery q(db);
+        if (!q.exec(QStringLiteral("UPDATE takes SET rows=-3 WHERE id=%1").arg(negative)))
+            return false;
+        q.prepare(QStringLiteral("SELECT frames FROM takes WHERE id=?"));
+        q.addBindValue(notANumber);
+        if (!q.exec() || !q.next())
+            return false;
+        QByteArray blob = q.value(0).toByteArray();
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        std::memcpy(blob.data() + 16, &nan, sizeof nan);
+        QSqlQuery update(db);
+        update.prepare(QStringLiteral("UPDATE takes SET frames=?, checksum=? WHERE id=?"));
+        update.addBindValue(blob);
+        update.addBindValue(qint64(LibraryStore::checksum(blob)));
+        update.addBindValue(notANumber);
+        return update.exec() && update.numRowsAffected() == 1;
+    }));
+
     Library lib(path);
     QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
-    QVERIFY(lib.waitUpToDate(7));
+    QVERIFY(lib.waitUpToDate(5));
     QCOMPARE(lib->takes()->totalCount(), 8);
-    QCOMPARE(lib->summary().unindexed, std::size_t(1));
+    QCOMPARE(lib->summary().unindexed, std::size_t(3));
+    const std::map<qint64, QString> reasons{{damaged, QStringLiteral("checksum")},
+                                            {negative, QStringLiteral("do not match its size")},
+                                            {notANumber, QStringLiteral("NaN")}};
     for (qint64 id = 1; id <= 8; ++id) {
         const TakeInfo *t = lib.info(id);
         QVERIFY(t);
-        if (id == damaged) {
+        if (const auto it = reasons.find(id); it != reasons.end()) {
             QVERIFY(!t->indexed);
-            QVERIFY2(t->reason.contains(QLatin1String("checksum")), qPrintable(t->reason));
+            QVERIFY2(t->reason.contains(it->second), qPrintable(t->reason));
         } else {
             QVERIFY2(t->indexed, qPrintable(t->reason));
         }
     }
+    // Opening named each bad row with its id and reason, once.
+    const QString told = lib.notifications().join(QLatin1Char('\n'));
+    QVERIFY2(told.contains(QLatin1String("3 take(s)")), qPrintable(told));
+    for (const auto &[id, reason] : reasons)
+        QVERIFY2(told.contains(QStringLiteral("take %1: its frames").arg(id)) && told.contains(reason),
+                 qPrintable(told));
     QString error;
     QVERIFY(!lib.fetch(damaged, &error));
     QVERIFY2(error.contains(QLatin1String("checksum")), qPrintable(error));
     QVERIFY(lib.fetch(damaged + 1));
     const auto problems = lib.check();
     QVERIFY(problems);
-    QCOMPARE(problems->size(), 1);
+    QCOMPARE(problems->size(), 3);
     QVERIFY2(problems->front().contains(QStringLiteral("take %1").arg(damaged))
                  && problems->front().contains(QLatin1String("checksum")),
              qPrintable(problems->front()));

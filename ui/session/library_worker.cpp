@@ -172,11 +172,14 @@ void LibraryWorker::open(const QString &path)
         return;
     }
     std::unordered_map<qint64, Entry> entries;
+    QStringList damaged;
     const bool read = store->forEach(
         [&](qint64 id, Take &&take, quint64 checksum, const QString &problem) {
             // A library without a recorded layout takes its first take's (an older file).
             if (layout.isEmpty() && problem.isEmpty())
                 layout = LibraryLayout::of(take);
+            if (!problem.isEmpty())
+                damaged.append(tr("take %1: %2").arg(id).arg(problem));
             entries.emplace(id, makeEntry(take, checksum, problem));
         },
         &error);
@@ -184,6 +187,14 @@ void LibraryWorker::open(const QString &path)
         emit openFailed(path, error);
         return;
     }
+    // The rest of the library opens; the damaged rows are named once, here, and
+    // stay in the file untouched (Library ▸ Check lists them again).
+    if (!damaged.isEmpty())
+        emit notify({Notification::Severity::Warning,
+                     tr("%n take(s) of %1 are damaged and left out of the index; the others opened.", nullptr,
+                        int(damaged.size()))
+                         .arg(QFileInfo(path).fileName()),
+                     damaged.join(QLatin1Char('\n'))});
     m_storedRecord.reset();
     m_openMismatch.clear();
     if (const auto stored = store->meta(QStringLiteral("derivation"), &error))
