@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -48,6 +49,14 @@ inline constexpr double kMaxFrameRate = 1e6;
 // past this is refused before it is read (a 2 GiB sparse file took 2 GiB).
 inline constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t(512) << 20;
 
+// Length of one line of a text take (delimited text, BVH, ASF/AMC). The
+// longest real line is a header of kMaxAttributes names of kMaxNameLength
+// bytes (10 MiB); a frame of 10,000 numbers is a few hundred KB. Checked, with
+// the absence of NUL bytes, by a streaming pass over the file before it is
+// read whole, so a 500 MB file of one line or of zeros (a sparse file) is
+// refused after reading a few MiB, not after holding all of it.
+inline constexpr std::size_t kMaxLineBytes = std::size_t(16) << 20;
+
 // A HID device: input channels of one profile (gloves have 5–30, gamepads a
 // few dozen), the bytes of one report (what HidGloveSource reads at a time),
 // and the scale and offset a profile may give a channel (32-bit raw values
@@ -65,6 +74,19 @@ inline std::string frameRateRefusal(double rate)
         return {};
     return "the rate " + std::to_string(rate) + " per second is outside the " + std::to_string(kMinFrameRate) + "–"
            + std::to_string(kMaxFrameRate) + " a recording can have";
+}
+
+// Whether a take of `frames` × `columns` values stays within kMaxValuesPerTake;
+// if not, why (for an InputError). Readers check it before a frame's values
+// are stored, so a file of more values fails before it fills memory (a
+// 400 MB CSV of two columns took 3.5 GiB and 30 s).
+inline std::string valuesRefusal(double frames, double columns)
+{
+    if (frames * columns <= kMaxValuesPerTake)
+        return {};
+    return "more than " + std::to_string(std::int64_t(kMaxValuesPerTake / std::max(columns, 1.0))) + " frames of "
+           + std::to_string(std::int64_t(columns)) + " values: more than the limit of "
+           + std::to_string(std::int64_t(kMaxValuesPerTake)) + " values per take; cut the recording into takes";
 }
 
 // Whether resampling `frames` × `columns` values from `fromRate` to `toRate`

@@ -240,6 +240,14 @@ std::vector<HostileCase> hostileCases()
                          [=](const QDir &work, QString &) { return sparseFile(work.filePath(target), size); },
                          loads(fileName)});
     }
+    cases.push_back({"sparse-500MiB-tsd", "500 MiB sparse file named .tsd (zeros, under the file limit)",
+                     [](const QDir &work, QString &) {
+                         QFile f(work.filePath(QStringLiteral("zeros.tsd")));
+                         return f.open(QIODevice::WriteOnly) && f.resize(qint64(500) << 20);
+                     },
+                     loads("zeros.tsd")});
+    cases.push_back({"csv-one-line-of-100MiB", "100 MiB CSV of one line without a separator",
+                     file("line.csv", [] { return QByteArray(100 << 20, 'x'); }), loads("line.csv")});
     cases.push_back({"csv-10M-columns", "20 MB CSV: one row of 10,000,000 columns",
                      file("wide.csv",
                           [] {

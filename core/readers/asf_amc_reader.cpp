@@ -1,6 +1,7 @@
 #include "asf_amc_reader.h"
 
 #include "input_error.h"
+#include "input_limits.h"
 #include "reader_support.h"
 #include "skeleton/body_normalisation.h"
 #include "skeleton/skeleton.h"
@@ -417,6 +418,9 @@ Eigen::MatrixXd parseAmc(std::string_view text, const std::string &fileName, con
                     throw InputError(fileName, where,
                                      "frame " + std::to_string(*number) + " follows frame " + std::to_string(lastNumber)
                                          + ": frames are missing or out of order");
+                if (const std::string refusal = limits::valuesRefusal(double(frames + 1), double(channelCount));
+                    !refusal.empty())
+                    throw InputError(fileName, where, refusal);
                 lastNumber = *number;
                 frameLine = lines.number();
                 ++frames;
@@ -529,8 +533,8 @@ double AsfAmcReader::frameRateFor(const std::filesystem::path &amcFile)
 Take AsfAmcReader::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
     const std::filesystem::path asfFile = findSkeletonFile(file);
-    const FileBytes asfText = readWholeFile(asfFile);
-    const FileBytes amcText = readWholeFile(file);
+    const FileBytes asfText = readTextFile(asfFile);
+    const FileBytes amcText = readTextFile(file);
     Take take = parse(asfText, asfFile.string(), amcText, file.string(), options, frameRateFor(file));
     // The skeleton is the performer's body: HDM_bd.asf is actor bd, 01.asf CMU subject 01.
     take.performer = asfFile.stem().string();

@@ -279,7 +279,7 @@ bool BvhReader::recognises(std::string_view head) const
 
 Take BvhReader::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
-    return parse(readWholeFile(file), file.string(), options);
+    return parse(readTextFile(file), file.string(), options);
 }
 
 Take BvhReader::parse(std::string_view text, const std::string &fileName, const ReadOptions &options)
@@ -308,6 +308,9 @@ Take BvhReader::parse(std::string_view text, const std::string &fileName, const 
         throw InputError(fileName, lineRef(framesLine),
                          "declares " + std::to_string(declared) + " frames but the rest of the file can hold at most "
                              + std::to_string(room) + ": truncated or corrupt");
+
+    if (const std::string refusal = limits::valuesRefusal(double(declared), double(channelCount)); !refusal.empty())
+        throw InputError(fileName, lineRef(framesLine), "declares " + std::to_string(declared) + " frames: " + refusal);
 
     if (!nextNonBlank(cursor, fields) || fields.size() < 2 || fields[0] != "Frame" || fields[1].substr(0, 4) != "Time")
         throw InputError(fileName, lineRef(cursor.number()), "expected 'Frame Time:' after 'Frames:'");

@@ -103,7 +103,7 @@ bool DelimitedTextReader::recognises(std::string_view head) const
 
 Take DelimitedTextReader::read(const std::filesystem::path &file, const ReadOptions &options) const
 {
-    return parse(readWholeFile(file), file.string(), options);
+    return parse(readTextFile(file), file.string(), options);
 }
 
 Take DelimitedTextReader::parse(std::string_view text, const std::string &fileName, const ReadOptions &options)
@@ -135,8 +135,14 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
         const bool numeric = std::all_of(fields.begin(), fields.end(), looksNumeric);
         if (!numeric && frameCount == 0 && header.empty()) {
             // Header row: every field must be a name, not a stray number.
-            for (auto field : fields)
+            for (auto field : fields) {
+                if (field.size() > limits::kMaxNameLength)
+                    throw InputError(fileName, "line " + std::to_string(lineNumber),
+                                     "a column name of " + std::to_string(field.size())
+                                         + " bytes: longer than the limit of "
+                                         + std::to_string(limits::kMaxNameLength));
                 header.emplace_back(field);
+            }
             continue;
         }
         if (columnCount == 0) {
@@ -151,6 +157,9 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
                              "ragged row: " + std::to_string(fields.size()) + " values where line "
                                  + std::to_string(firstDataLine) + " has " + std::to_string(columnCount));
         }
+        if (const std::string refusal = limits::valuesRefusal(double(frameCount + 1), double(columnCount));
+            !refusal.empty())
+            throw InputError(fileName, "line " + std::to_string(lineNumber), refusal);
         for (std::size_t c = 0; c < fields.size(); ++c) {
             double value = 0;
             if (!parseNumber(fields[c], value))

@@ -1,10 +1,14 @@
 #include "reader_support.h"
 
 #include "input_error.h"
+#include "input_limits.h"
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <vector>
 
 namespace motiondex {
 
@@ -25,6 +29,43 @@ FileBytes::FileBytes(const std::filesystem::path &file)
 
 FileBytes readWholeFile(const std::filesystem::path &file)
 {
+    return FileBytes(file);
+}
+
+FileBytes readTextFile(const std::filesystem::path &file)
+{
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+        throw InputError(file.string(), {}, "cannot open the file for reading");
+    std::vector<char> chunk(std::size_t(1) << 20);
+    std::uint64_t offset = 0; // of the chunk's first byte
+    std::uint64_t line = 1;
+    std::uint64_t lineStart = 0; // offset of the current line's first byte
+    while (in) {
+        in.read(chunk.data(), std::streamsize(chunk.size()));
+        const std::size_t got = std::size_t(in.gcount());
+        if (got == 0)
+            break;
+        const char *begin = chunk.data();
+        const char *end = begin + got;
+        if (const void *nul = std::memchr(begin, '\0', got))
+            throw InputError(
+                file.string(), "byte " + std::to_string(offset + std::uint64_t(static_cast<const char *>(nul) - begin)),
+                "a NUL byte: binary data, not a text take (a text saved as UTF-16 must be saved as UTF-8)");
+        for (const char *at = begin; (at = static_cast<const char *>(std::memchr(at, '\n', std::size_t(end - at))));
+             ++at) {
+            const std::uint64_t newline = offset + std::uint64_t(at - begin);
+            if (newline - lineStart > limits::kMaxLineBytes)
+                break;
+            lineStart = newline + 1;
+            ++line;
+        }
+        if (offset + got - lineStart > limits::kMaxLineBytes)
+            throw InputError(file.string(), "line " + std::to_string(line),
+                             "longer than the limit of " + std::to_string(limits::kMaxLineBytes >> 20)
+                                 + " MiB per line of a text take");
+        offset += got;
+    }
     return FileBytes(file);
 }
 

@@ -27,6 +27,11 @@ private:
 // The whole file in one read; throws InputError naming the file. The registry
 // has checked its size against limits::kMaxFileBytes before a reader gets it.
 FileBytes readWholeFile(const std::filesystem::path &file);
+// The same for a text format, after a streaming pass that refuses, naming the
+// byte or line, a NUL byte (binary data, or UTF-16 text) or a line longer than
+// limits::kMaxLineBytes: what a text take cannot hold is found in the first
+// MiB read, not after the whole file is in memory.
+FileBytes readTextFile(const std::filesystem::path &file);
 
 // A decimal or scientific number taking the whole field ("+1.5" allowed), or nullopt.
 std::optional<double> toNumber(std::string_view field);

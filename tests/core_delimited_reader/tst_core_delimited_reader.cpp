@@ -5,6 +5,7 @@
 #include "take_loader.h"
 
 #include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -30,6 +31,7 @@ private slots:
     void folderLoadSkipsBadFilesAndGoesOn();
     void readsEveryAuslanSession();
     void whatIsNotATakeFileIsNamed();
+    void textThatCannotBeATakeIsRefusedFromItsStart();
     void readsHugadb();
 };
 
@@ -213,6 +215,67 @@ void tst_CoreDelimitedReader::whatIsNotATakeFileIsNamed()
     }
     QVERIFY2(refusal(huge).contains(QStringLiteral("the file is 629145600 bytes, more than the limit of 536870912")),
              qPrintable(refusal(huge)));
+}
+
+// Issue 13: a sparse .tsd (zeros) of 500 MiB, under the file limit, took 7.6 s
+// and 1 GiB (its one "line" of zeros was copied as a column name). A text
+// take holds no NUL byte and no line of more than 16 MiB: both are found by a
+// streaming pass before the file is read whole.
+void tst_CoreDelimitedReader::textThatCannotBeATakeIsRefusedFromItsStart()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const auto refusal = [](const QString &path) {
+        try {
+            ReaderRegistry::instance().read(path.toStdString(), {});
+            return QStringLiteral("(read)");
+        } catch (const InputError &error) {
+            return QString::fromUtf8(error.what());
+        }
+    };
+    const auto write = [&](const QString &name, const QByteArray &bytes, qint64 size) {
+        QFile f(dir.filePath(name));
+        return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size()
+               && f.resize(std::max(size, qint64(bytes.size())));
+    };
+    QVERIFY(write(QStringLiteral("sparse.tsd"), QByteArray(), qint64(500) << 20));
+    QElapsedTimer timer;
+    timer.start();
+    const QString sparse = refusal(dir.filePath(QStringLiteral("sparse.tsd")));
+    QVERIFY2(sparse.contains(QStringLiteral("sparse.tsd: byte 0: a NUL byte")), qPrintable(sparse));
+    QVERIFY2(timer.elapsed() < 5000, qPrintable(QString::number(timer.elapsed()))); // a hang guard, not a benchmark
+    QVERIFY(write(QStringLiteral("late-nul.csv"), QByteArray("1,2\n3,4\n5,") + QByteArray(1, '\0') + "6\n", 0));
+    QVERIFY2(refusal(dir.filePath(QStringLiteral("late-nul.csv"))).contains(QStringLiteral("byte 10: a NUL byte")),
+             qPrintable(refusal(dir.filePath(QStringLiteral("late-nul.csv")))));
+    // A UTF-16 CSV (as some spreadsheets save it) is told apart from a binary file by the hint.
+    QVERIFY2(refusal(dir.filePath(QStringLiteral("late-nul.csv"))).contains(QStringLiteral("UTF-16")),
+             qPrintable(refusal(dir.filePath(QStringLiteral("late-nul.csv")))));
+    // One line of 17 MiB after two good lines; one of exactly 16 MiB passes the scan.
+    QVERIFY(write(QStringLiteral("long-line.csv"), QByteArray("1,2\n3,4\n") + QByteArray(17 << 20, 'x') + "\n", 0));
+    const QString longLine = refusal(dir.filePath(QStringLiteral("long-line.csv")));
+    QVERIFY2(longLine.contains(QStringLiteral("long-line.csv: line 3: longer than the limit of 16 MiB")),
+             qPrintable(longLine));
+    QVERIFY(write(QStringLiteral("sixteen.csv"), QByteArray("1,2\n") + QByteArray(16 << 20, ' ') + "\n3,4\n", 0));
+    QCOMPARE(refusal(dir.filePath(QStringLiteral("sixteen.csv"))), QStringLiteral("(read)"));
+    // More values than a take may hold: refused at the first row past 2^25
+    // values (3,356 rows of 10,000), before it is stored.
+    {
+        const QByteArray row = QByteArray("1 ").repeated(10000) + "\n";
+        const QByteArray text = row.repeated(3357);
+        try {
+            DelimitedTextReader::parse(std::string_view(text.constData(), std::size_t(text.size())), "many.tsd", {});
+            QFAIL("a take of more than 2^25 values was read");
+        } catch (const InputError &error) {
+            QVERIFY2(QString::fromUtf8(error.what())
+                         .contains(QStringLiteral("many.tsd: line 3356: more than 3355 frames of 10000 values")),
+                     error.what());
+        }
+    }
+    // A header name past the name limit.
+    QVERIFY(write(QStringLiteral("long-name.csv"), "a," + QByteArray(2000, 'b') + "\n1,2\n3,4\n", 0));
+    const QString longName = refusal(dir.filePath(QStringLiteral("long-name.csv")));
+    QVERIFY2(longName.contains(QStringLiteral("line 1: a column name of 2000 bytes: longer than the limit of 1024")),
+             qPrintable(longName));
 }
 
 #include "tst_core_delimited_reader.moc"
