@@ -9,5 +9,6 @@ add_executable(motiondex-cli
     query_command.cpp
 )
 target_link_libraries(motiondex-cli PRIVATE motiondex-session motiondex-core Qt6::Core)
-target_compile_definitions(motiondex-cli PRIVATE MOTIONDEX_SHARED_DATA="${MOTIONDEX_SHARED_DATA}")
+target_compile_definitions(motiondex-cli PRIVATE MOTIONDEX_SHARED_DATA="${MOTIONDEX_SHARED_DATA}"
+                                              MOTIONDEX_VERSION="${PROJECT_VERSION}")
 install(TARGETS motiondex-cli RUNTIME DESTINATION bin)

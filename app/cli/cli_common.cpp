@@ -352,17 +352,37 @@ bool writeJson(const QString &path, const QJsonArray &rows)
     return true;
 }
 
+namespace {
+QString g_commandName;
+}
+
+void setCommandName(const QString &name)
+{
+    g_commandName = name;
+}
+
+QString helpTextOf(const QCommandLineParser &parser)
+{
+    // QCommandLineParser names the program by the path it was started with; a
+    // subcommand's usage line names the program and the subcommand.
+    QString text = parser.helpText();
+    const QString usage = QStringLiteral("Usage: ");
+    if (const qsizetype end = text.indexOf(QLatin1Char(' '), usage.size()); text.startsWith(usage) && end > 0)
+        text.replace(usage.size(), end - usage.size(), QStringLiteral("motiondex-cli ") + g_commandName);
+    return text;
+}
+
 bool parseSubcommand(QCommandLineParser &parser, const QStringList &arguments, const QString &description)
 {
     parser.setApplicationDescription(description);
     const QCommandLineOption help({"h", "help"}, "Show this help.");
     parser.addOption(help);
     if (!parser.parse(arguments)) {
-        err() << "error: " << parser.errorText() << "\n\n" << parser.helpText();
+        err() << "error: " << parser.errorText() << "\n\n" << helpTextOf(parser);
         return false;
     }
     if (parser.isSet(help)) {
-        out() << parser.helpText();
+        out() << helpTextOf(parser);
         out().flush();
         return false;
     }

@@ -37,6 +37,10 @@ MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &
 // Writes a JSON array to a file; prints why and returns false when it cannot.
 bool writeJson(const QString &path, const QJsonArray &rows);
 
+// The subcommand being run ("info", "bench hostile"), for its usage line.
+void setCommandName(const QString &name);
+// The parser's help with the usage line naming "motiondex-cli <subcommand>".
+QString helpTextOf(const QCommandLineParser &parser);
 // Subcommand parsing with --help, as QCommandLineParser does for a program.
 bool parseSubcommand(QCommandLineParser &parser, const QStringList &arguments, const QString &description);
 

@@ -127,7 +127,7 @@ int runEval(const QStringList &arguments)
                          "(itself excluded from the counts)."))
         return parser.isSet("help") ? 0 : 2;
     if (parser.positionalArguments().size() != 1) {
-        err() << "error: eval takes exactly one DIR\n\n" << parser.helpText();
+        err() << "error: eval takes exactly one DIR\n\n" << helpTextOf(parser);
         return 2;
     }
     auto params = indexParamsFrom(parser);

@@ -2,16 +2,14 @@
 // be answered (loaded, or refused with a clear error) within 1 s and 256 MiB.
 //
 // Every case runs in a child process (this executable, `bench hostile --case
-// NAME`) so that its peak memory is its own (wait4's ru_maxrss, the whole
+// NAME`) so that its peak memory is its own (the child's VmHWM, the whole
 // process: Qt and the executable included) and an unbounded allocation cannot
 // take the bench with it. The parent writes each case's inputs first, so the
 // child's time is the handling alone; the child also reports it.
 #include "cli_common.h"
 
-#include "c3d_reader.h"
 #include "device_profile.h"
 #include "input_error.h"
-#include "input_limits.h"
 #include "library_store.h"
 #include "report_decoder.h"
 #include "report_descriptor_parser.h"
@@ -34,6 +32,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstring>
 #include <functional>
 #include <random>

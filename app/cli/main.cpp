@@ -20,7 +20,8 @@ static void printUsage(QTextStream &stream)
               "  info FILE    format, frames, rate and channels of a take file\n"
               "  library ACTION FILE ...   create, import into, list, query, remove, relabel, check or configure a "
               "library\n\n"
-              "'motiondex-cli <command> --help' describes a command's options.\n";
+              "'motiondex-cli <command> --help' describes a command's options; 'motiondex-cli --version' "
+              "prints the version.\n";
 }
 
 int main(int argc, char *argv[])
@@ -28,12 +29,18 @@ int main(int argc, char *argv[])
     QCoreApplication app(argc, argv);
     QCoreApplication::setApplicationName("motiondex-cli");
     QCoreApplication::setOrganizationName("MotionDex");
+    QCoreApplication::setApplicationVersion(MOTIONDEX_VERSION);
     QStringList arguments = QCoreApplication::arguments();
     if (arguments.size() < 2 || arguments[1] == "--help" || arguments[1] == "-h") {
         printUsage(out());
         return arguments.size() < 2 ? 2 : 0;
     }
+    if (arguments[1] == "--version" || arguments[1] == "-v") {
+        out() << "motiondex-cli " << MOTIONDEX_VERSION << "\n";
+        return 0;
+    }
     const QString command = arguments.takeAt(1);
+    setCommandName(command);
     // Each subcommand reports bad input itself (exit 1, naming the file); this
     // is the net under them, so that an error nobody anticipated is a message
     // and exit 1, not std::terminate's abort (exit 134).
@@ -51,6 +58,7 @@ int main(int argc, char *argv[])
         return run(runQuery);
     if (command == "bench" && arguments.value(1) == "hostile") {
         arguments.removeAt(1);
+        setCommandName(QStringLiteral("bench hostile"));
         return run(runHostileBench);
     }
     if (command == "bench")

@@ -10,6 +10,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace motiondex {
 
@@ -32,21 +33,33 @@ std::string_view trimmed(std::string_view field)
     return field;
 }
 
-// A line with a comma or semicolon is split on those (an empty field is a
-// missing value); any other line on runs of white space. Splitting stops after
-// `limit` + 1 fields: a line of ten million fields is refused for its count
-// without first holding ten million of them.
-std::vector<std::string_view> splitFields(std::string_view line,
+// How a file separates its fields, decided once from its first line that is
+// not blank or a '#' comment: a line with a semicolon makes it a semicolon
+// file, as a spreadsheet with a decimal comma writes CSV ("1,5;2,25"); there a
+// comma inside a field is the decimal separator. Other files split each line
+// on commas if it has one (an empty field is a missing value), else on runs of
+// white space.
+struct Dialect
+{
+    bool semicolons = false;
+
+    static Dialect of(std::string_view line) { return {line.find(';') != std::string_view::npos}; }
+};
+
+// Splitting stops after `limit` + 1 fields: a line of ten million fields is
+// refused for its count without first holding ten million of them.
+std::vector<std::string_view> splitFields(std::string_view line, Dialect dialect = {},
                                           std::size_t limit = std::numeric_limits<std::size_t>::max() - 1)
 {
     std::vector<std::string_view> fields;
     line = trimmed(line);
     if (line.empty())
         return fields;
-    if (line.find_first_of(",;") != std::string_view::npos) {
+    const char *delimiters = dialect.semicolons ? ";" : ",;";
+    if (dialect.semicolons || line.find_first_of(",;") != std::string_view::npos) {
         std::size_t start = 0;
         while (true) {
-            const std::size_t end = line.find_first_of(",;", start);
+            const std::size_t end = line.find_first_of(delimiters, start);
             fields.push_back(trimmed(line.substr(start, end == std::string_view::npos ? end : end - start)));
             if (end == std::string_view::npos || fields.size() > limit)
                 break;
@@ -68,11 +81,40 @@ std::vector<std::string_view> splitFields(std::string_view line,
     return fields;
 }
 
-bool parseNumber(std::string_view field, double &value)
+bool parseNumber(std::string_view field, double &value, Dialect dialect = {})
 {
-    const auto number = toNumber(field);
+    std::optional<double> number;
+    if (dialect.semicolons && field.find(',') != std::string_view::npos && field.find('.') == std::string_view::npos
+        && field.find(',') == field.rfind(',') && field.size() < 64) {
+        std::string decimal(field);
+        decimal[decimal.find(',')] = '.';
+        number = toNumber(decimal);
+    } else {
+        number = toNumber(field);
+    }
     value = number.value_or(0.0);
     return number.has_value();
+}
+
+// A column of frame times, by its header name ("time", "Time (s)",
+// "timestamp_ms", "Zeit"): it is the frames' clock, not a motion channel.
+// Returns the factor to seconds, or 0 for a name that is not a time.
+double timeColumnScale(const std::string &name)
+{
+    std::string key;
+    for (char c : lowerCase(name))
+        if (c != ' ' && c != '_' && c != '(' && c != ')' && c != '[' && c != ']')
+            key += c;
+    for (std::string_view base : {"timestamp", "time", "zeit", "temps", "tiempo", "tempo", "t"}) {
+        if (!key.starts_with(base))
+            continue;
+        const std::string_view unit = std::string_view(key).substr(base.size());
+        if (unit.empty() || unit == "s" || unit == "sec")
+            return 1.0;
+        if (unit == "ms")
+            return 1e-3;
+    }
+    return 0.0;
 }
 
 bool looksNumeric(std::string_view field)
@@ -114,6 +156,7 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
     std::size_t frameCount = 0;
     std::size_t lineNumber = 0;
     std::size_t firstDataLine = 0;
+    std::optional<Dialect> dialect;
 
     std::size_t start = 0;
     while (start <= text.size()) {
@@ -124,7 +167,9 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
         start = end + 1;
         ++lineNumber;
 
-        const auto fields = splitFields(line, limits::kMaxAttributes);
+        if (!dialect && !trimmed(line).empty() && !trimmed(line).starts_with('#'))
+            dialect = Dialect::of(line);
+        const auto fields = splitFields(line, dialect.value_or(Dialect{}), limits::kMaxAttributes);
         if (fields.empty() || fields.front().starts_with('#'))
             continue;
         if (fields.size() > limits::kMaxAttributes)
@@ -132,7 +177,10 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
                              "more than " + std::to_string(limits::kMaxAttributes)
                                  + " columns (the limit of channels per take)");
 
-        const bool numeric = std::all_of(fields.begin(), fields.end(), looksNumeric);
+        const bool numeric = std::all_of(fields.begin(), fields.end(), [&](std::string_view field) {
+            double ignored = 0;
+            return parseNumber(field, ignored, *dialect);
+        });
         if (!numeric && frameCount == 0 && header.empty()) {
             // Header row: every field must be a name, not a stray number.
             for (auto field : fields) {
@@ -162,7 +210,7 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
             throw InputError(fileName, "line " + std::to_string(lineNumber), refusal);
         for (std::size_t c = 0; c < fields.size(); ++c) {
             double value = 0;
-            if (!parseNumber(fields[c], value))
+            if (!parseNumber(fields[c], value, *dialect))
                 throw InputError(fileName, "line " + std::to_string(lineNumber) + ", column " + std::to_string(c + 1),
                                  fields[c].empty() ? std::string("missing value")
                                                    : "not a number: '" + std::string(fields[c].substr(0, 40)) + "'");
@@ -190,19 +238,41 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
                                      + std::to_string(columnCount) + " columns");
             keep.push_back(c);
         }
-    } else {
+    }
+    // The first column named as a time gives the frame rate and is not a channel.
+    std::optional<std::size_t> timeColumn;
+    for (std::size_t c = 0; c < header.size() && !timeColumn; ++c)
+        if (timeColumnScale(header[c]) > 0)
+            timeColumn = c;
+    if (options.columns.empty()) {
         for (std::size_t c = 0; c < columnCount; ++c) {
             const bool isLabel = !header.empty()
                                  && std::find(labelColumnNames.begin(), labelColumnNames.end(), lowerCase(header[c]))
                                         != labelColumnNames.end();
-            if (!isLabel)
+            if (!isLabel && c != timeColumn)
                 keep.push_back(int(c));
         }
+        if (keep.empty())
+            throw InputError(fileName, "line " + std::to_string(firstDataLine),
+                             "no motion channel: every column is a label or the frame time");
     }
 
     Take take;
     take.source = fileName;
     take.frameRate = options.defaultFrameRate;
+    if (timeColumn && frameCount >= 2) {
+        const double scale = timeColumnScale(header[*timeColumn]);
+        const auto timeAt = [&](std::size_t r) { return values[r * columnCount + *timeColumn] * scale; };
+        for (std::size_t r = 1; r < frameCount; ++r)
+            if (!(timeAt(r) > timeAt(r - 1)))
+                throw InputError(fileName, "frame " + std::to_string(r + 1),
+                                 "the time column '" + header[*timeColumn] + "' does not increase ("
+                                     + std::to_string(timeAt(r - 1)) + " s, then " + std::to_string(timeAt(r)) + " s)");
+        // The mean rate over the take; a recording with jitter keeps its average.
+        take.frameRate = double(frameCount - 1) / (timeAt(frameCount - 1) - timeAt(0));
+        if (const std::string refusal = limits::frameRateRefusal(take.frameRate); !refusal.empty())
+            throw InputError(fileName, "column '" + header[*timeColumn] + "'", "the frame times give " + refusal);
+    }
     take.frames.resize(Eigen::Index(frameCount), Eigen::Index(keep.size()));
     for (std::size_t r = 0; r < frameCount; ++r)
         for (std::size_t k = 0; k < keep.size(); ++k)

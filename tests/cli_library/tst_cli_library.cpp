@@ -739,6 +739,20 @@ void TestCliLibrary::usageErrors()
     const Run help = cli({QStringLiteral("--help")});
     QCOMPARE(help.code, 0);
     QVERIFY(help.out.contains(QLatin1String("configure")));
+    // Issue 11: --version was an unknown command, and a subcommand's usage line
+    // named the program's path without the subcommand.
+    const Run version = command({QStringLiteral("--version")});
+    QCOMPARE(version.code, 0);
+    QVERIFY2(version.out.startsWith(QLatin1String("motiondex-cli 0.")), qPrintable(version.text()));
+    QVERIFY2(help.out.startsWith(QLatin1String("Usage: motiondex-cli library [options] ACTION FILE")),
+             qPrintable(help.out));
+    const Run info = command({QStringLiteral("info"), QStringLiteral("--help")});
+    QCOMPARE(info.code, 0);
+    QVERIFY2(info.out.startsWith(QLatin1String("Usage: motiondex-cli info [options] FILE")), qPrintable(info.out));
+    const Run hostile = command({QStringLiteral("bench"), QStringLiteral("hostile"), QStringLiteral("--nonsense")});
+    QCOMPARE(hostile.code, 2);
+    QVERIFY2(hostile.err.contains(QLatin1String("Usage: motiondex-cli bench hostile [options]")),
+             qPrintable(hostile.err));
 }
 
 QTEST_GUILESS_MAIN(TestCliLibrary)

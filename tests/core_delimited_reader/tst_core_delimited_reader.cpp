@@ -32,6 +32,9 @@ private slots:
     void readsEveryAuslanSession();
     void whatIsNotATakeFileIsNamed();
     void textThatCannotBeATakeIsRefusedFromItsStart();
+    void spreadsheetCsvWithDecimalCommaAndTimeColumn_data();
+    void spreadsheetCsvWithDecimalCommaAndTimeColumn();
+    void timeColumnMustIncrease();
     void readsHugadb();
 };
 
@@ -276,6 +279,61 @@ void tst_CoreDelimitedReader::textThatCannotBeATakeIsRefusedFromItsStart()
     const QString longName = refusal(dir.filePath(QStringLiteral("long-name.csv")));
     QVERIFY2(longName.contains(QStringLiteral("line 1: a column name of 2000 bytes: longer than the limit of 1024")),
              qPrintable(longName));
+}
+
+// Issue 11: a CSV from a European spreadsheet (';' between fields, a decimal
+// comma) failed, and a time column was read as a motion channel.
+void tst_CoreDelimitedReader::spreadsheetCsvWithDecimalCommaAndTimeColumn_data()
+{
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<double>("rate");
+    QTest::addColumn<QString>("names");
+    QTest::addColumn<double>("lastValue");
+    QTest::newRow("semicolons, decimal commas")
+        << "Zeit;Beugung Daumen;Beugung Zeigefinger\n0,00;1,5;2,25\n0,01;1,75;2,5\n0,02;2,0;-2,75\n"
+        << 100.0 << "Beugung Daumen|Beugung Zeigefinger" << -2.75;
+    QTest::newRow("semicolons, decimal points") << "time;x;y\n0.0;1.5;2\n0.5;1.75;3\n1.0;2;3.5\n"
+                                                << 2.0 << "x|y" << 3.5;
+    QTest::newRow("commas, time in ms") << "timestamp_ms,x\n0,1\n10,2\n20,4\n" << 100.0 << "x" << 4.0;
+    QTest::newRow("commas, Time (s)") << "a,Time (s),b\n1,0.0,2\n3,0.25,4\n5,0.5,6\n" << 4.0 << "a|b" << 6.0;
+    QTest::newRow("no time column keeps the default rate") << "x;y\n1,5;2\n2,5;3\n" << 100.0 << "x|y" << 3.0;
+}
+
+void tst_CoreDelimitedReader::spreadsheetCsvWithDecimalCommaAndTimeColumn()
+{
+    QFETCH(QString, text);
+    QFETCH(double, rate);
+    QFETCH(QString, names);
+    QFETCH(double, lastValue);
+    const QByteArray bytes = text.toUtf8();
+    const Take take = DelimitedTextReader::parse(std::string_view(bytes.constData(), std::size_t(bytes.size())),
+                                                 "sheet.csv", {});
+    QCOMPARE(take.frameRate, rate);
+    QStringList channels;
+    for (const std::string &name : take.channelNames)
+        channels << QString::fromStdString(name);
+    QCOMPARE(channels.join(QLatin1Char('|')), names);
+    QCOMPARE(take.frames.cols(), Eigen::Index(channels.size()));
+    QCOMPARE(take.frames(take.frames.rows() - 1, take.frames.cols() - 1), lastValue);
+}
+
+void tst_CoreDelimitedReader::timeColumnMustIncrease()
+{
+    const auto refusal = [](const char *text) {
+        try {
+            DelimitedTextReader::parse(text, "sheet.csv", {});
+            return QStringLiteral("(read)");
+        } catch (const InputError &error) {
+            return QString::fromUtf8(error.what());
+        }
+    };
+    QVERIFY2(refusal("time,x\n0,1\n0.1,2\n0.1,3\n")
+                 .contains(QStringLiteral("frame 3: the time column 'time' does not increase")),
+             qPrintable(refusal("time,x\n0,1\n0.1,2\n0.1,3\n")));
+    QVERIFY2(refusal("time\n0\n1\n").contains(QStringLiteral("no motion channel")),
+             qPrintable(refusal("time\n0\n1\n")));
+    QVERIFY2(refusal("time,x\n0,1\n1000,2\n").contains(QStringLiteral("column 'time'")),
+             qPrintable(refusal("time,x\n0,1\n1000,2\n")));
 }
 
 #include "tst_core_delimited_reader.moc"
