@@ -418,7 +418,10 @@ void TestSessionLibrary::indexIsRederivedAsTheLibraryGrows()
     for (const TakeInfo &t : lib->takes()->takes())
         QVERIFY2(t.indexed && t.reason.isEmpty(), qPrintable(t.source + QStringLiteral(": ") + t.reason));
     const quint64 generation = lib->summary().generation;
-    const auto firstZ = lib->snapshot()->featureSpace().basis();
+    // Z's first r columns: the ones the index uses (a library of fewer takes
+    // than channels holds only those beyond its own span, so the shapes differ).
+    const int r = lib->snapshot()->featureSpace().components();
+    const Eigen::MatrixXd firstZ = lib->snapshot()->featureSpace().basis().leftCols(r);
 
     // A few takes enrolled one request later: the index is derived again over all of them.
     std::vector<Take> more;
@@ -437,7 +440,8 @@ void TestSessionLibrary::indexIsRederivedAsTheLibraryGrows()
     for (const TakeInfo &t : lib->takes()->takes())
         QVERIFY2(t.indexed && t.reason.isEmpty(), qPrintable(t.source + QStringLiteral(": ") + t.reason));
     // A new Z, from the 15 takes.
-    QVERIFY((lib->snapshot()->featureSpace().basis() - firstZ).cwiseAbs().maxCoeff() > 0.0);
+    QCOMPARE(lib->snapshot()->featureSpace().components(), r);
+    QVERIFY((lib->snapshot()->featureSpace().basis().leftCols(r) - firstZ).cwiseAbs().maxCoeff() > 0.0);
 }
 
 void TestSessionLibrary::openingIsNotUpToDateBeforeTheDerivation()
