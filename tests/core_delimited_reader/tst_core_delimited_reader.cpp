@@ -180,35 +180,39 @@ void tst_CoreDelimitedReader::readsHugadb()
 
 QTEST_APPLESS_MAIN(tst_CoreDelimitedReader)
 
+// What the registry says when it reads `path`: its InputError, or "(read)".
+static QString registryRefusal(const QString &path)
+{
+    try {
+        ReaderRegistry::instance().read(path.toStdString(), {});
+        return QStringLiteral("(read)");
+    } catch (const InputError &error) {
+        return QString::fromUtf8(error.what());
+    }
+}
+
 // Issue 13: folders, FIFOs, devices and dangling links all said "no such
 // file", and a 2 GiB file was read whole before anything looked at it.
 void tst_CoreDelimitedReader::whatIsNotATakeFileIsNamed()
 {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
-    const auto refusal = [](const QString &path) {
-        try {
-            ReaderRegistry::instance().read(path.toStdString(), {});
-            return QStringLiteral("(read)");
-        } catch (const InputError &error) {
-            return QString::fromUtf8(error.what());
-        }
-    };
     const QString folder = dir.filePath(QStringLiteral("takes.csv"));
     QVERIFY(QDir().mkdir(folder));
-    QVERIFY2(refusal(folder).contains(QStringLiteral("takes.csv: a folder, not a take file")),
-             qPrintable(refusal(folder)));
+    QVERIFY2(registryRefusal(folder).contains(QStringLiteral("takes.csv: a folder, not a take file")),
+             qPrintable(registryRefusal(folder)));
     const QString fifo = dir.filePath(QStringLiteral("pipe.csv"));
     QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
-    QVERIFY2(refusal(fifo).contains(QStringLiteral("not a regular file but a FIFO")), qPrintable(refusal(fifo)));
-    QVERIFY2(refusal(QStringLiteral("/dev/null")).contains(QStringLiteral("character device")),
-             qPrintable(refusal(QStringLiteral("/dev/null"))));
+    QVERIFY2(registryRefusal(fifo).contains(QStringLiteral("not a regular file but a FIFO")),
+             qPrintable(registryRefusal(fifo)));
+    QVERIFY2(registryRefusal(QStringLiteral("/dev/null")).contains(QStringLiteral("character device")),
+             qPrintable(registryRefusal(QStringLiteral("/dev/null"))));
     const QString dangling = dir.filePath(QStringLiteral("gone.csv"));
     QVERIFY(QFile::link(dir.filePath(QStringLiteral("missing.csv")), dangling));
-    QVERIFY2(refusal(dangling).contains(QStringLiteral("a symbolic link to a missing file")),
-             qPrintable(refusal(dangling)));
-    QVERIFY2(refusal(dir.filePath(QStringLiteral("none.csv"))).endsWith(QStringLiteral("no such file")),
-             qPrintable(refusal(dir.filePath(QStringLiteral("none.csv")))));
+    QVERIFY2(registryRefusal(dangling).contains(QStringLiteral("a symbolic link to a missing file")),
+             qPrintable(registryRefusal(dangling)));
+    QVERIFY2(registryRefusal(dir.filePath(QStringLiteral("none.csv"))).endsWith(QStringLiteral("no such file")),
+             qPrintable(registryRefusal(dir.filePath(QStringLiteral("none.csv")))));
     // Sparse: 600 MiB of size, no blocks written.
     const QString huge = dir.filePath(QStringLiteral("huge.csv"));
     {
@@ -216,8 +220,9 @@ void tst_CoreDelimitedReader::whatIsNotATakeFileIsNamed()
         QVERIFY(f.open(QIODevice::WriteOnly));
         QVERIFY(f.resize(qint64(600) << 20));
     }
-    QVERIFY2(refusal(huge).contains(QStringLiteral("the file is 629145600 bytes, more than the limit of 536870912")),
-             qPrintable(refusal(huge)));
+    QVERIFY2(
+        registryRefusal(huge).contains(QStringLiteral("the file is 629145600 bytes, more than the limit of 536870912")),
+        qPrintable(registryRefusal(huge)));
 }
 
 // Issue 13: a sparse .tsd (zeros) of 500 MiB, under the file limit, took 7.6 s
@@ -228,14 +233,6 @@ void tst_CoreDelimitedReader::textThatCannotBeATakeIsRefusedFromItsStart()
 {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
-    const auto refusal = [](const QString &path) {
-        try {
-            ReaderRegistry::instance().read(path.toStdString(), {});
-            return QStringLiteral("(read)");
-        } catch (const InputError &error) {
-            return QString::fromUtf8(error.what());
-        }
-    };
     const auto write = [&](const QString &name, const QByteArray &bytes, qint64 size) {
         QFile f(dir.filePath(name));
         return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size()
@@ -244,22 +241,23 @@ void tst_CoreDelimitedReader::textThatCannotBeATakeIsRefusedFromItsStart()
     QVERIFY(write(QStringLiteral("sparse.tsd"), QByteArray(), qint64(500) << 20));
     QElapsedTimer timer;
     timer.start();
-    const QString sparse = refusal(dir.filePath(QStringLiteral("sparse.tsd")));
+    const QString sparse = registryRefusal(dir.filePath(QStringLiteral("sparse.tsd")));
     QVERIFY2(sparse.contains(QStringLiteral("sparse.tsd: byte 0: a NUL byte")), qPrintable(sparse));
     QVERIFY2(timer.elapsed() < 5000, qPrintable(QString::number(timer.elapsed()))); // a hang guard, not a benchmark
     QVERIFY(write(QStringLiteral("late-nul.csv"), QByteArray("1,2\n3,4\n5,") + QByteArray(1, '\0') + "6\n", 0));
-    QVERIFY2(refusal(dir.filePath(QStringLiteral("late-nul.csv"))).contains(QStringLiteral("byte 10: a NUL byte")),
-             qPrintable(refusal(dir.filePath(QStringLiteral("late-nul.csv")))));
+    QVERIFY2(
+        registryRefusal(dir.filePath(QStringLiteral("late-nul.csv"))).contains(QStringLiteral("byte 10: a NUL byte")),
+        qPrintable(registryRefusal(dir.filePath(QStringLiteral("late-nul.csv")))));
     // A UTF-16 CSV (as some spreadsheets save it) is told apart from a binary file by the hint.
-    QVERIFY2(refusal(dir.filePath(QStringLiteral("late-nul.csv"))).contains(QStringLiteral("UTF-16")),
-             qPrintable(refusal(dir.filePath(QStringLiteral("late-nul.csv")))));
+    QVERIFY2(registryRefusal(dir.filePath(QStringLiteral("late-nul.csv"))).contains(QStringLiteral("UTF-16")),
+             qPrintable(registryRefusal(dir.filePath(QStringLiteral("late-nul.csv")))));
     // One line of 17 MiB after two good lines; one of exactly 16 MiB passes the scan.
     QVERIFY(write(QStringLiteral("long-line.csv"), QByteArray("1,2\n3,4\n") + QByteArray(17 << 20, 'x') + "\n", 0));
-    const QString longLine = refusal(dir.filePath(QStringLiteral("long-line.csv")));
+    const QString longLine = registryRefusal(dir.filePath(QStringLiteral("long-line.csv")));
     QVERIFY2(longLine.contains(QStringLiteral("long-line.csv: line 3: longer than the limit of 16 MiB")),
              qPrintable(longLine));
     QVERIFY(write(QStringLiteral("sixteen.csv"), QByteArray("1,2\n") + QByteArray(16 << 20, ' ') + "\n3,4\n", 0));
-    QCOMPARE(refusal(dir.filePath(QStringLiteral("sixteen.csv"))), QStringLiteral("(read)"));
+    QCOMPARE(registryRefusal(dir.filePath(QStringLiteral("sixteen.csv"))), QStringLiteral("(read)"));
     // More values than a take may hold: refused at the first row past 2^25
     // values (3,356 rows of 10,000), before it is stored.
     {
@@ -276,7 +274,7 @@ void tst_CoreDelimitedReader::textThatCannotBeATakeIsRefusedFromItsStart()
     }
     // A header name past the name limit.
     QVERIFY(write(QStringLiteral("long-name.csv"), "a," + QByteArray(2000, 'b') + "\n1,2\n3,4\n", 0));
-    const QString longName = refusal(dir.filePath(QStringLiteral("long-name.csv")));
+    const QString longName = registryRefusal(dir.filePath(QStringLiteral("long-name.csv")));
     QVERIFY2(longName.contains(QStringLiteral("line 1: a column name of 2000 bytes: longer than the limit of 1024")),
              qPrintable(longName));
 }
