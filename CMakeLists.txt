@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 cmake_minimum_required(VERSION 3.24)
 project(MotionDex VERSION 0.1.0 DESCRIPTION "Capture, label and search motion" LANGUAGES CXX)
 

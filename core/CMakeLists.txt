@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # motiondex-core: takes, readers, SVD features, the index, Psi, evaluation.
 # Plain C++20 + Eigen: no Qt, so the GUI, the CLI and the fuzzers all link it.
 

@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # motiondex-devices: motion sources (HID gloves through hidapi, take replay).
 # Qt Core + the core library only: no widgets, so the CLI can record too.
 

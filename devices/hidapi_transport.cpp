@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #include "hidapi_transport.h"
 
 #include "sysfs_report_descriptor.h"

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #include "report_descriptor_parser.h"
 
 #include "input_error.h"

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 # Re-measures every figure in docs/results.md: runs motiondex-cli eval/bench on
 # ../shared/data, writes docs/results/*.json, draws docs/results/*.png with
 # gnuplot and prints the markdown tables (docs/results/tables.md).

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 # Re-measures the figures of docs/results.md's "Input normalisation, exact
 # search and verdict" section (issue 9): every setting is chosen on a tuning
 # split and reported on a split it was not chosen on.

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 """Turns the JSON rows docs/make-results.sh wrote into markdown tables (stdout)
 or, with --dat, into the .dat files docs/results.gp plots."""
 import json

@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # Plots for docs/results.md; run by docs/make-results.sh with dir='docs/results'.
 set terminal pngcairo size 900,600 font "DejaVu Sans,11"
 set grid

@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 """Markdown tables of docs/make-search-results.sh's eval rows (docs/results/search/*.json).
 
 Usage: docs/search-tables.py DIR

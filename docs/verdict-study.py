@@ -1,4 +1,6 @@
 #!/usr/bin/env python3
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 """Chooses the verdict's score and false-accept rate on tuning data only.
 
 Reads the label scores `motiondex-cli eval --dump-label-scores` wrote for

@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # Desktop integration and the Debian package (cpack -G DEB in the build folder).
 include(GNUInstallDirs)
 install(FILES motiondex.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

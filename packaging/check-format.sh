@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 # Checks that every C++ file (.h/.cpp) changed since a base commit is formatted
 # as .clang-format says (clang-format --dry-run --Werror).
 #

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages MotionDex builds, runs and tests with.
 # Idempotent: installs only what is missing. Needs root (or sudo).
 set -euo pipefail

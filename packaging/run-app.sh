@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 # Installs what is missing, builds MotionDex and starts the desktop application.
 # On first start it opens its generated demo library (synthetic glove gestures)
 # with demo takes to replay, so replay -> live matching works at once.

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 # The single test command (README, and CI through .ci/run). In order:
 #   deps      packaging/install-deps.sh (installs only what is missing)
 #   build     configure + build: the "ci" preset (warnings are errors) when

@@ -1,4 +1,6 @@
 #!/bin/sh
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 # Screenshots of each main view for docs/screenshots/, taken offscreen with
 # QWidget::grab() by the application itself (--screenshots), on a freshly
 # generated demo library so that the pictures do not depend on a user's data.

@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # One folder per suite; each is a QTest executable registered with CTest.
 set(MOTIONDEX_TEST_COMMON ${CMAKE_CURRENT_SOURCE_DIR}/common)
 

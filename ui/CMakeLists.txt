@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # motiondex-ui: the widgets of the desktop application: the main window shell,
 # one panel per tab, the capture controller, dialogs and charts. Everything
 # that belongs to one open library lives in ui/session (motiondex-session).

@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 add_executable(motiondex-cli
     main.cpp
     cli_common.cpp

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // bench: index build, search modes (exact, tree, scan) and memory, measured in
 // one run on one machine, on real libraries and on synthetic ones.
 #include "cli_common.h"

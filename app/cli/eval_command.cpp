@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // eval DIR: the section-6 experiment (every take queries the whole library).
 #include "cli_common.h"
 #include "evaluation.h"

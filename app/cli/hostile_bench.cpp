@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // bench hostile: the hostile and unlucky inputs of issue 13, each of which must
 // be answered (loaded, or refused with a clear error) within 1 s and 256 MiB.
 //

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // info FILE: what a take file holds, or why it cannot be read.
 #include "cli_common.h"
 #include "input_error.h"

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // library create|import|list|query|remove|relabel|check|configure FILE ...: a
 // library file through the same session code as the desktop application
 // (same import batching, same layout rule, same re-derivation of the index).

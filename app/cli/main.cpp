@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // motiondex-cli: the section-6 evaluation, queries, benchmarks and file info
 // from the command line. Each subcommand lives in its own file.
 #include "cli_common.h"

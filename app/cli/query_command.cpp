@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // query TAKE LIBRARY_DIR: top-k Psi matches among the tree's candidates, with the trace.
 #include "cli_common.h"
 #include "input_error.h"

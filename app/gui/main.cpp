@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // motiondex: the desktop application. Options, then the window; the
 // benchmark and the screenshots drive the same window.
 #include "benchmark.h"

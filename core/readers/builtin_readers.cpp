@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #include "builtin_readers.h"
 
 #include "asf_amc_reader.h"

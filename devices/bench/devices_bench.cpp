@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // Benchmark of the devices library (not a timed test): report parsing
 // throughput and the latency from a report arriving to the framesAvailable()
 // signal at 200 Hz. Prints a table; --json FILE writes the figures.

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // `motiondex-cli library ...` as a user runs it: every subcommand's answer, its
 // JSON, and its exit status on good input (0), bad input (1) and bad usage (2),
 // including libraries that are missing, foreign, damaged or locked.

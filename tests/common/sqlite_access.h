@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #pragma once
 
 // Direct access to a library file for tests that damage, inspect or forge it

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #include "evaluation.h"
 #include "shared_data.h"
 #include "synthetic_motion.h"

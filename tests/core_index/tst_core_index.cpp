@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #include "candidate_filter.h"
 #include "delta_estimation.h"
 #include "interval_tree.h"

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // The exact search (top-k identical to a full Ψ scan), its bound, the overlay,
 // the input normalisations, the derivation's determinism, the verdict and the
 // recall tuning, on real recordings (../shared/data) and on synthetic libraries.

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #include "feature_space.h"
 #include "input_normalisation.h"
 #include "motion_signature.h"

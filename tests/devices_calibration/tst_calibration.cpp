@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // Calibration capture, normalisation (0..1 and degrees), persistence; the
 // sample buffer and rate meter it is fed from.
 

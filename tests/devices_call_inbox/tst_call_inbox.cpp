@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // CallInbox: calls from other threads run in the owner's thread, in order,
 // with their data; nothing runs after the inbox is gone. The tsan preset runs
 // this suite: the hand-offs here are the ones the sessions and devices use.

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // HidGloveSource's read loop against a scripted transport: decoding,
 // timestamps, short and foreign reports, read errors, unplug and replug,
 // a stalled consumer.

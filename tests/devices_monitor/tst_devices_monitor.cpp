@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // DeviceMonitor against a fake enumerator (the hardware boundary: this
 // machine has neither HID devices nor /dev/uhid): the initial list, changes
 // found by rescanNow() and by the poll, silence when nothing changed, the

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // ReplaySource: pacing, looping, end of take, loading files off the GUI thread.
 
 #include "shared_data.h"

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // The report descriptor parser, the decoder and every shipped profile against
 // recorded byte arrays; malformed descriptors and profiles.
 

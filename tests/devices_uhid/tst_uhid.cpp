@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // End to end through the kernel: a virtual HID joystick made with uhid, found
 // by hidapi enumeration, opened with HidapiTransport, its descriptor read
 // from sysfs, its reports decoded by HidGloveSource; then unplugged and

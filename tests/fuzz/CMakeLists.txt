@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # libFuzzer harnesses, one per reader and two for the HID device formats
 # (configure with the "fuzz" preset: clang, ASan, UBSan). tests/fuzz/run-fuzzers.sh
 # builds seed corpora from ../shared/data and tests/fuzz/seeds/ and runs each

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #include "device_profile.h"
 #include "fuzz_check.h"
 #include "input_error.h"

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
 # Builds the fuzz preset and runs every harness for a bounded time on a seed
 # corpus made from ../shared/data and tests/fuzz/seeds/<harness>/ (plus
 # resources/devices/*.json for fuzz_device_profile). Kept crash inputs

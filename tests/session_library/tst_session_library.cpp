@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // LibrarySession on real SQLite files and real Auslan/HuGaDB recordings: the
 // import contract (batches in any order give the index of one import), the
 // background re-derivation, the channel-layout rule, cancel, undo, per-library

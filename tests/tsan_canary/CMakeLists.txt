@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # Only in the TSan build, where it must report its race (tst_tsan_canary.cpp:
 # why). It passes when TSan's summary names the canary's function, whatever
 # the exit status; a crash or a clean run fails it.

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 // A deliberate data race, built only into the tsan preset, where CTest expects
 // it to fail (WILL_FAIL). It proves that the TSan setup the other suites pass
 // under -- Debian's uninstrumented Qt, ignore_noninstrumented_modules=1,

@@ -1,3 +1,6 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
 #include "demo_library.h"
 #include "evaluation.h"
 #include "library_session.h"

@@ -1,3 +1,6 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
 # motiondex-session: one open library (store, worker thread, index, models of
 # its takes and matches), with no widgets, so that the desktop application and
 # motiondex-cli's `library` commands run the same code. Qt Gui only for the
