@@ -4,6 +4,7 @@
 #include "motion_index.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -882,25 +883,62 @@ std::vector<Match> MotionIndex::rankSlots(const PsiProfile &query, const std::ve
     return matches;
 }
 
-// The bound (3) of every built take at once: per bounded vector one
-// matrix-vector product gives the dot products gᵢ·fᵢ, the rest is element-wise.
-Eigen::ArrayXd MotionIndex::builtBounds(const BoundQuery &q) const
+// The bound (3) of every take: for the built takes per bounded vector one
+// matrix-vector product gives the dot products gᵢ·fᵢ, the rest is element-wise;
+// the few overlay takes follow one by one.
+Eigen::ArrayXd MotionIndex::allBounds(const BoundQuery &q) const
 {
     const Core &core = *m_core;
-    const Eigen::Index count = Eigen::Index(core.size());
-    const Eigen::Map<const Eigen::MatrixXd> points(core.boundPoints.data(), Eigen::Index(core.bm) * core.br, count);
-    Eigen::ArrayXd bounds = Eigen::Map<const Eigen::ArrayXd>(core.weightSum.data(), count) + q.weightSum;
-    Eigen::ArrayXd dots(count);
+    const Eigen::Index built = Eigen::Index(core.size());
+    const Eigen::Map<const Eigen::MatrixXd> points(core.boundPoints.data(), Eigen::Index(core.bm) * core.br, built);
+    Eigen::ArrayXd bounds(static_cast<Eigen::Index>(slotCount()));
+    auto head = bounds.head(built);
+    head = Eigen::Map<const Eigen::ArrayXd>(core.weightSum.data(), built) + q.weightSum;
+    Eigen::ArrayXd dots(built);
     for (int i = 0; i < core.bm; ++i) {
         const Eigen::Map<const Eigen::VectorXd> g(q.point.data() + std::size_t(i) * std::size_t(core.br), core.br);
         dots.matrix().noalias() = points.middleRows(Eigen::Index(i) * core.br, core.br).transpose() * g;
         // dᵢ² under the nearer sign, then (aᵢ + bᵢ)·min(1, dᵢ²/2).
-        const Eigen::ArrayXd nearer =
-            (q.norms[std::size_t(i)] + core.boundNorms.col(i).array() - 2.0 * dots.abs()).max(0.0);
-        bounds -= (q.weights[std::size_t(i)] + core.boundWeights.col(i).array()) * (0.5 * nearer).min(1.0);
+        head -=
+            (q.weights[std::size_t(i)] + core.boundWeights.col(i).array())
+            * (0.5 * (q.norms[std::size_t(i)] + core.boundNorms.col(i).array() - 2.0 * dots.abs()).max(0.0)).min(1.0);
     }
-    return 0.5 * bounds;
+    head *= 0.5;
+    for (Eigen::Index slot = built; slot < bounds.size(); ++slot)
+        bounds(slot) = takeBound(q, Slot(slot));
+    return bounds;
 }
+
+namespace {
+
+// A bound that about `wanted` of `bounds` reach, from a histogram of them: two
+// tight passes instead of a heap, whose sift-downs were most of a search's time
+// on a library of a few thousand takes. Bounds below it are never needed unless
+// the walk over the ones above it does not settle the answer.
+double approximateQuantileFromTop(const Eigen::ArrayXd &bounds, std::size_t wanted)
+{
+    if (bounds.size() == 0 || std::size_t(bounds.size()) <= wanted)
+        return -std::numeric_limits<double>::infinity();
+    const double lo = bounds.minCoeff(), hi = bounds.maxCoeff();
+    if (!(hi > lo)) // all equal (or not finite): take them all
+        return -std::numeric_limits<double>::infinity();
+    constexpr int bins = 512;
+    std::array<std::uint32_t, bins> counts{};
+    const double scale = bins / (hi - lo);
+    for (const double b : bounds) {
+        const double x = (b - lo) * scale; // a NaN counts in the lowest bin
+        ++counts[x > 0 ? std::size_t(std::min(x, bins - 1.0)) : 0];
+    }
+    std::size_t seen = 0;
+    for (int bin = bins - 1; bin > 0; --bin) {
+        seen += counts[std::size_t(bin)];
+        if (seen >= wanted)
+            return lo + bin / scale;
+    }
+    return -std::numeric_limits<double>::infinity();
+}
+
+} // namespace
 
 // Ψ in decreasing order of bound into `best` (a TopK or a BestTwoLabels),
 // until no take left can change what it keeps: every take not scored has a
@@ -909,74 +947,60 @@ template<class Collector>
 void MotionIndex::boundOrderedWalk(const PsiProfile &query, const QueryOptions &options, SearchStats &stats,
                                    Collector &best) const
 {
-    const BoundQuery q = boundQuery(query);
     // The bound (3) of every take, then Ψ in decreasing order of bound until the
     // next bound is below the k-th best Ψ (docs/exact-search.md, section 3).
-    const std::size_t built = m_core->size();
-    const Eigen::ArrayXd bounds = builtBounds(q);
-    const Slot total = Slot(slotCount());
+    const Eigen::ArrayXd bounds = allBounds(boundQuery(query));
+    const Slot total = Slot(bounds.size());
     stats.considered = m_alive;
-    std::vector<char> scored(total, 0);
-    auto boundOf = [&](Slot slot) { return slot < built ? bounds(Eigen::Index(slot)) : takeBound(q, slot); };
+    stats.stoppedByBound = false;
     // Highest bound first (ties: the smaller slot, so the order is reproducible).
     auto higher = [](const std::pair<double, Slot> &a, const std::pair<double, Slot> &b) {
         return a.first > b.first || (a.first == b.first && a.second < b.second);
     };
-    stats.stoppedByBound = false;
-    auto walk = [&](const std::vector<std::pair<double, Slot>> &ordered) {
+    // Scores `ordered`; returns false once the next bound is below τ (then no
+    // take left anywhere can enter: every later bound is lower still).
+    auto walk = [&](std::vector<std::pair<double, Slot>> &ordered) {
+        std::sort(ordered.begin(), ordered.end(), higher);
         for (const auto &[bound, slot] : ordered) {
             if (best.full() && bound < best.threshold() - kBoundSlack) {
                 stats.stoppedByBound = true;
                 stats.stopBound = std::max(stats.stopBound, bound);
-                return;
+                return false;
             }
             const int label = labelIdOf(slot);
             if (best.skips(bound, label))
                 continue;
-            scored[slot] = 1;
             ++stats.psiEvaluated;
             best.offer(psi(query, slot), idOf(slot), slot, label);
         }
+        return true;
     };
 
-    // 1. The few visible takes with the highest bounds, kept in a small heap in
-    //    one pass (most takes cost one comparison), Ψ-scored in bound order:
-    //    they set the k-th best Ψ, τ.
-    const std::size_t first = best.capacity() * 4 + 32;
-    std::vector<std::pair<double, Slot>> top;
-    top.reserve(first + 1);
-    for (Slot slot = 0; slot < total; ++slot) {
-        const double bound = boundOf(slot);
-        if ((top.size() == first && !higher({bound, slot}, top.front())) || !visible(slot, options))
-            continue;
-        top.emplace_back(bound, slot);
-        std::push_heap(top.begin(), top.end(), higher);
-        if (top.size() > first) {
-            std::pop_heap(top.begin(), top.end(), higher);
-            top.pop_back();
-        }
-    }
-    std::sort(top.begin(), top.end(), higher);
-    walk(top);
-
-    // 2. Every other visible take whose bound reaches τ, in bound order. τ only
-    //    grows, so a take below it now can never enter the top-k.
-    if (!stats.stoppedByBound && top.size() == first) {
+    // 1. The visible takes whose bound reaches a level about 4k + 32 of them
+    //    reach, Ψ-scored in bound order: they set the k-th best Ψ, τ.
+    const double level = approximateQuantileFromTop(bounds, best.capacity() * 4 + 32);
+    std::vector<std::pair<double, Slot>> ordered;
+    for (Slot slot = 0; slot < total; ++slot)
+        if (bounds(slot) >= level && visible(slot, options))
+            ordered.emplace_back(bounds(slot), slot);
+    if (walk(ordered)) {
+        // 2. Every other visible take whose bound reaches τ, in bound order.
+        //    Each is below every take of step 1, so the order is still
+        //    decreasing; τ only grows, so a take below it now never enters.
         const double tau = best.full() ? best.threshold() - kBoundSlack : -std::numeric_limits<double>::infinity();
-        std::vector<std::pair<double, Slot>> rest;
+        ordered.clear();
         for (Slot slot = 0; slot < total; ++slot) {
-            const double bound = boundOf(slot);
-            if (scored[slot])
+            const double bound = bounds(slot);
+            if (bound >= level)
                 continue;
             if (bound < tau) {
                 stats.stoppedByBound = true;
                 stats.stopBound = std::max(stats.stopBound, bound);
             } else if (visible(slot, options) && !best.skips(bound, labelIdOf(slot))) {
-                rest.emplace_back(bound, slot);
+                ordered.emplace_back(bound, slot);
             }
         }
-        std::sort(rest.begin(), rest.end(), higher);
-        walk(rest);
+        walk(ordered);
     }
     stats.bounded = stats.considered - stats.psiEvaluated;
 }

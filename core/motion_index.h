@@ -275,7 +275,7 @@ private:
     const double *boundPoint(Slot slot) const;
     double takeBound(const BoundQuery &q, Slot slot, double *distance = nullptr) const;
     double boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance = nullptr) const;
-    Eigen::ArrayXd builtBounds(const BoundQuery &q) const;
+    Eigen::ArrayXd allBounds(const BoundQuery &q) const;
     std::vector<double> boundPointOf(const PsiProfile &profile) const;
     std::vector<Slot> slotsOfLabel(int labelId) const;
     Verdict judge(const PsiProfile &profile, const QueryOptions &options) const;
