@@ -10,6 +10,7 @@ set(MOTIONDEX_READER_SOURCES
     readers/bvh_reader.cpp
     readers/c3d_reader.cpp
     readers/delimited_text_reader.cpp
+    readers/marker_gaps.cpp
     readers/reader_registry.cpp
     readers/reader_support.cpp
 )

@@ -5,6 +5,7 @@
 
 #include "input_error.h"
 #include "input_limits.h"
+#include "marker_gaps.h"
 #include "reader_registry.h"
 #include "reader_support.h"
 #include "take_validation.h"
@@ -615,28 +616,9 @@ void checkTakeSize(std::size_t rows, std::size_t columns, const std::string &wha
                              + std::to_string(std::int64_t(limits::kMaxValuesPerTake)) + " values per take");
 }
 
-// Point samples, frame-major; invalid samples are NaN until gaps are handled.
-struct MarkerData
-{
-    std::size_t frameCount = 0;
-    std::size_t pointCount = 0;
-    std::vector<double> xyz;         // ((frame * pointCount) + point) * 3 + axis
-    std::vector<std::uint8_t> valid; // frame * pointCount + point
-
-    double &at(std::size_t frame, std::size_t point, std::size_t axis)
-    {
-        return xyz[(frame * pointCount + point) * 3 + axis];
-    }
-    bool isValid(std::size_t frame, std::size_t point) const { return valid[frame * pointCount + point] != 0; }
-};
-
 MarkerData readPoints(const Decoder &decoder, const Layout &layout)
 {
-    MarkerData data;
-    data.frameCount = layout.frameCount;
-    data.pointCount = layout.pointCount;
-    data.xyz.assign(layout.frameCount * layout.pointCount * 3, std::numeric_limits<double>::quiet_NaN());
-    data.valid.assign(layout.frameCount * layout.pointCount, 0);
+    MarkerData data(layout.frameCount, layout.pointCount);
     const std::size_t word = layout.wordSize;
     for (std::size_t frame = 0; frame < layout.frameCount; ++frame) {
         // Analog samples fill the rest of each frame; the stride steps over them.
@@ -655,44 +637,11 @@ MarkerData readPoints(const Decoder &decoder, const Layout &layout)
                     xyz[axis] = decoder.i16(at + axis * word) * layout.scale;
                 valid = decoder.i16(at + 3 * word) >= 0; // a set sign bit (high byte) marks an invalid point
             }
-            if (!valid)
-                continue;
-            data.valid[frame * layout.pointCount + point] = 1;
-            for (std::size_t axis = 0; axis < 3; ++axis)
-                data.at(frame, point, axis) = xyz[axis];
+            if (valid)
+                data.set(frame, point, xyz[0], xyz[1], xyz[2]);
         }
     }
     return data;
-}
-
-// Linear interpolation inside the gaps, the nearest valid sample before the
-// first and after the last. Returns false when the point is never valid.
-bool fillPointGaps(MarkerData &data, std::size_t point)
-{
-    std::optional<std::size_t> previous;
-    for (std::size_t frame = 0; frame < data.frameCount; ++frame) {
-        if (!data.isValid(frame, point))
-            continue;
-        const std::size_t gapStart = previous ? *previous + 1 : 0;
-        for (std::size_t missing = gapStart; missing < frame; ++missing) {
-            for (std::size_t axis = 0; axis < 3; ++axis) {
-                if (!previous) {
-                    data.at(missing, point, axis) = data.at(frame, point, axis);
-                } else {
-                    const double t = double(missing - *previous) / double(frame - *previous);
-                    const double from = data.at(*previous, point, axis);
-                    data.at(missing, point, axis) = from + t * (data.at(frame, point, axis) - from);
-                }
-            }
-        }
-        previous = frame;
-    }
-    if (!previous)
-        return false;
-    for (std::size_t missing = *previous + 1; missing < data.frameCount; ++missing)
-        for (std::size_t axis = 0; axis < 3; ++axis)
-            data.at(missing, point, axis) = data.at(*previous, point, axis);
-    return true;
 }
 
 // Names of `count` channels from GROUP:LABELS, continued in LABELS2, LABELS3,
@@ -728,52 +677,6 @@ std::vector<std::string> channelLabels(const Parameters &parameters, const std::
         label = std::move(unique);
     }
     return labels;
-}
-
-std::vector<std::size_t> visiblePoints(MarkerData &data, const ReadOptions &options,
-                                       const std::vector<std::string> &labels, const std::string &fileName)
-{
-    std::vector<std::size_t> kept;
-    for (std::size_t point = 0; point < data.pointCount; ++point) {
-        if (fillPointGaps(data, point))
-            kept.push_back(point);
-    }
-    if (kept.empty())
-        throw InputError(fileName, {}, "no marker is valid in any frame: every residual marks the points invalid");
-    if (!options.fillGaps) {
-        for (std::size_t point : kept) {
-            for (std::size_t frame = 0; frame < data.frameCount; ++frame) {
-                if (!data.isValid(frame, point))
-                    throw InputError(fileName, "frame " + std::to_string(frame + 1) + ", point " + labels[point],
-                                     "the marker is missing and gap filling is off");
-            }
-        }
-    }
-    return kept;
-}
-
-// Centroid of the points visible in each frame (all kept points when none is).
-void subtractCentroid(Eigen::MatrixXd &frames, const MarkerData &data, const std::vector<std::size_t> &kept)
-{
-    for (Eigen::Index row = 0; row < frames.rows(); ++row) {
-        const std::size_t frame = std::size_t(row);
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        int visible = 0;
-        for (std::size_t k = 0; k < kept.size(); ++k) {
-            if (data.isValid(frame, kept[k])) {
-                sum += frames.block<1, 3>(row, Eigen::Index(3 * k)).transpose();
-                ++visible;
-            }
-        }
-        if (visible == 0) {
-            for (std::size_t k = 0; k < kept.size(); ++k)
-                sum += frames.block<1, 3>(row, Eigen::Index(3 * k)).transpose();
-            visible = int(kept.size());
-        }
-        const Eigen::RowVector3d centroid = (sum / double(visible)).transpose();
-        for (std::size_t k = 0; k < kept.size(); ++k)
-            frames.block<1, 3>(row, Eigen::Index(3 * k)) -= centroid;
-    }
 }
 
 Eigen::MatrixXd resampled(const Eigen::MatrixXd &frames, double fromRate, double toRate, const std::string &rateWhere,
@@ -917,21 +820,8 @@ Take readMarkers(const Decoder &decoder, const Layout &layout, const Parameters 
 
     MarkerData data = readPoints(decoder, layout);
     const std::vector<std::string> labels = channelLabels(parameters, "POINT", layout.pointCount, "POINT");
-    const std::vector<std::size_t> kept = visiblePoints(data, options, labels, fileName);
-
-    Take take;
-    take.source = fileName;
-    take.frameRate = layout.frameRate;
-    take.frames.resize(Eigen::Index(data.frameCount), Eigen::Index(3 * kept.size()));
-    for (std::size_t k = 0; k < kept.size(); ++k) {
-        for (std::size_t frame = 0; frame < data.frameCount; ++frame)
-            for (std::size_t axis = 0; axis < 3; ++axis)
-                take.frames(Eigen::Index(frame), Eigen::Index(3 * k + axis)) = data.at(frame, kept[k], axis);
-        for (const char *axis : {".x", ".y", ".z"})
-            take.channelNames.push_back(labels[kept[k]] + axis);
-    }
-    if (options.rootRelative)
-        subtractCentroid(take.frames, data, kept);
+    Take take = markerTake(data, labels, layout.frameRate, options, fileName,
+                           "every residual marks the points invalid");
     if (options.resampleRate > 0 && take.frames.rows() > 1) {
         take.frames = resampled(take.frames, layout.frameRate, options.resampleRate, parameterAt("POINT:RATE"),
                                 fileName);
