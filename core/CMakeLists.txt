@@ -13,6 +13,7 @@ set(MOTIONDEX_READER_SOURCES
     readers/marker_gaps.cpp
     readers/reader_registry.cpp
     readers/reader_support.cpp
+    readers/trc_reader.cpp
 )
 
 # Joint hierarchies, forward kinematics and body normalisation (BVH, ASF/AMC).

@@ -1,0 +1,5 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
+motiondex_add_test(trc_reader SOURCES tst_trc_reader.cpp LIBRARIES motiondex-core)
+target_compile_definitions(tst_trc_reader PRIVATE MOTIONDEX_TEST_SAMPLES="${PROJECT_SOURCE_DIR}/tests/data")
