@@ -2,7 +2,10 @@
 # SPDX-License-Identifier: MIT
 
 # motiondex-core: takes, readers, SVD features, the index, Psi, evaluation.
-# Plain C++20 + Eigen: no Qt, so the GUI, the CLI and the fuzzers all link it.
+# Plain C++20 + Eigen, so the GUI, the CLI and the fuzzers all link it; the one
+# exception is the MVNX reader, which needs an XML parser and uses Qt Core's
+# QXmlStreamReader (no widgets). Without Qt Core (a core-only or fuzz build on
+# a machine without qt6-base-dev) it is left out and .mvnx files are unknown.
 
 set(MOTIONDEX_READER_SOURCES
     readers/asf_amc_reader.cpp
@@ -49,6 +52,17 @@ target_include_directories(motiondex-core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${C
 find_package(Threads REQUIRED)
 target_link_libraries(motiondex-core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(motiondex-core PUBLIC cxx_std_20)
+
+find_package(Qt6 6.4 COMPONENTS Core)
+if(Qt6Core_FOUND)
+    target_sources(motiondex-core PRIVATE readers/mvnx_reader.cpp)
+    target_link_libraries(motiondex-core PRIVATE Qt6::Core)
+    # Only the registration needs to know (a target-wide definition would rebuild all of core).
+    set_source_files_properties(readers/builtin_readers.cpp PROPERTIES COMPILE_DEFINITIONS MOTIONDEX_HAVE_MVNX=1)
+    set(MOTIONDEX_HAVE_MVNX ON PARENT_SCOPE) # tests/fuzz builds fuzz_mvnx_reader then
+else()
+    message(WARNING "Qt6 Core not found (Debian: qt6-base-dev): the MVNX reader is not built")
+endif()
 set_target_properties(motiondex-core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(MOTIONDEX_FUZZ)

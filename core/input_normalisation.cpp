@@ -56,7 +56,8 @@ bool isBodyCaptureSource(std::string_view sourcePath)
     std::string extension(sourcePath.substr(dot + 1));
     for (char &c : extension)
         c = char(std::tolower(static_cast<unsigned char>(c)));
-    return extension == "bvh" || extension == "amc" || extension == "asf" || extension == "c3d" || extension == "trc";
+    return extension == "bvh" || extension == "amc" || extension == "asf" || extension == "c3d" || extension == "trc"
+           || extension == "mvnx";
 }
 
 Normalisation defaultNormalisationFor(const std::vector<std::string_view> &sourcePaths)

@@ -33,7 +33,7 @@ const char *normalisationName(Normalisation kind); // "none", "channels", "centr
 std::optional<Normalisation> parseNormalisation(std::string_view name);
 
 // The default for a kind of data, chosen on tuning splits (docs/results.md):
-// body capture read from BVH, ASF/AMC, C3D or TRC (positions already root-relative,
+// body capture read from BVH, ASF/AMC, C3D, TRC or MVNX (positions already root-relative,
 // heading-aligned and height-scaled) keeps its raw values, where centring each
 // take lost up to 14 points of top-1; glove and sensor streams (delimited text,
 // devices) are centred, which gained 21 points on the glove data. A set of

@@ -1,0 +1,4 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
+motiondex_add_test(mvnx_reader SOURCES tst_mvnx_reader.cpp LIBRARIES motiondex-core)
