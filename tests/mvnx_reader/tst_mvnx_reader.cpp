@@ -19,6 +19,8 @@ using namespace motiondex;
 
 namespace {
 
+const std::string sample = MOTIONDEX_TEST_SAMPLES "/mvnx/test_mocap_10frames.mvnx";
+
 // World positions in the Y-up frame, unnormalised.
 ReadOptions rawOptions()
 {
@@ -80,6 +82,47 @@ class MvnxReaderTest : public QObject
     Q_OBJECT
 
 private slots:
+    // Xsens MVN 2018 export (blender-mvnx-io's test_mocap.mvnx, cut to its
+    // first 10 normal frames): 23 segments at 60 Hz after three calibration
+    // frames.
+    void xsensExportLoads()
+    {
+        const Take take = ReaderRegistry::instance().read(sample, rawOptions());
+        QCOMPARE(take.frameCount(), 10);
+        QCOMPARE(take.attributeCount(), 69);
+        QCOMPARE(take.frameRate, 60.0);
+        QCOMPARE(take.channelNames[0], std::string("Pelvis.x"));
+        QCOMPARE(take.channelNames[3], std::string("L5.x"));
+        QCOMPARE(take.channelNames[68], std::string("LeftToe.z"));
+        // Frame index 0 gives Pelvis at (-0, 0, -0.000657), not the identity
+        // frame's (0, 0, 0.865664): MVN z is the take's y.
+        QCOMPARE(take.frames(0, 1), -0.000657);
+        // L5 at MVN (-0.033633, -0.000382, 0.109272) -> (x, z, -y).
+        QCOMPARE(take.frames(0, 3), -0.033633);
+        QCOMPARE(take.frames(0, 4), 0.109272);
+        QCOMPARE(take.frames(0, 5), 0.000382);
+        // Frame index 1: L5 MVN y 0.001784.
+        QCOMPARE(take.frames(1, 5), -0.001784);
+    }
+
+    // The defaults as for BVH: Pelvis-relative, heading-aligned and scaled by
+    // the body size (about 1.6 m along the joints for an adult), so the Pelvis
+    // is at the origin and nothing is far outside a unit body.
+    void defaultsNormaliseLikeBvh()
+    {
+        const Take take = ReaderRegistry::instance().read(sample);
+        QCOMPARE(take.frames.leftCols(3).cwiseAbs().maxCoeff(), 0.0);
+        const double largest = take.frames.cwiseAbs().maxCoeff();
+        QVERIFY2(largest > 0.2 && largest < 1.0, qPrintable(QString::number(largest)));
+        // Scaling divides the Pelvis-relative positions by one positive number.
+        ReadOptions unscaled;
+        unscaled.scaleByHeight = false;
+        const Take metres = ReaderRegistry::instance().read(sample, unscaled);
+        const double size = metres.frames(0, 3 * 6 + 1) / take.frames(0, 3 * 6 + 1); // Head.y
+        QVERIFY2(size > 1.2 && size < 2.5, qPrintable(QString::number(size)));
+        QVERIFY((metres.frames / size - take.frames).cwiseAbs().maxCoeff() < 1e-12);
+    }
+
     void registryAndNormalisationDefaults()
     {
         QCOMPARE(ReaderRegistry::instance().readerFor("take.MVNX")->formatName(), std::string("Xsens MVNX"));
