@@ -46,6 +46,12 @@ bool isBlank(char c)
 std::vector<double> numbers(const QString &content, std::size_t expected, const std::string &element,
                             const std::string &where, const std::string &fileName)
 {
+    // A number takes a few dozen characters at most: a longer content is
+    // refused before it is copied again.
+    if (std::size_t(content.size()) > 64 * expected + 4096)
+        throw InputError(fileName, where,
+                         "<" + element + "> holds " + std::to_string(content.size()) + " characters, far more than "
+                             + std::to_string(expected) + " numbers take");
     const QByteArray bytes = content.toUtf8();
     const std::string_view text(bytes.constData(), std::size_t(bytes.size()));
     std::vector<double> values;

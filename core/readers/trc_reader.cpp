@@ -21,6 +21,8 @@ namespace motiondex {
 namespace {
 
 constexpr std::string_view byteOrderMark = "\xEF\xBB\xBF";
+// The key line holds 8 keys; past this it is not a TRC header.
+constexpr std::size_t maxHeaderKeys = 64;
 
 std::string lineRef(std::size_t line)
 {
@@ -49,11 +51,13 @@ bool isBlankLine(std::string_view line)
 
 // Whitespace-separated words: the header key and value lines are padded with
 // spaces and doubled tabs by some writers ("  100.0\t\t  100.0\t\t  238").
-std::vector<std::string_view> splitWords(std::string_view line)
+// Collects at most `limit` + 1 words, so that a 16 MiB line of short words
+// costs no more than the words a caller can use.
+std::vector<std::string_view> splitWords(std::string_view line, std::size_t limit)
 {
     std::vector<std::string_view> words;
     std::size_t i = 0;
-    while (i < line.size()) {
+    while (i < line.size() && words.size() <= limit) {
         while (i < line.size() && isBlank(line[i]))
             ++i;
         const std::size_t start = i;
@@ -65,26 +69,40 @@ std::vector<std::string_view> splitWords(std::string_view line)
     return words;
 }
 
-// Tab-separated fields, each without surrounding spaces or '\r': in the
-// marker name line and the frames an empty field means something (a name's
-// two spare columns, a missing coordinate), so tabs are not merged.
-std::vector<std::string_view> splitTabs(std::string_view line)
+// Tab-separated fields, one at a time, each without surrounding spaces or
+// '\r': in the marker name line and the frames an empty field means
+// something (a name's two spare columns, a missing coordinate), so tabs are
+// not merged. Nothing is stored, so a line of millions of tabs costs nothing.
+class TabFields
 {
-    std::vector<std::string_view> fields;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t end = std::min(line.find('\t', start), line.size());
-        std::string_view field = line.substr(start, end - start);
+public:
+    explicit TabFields(std::string_view line)
+        : m_line(line)
+    {}
+
+    bool next(std::string_view &field)
+    {
+        if (m_done)
+            return false;
+        const std::size_t end = std::min(m_line.find('\t', m_pos), m_line.size());
+        field = m_line.substr(m_pos, end - m_pos);
         while (!field.empty() && isBlank(field.front()))
             field.remove_prefix(1);
         while (!field.empty() && isBlank(field.back()))
             field.remove_suffix(1);
-        fields.push_back(field);
-        if (end == line.size())
-            return fields;
-        start = end + 1;
+        m_done = end == m_line.size();
+        m_pos = end + 1;
+        ++m_column;
+        return true;
     }
-}
+    std::size_t column() const { return m_column; } // of the last field, from 1
+
+private:
+    std::string_view m_line;
+    std::size_t m_pos = 0;
+    std::size_t m_column = 0;
+    bool m_done = false;
+};
 
 std::optional<std::size_t> wholeNumber(std::string_view text)
 {
@@ -117,9 +135,13 @@ std::string_view nextHeaderLine(LineCursor &cursor, const std::string &fileName,
 std::map<std::string, std::pair<std::string_view, std::size_t>> headerValues(LineCursor &cursor,
                                                                              const std::string &fileName)
 {
-    const auto keys = splitWords(nextHeaderLine(cursor, fileName, "the line of header keys (DataRate ...)"));
+    const auto keys = splitWords(nextHeaderLine(cursor, fileName, "the line of header keys (DataRate ...)"),
+                                 maxHeaderKeys);
     const std::size_t keysLine = cursor.number();
-    const auto values = splitWords(nextHeaderLine(cursor, fileName, "the line of header values"));
+    if (keys.size() > maxHeaderKeys)
+        throw InputError(fileName, lineRef(keysLine),
+                         "more than " + std::to_string(maxHeaderKeys) + " header keys: not a TRC header");
+    const auto values = splitWords(nextHeaderLine(cursor, fileName, "the line of header values"), maxHeaderKeys);
     if (keys.empty() || keys.front() != "DataRate")
         throw InputError(fileName, lineRef(keysLine),
                          "expected the header keys 'DataRate CameraRate NumFrames NumMarkers Units ...', found "
@@ -136,7 +158,7 @@ std::map<std::string, std::pair<std::string_view, std::size_t>> headerValues(Lin
 
 Header readHeader(LineCursor &cursor, const std::string &fileName)
 {
-    const auto first = splitWords(nextHeaderLine(cursor, fileName, "PathFileType"));
+    const auto first = splitWords(nextHeaderLine(cursor, fileName, "PathFileType"), 1);
     if (first.empty() || first.front() != "PathFileType")
         throw InputError(fileName, lineRef(cursor.number()),
                          "expected 'PathFileType' (a TRC file's first line), found "
@@ -180,16 +202,19 @@ Header readHeader(LineCursor &cursor, const std::string &fileName)
                              + std::to_string(limits::kMaxAttributes) + " channels per take");
 
     // "Frame#  Time  LASI  <tab> <tab> RASI ...": the names, each over its three columns.
-    const auto names = splitTabs(nextHeaderLine(cursor, fileName, "the line of marker names"));
+    TabFields names(nextHeaderLine(cursor, fileName, "the line of marker names"));
     const std::size_t namesLine = cursor.number();
-    if (names.size() < 2 || lowerCase(names[0]) != "frame#" || lowerCase(names[1]) != "time")
+    std::string_view frameWord;
+    std::string_view timeWord;
+    if (!names.next(frameWord) || !names.next(timeWord) || lowerCase(frameWord) != "frame#"
+        || lowerCase(timeWord) != "time")
         throw InputError(fileName, lineRef(namesLine), "expected 'Frame#', 'Time' and the marker names");
     std::map<std::string, std::size_t, std::less<>> seen;
-    for (std::size_t column = 2; column < names.size(); ++column) {
-        const std::string_view name = names[column];
+    std::string_view name;
+    while (names.next(name)) {
         if (name.empty())
             continue;
-        const std::string where = columnRef(namesLine, column + 1);
+        const std::string where = columnRef(namesLine, names.column());
         if (name.size() > limits::kMaxNameLength)
             throw InputError(fileName, where,
                              "a marker name of " + std::to_string(name.size()) + " bytes is longer than the limit of "
@@ -202,7 +227,7 @@ Header readHeader(LineCursor &cursor, const std::string &fileName)
             throw InputError(fileName, where,
                              "more marker names than the " + std::to_string(*markers) + " NumMarkers declares in "
                                  + columnRef(valuesLine, markersColumn));
-        seen.emplace(std::string(name), column + 1);
+        seen.emplace(std::string(name), names.column());
         header.markers.emplace_back(name);
     }
     if (header.markers.size() != *markers)
@@ -210,11 +235,14 @@ Header readHeader(LineCursor &cursor, const std::string &fileName)
                          std::to_string(header.markers.size()) + " marker names but NumMarkers declares "
                              + std::to_string(*markers) + " in " + columnRef(valuesLine, markersColumn));
 
-    const auto axes = splitWords(nextHeaderLine(cursor, fileName, "the line of coordinate names (X1 Y1 Z1 ...)"));
+    const auto axes = splitWords(nextHeaderLine(cursor, fileName, "the line of coordinate names (X1 Y1 Z1 ...)"),
+                                 3 * *markers);
     if (axes.size() != 3 * *markers)
-        throw InputError(fileName, lineRef(cursor.number()),
-                         std::to_string(axes.size()) + " coordinate names (X1 Y1 Z1 ...) for "
-                             + std::to_string(*markers) + " markers: expected " + std::to_string(3 * *markers));
+        throw InputError(
+            fileName, lineRef(cursor.number()),
+            (axes.size() > 3 * *markers ? "more than " + std::to_string(3 * *markers) : std::to_string(axes.size()))
+                + " coordinate names (X1 Y1 Z1 ...) for " + std::to_string(*markers) + " markers: expected "
+                + std::to_string(3 * *markers));
     return header;
 }
 
@@ -233,16 +261,23 @@ std::optional<double> coordinate(std::string_view field, const std::string &wher
     return value;
 }
 
-void readFrame(const std::vector<std::string_view> &fields, std::size_t frame, std::size_t line, MarkerData &data,
-               const Header &header, const std::string &fileName)
+// `fields` is scratch space for the frame's 2 + 3 × markers fields.
+void readFrame(std::string_view text, std::size_t frame, std::size_t line, std::vector<std::string_view> &fields,
+               MarkerData &data, const Header &header, const std::string &fileName)
 {
     const std::size_t markers = header.markers.size();
     const std::size_t expected = 2 + 3 * markers;
+    TabFields cursor(text);
+    fields.clear();
+    std::string_view field;
+    while (fields.size() < expected && cursor.next(field))
+        fields.push_back(field);
     // Writers end lines with a tab (or several): empty fields past the last
     // marker are not data.
     std::size_t used = fields.size();
-    while (used > expected && fields[used - 1].empty())
-        --used;
+    while (cursor.next(field))
+        if (!field.empty())
+            used = cursor.column();
     if (used != expected)
         throw InputError(fileName, lineRef(line),
                          "frame " + std::to_string(frame + 1) + " has " + std::to_string(used) + " columns but "
@@ -318,6 +353,8 @@ Take TrcReader::parse(std::string_view text, const std::string &fileName, const 
                          "NumFrames declares " + std::to_string(declared) + " frames: " + refusal);
 
     MarkerData data(declared, markers);
+    std::vector<std::string_view> fields;
+    fields.reserve(2 + 3 * markers);
     std::size_t frame = 0;
     std::string_view line;
     while (cursor.next(line)) {
@@ -327,7 +364,7 @@ Take TrcReader::parse(std::string_view text, const std::string &fileName, const 
             throw InputError(fileName, lineRef(cursor.number()),
                              "more frame lines than the " + std::to_string(declared) + " NumFrames declares in "
                                  + header.frameCountWhere);
-        readFrame(splitTabs(line), frame, cursor.number(), data, header, fileName);
+        readFrame(line, frame, cursor.number(), fields, data, header, fileName);
         ++frame;
     }
     if (frame < declared)

@@ -217,6 +217,8 @@ private slots:
             "more than the 6 numbers");
         add("position not a number", replaced(doc, "0 0 1 0 0 1.6", "0 0 x 0 0 1.6"), "line 13, column ",
             "number 3 of <position> is not a number: 'x'");
+        add("position padded past reason", replaced(doc, "0 0 1 0 0 1.6", "0 0 1 0 0 1.6" + std::string(9000, ' ')),
+            "line 13, column ", "far more than 6 numbers take");
         add("position NaN", replaced(doc, "0 0 1 0 0 1.6", "0 0 1 NaN 0 1.6"), "line 13, column ",
             "number 4 of <position> is not finite");
         add("position infinite", replaced(doc, "0.1 0 1 0.1 0 1.6", "0.1 0 1 0.1 0 inf"), "line 14, column ",

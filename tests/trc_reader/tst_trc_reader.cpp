@@ -252,6 +252,10 @@ private slots:
         trc.keys = "Rate\tFrames";
         add("wrong header keys", trc, "line 2", "DataRate");
         trc = {};
+        for (int i = 0; i < 65; ++i)
+            trc.keys += "\tExtra";
+        add("too many header keys", trc, "line 2", "more than 64 header keys");
+        trc = {};
         trc.values = "100\t100\t3\t2\tmm\t100\t1";
         add("header values missing", trc, "line 3", "7 header values");
         trc = {};
@@ -290,6 +294,8 @@ private slots:
         add("frame with too few columns", trc, "line 6", "has 7 columns but 2 markers need 8");
         trc.frames[0] = "1\t0.00\t1\t2\t3\t4\t5\t6\t7";
         add("frame with too many columns", trc, "line 6", "has 9 columns");
+        trc.frames[0] = "1\t0.00\t1\t2\t3\t4\t5\t6" + std::string(100000, '\t') + "9";
+        add("frame with a value after a flood of tabs", trc, "line 6", "has 100008 columns");
         trc.frames[0] = "1\t0.00\t1\t2\tthree\t4\t5\t6";
         add("non-numeric coordinate", trc, "line 6, column 5", "not a number: 'three'");
         trc.frames[0] = "1\t0.00\t1\t2\t3\t4\tinf\t6";
