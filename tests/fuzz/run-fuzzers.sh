@@ -40,6 +40,8 @@ declare -A seeds=(
     [fuzz_c3d]="-iname *.c3d"
     [fuzz_bvh]="-name *_001.bvh"
     [fuzz_asf_amc]="-name *_001_120.amc"
+    [fuzz_trc_reader]="-iname *.trc"
+    [fuzz_mvnx_reader]="-iname *.mvnx"
     [fuzz_hid_descriptor]=""
     [fuzz_device_profile]=""
 )
