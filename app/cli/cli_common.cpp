@@ -48,7 +48,7 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
          QStringLiteral("Input normalisation: none (the paper: raw values), channels (each channel "
                         "standardised with the library's mean and spread) or centred (each take centred on "
                         "its own means, channels scaled by the library's within-take spread) [%1; none when "
-                        "most takes are body capture: BVH, ASF/AMC, C3D].")
+                        "most takes are body capture: BVH, ASF/AMC, C3D, TRC, MVNX].")
              .arg(normalisationName(defaults.normalisation)),
          "none|channels|centred", normalisationName(defaults.normalisation)});
     parser.addOption({"search",
@@ -93,14 +93,16 @@ void addLoadOptions(QCommandLineParser &parser)
     parser.addOption({"rate", "Frame rate of formats that carry none (delimited text) [100].", "HZ", "100"});
     parser.addOption(
         {"columns", "Delimited text: the zero-based columns to keep, e.g. 0,1,5 [all but a label column].", "LIST"});
-    parser.addOption({"attributes", "Skeletal formats (BVH, ASF/AMC): joint positions or joint angles [positions].",
-                      "positions|angles", "positions"});
     parser.addOption(
-        {"no-root-relative", "Skeletal formats and C3D: keep world positions instead of root-relative ones."});
-    parser.addOption({"no-align-heading", "Skeletal formats: do not turn the first frame's heading to zero."});
-    parser.addOption({"no-scale-height", "Skeletal formats: do not divide positions by the body's height."});
+        {"attributes",
+         "Skeletal formats (BVH, ASF/AMC; MVNX: positions only): joint positions or joint angles [positions].",
+         "positions|angles", "positions"});
+    parser.addOption({"no-root-relative",
+                      "Skeletal and marker formats (C3D, TRC): keep world positions instead of root-relative ones."});
+    parser.addOption({"no-align-heading", "Skeletal formats and MVNX: do not turn the first frame's heading to zero."});
+    parser.addOption({"no-scale-height", "Skeletal formats and MVNX: do not divide positions by the body's height."});
     parser.addOption({"resample", "Resample every take to HZ frames per second [keep the file's rate].", "HZ"});
-    parser.addOption({"no-fill-gaps", "C3D: a missing marker is an error instead of being interpolated."});
+    parser.addOption({"no-fill-gaps", "C3D, TRC: a missing marker is an error instead of being interpolated."});
     parser.addOption({"c3d",
                       "C3D: read the 3D points (markers) or the analog channels (force plates, EMG) at their own "
                       "rate [points].",
