@@ -2,10 +2,8 @@
 # SPDX-License-Identifier: MIT
 
 # motiondex-core: takes, readers, SVD features, the index, Psi, evaluation.
-# Plain C++20 + Eigen, so the GUI, the CLI and the fuzzers all link it; the one
-# exception is the MVNX reader, which needs an XML parser and uses Qt Core's
-# QXmlStreamReader (no widgets). Without Qt Core (a core-only or fuzz build on
-# a machine without qt6-base-dev) it is left out and .mvnx files are unknown.
+# C++20 + Eigen, so the GUI, the CLI and the fuzzers all link it; of Qt only Qt
+# Core, privately, for the MVNX reader's XML parser (QXmlStreamReader).
 
 set(MOTIONDEX_READER_SOURCES
     readers/asf_amc_reader.cpp
@@ -14,6 +12,7 @@ set(MOTIONDEX_READER_SOURCES
     readers/c3d_reader.cpp
     readers/delimited_text_reader.cpp
     readers/marker_gaps.cpp
+    readers/mvnx_reader.cpp
     readers/reader_registry.cpp
     readers/reader_support.cpp
     readers/trc_reader.cpp
@@ -53,16 +52,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(motiondex-core PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(motiondex-core PUBLIC cxx_std_20)
 
-find_package(Qt6 6.4 COMPONENTS Core)
-if(Qt6Core_FOUND)
-    target_sources(motiondex-core PRIVATE readers/mvnx_reader.cpp)
-    target_link_libraries(motiondex-core PRIVATE Qt6::Core)
-    # Only the registration needs to know (a target-wide definition would rebuild all of core).
-    set_source_files_properties(readers/builtin_readers.cpp PROPERTIES COMPILE_DEFINITIONS MOTIONDEX_HAVE_MVNX=1)
-    set(MOTIONDEX_HAVE_MVNX ON PARENT_SCOPE) # tests/fuzz builds fuzz_mvnx_reader then
-else()
-    message(WARNING "Qt6 Core not found (Debian: qt6-base-dev): the MVNX reader is not built")
-endif()
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+target_link_libraries(motiondex-core PRIVATE Qt6::Core)
 set_target_properties(motiondex-core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(MOTIONDEX_FUZZ)

@@ -7,9 +7,7 @@
 #include "bvh_reader.h"
 #include "c3d_reader.h"
 #include "delimited_text_reader.h"
-#ifdef MOTIONDEX_HAVE_MVNX
 #include "mvnx_reader.h"
-#endif
 #include "reader_registry.h"
 #include "trc_reader.h"
 
@@ -21,9 +19,7 @@ void registerBuiltinReaders(ReaderRegistry &registry)
     // with a signature of their own come before delimited text, which
     // recognises most text.
     registry.add(std::make_unique<TrcReader>());
-#ifdef MOTIONDEX_HAVE_MVNX
     registry.add(std::make_unique<MvnxReader>());
-#endif
     registry.add(std::make_unique<DelimitedTextReader>());
     registry.add(std::make_unique<C3dReader>());
     registry.add(std::make_unique<BvhReader>());

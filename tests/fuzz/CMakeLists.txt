@@ -31,10 +31,7 @@ motiondex_add_fuzzer(fuzz_c3d fuzz_c3d.cpp)
 motiondex_add_fuzzer(fuzz_bvh fuzz_bvh.cpp)
 motiondex_add_fuzzer(fuzz_asf_amc fuzz_asf_amc.cpp)
 motiondex_add_fuzzer(fuzz_trc_reader fuzz_trc_reader.cpp)
-# The MVNX reader is in motiondex-core only when Qt Core is (core/CMakeLists.txt).
-if(MOTIONDEX_HAVE_MVNX)
-    motiondex_add_fuzzer(fuzz_mvnx_reader fuzz_mvnx_reader.cpp)
-endif()
+motiondex_add_fuzzer(fuzz_mvnx_reader fuzz_mvnx_reader.cpp)
 
 # The HID device formats: report descriptors and decoders (fuzz_hid_descriptor)
 # and JSON device profiles (fuzz_device_profile). The fuzz build stops before
