@@ -4,6 +4,7 @@
 #include "chart_format.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace motiondex {
@@ -31,6 +32,43 @@ QString tickLabelFormat(double step)
 {
     const int decimals = step >= 1.0 ? 0 : std::min(6, int(std::ceil(-std::log10(step) - 1e-9)));
     return QStringLiteral("%.%1f").arg(decimals);
+}
+
+namespace {
+
+// Blue, orange, red, teal, green, olive, purple, pink, brown, grey: 4.9:1 to 7.6:1 on white.
+constexpr std::array<QRgb, 10> kChannelColors = {0x1f5fa8, 0xb45309, 0xc0262d, 0x0f766e, 0x2e7d32,
+                                                 0x8a6d00, 0x8e44ad, 0xc2185b, 0x6d4c41, 0x4b5563};
+
+double linearChannel(double c)
+{
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+} // namespace
+
+QColor channelColor(int channel)
+{
+    const int n = channelColorCount();
+    return QColor::fromRgb(kChannelColors[std::size_t(((channel % n) + n) % n)]);
+}
+
+int channelColorCount()
+{
+    return int(kChannelColors.size());
+}
+
+double relativeLuminance(const QColor &color)
+{
+    const QColor rgb = color.toRgb();
+    return 0.2126 * linearChannel(rgb.redF()) + 0.7152 * linearChannel(rgb.greenF())
+           + 0.0722 * linearChannel(rgb.blueF());
+}
+
+double contrastRatio(const QColor &a, const QColor &b)
+{
+    const double la = relativeLuminance(a), lb = relativeLuminance(b);
+    return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
 }
 
 } // namespace motiondex

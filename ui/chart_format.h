@@ -3,6 +3,7 @@
 
 #pragma once
 
+#include <QColor>
 #include <QString>
 
 #include <cstddef>
@@ -16,5 +17,16 @@ QString formatBytes(std::size_t bytes);
 double niceStep(double raw, double minimum = 0.0);
 // The printf format that labels ticks `step` apart without noise digits ("%.1f" for 0.5).
 QString tickLabelFormat(double step);
+
+// The colour of plot channel `channel` (the palette repeats after channelColorCount()).
+// Every colour reaches a contrast of 4.5:1 (WCAG AA for text) against the white
+// plot and list background, so thin one-pixel lines and the channel names stay
+// readable; the hues follow the Tableau 10 order, darkened.
+QColor channelColor(int channel);
+int channelColorCount();
+
+// WCAG 2.x relative luminance (0 black … 1 white) and contrast ratio (1 … 21).
+double relativeLuminance(const QColor &color);
+double contrastRatio(const QColor &a, const QColor &b);
 
 } // namespace motiondex
