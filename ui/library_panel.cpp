@@ -5,6 +5,7 @@
 
 #include "chart_format.h"
 #include "library_session.h"
+#include "widget_help.h"
 
 #include <QAction>
 #include <QDir>
@@ -73,7 +74,8 @@ LibraryPanel::LibraryPanel(const QList<QAction *> &actions, QWidget *parent)
     m_search->setObjectName(QStringLiteral("searchEdit"));
     m_search->setPlaceholderText(tr("Search label, performer, source…"));
     m_search->setClearButtonEnabled(true);
-    m_search->setAccessibleName(tr("Search the library"));
+    describeControl(m_search, tr("Search the library"),
+                    tr("Show only the takes whose label, performer or source contains this text (Ctrl+F)"));
     connect(m_search, &QLineEdit::textChanged, this, [this](const QString &text) {
         if (m_session)
             m_session->setFilterText(text);
@@ -88,7 +90,16 @@ LibraryPanel::LibraryPanel(const QList<QAction *> &actions, QWidget *parent)
     m_view->verticalHeader()->setDefaultSectionSize(22);
     m_view->verticalHeader()->hide();
     m_view->setAlternatingRowColors(true);
-    m_view->setAccessibleName(tr("Takes of the library"));
+    describeControl(
+        m_view, tr("Takes of the library"),
+        tr("The takes of the library: double-click a label to rename it, Enter or a double-click elsewhere matches "
+           "the take; select several with Ctrl or Shift"),
+        tr("<p>Every take of the open library, one per row: its label (what it shows, e.g. a sign), performer, "
+           "source file, when it was added, its frames and whether it is in the index.</p>"
+           "<p>Double-click a <b>label</b> to change it. Enter or a double-click on another column "
+           "<b>matches</b> the take against the rest of the library (Ctrl+M). Select several rows with Ctrl or "
+           "Shift to relabel (F2), export (Ctrl+E) or delete (Del) them together; Edit ▸ Undo takes it back. Click a "
+           "column header to sort.</p>"));
     connect(m_view, &QTableView::activated, this, [this](const QModelIndex &index) {
         if (index.column() != TakeTableModel::Label)
             emit takeActivated(index.data(TakeTableModel::IdRole).toLongLong());
@@ -108,6 +119,10 @@ LibraryPanel::LibraryPanel(const QList<QAction *> &actions, QWidget *parent)
     m_stats->setObjectName(QStringLiteral("statsLabel"));
     m_stats->setWordWrap(true);
     m_stats->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_stats->setToolTip(tr("The state of the library's index and what it holds"));
+    m_stats->setWhatsThis(
+        tr("<p>The library's <b>index</b>: an interval tree over the takes' SVD feature vectors, rebuilt in the "
+           "background after every change. ε and the levels are set in the Tuning tab.</p>"));
     auto *statsBox = new QGroupBox(tr("Index"));
     auto *statsLayout = new QVBoxLayout(statsBox);
     statsLayout->addWidget(m_stats);

@@ -13,23 +13,13 @@
 #include <QValueAxis>
 
 #include "chart_format.h"
+#include "widget_help.h"
 
 #include <cmath>
 
 namespace motiondex {
 
 namespace {
-
-// Fixed per channel index (not the chart theme's, which continues counting
-// across every series ever added, trim markers included): a channel has the
-// same colour in the live and the review plot.
-QColor channelColor(int channel)
-{
-    static const QColor colors[] = {QColor(0x4e79a7), QColor(0xf28e2b), QColor(0xe15759), QColor(0x76b7b2),
-                                    QColor(0x59a14f), QColor(0xedc948), QColor(0xb07aa1), QColor(0xff9da7),
-                                    QColor(0x9c755f), QColor(0x7f7f7f)};
-    return colors[channel % int(std::size(colors))];
-}
 
 // Ticks at round values (1, 2 or 5 × 10ⁿ) instead of five evenly spaced odd ones.
 void setNiceTicks(QValueAxis *axis, double span)
@@ -89,6 +79,34 @@ LivePlot::LivePlot(QWidget *parent)
 void LivePlot::setTitle(const QString &title)
 {
     m_chart->setTitle(title);
+}
+
+void LivePlot::describe(const QString &what, const QString &whatsThis)
+{
+    describeControl(m_view, tr("Plot of the %1").arg(what), tr("The channels of the %1 over time").arg(what),
+                    whatsThis);
+    describeControl(
+        m_channelList, tr("Channels of the %1").arg(what),
+        tr("Channels of the %1: untick a channel to hide it in the plot; each name has its line's colour").arg(what));
+}
+
+QList<QColor> LivePlot::plotBackgrounds() const
+{
+    const QBrush brush = m_chart->isPlotAreaBackgroundVisible() ? m_chart->plotAreaBackgroundBrush()
+                                                                : m_chart->backgroundBrush();
+    QList<QColor> colors;
+    if (const QGradient *gradient = brush.gradient()) {
+        for (const QGradientStop &stop : gradient->stops())
+            colors << stop.second;
+    } else {
+        colors << brush.color();
+    }
+    return colors;
+}
+
+QColor LivePlot::listBackground() const
+{
+    return m_channelList->palette().color(QPalette::Base);
 }
 
 void LivePlot::setChannels(const QStringList &names, double rate)

@@ -5,12 +5,14 @@
 
 #include <Eigen/Core>
 
+#include <QList>
 #include <QWidget>
 
 #include <deque>
 #include <vector>
 
 class QChart;
+class QColor;
 class QChartView;
 class QLineSeries;
 class QListWidget;
@@ -43,6 +45,12 @@ public:
     void showTake(const Eigen::MatrixXd &frames, double rate);
     void setTrim(int firstFrame, int lastFrame);
     void setTitle(const QString &title);
+    // Names the chart and its channel list for screen readers and What's This ("live", "recorded take").
+    void describe(const QString &what, const QString &whatsThis);
+    // The colours behind the channel lines (every stop of a gradient; the
+    // contrast of the channel colours is measured against each).
+    QList<QColor> plotBackgrounds() const;
+    QColor listBackground() const;
 
     int visibleChannelCount() const;
     quint64 redrawCount() const { return m_redraws; }

@@ -7,6 +7,7 @@
 #include "library_session.h"
 #include "live_plot.h"
 #include "psi_bar_delegate.h"
+#include "widget_help.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -83,7 +84,13 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
 {
     m_sourceCombo = new QComboBox;
     m_sourceCombo->setObjectName(QStringLiteral("sourceCombo"));
-    m_sourceCombo->setAccessibleName(tr("Source"));
+    describeControl(m_sourceCombo, tr("Source"),
+                    tr("Where live frames come from: a demo replay, a take file, or a connected HID glove; F5 "
+                       "starts and stops it"),
+                    tr("<p>The <b>source</b> of live frames. A <i>demo replay</i> plays a synthetic glove gesture "
+                       "in a loop, as if a glove were moving; <i>Replay a take file…</i> asks for a file; a "
+                       "connected HID glove appears here by itself when plugged in.</p><p>Start source (F5) starts "
+                       "it; each new window of frames is matched against the library.</p>"));
     m_sourceStatus = new QLabel(tr("Source stopped."));
     m_sourceStatus->setObjectName(QStringLiteral("sourceStatus"));
     auto *sourceRow = new QHBoxLayout;
@@ -98,6 +105,9 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     m_livePlot = new LivePlot;
     m_livePlot->setObjectName(QStringLiteral("livePlot"));
     m_livePlot->setTitle(tr("Live channels"));
+    m_livePlot->describe(tr("live source"),
+                         tr("<p>The newest seconds of the live source, one line per channel. Untick a channel in the "
+                            "list to hide it.</p>"));
     connect(capture, &CaptureController::sourceStarted, this,
             [this](const QStringList &channels, double rate, const QString &title) {
                 m_livePlot->setChannels(channels, rate);
@@ -124,8 +134,8 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     m_windowFrames->setRange(CaptureController::kMinimumWindow, 5000);
     m_windowFrames->setValue(100);
     m_windowFrames->setSuffix(tr(" frames"));
-    m_windowFrames->setAccessibleName(tr("Live matching window"));
-    m_windowFrames->setToolTip(
+    describeControl(
+        m_windowFrames, tr("Live matching window"),
         tr("How many of the newest frames each live query uses; by default the library's typical take length."));
     connect(m_windowFrames, &QSpinBox::valueChanged, capture, &CaptureController::setWindowFrames);
     connect(m_windowFrames, &QSpinBox::editingFinished, this, [this] { m_windowFromLibrary = false; });
@@ -134,32 +144,43 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     m_topK->setObjectName(QStringLiteral("topK"));
     m_topK->setRange(1, 100);
     m_topK->setValue(5);
-    m_topK->setAccessibleName(tr("Matches shown"));
+    describeControl(m_topK, tr("Matches shown"), tr("How many of the best matches the list shows (top k)"));
     m_mode = new QComboBox;
     m_mode->setObjectName(QStringLiteral("searchMode"));
-    m_mode->setAccessibleName(tr("Search mode"));
+    describeControl(m_mode, tr("Search mode"),
+                    tr("How the library is searched: Exact gives the full scan's answer faster, Tree follows the "
+                       "paper's single path (fastest, may miss), Full scan scores every take"));
     m_mode->addItem(tr("Exact (the full scan's answer)"), int(SearchMode::Exact));
     m_mode->addItem(tr("Tree (the paper's one-path search)"), int(SearchMode::Tree));
     m_mode->addItem(tr("Full scan"), int(SearchMode::Scan));
     m_target = new QComboBox;
     m_target->setObjectName(QStringLiteral("targetLabel"));
-    m_target->setAccessibleName(tr("Expected sign"));
-    m_target->setToolTip(
-        tr("Ask \"was this an attempt at this label?\": the verdict then compares with that label's references."));
+    describeControl(
+        m_target, tr("Expected sign"),
+        tr("Ask \"was this an attempt at this label?\": the verdict then compares with that label's references."),
+        tr("<p><b>Expected</b>: with <i>any label</i> the verdict says which label the motion is most like. "
+           "Choose a label (the sign a student was asked to perform) and the verdict answers \"was this that "
+           "sign?\": <i>Yes, this was …</i>, <i>Uncertain</i> or <i>Not …</i>.</p>"));
     m_target->addItem(tr("any label"));
     m_matchView = new QTableView;
     m_matchView->setObjectName(QStringLiteral("matchTable"));
     m_matchView->setItemDelegateForColumn(MatchModel::Psi, new PsiBarDelegate(m_matchView));
     m_matchView->verticalHeader()->hide();
     m_matchView->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_matchView->setAccessibleName(tr("Best matches"));
-    m_matchView->setToolTip(
-        tr("Ψ compares the directions in which two takes move (their singular vectors), weighted by how "
-           "much of the motion each direction carries: 1 is the same motion, lower is less alike."));
+    describeControl(m_matchView, tr("Best matches"),
+                    tr("The library's takes most like the motion, best first. Ψ (0 to 1) compares the directions in "
+                       "which two takes move (their singular vectors), weighted by how much of the motion each "
+                       "direction carries: 1 is the same motion, lower is less alike."),
+                    psiExplanation() + verdictExplanation());
     m_verdict = new QLabel(tr("No query yet."));
     m_verdict->setObjectName(QStringLiteral("verdictLabel"));
     m_verdict->setWordWrap(true);
     m_verdict->setTextFormat(Qt::RichText);
+    m_verdict->setToolTip(
+        tr("Match, uncertain or no match: the score compares the best label's Ψ with the best other label's; "
+           "\"match needs\" is the threshold calibrated on this library"));
+    m_verdict->setWhatsThis(verdictExplanation() + psiExplanation());
+    m_verdict->setAccessibleName(tr("Verdict"));
     m_matchStatus = new QLabel(tr("Start a source or choose Match on a take."));
     m_matchStatus->setObjectName(QStringLiteral("matchStatus"));
     m_matchStatus->setWordWrap(true);
@@ -185,12 +206,17 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     m_reviewPlot = new LivePlot;
     m_reviewPlot->setObjectName(QStringLiteral("reviewPlot"));
     m_reviewPlot->setTitle(tr("Recorded take: drag the dashed lines to trim it"));
+    m_reviewPlot->describe(tr("recorded take"),
+                           tr("<p>The last recording, whole. Drag the two dashed lines (or set the <i>Trim from</i> "
+                              "and <i>to</i> frames) to cut off what is not the motion before you enroll it.</p>"));
     m_trimStart = new QSpinBox;
     m_trimStart->setObjectName(QStringLiteral("trimStart"));
-    m_trimStart->setAccessibleName(tr("Trim from frame"));
+    describeControl(m_trimStart, tr("Trim from frame"),
+                    tr("The first frame of the recording that is kept; the left dashed line in the plot"));
     m_trimEnd = new QSpinBox;
     m_trimEnd->setObjectName(QStringLiteral("trimEnd"));
-    m_trimEnd->setAccessibleName(tr("Trim to frame"));
+    describeControl(m_trimEnd, tr("Trim to frame"),
+                    tr("The last frame of the recording that is kept; the right dashed line in the plot"));
     for (QSpinBox *s : {m_trimStart, m_trimEnd}) {
         s->setRange(0, 0);
         s->setSuffix(tr(" frames"));
@@ -204,12 +230,15 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     m_labelEdit = new QLineEdit;
     m_labelEdit->setObjectName(QStringLiteral("labelEdit"));
     m_labelEdit->setPlaceholderText(tr("label, e.g. wave"));
-    m_labelEdit->setAccessibleName(tr("Label of the recording"));
+    describeControl(m_labelEdit, tr("Label of the recording"),
+                    tr("The label the recording is enrolled under, e.g. the sign it shows; the library's labels are "
+                       "offered as you type"));
     m_labelEdit->setCompleter(new QCompleter(new QStringListModel(this), this));
     m_performerEdit = new QLineEdit;
     m_performerEdit->setObjectName(QStringLiteral("performerEdit"));
     m_performerEdit->setPlaceholderText(tr("performer"));
-    m_performerEdit->setAccessibleName(tr("Performer of the recording"));
+    describeControl(m_performerEdit, tr("Performer of the recording"),
+                    tr("Who performed it (optional): a student's or patient's name or code"));
     m_enrollAction = new QAction(tr("Enroll"), this);
     m_enrollAction->setObjectName(QStringLiteral("enrollAction"));
     m_enrollAction->setToolTip(tr("Store the trimmed recording in the library under its label"));
@@ -218,12 +247,19 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     auto *enrollButton = new QPushButton(tr("Enroll"));
     enrollButton->setObjectName(QStringLiteral("enrollButton"));
     enrollButton->setEnabled(false);
+    describeControl(enrollButton, tr("Enroll"),
+                    tr("Store the trimmed recording in the library under its label (Edit ▸ Undo takes it back)"),
+                    tr("<p><b>Enroll</b> stores the trimmed recording in the library as a reference take of its "
+                       "label; the index is rebuilt in the background and the take is found by the next "
+                       "queries.</p>"));
     connect(m_enrollAction, &QAction::changed, enrollButton,
             [this, enrollButton] { enrollButton->setEnabled(m_enrollAction->isEnabled()); });
     connect(enrollButton, &QPushButton::clicked, m_enrollAction, &QAction::trigger);
     auto *matchReview = new QPushButton(tr("Match"));
     matchReview->setObjectName(QStringLiteral("matchReview"));
-    matchReview->setToolTip(tr("Match the trimmed recording against the library"));
+    describeControl(matchReview, tr("Match the recording"),
+                    tr("Match the trimmed recording against the library; the verdict and the list on the right "
+                       "show the answer"));
     connect(matchReview, &QPushButton::clicked, this, [this] {
         if (m_hasReview) {
             const int a = m_trimStart->value(), b = m_trimEnd->value();

@@ -5,6 +5,7 @@
 
 #include "chart_format.h"
 #include "library_session.h"
+#include "widget_help.h"
 
 #include <QBarCategoryAxis>
 #include <QBarSeries>
@@ -32,7 +33,12 @@ TracePanel::TracePanel(QWidget *parent)
     m_table = new QTableView;
     m_table->setObjectName(QStringLiteral("traceTable"));
     m_table->verticalHeader()->hide();
-    m_table->setAccessibleName(tr("Tree path of the last query"));
+    describeControl(m_table, tr("Tree path of the last query"),
+                    tr("One row per tree level: the query's feature value there, the entry it fell in, and how many "
+                       "candidates were left; the level where the selected take was pruned is highlighted"));
+    describeControl(view, tr("Candidates per level"),
+                    tr("How many library takes were still reachable at each level of the index tree for the last "
+                       "query"));
     m_status = new QLabel(tr("No query yet: start a source or choose Match on a take."));
     m_status->setObjectName(QStringLiteral("traceStatus"));
     m_search = new QLabel;

@@ -4,6 +4,7 @@
 #include "tuning_panel.h"
 
 #include "library_session.h"
+#include "widget_help.h"
 
 #include <QBarCategoryAxis>
 #include <QBarSeries>
@@ -153,7 +154,8 @@ TuningPanel::TuningPanel(QWidget *parent)
                              int(Normalisation::Centred));
     m_normalisation->addItem(tr("Channels standardised over the library"), int(Normalisation::Channels));
     m_normalisation->addItem(tr("None: raw values (the paper; default for body capture)"), int(Normalisation::None));
-    m_normalisation->setToolTip(
+    describeControl(
+        m_normalisation, tr("Input normalisation"),
         tr("How takes are prepared before their SVD; the same for the library and every query. A new library "
            "takes the default of its first import: none for BVH, ASF/AMC and C3D, centred otherwise."));
     form->addRow(tr("Input"), m_normalisation);
@@ -162,6 +164,10 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_search->addItem(tr("Exact (the full scan's answer)"), int(SearchMode::Exact));
     m_search->addItem(tr("Tree (the paper's one path)"), int(SearchMode::Tree));
     m_search->addItem(tr("Full scan"), int(SearchMode::Scan));
+    describeControl(m_search, tr("Default search mode"),
+                    tr("How the library's queries search: Exact returns the full scan's top-k using a proven bound "
+                       "of Ψ; Tree follows the paper's single path (fastest, may miss takes); Full scan scores every "
+                       "take"));
     form->addRow(tr("Search"), m_search);
     m_far = new QDoubleSpinBox;
     m_far->setObjectName(QStringLiteral("farSpin"));
@@ -169,9 +175,12 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_far->setDecimals(1);
     m_far->setSingleStep(1.0);
     m_far->setSuffix(tr(" %"));
-    m_far->setToolTip(
-        tr("A \"match\" needs a score that at most this share of the library's wrong answers reach "
-           "(calibrated leaving each take and its session out)."));
+    describeControl(m_far, tr("Verdict false-accept rate"),
+                    tr("A \"match\" needs a score that at most this share of the library's wrong answers reach "
+                       "(calibrated leaving each take and its session out)."),
+                    verdictExplanation()
+                        + tr("<p>Lower: fewer wrong labels called a match, more right ones only "
+                             "\"uncertain\". Higher: the reverse.</p>"));
     form->addRow(tr("Verdict false-accept rate"), m_far);
 
     m_epsilonSlider = new QSlider(Qt::Horizontal);
@@ -182,6 +191,11 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_epsilon->setRange(0.05, 5.0);
     m_epsilon->setSingleStep(0.05);
     m_epsilon->setDecimals(2);
+    const QString epsilonTip = tr(
+        "ε scales the interval each take is inserted into at every level (its value ± εδ): larger keeps more "
+        "candidates (higher recall, less pruning), smaller prunes more");
+    describeControl(m_epsilonSlider, tr("ε, entry interval factor (slider)"), epsilonTip);
+    describeControl(m_epsilon, tr("ε, entry interval factor"), epsilonTip);
     connect(m_epsilonSlider, &QSlider::valueChanged, this, [this](int v) {
         if (std::lround(m_epsilon->value() * 20) != v)
             m_epsilon->setValue(v / 20.0);
@@ -198,12 +212,22 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_levels = new QSpinBox;
     m_levels->setObjectName(QStringLiteral("levelsSpin"));
     m_levels->setRange(1, 30);
+    describeControl(m_levels, tr("Tree levels"),
+                    tr("How many feature components the interval tree uses, one level each; more levels prune more "
+                       "but a take that strays at any level is lost to the tree search"));
     form->addRow(tr("Tree levels"), m_levels);
     m_maxEntries = new QSpinBox;
     m_maxEntries->setRange(1, 4096);
+    m_maxEntries->setObjectName(QStringLiteral("maxEntriesSpin"));
+    describeControl(m_maxEntries, tr("Max entries per node"),
+                    tr("The most intervals one tree node is cut into; caps the memory of a small δ"));
     form->addRow(tr("Max entries per node"), m_maxEntries);
     m_psiK = new QSpinBox;
     m_psiK->setRange(1, 30);
+    m_psiK->setObjectName(QStringLiteral("psiKSpin"));
+    describeControl(m_psiK, tr("k for Psi"),
+                    tr("How many singular vectors of each take Ψ compares; the first ones carry most of the motion"),
+                    psiExplanation());
     form->addRow(tr("k for Psi"), m_psiK);
     m_estimator = new QComboBox;
     m_estimator->addItem(tr("Largest spread (paper)"));
@@ -211,6 +235,13 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_quantile = new QDoubleSpinBox;
     m_quantile->setRange(0.0, 1.0);
     m_quantile->setSingleStep(0.05);
+    m_estimator->setObjectName(QStringLiteral("deltaEstimator"));
+    m_quantile->setObjectName(QStringLiteral("deltaQuantile"));
+    describeControl(m_estimator, tr("δ estimator"),
+                    tr("δ of a level is how far takes of one label spread there. Largest spread (the paper) takes the "
+                       "widest label; a quantile of the labels' spreads ignores a few outliers"));
+    describeControl(m_quantile, tr("δ quantile"),
+                    tr("Which quantile of the labels' spreads is δ (with the quantile estimator): 1 is the largest"));
     auto *deltaRow = new QHBoxLayout;
     deltaRow->addWidget(m_estimator, 1);
     deltaRow->addWidget(new QLabel(tr("q")));
@@ -224,21 +255,25 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_deltaTable->setHorizontalHeaderLabels({tr("Level"), tr("Estimated δ"), tr("Override δ")});
     m_deltaTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     m_deltaTable->verticalHeader()->hide();
-    m_deltaTable->setToolTip(
+    describeControl(
+        m_deltaTable, tr("Per-level δ"),
         tr("Type a value in Override δ to replace the estimate for that level; clear it to use the estimate."));
     form->addRow(tr("Per-level δ"), m_deltaTable);
 
     m_apply = new QPushButton(tr("Apply and rebuild"));
     m_apply->setObjectName(QStringLiteral("applyParams"));
-    m_apply->setToolTip(tr("Store these parameters in the library and rebuild its index"));
+    describeControl(m_apply, tr("Apply and rebuild"),
+                    tr("Store these parameters in the library and rebuild its index"));
     connect(m_apply, &QPushButton::clicked, this, [this] { emit applyRequested(params()); });
     auto *revert = new QPushButton(tr("Revert"));
     revert->setObjectName(QStringLiteral("revertParams"));
-    revert->setToolTip(tr("Show the parameters the library applies"));
+    describeControl(revert, tr("Revert"), tr("Undo the edits above: show the parameters the library applies"));
     connect(revert, &QPushButton::clicked, this, [this] { setParams(m_applied); });
     auto *sweep = new QPushButton(tr("Run sweep…"));
     sweep->setObjectName(QStringLiteral("runSweep"));
-    sweep->setToolTip(tr("Rebuild the index for a range of ε and of levels and chart pruning and recall"));
+    describeControl(sweep, tr("Run sweep"),
+                    tr("Rebuild the index for a range of ε and of levels and chart pruning and recall (the library "
+                       "itself is not changed)"));
     connect(sweep, &QPushButton::clicked, this, &TuningPanel::sweepRequested);
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(m_apply);
@@ -251,11 +286,13 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_targetRecall->setDecimals(1);
     m_targetRecall->setValue(99.0);
     m_targetRecall->setSuffix(tr(" % recall"));
+    describeControl(m_targetRecall, tr("Target recall"),
+                    tr("The share of the true best matches the tree search must keep when δ and ε are chosen"));
     auto *choose = new QPushButton(tr("Choose δ and ε"));
     choose->setObjectName(QStringLiteral("chooseForRecall"));
-    choose->setToolTip(
-        tr("Try δ estimators and ε on the library itself (each take left out with its session) and fill in "
-           "the setting that prunes most while keeping this recall; Apply to use it"));
+    describeControl(choose, tr("Choose δ and ε"),
+                    tr("Try δ estimators and ε on the library itself (each take left out with its session) and fill in "
+                       "the setting that prunes most while keeping this recall; Apply to use it"));
     connect(choose, &QPushButton::clicked, this,
             [this] { emit recallTuningRequested(m_targetRecall->value() / 100.0); });
     auto *recallRow = new QHBoxLayout;
@@ -284,8 +321,16 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_componentChart = makeChart(tr("Feature components (Fig. 4)"));
     auto *charts = new QGridLayout;
     int i = 0;
+    const QString chartTips[] = {
+        tr("After a sweep: the share of takes pruned and the recall of the tree search for each ε; the dashed line is "
+           "the applied ε"),
+        tr("After a sweep: pruning and recall for each number of tree levels; the dashed line is the applied count"),
+        tr("After a sweep: how much of each take's motion its first singular vector carries"),
+        tr("After a sweep: how the takes' feature components spread, one line per component"),
+    };
     for (QChart *c : {m_epsilonChart, m_levelsChart, m_shareChart, m_componentChart}) {
         auto *view = new QChartView(c);
+        describeControl(view, c->title(), chartTips[i]);
         view->setMinimumSize(280, 200);
         view->setRenderHint(QPainter::Antialiasing);
         charts->addWidget(view, i / 2, i % 2);

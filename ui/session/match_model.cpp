@@ -38,6 +38,19 @@ QVariant MatchModel::data(const QModelIndex &index, int role) const
 
 QVariant MatchModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
+    if (orientation == Qt::Horizontal && (role == Qt::ToolTipRole || role == Qt::WhatsThisRole)) {
+        switch (section) {
+        case Rank: return tr("Rank: 1 is the take most like the motion");
+        case Label: return tr("The label of the matching take");
+        case Psi:
+            return tr(
+                "Ψ (Psi), 0 to 1: how alike the two motions are. 1 is the same motion; values near 0 are "
+                "unrelated. The verdict does not read Ψ alone: it compares the best label's Ψ with the best "
+                "other label's, against thresholds calibrated on this library.");
+        case Take: return tr("The take's number in the library");
+        default: return {};
+        }
+    }
     if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
         return QAbstractTableModel::headerData(section, orientation, role);
     switch (section) {
