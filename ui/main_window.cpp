@@ -6,6 +6,7 @@
 #include "about_dialog.h"
 #include "capture_controller.h"
 #include "demo_library.h"
+#include "help_browser.h"
 #include "import_options_dialog.h"
 #include "library_panel.h"
 #include "library_session.h"
@@ -15,6 +16,8 @@
 #include "trace_panel.h"
 #include "tuning_panel.h"
 #include "undo_commands.h"
+#include "welcome_dialog.h"
+#include "widget_help.h"
 
 #include "readers/reader_registry.h"
 #include "timed_frame.h"
@@ -43,6 +46,7 @@
 #include <QtConcurrent>
 #include <QUndoGroup>
 #include <QUndoStack>
+#include <QWhatsThis>
 
 namespace motiondex {
 
@@ -89,6 +93,19 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     m_tabs->addTab(m_record, tr("&Record && match"));
     m_tabs->addTab(m_trace, tr("&Traversal trace"));
     m_tabs->addTab(m_tuning, tr("T&uning"));
+    const QString tabTips[] = {
+        tr("The takes of the open library: import, label, select, match and replay them (Alt+L)"),
+        tr("A live source (a glove or a replay), the live match list and verdict; record, trim and enroll "
+           "takes (Alt+R)"),
+        tr("How the last query went down the index tree: candidates per level and why a take was pruned (Alt+T)"),
+        tr("The index parameters of this library (ε, δ, levels, verdict false-accept rate) and the sweeps that "
+           "chart their effect (Alt+U)"),
+    };
+    for (int i = 0; i < m_tabs->count(); ++i) {
+        m_tabs->setTabToolTip(i, tabTips[i]);
+        m_tabs->setTabWhatsThis(i, tabTips[i]);
+    }
+    describeControl(m_tabs->tabBar(), tr("Views"), tr("The four views of MotionDex; Ctrl+Tab moves to the next"));
     setCentralWidget(m_tabs);
 
     connect(m_library, &LibraryPanel::currentTakeChanged, m_trace, &TracePanel::setExplainedTake);
@@ -134,7 +151,8 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     auto *messages = new QListView;
     messages->setObjectName(QStringLiteral("messageLog"));
     messages->setModel(m_log);
-    messages->setAccessibleName(tr("Messages"));
+    describeControl(messages, tr("Messages"),
+                    tr("What MotionDex did and what went wrong, newest last (View ▸ Messages, Ctrl+Shift+M)"));
     connect(m_log, &QAbstractItemModel::rowsInserted, messages, &QListView::scrollToBottom);
     auto *dock = new QDockWidget(tr("Messages"), this);
     dock->setObjectName(QStringLiteral("messagesDock"));
@@ -144,6 +162,9 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     m_messagesAction = dock->toggleViewAction();
     m_messagesAction->setObjectName(QStringLiteral("messagesAction"));
     m_messagesAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
+    m_messagesAction->setToolTip(tr("Show or hide the message log (Ctrl+Shift+M)"));
+    m_messagesAction->setStatusTip(tr("Show or hide the message log"));
+    describeAction(m_messagesAction);
     createMenus();
     restoreSettings();
 
@@ -153,6 +174,14 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     if (path.isEmpty())
         path = defaultLibraryPath();
     openLibrary(path);
+
+    // Only with real settings: tests, the benchmark and the screenshots run without them and never see it.
+    if (options.useSettings && options.welcomeOnFirstStart
+        && !QSettings().value(QLatin1String(WelcomeDialog::kShownKey), false).toBool()) {
+        QSettings().setValue(QLatin1String(WelcomeDialog::kShownKey), true);
+        // After the window is on screen, so that the welcome opens above it.
+        QMetaObject::invokeMethod(this, &MainWindow::showWelcome, Qt::QueuedConnection);
+    }
 }
 
 MainWindow::~MainWindow()
@@ -208,6 +237,7 @@ QAction *MainWindow::makeAction(const QString &name, const QString &text, const 
     action->setToolTip(
         shortcut.isEmpty() ? tip : QStringLiteral("%1 (%2)").arg(tip, shortcut.toString(QKeySequence::NativeText)));
     action->setStatusTip(tip);
+    describeAction(action);
     return action;
 }
 
@@ -280,6 +310,28 @@ void MainWindow::createActions()
     m_sweep = makeAction(QStringLiteral("sweepAction"), tr("Run &sweep…"), {},
                          tr("Chart pruning and recall against ε and levels"));
     connect(m_sweep, &QAction::triggered, this, &MainWindow::runSweep);
+
+    m_guideAction = makeAction(QStringLiteral("userGuideAction"), tr("&User guide"), QKeySequence::HelpContents,
+                               tr("Open the user guide: a first session, step by step, and what Ψ and the verdict "
+                                  "mean"));
+    connect(m_guideAction, &QAction::triggered, this, &MainWindow::showUserGuide);
+    m_whatsThisAction = QWhatsThis::createAction(this);
+    m_whatsThisAction->setObjectName(QStringLiteral("whatsThisAction"));
+    m_whatsThisAction->setShortcutContext(Qt::WindowShortcut);
+    addAction(m_whatsThisAction);
+    m_whatsThisAction->setToolTip(tr("Click a control to see what it does (%1)")
+                                      .arg(m_whatsThisAction->shortcut().toString(QKeySequence::NativeText)));
+    m_whatsThisAction->setStatusTip(tr("Click a control to see what it does"));
+    describeAction(m_whatsThisAction);
+    m_welcomeAction = makeAction(QStringLiteral("welcomeAction"), tr("&Welcome"), {},
+                                 tr("Show the first-start welcome again: the demo library and your own"));
+    connect(m_welcomeAction, &QAction::triggered, this, &MainWindow::showWelcome);
+    m_aboutAction = makeAction(QStringLiteral("aboutAction"), tr("&About MotionDex"), {},
+                               tr("Version, method, licence (MIT) and the libraries MotionDex uses"));
+    connect(m_aboutAction, &QAction::triggered, this, &MainWindow::showAbout);
+    m_aboutQtAction = makeAction(QStringLiteral("aboutQtAction"), tr("About &Qt"), {},
+                                 tr("The version and licence of Qt"));
+    connect(m_aboutQtAction, &QAction::triggered, qApp, &QApplication::aboutQt);
 }
 
 void MainWindow::createMenus()
@@ -288,6 +340,10 @@ void MainWindow::createMenus()
     file->addAction(m_newLibrary);
     file->addAction(m_openLibrary);
     m_recentMenu = file->addMenu(tr("Open &recent"));
+    m_recentMenu->menuAction()->setObjectName(QStringLiteral("recentMenuAction"));
+    m_recentMenu->menuAction()->setToolTip(tr("Open one of the libraries opened last"));
+    m_recentMenu->menuAction()->setStatusTip(tr("Open one of the libraries opened last"));
+    describeAction(m_recentMenu->menuAction());
     rebuildRecentMenu();
     file->addSeparator();
     file->addAction(m_importFiles);
@@ -304,6 +360,12 @@ void MainWindow::createMenus()
     QAction *redo = m_undo->createRedoAction(this, tr("&Redo"));
     redo->setObjectName(QStringLiteral("redoAction"));
     redo->setShortcut(QKeySequence::Redo);
+    // The undo group rewrites the texts ("Undo Delete 3 takes"), not the tips.
+    undo->setToolTip(
+        tr("Undo the last change to the library (%1)").arg(undo->shortcut().toString(QKeySequence::NativeText)));
+    undo->setWhatsThis(tr("Undo the last change to the library: an import, an enroll, a relabel or a delete"));
+    redo->setToolTip(tr("Redo the change just undone (%1)").arg(redo->shortcut().toString(QKeySequence::NativeText)));
+    redo->setWhatsThis(tr("Redo the change just undone"));
     addAction(undo);
     addAction(redo);
     edit->addAction(undo);
@@ -328,8 +390,49 @@ void MainWindow::createMenus()
     view->addAction(m_messagesAction);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About MotionDex"), this, [this] { showAboutDialog(this); });
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    help->addAction(m_guideAction);
+    help->addAction(m_whatsThisAction);
+    help->addAction(m_welcomeAction);
+    help->addSeparator();
+    help->addAction(m_aboutAction);
+    help->addAction(m_aboutQtAction);
+}
+
+void MainWindow::showUserGuide()
+{
+    if (!m_guide)
+        m_guide = new HelpBrowser(this); // kept: a second F1 raises the same window at the same place
+    m_guide->show();
+    m_guide->raise();
+    m_guide->activateWindow();
+}
+
+void MainWindow::showWelcome()
+{
+    if (!m_welcome) {
+        m_welcome = new WelcomeDialog(this);
+        connect(m_welcome, &WelcomeDialog::guideRequested, this, &MainWindow::showUserGuide);
+        connect(m_welcome, &WelcomeDialog::newLibraryRequested, this, [this] { chooseLibrary(true); });
+        connect(m_welcome, &WelcomeDialog::importRequested, this, [this] { importDialog(false); });
+    }
+    m_welcome->show(); // not modal: the window behind it stays usable
+    m_welcome->raise();
+    m_welcome->activateWindow();
+}
+
+HelpBrowser *MainWindow::helpBrowser() const
+{
+    return m_guide;
+}
+
+WelcomeDialog *MainWindow::welcomeDialog() const
+{
+    return m_welcome;
+}
+
+void MainWindow::showAbout()
+{
+    showAboutDialog(this);
 }
 
 void MainWindow::updateActions()
@@ -566,8 +669,12 @@ void MainWindow::rebuildRecentMenu()
     const QStringList recent = m_options.useSettings
                                    ? QSettings().value(QStringLiteral("library/recent")).toStringList()
                                    : QStringList();
-    for (const QString &path : recent)
-        m_recentMenu->addAction(QDir::toNativeSeparators(path), this, [this, path] { openLibrary(path); });
+    for (const QString &path : recent) {
+        QAction *entry = m_recentMenu->addAction(QDir::toNativeSeparators(path), this,
+                                                 [this, path] { openLibrary(path); });
+        entry->setToolTip(tr("Open the library %1").arg(QDir::toNativeSeparators(path)));
+        describeAction(entry);
+    }
     m_recentMenu->setEnabled(!recent.isEmpty());
 }
 

@@ -23,6 +23,7 @@ class QUndoStack;
 namespace motiondex {
 
 class CaptureController;
+class HelpBrowser;
 class LibraryPanel;
 class LibrarySession;
 class MessageLog;
@@ -30,6 +31,7 @@ class RecordPanel;
 class SessionManager;
 class TracePanel;
 class TuningPanel;
+class WelcomeDialog;
 struct QueryOutcome;
 
 struct MainWindowOptions
@@ -37,6 +39,8 @@ struct MainWindowOptions
     QString libraryPath;         // empty: the last library, else the default file
     bool seedDemoLibrary = true; // a new, empty default library gets the demo takes
     bool useSettings = true;     // tests and the benchmark keep QSettings untouched
+    // The first-start welcome, when QSettings does not yet say it was shown (never without settings).
+    bool welcomeOnFirstStart = true;
 };
 
 // The shell of the application: menus and their actions (which carry every
@@ -70,6 +74,12 @@ public:
     void showTab(Tab tab);
     void runSweep();
     void editImportOptions();
+    // Help: the guide (F1; a second F1 raises the same window), the welcome, the About box.
+    void showUserGuide();
+    void showWelcome();
+    void showAbout();
+    HelpBrowser *helpBrowser() const;
+    WelcomeDialog *welcomeDialog() const;
 
     LibrarySession *session() const;
     SessionManager *sessions() const { return m_sessions; }
@@ -159,6 +169,13 @@ private:
     QAction *m_rebuild = nullptr;
     QAction *m_sweep = nullptr;
     QAction *m_messagesAction = nullptr;
+    QAction *m_guideAction = nullptr;
+    QAction *m_whatsThisAction = nullptr;
+    QAction *m_welcomeAction = nullptr;
+    QAction *m_aboutAction = nullptr;
+    QAction *m_aboutQtAction = nullptr;
+    QPointer<HelpBrowser> m_guide;
+    QPointer<WelcomeDialog> m_welcome;
 
     LoadOptions m_loadOptions; // reader options of the next import
     QHash<quint64, QPointer<QProgressDialog>> m_imports;

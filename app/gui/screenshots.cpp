@@ -4,9 +4,11 @@
 #include "screenshots.h"
 
 #include "demo_library.h"
+#include "help_browser.h"
 #include "library_panel.h"
 #include "library_session.h"
 #include "main_window.h"
+#include "welcome_dialog.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -35,6 +37,17 @@ void takeScreenshots(MainWindow *window, const QString &dir)
             QApplication::processEvents();
             window->grab().save(QDir(dir).filePath(QString::fromLatin1(v.name) + QStringLiteral(".png")));
         }
+        // The help windows, for the user guide (which shows them itself).
+        window->showTab(MainWindow::LibraryTab);
+        window->showWelcome();
+        QApplication::processEvents();
+        window->welcomeDialog()->grab().save(QDir(dir).filePath(QStringLiteral("welcome.png")));
+        window->welcomeDialog()->close();
+        window->showUserGuide();
+        window->helpBrowser()->resize(900, 700);
+        QApplication::processEvents();
+        window->helpBrowser()->grab().save(QDir(dir).filePath(QStringLiteral("user-guide.png")));
+        window->helpBrowser()->close();
         window->stopSource();
         QApplication::quit();
     };
