@@ -10,6 +10,8 @@ packages=(
     qt6-base-dev qt6-base-dev-tools                # Qt Core/Gui/Widgets/Sql/Concurrent/Test
     libqt6opengl6-dev libgl-dev libglx-dev         # Qt Charts' OpenGL dependency
     qt6-charts-dev                                 # live plots and evaluation charts
+    qt6-tools-dev qt6-l10n-tools                   # Qt6 LinguistTools: lupdate/lrelease build the translations
+    qt6-translations-l10n                          # Qt's own .qm files: standard buttons and dialogs in the user's language
     libqt6sql6-sqlite                              # the SQLite driver behind the take library
     libeigen3-dev                                  # the SVDs and linear algebra in core/
     libhidapi-dev                                  # HID data gloves (hidraw backend)

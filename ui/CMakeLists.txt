@@ -8,6 +8,7 @@
 
 add_library(motiondex-ui STATIC
     about_dialog.cpp
+    help_browser.cpp
     capture_controller.cpp
     chart_format.cpp
     demo_library.cpp
@@ -19,10 +20,38 @@ add_library(motiondex-ui STATIC
     psi_bar_delegate.cpp
     record_panel.cpp
     trace_panel.cpp
+    translations.cpp
     tuning_panel.cpp
     undo_commands.cpp
+    welcome_dialog.cpp
+    widget_help.cpp
 )
 target_include_directories(motiondex-ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(motiondex-ui PUBLIC motiondex-session motiondex-devices motiondex-core
                       Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Charts Qt6::Concurrent)
 target_compile_definitions(motiondex-ui PRIVATE MOTIONDEX_VERSION="${PROJECT_VERSION}")
+
+# The user guide and its screenshots, built into the application so that F1
+# works from the build tree and from the installed package alike.
+set(motiondex_guide_files user-guide.md)
+file(GLOB motiondex_guide_images RELATIVE ${CMAKE_SOURCE_DIR}/docs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/screenshots/*.png)
+list(APPEND motiondex_guide_files ${motiondex_guide_images})
+list(TRANSFORM motiondex_guide_files PREPEND ${CMAKE_SOURCE_DIR}/docs/ OUTPUT_VARIABLE motiondex_guide_paths)
+foreach(file ${motiondex_guide_files})
+    set_source_files_properties(${CMAKE_SOURCE_DIR}/docs/${file} PROPERTIES QT_RESOURCE_ALIAS ${file})
+endforeach()
+qt_add_resources(motiondex-ui motiondex_guide PREFIX /help FILES ${motiondex_guide_paths})
+
+# Translations: lupdate (target motiondex-ui_lupdate, or update_translations)
+# refreshes resources/translations/*.ts from the sources; lrelease compiles
+# them into .qm files embedded under :/i18n, which installTranslations() loads.
+# Needs Qt6 LinguistTools (Debian: qt6-tools-dev, qt6-l10n-tools); without it
+# the application builds in English only.
+find_package(Qt6 QUIET COMPONENTS LinguistTools)
+if(Qt6LinguistTools_FOUND)
+    file(GLOB motiondex_ts_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/translations/motiondex_*.ts)
+    qt_add_translations(motiondex-ui TS_FILES ${motiondex_ts_files} RESOURCE_PREFIX /i18n
+                        LUPDATE_OPTIONS -no-obsolete -locations none)
+else()
+    message(STATUS "Qt6 LinguistTools not found: no translations are built (install qt6-tools-dev qt6-l10n-tools)")
+endif()

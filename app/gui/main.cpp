@@ -7,6 +7,7 @@
 #include "library_session.h"
 #include "main_window.h"
 #include "screenshots.h"
+#include "translations.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -66,6 +67,7 @@ int main(int argc, char **argv)
         }
     }
     QApplication app(argc, argv);
+    installTranslations(app);
     identify();
     QCommandLineParser parser;
     describeOptions(parser);
