@@ -1,0 +1,360 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+// Help and accessibility of the whole interface: every control a user can
+// operate has an accessible name, a tooltip and a What's This text; every
+// menu action explains itself; the channel colours are legible on the plot;
+// the user guide is built in with its pictures; the welcome appears once, and
+// only with real settings.
+
+#include "about_dialog.h"
+#include "chart_format.h"
+#include "help_browser.h"
+#include "import_options_dialog.h"
+#include "library_session.h"
+#include "live_plot.h"
+#include "main_window.h"
+#include "welcome_dialog.h"
+
+#include <QAbstractButton>
+#include <QAbstractItemView>
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
+#include <QAction>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QGraphicsView>
+#include <QHeaderView>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollBar>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTabBar>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBlock>
+#include <QTextBrowser>
+#include <QTextDocument>
+#include <QTextFormat>
+
+using namespace motiondex;
+
+namespace {
+
+// The controls a user operates, not the parts Qt builds inside them (a spin
+// box's line edit, a view's scroll bars and headers, a line edit's clear
+// button, a dock's title buttons), which Qt names itself.
+bool isInteractive(const QWidget *w)
+{
+    const QWidget *parent = w->parentWidget();
+    if (qobject_cast<const QScrollBar *>(w) || qobject_cast<const QHeaderView *>(w))
+        return false;
+    if (qobject_cast<const QMenuBar *>(parent))
+        return false; // the menu bar's overflow button; the menus' actions are checked on their own
+    if (parent
+        && (qobject_cast<const QAbstractSpinBox *>(parent) || qobject_cast<const QComboBox *>(parent)
+            || qobject_cast<const QLineEdit *>(parent) || qobject_cast<const QAbstractItemView *>(parent)
+            || qobject_cast<const QTabBar *>(parent)))
+        return false;
+    if (qobject_cast<const QDockWidget *>(parent) && qobject_cast<const QAbstractButton *>(w))
+        return false; // a dock's float and close buttons
+    // The popup list of a combo box lives in a private container of the combo.
+    for (const QWidget *p = parent; p; p = p->parentWidget())
+        if (qobject_cast<const QComboBox *>(p) || qobject_cast<const QAbstractItemView *>(p))
+            return false;
+    return qobject_cast<const QAbstractButton *>(w) || qobject_cast<const QAbstractSpinBox *>(w)
+           || qobject_cast<const QComboBox *>(w) || qobject_cast<const QAbstractItemView *>(w)
+           || qobject_cast<const QAbstractSlider *>(w) || qobject_cast<const QLineEdit *>(w)
+           || qobject_cast<const QTextBrowser *>(w) || qobject_cast<const QTabBar *>(w)
+           || qobject_cast<const QGraphicsView *>(w);
+}
+
+QString describe(const QWidget *w)
+{
+    QStringList path;
+    for (const QObject *o = w; o; o = o->parent())
+        path.prepend(o->objectName().isEmpty() ? QString::fromLatin1(o->metaObject()->className()) : o->objectName());
+    QString text;
+    if (auto *button = qobject_cast<const QAbstractButton *>(w))
+        text = QStringLiteral(" \"%1\"").arg(button->text());
+    return path.join(QLatin1Char('/')) + text;
+}
+
+// A screen reader reads the accessible name; a button without one reads its text.
+bool hasAccessibleName(const QWidget *w)
+{
+    if (!w->accessibleName().trimmed().isEmpty())
+        return true;
+    auto *button = qobject_cast<const QAbstractButton *>(w);
+    return button && !button->text().remove(QLatin1Char('&')).trimmed().isEmpty();
+}
+
+bool hasToolTip(const QWidget *w)
+{
+    if (auto *tabs = qobject_cast<const QTabBar *>(w)) {
+        for (int i = 0; i < tabs->count(); ++i)
+            if (tabs->tabToolTip(i).isEmpty() || tabs->tabWhatsThis(i).isEmpty())
+                return false;
+    }
+    return !w->toolTip().trimmed().isEmpty();
+}
+
+// Every missing name, tooltip and What's This of the controls under `root`, one line each.
+QStringList problemsUnder(const QWidget *root, int *checked)
+{
+    QStringList problems;
+    QList<const QWidget *> widgets{root};
+    for (const QWidget *w : root->findChildren<QWidget *>())
+        widgets << w;
+    for (const QWidget *w : widgets) {
+        if (!isInteractive(w))
+            continue;
+        ++*checked;
+        if (!hasAccessibleName(w))
+            problems << QStringLiteral("no accessible name: ") + describe(w);
+        if (!hasToolTip(w))
+            problems << QStringLiteral("no tooltip: ") + describe(w);
+        if (w->whatsThis().trimmed().isEmpty())
+            problems << QStringLiteral("no What's This: ") + describe(w);
+    }
+    return problems;
+}
+
+void collectActions(const QMenu *menu, QList<QAction *> &actions)
+{
+    for (QAction *a : menu->actions()) {
+        if (a->isSeparator())
+            continue;
+        actions << a;
+        if (a->menu())
+            collectActions(a->menu(), actions);
+    }
+}
+
+MainWindowOptions testOptions(const QString &path)
+{
+    MainWindowOptions options;
+    options.libraryPath = path;
+    options.seedDemoLibrary = false;
+    options.useSettings = false;
+    return options;
+}
+
+} // namespace
+
+class TestUiAccessibility : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void everyControlIsNamedAndExplained();
+    void everyMenuActionIsExplained();
+    void problemsAreFound();
+    void channelColoursMeetContrast();
+    void contrastRatioIsWcags();
+    void guideIsBuiltInWithItsPictures();
+    void userGuideOpensOnceOnF1();
+    void welcomeOnlyOnFirstStartWithSettings();
+    void aboutStatesTheLicences();
+};
+
+void TestUiAccessibility::initTestCase()
+{
+    QStandardPaths::setTestModeEnabled(true); // QSettings and app data in the test locations
+    QCoreApplication::setOrganizationName(QStringLiteral("MotionDexTest"));
+    QCoreApplication::setApplicationName(QStringLiteral("tst_ui_accessibility"));
+}
+
+void TestUiAccessibility::everyControlIsNamedAndExplained()
+{
+    QTemporaryDir dir;
+    MainWindow window(testOptions(dir.filePath(QStringLiteral("a11y.motiondex"))));
+    window.show();
+    QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 20000);
+    window.showUserGuide();
+    window.showWelcome();
+    ImportOptionsDialog options(LoadOptions{}, &window);
+    QMessageBox *about = createAboutDialog(&window);
+
+    int checked = 0;
+    QStringList problems = problemsUnder(&window, &checked); // the panels, the guide and the welcome are children
+    problems += problemsUnder(&options, &checked);
+    problems += problemsUnder(about, &checked);
+    // What the walk must have met, so that a panel dropped from the tree cannot pass unseen.
+    for (const char *name :
+         {"takeTable", "searchEdit", "sourceCombo", "matchTable", "windowFrames", "epsilonSlider", "deltaTable",
+          "applyParams", "traceTable", "guideText", "welcomeText", "labelSource", "c3dContent", "channelList"})
+        QVERIFY2(window.findChild<QWidget *>(QLatin1String(name)) || options.findChild<QWidget *>(QLatin1String(name)),
+                 name);
+    QVERIFY2(checked > 60, qPrintable(QStringLiteral("only %1 controls walked").arg(checked)));
+    QVERIFY2(problems.isEmpty(),
+             qPrintable(QStringLiteral("%1 of %2 controls lack help:\n  ").arg(problems.size()).arg(checked)
+                        + problems.join(QStringLiteral("\n  "))));
+    delete about;
+}
+
+void TestUiAccessibility::everyMenuActionIsExplained()
+{
+    QTemporaryDir dir;
+    MainWindow window(testOptions(dir.filePath(QStringLiteral("menus.motiondex"))));
+    QList<QAction *> actions;
+    for (QAction *top : window.menuBar()->actions())
+        if (top->menu())
+            collectActions(top->menu(), actions);
+    QVERIFY(actions.size() > 20);
+    QStringList problems;
+    for (QAction *a : actions) {
+        const QString name = a->objectName().isEmpty() ? a->text() : a->objectName();
+        // QAction::toolTip() falls back to the text: a tip must say more than the menu entry.
+        if (a->toolTip().remove(QLatin1Char('&')) == a->text().remove(QLatin1Char('&')))
+            problems << QStringLiteral("no tooltip: ") + name;
+        if (a->whatsThis().trimmed().isEmpty())
+            problems << QStringLiteral("no What's This: ") + name;
+    }
+    QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QStringLiteral("\n  "))));
+    // Shift+F1 and F1 are there, window-wide.
+    bool whatsThis = false, guide = false;
+    for (QAction *a : window.actions()) {
+        whatsThis |= a->shortcut() == QKeySequence(Qt::SHIFT | Qt::Key_F1);
+        guide |= a->shortcut() == QKeySequence(Qt::Key_F1);
+    }
+    QVERIFY(whatsThis);
+    QVERIFY(guide);
+}
+
+void TestUiAccessibility::problemsAreFound()
+{
+    // The walk itself must see a control that lacks help.
+    QWidget root;
+    auto *bare = new QComboBox(&root);
+    bare->setObjectName(QStringLiteral("bare"));
+    auto *named = new QComboBox(&root);
+    named->setAccessibleName(QStringLiteral("named"));
+    int checked = 0;
+    const QStringList problems = problemsUnder(&root, &checked);
+    QCOMPARE(checked, 2);
+    QCOMPARE(problems.size(), 5); // bare: name, tip, What's This; named: tip, What's This
+    QVERIFY(problems.first().contains(QLatin1String("bare")));
+}
+
+void TestUiAccessibility::channelColoursMeetContrast()
+{
+    LivePlot plot;
+    plot.setChannels({QStringLiteral("a"), QStringLiteral("b")}, 100.0);
+    plot.show();
+    QList<QColor> backgrounds = plot.plotBackgrounds();
+    QVERIFY(!backgrounds.isEmpty());
+    backgrounds << plot.listBackground();
+    QStringList problems;
+    for (const QColor &background : backgrounds)
+        for (int i = 0; i < channelColorCount(); ++i) {
+            const double ratio = contrastRatio(channelColor(i), background);
+            if (ratio < 4.5)
+                problems << QStringLiteral("channel %1 (%2) on %3: %4:1")
+                                .arg(i)
+                                .arg(channelColor(i).name(), background.name())
+                                .arg(ratio, 0, 'f', 2);
+        }
+    QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QStringLiteral("\n  "))));
+    // Distinguishable: no two channels share a colour.
+    for (int i = 0; i < channelColorCount(); ++i)
+        for (int j = i + 1; j < channelColorCount(); ++j)
+            QVERIFY(channelColor(i) != channelColor(j));
+    QCOMPARE(channelColor(channelColorCount()), channelColor(0));
+}
+
+void TestUiAccessibility::contrastRatioIsWcags()
+{
+    QCOMPARE(contrastRatio(Qt::black, Qt::white), 21.0);
+    QCOMPARE(contrastRatio(Qt::white, Qt::white), 1.0);
+    // WCAG's own example: #777777 on white is 4.48:1, just below AA.
+    QVERIFY(qAbs(contrastRatio(QColor(0x77, 0x77, 0x77), Qt::white) - 4.48) < 0.01);
+    // The palette before issue 11: Tableau orange #f28e2b was 2.42:1.
+    QVERIFY(contrastRatio(QColor(0xf28e2b), Qt::white) < 2.5);
+}
+
+void TestUiAccessibility::guideIsBuiltInWithItsPictures()
+{
+    HelpBrowser help;
+    QTextDocument *doc = help.browser()->document();
+    const QString text = doc->toPlainText();
+    QVERIFY2(text.contains(QStringLiteral("Ψ")), qPrintable(text.left(200)));
+    QVERIFY(text.contains(QLatin1String("verdict")));
+    int images = 0;
+    for (QTextBlock block = doc->begin(); block.isValid(); block = block.next())
+        for (auto it = block.begin(); !it.atEnd(); ++it) {
+            const QTextImageFormat image = it.fragment().charFormat().toImageFormat();
+            if (!image.isValid())
+                continue;
+            ++images;
+            const QUrl url = help.browser()->source().resolved(QUrl(image.name()));
+            QVERIFY2(!doc->resource(QTextDocument::ImageResource, QUrl(image.name())).isNull()
+                         || !help.browser()->loadResource(QTextDocument::ImageResource, url).isNull(),
+                     qPrintable(image.name()));
+        }
+    QVERIFY2(images >= 4, qPrintable(QString::number(images)));
+}
+
+void TestUiAccessibility::userGuideOpensOnceOnF1()
+{
+    QTemporaryDir dir;
+    MainWindow window(testOptions(dir.filePath(QStringLiteral("f1.motiondex"))));
+    window.show();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QTest::keyClick(&window, Qt::Key_F1);
+    QTRY_VERIFY(window.helpBrowser() && window.helpBrowser()->isVisible());
+    HelpBrowser *first = window.helpBrowser();
+    first->close();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    QTest::keyClick(&window, Qt::Key_F1);
+    QTRY_VERIFY(first->isVisible());
+    QCOMPARE(window.helpBrowser(), first);
+    QCOMPARE(window.findChildren<HelpBrowser *>().size(), 1);
+}
+
+void TestUiAccessibility::welcomeOnlyOnFirstStartWithSettings()
+{
+    QSettings().remove(QLatin1String(WelcomeDialog::kShownKey));
+    QTemporaryDir dir;
+    {
+        // Tests, the benchmark and the screenshots run without settings: no welcome.
+        MainWindow window(testOptions(dir.filePath(QStringLiteral("w0.motiondex"))));
+        window.show();
+        QTest::qWait(50);
+        QVERIFY(!window.welcomeDialog());
+    }
+    MainWindowOptions options = testOptions(dir.filePath(QStringLiteral("w1.motiondex")));
+    options.useSettings = true;
+    {
+        MainWindow window(options);
+        window.show();
+        QTRY_VERIFY(window.welcomeDialog() && window.welcomeDialog()->isVisible());
+        QVERIFY(!window.welcomeDialog()->isModal()); // a first start under a test or script is never blocked
+        QVERIFY(QSettings().value(QLatin1String(WelcomeDialog::kShownKey)).toBool());
+    }
+    {
+        MainWindow window(options);
+        window.show();
+        QTest::qWait(50);
+        QVERIFY(!window.welcomeDialog()); // once only
+        window.showWelcome();             // Help ▸ Welcome
+        QVERIFY(window.welcomeDialog()->isVisible());
+    }
+    QSettings().clear();
+}
+
+void TestUiAccessibility::aboutStatesTheLicences()
+{
+    const QString text = aboutText();
+    for (const char *expected : {"MIT", "LGPL", "Mozilla Public License 2.0", "hidapi", "SQLite", "public domain"})
+        QVERIFY2(text.contains(QLatin1String(expected)), expected);
+}
+
+QTEST_MAIN(TestUiAccessibility)
+#include "tst_ui_accessibility.moc"
