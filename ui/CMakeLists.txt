@@ -50,7 +50,10 @@ qt_add_resources(motiondex-ui motiondex_guide PREFIX /help FILES ${motiondex_gui
 find_package(Qt6 QUIET COMPONENTS LinguistTools)
 if(Qt6LinguistTools_FOUND)
     file(GLOB motiondex_ts_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/translations/motiondex_*.ts)
-    qt_add_translations(motiondex-ui TS_FILES ${motiondex_ts_files} RESOURCE_PREFIX /i18n
+    # The strings of ui/session (the match and take models) are the window's too.
+    file(GLOB motiondex_tr_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+         ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session/*.h)
+    qt_add_translations(motiondex-ui TS_FILES ${motiondex_ts_files} RESOURCE_PREFIX /i18n SOURCES ${motiondex_tr_sources}
                         LUPDATE_OPTIONS -no-obsolete -locations none)
 else()
     message(STATUS "Qt6 LinguistTools not found: no translations are built (install qt6-tools-dev qt6-l10n-tools)")
