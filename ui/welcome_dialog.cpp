@@ -19,7 +19,7 @@ QString WelcomeDialog::welcomeText()
         "<p>MotionDex keeps <b>takes</b> (recordings of a data glove or of body motion capture) in a "
         "<b>library</b>, each with a label such as the sign it shows, and tells you which enrolled motion a "
         "new attempt is most like.</p>"
-        "<p><b>The demo library</b> that is open now holds 48 synthetic glove gestures "
+        "<p><b>The demo library</b>, the default library at the first start, holds 48 synthetic glove gestures "
         "(six takes each of wave, point, fist, pinch, thumbs-up, ok, open and grab), made on this computer at "
         "the first start. Try it: on the <i>Record &amp; match</i> tab "
         "press <b>F5</b> to replay a demo gesture as if a glove were moving, and watch the match list and the "

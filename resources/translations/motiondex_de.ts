@@ -1963,10 +1963,6 @@
 <context>
     <name>motiondex::WelcomeDialog</name>
     <message>
-        <source>&lt;h2&gt;Welcome to MotionDex&lt;/h2&gt;&lt;p&gt;MotionDex keeps &lt;b&gt;takes&lt;/b&gt; (recordings of a data glove or of body motion capture) in a &lt;b&gt;library&lt;/b&gt;, each with a label such as the sign it shows, and tells you which enrolled motion a new attempt is most like.&lt;/p&gt;&lt;p&gt;&lt;b&gt;The demo library&lt;/b&gt; that is open now holds 48 synthetic glove gestures (six takes each of wave, point, fist, pinch, thumbs-up, ok, open and grab), made on this computer at the first start. Try it: on the &lt;i&gt;Record &amp;amp; match&lt;/i&gt; tab press &lt;b&gt;F5&lt;/b&gt; to replay a demo gesture as if a glove were moving, and watch the match list and the verdict. In the &lt;i&gt;Library&lt;/i&gt; tab, select a take and press &lt;b&gt;Ctrl+M&lt;/b&gt; to match it.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Your own library&lt;/b&gt;: &lt;i&gt;File ▸ New library…&lt;/i&gt; (Ctrl+N) creates an empty one. Import your recordings with &lt;i&gt;File ▸ Import files…&lt;/i&gt; (Ctrl+I) or &lt;i&gt;Import folder…&lt;/i&gt;: the label comes from the file name (or the folder, see &lt;i&gt;File ▸ Import options…&lt;/i&gt;). Or record with a glove on the &lt;i&gt;Record &amp;amp; match&lt;/i&gt; tab, trim, label and &lt;b&gt;Enroll&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;The &lt;b&gt;user guide&lt;/b&gt; (F1) walks through a first session. &lt;b&gt;Shift+F1&lt;/b&gt; and a click on any control explains it.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Welcome to MotionDex</source>
         <translation>Willkommen bei MotionDex</translation>
     </message>
@@ -2024,6 +2020,10 @@
     </message>
     <message>
         <source>Close this welcome and try the demo library; Help ▸ Welcome shows it again</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&lt;h2&gt;Welcome to MotionDex&lt;/h2&gt;&lt;p&gt;MotionDex keeps &lt;b&gt;takes&lt;/b&gt; (recordings of a data glove or of body motion capture) in a &lt;b&gt;library&lt;/b&gt;, each with a label such as the sign it shows, and tells you which enrolled motion a new attempt is most like.&lt;/p&gt;&lt;p&gt;&lt;b&gt;The demo library&lt;/b&gt;, the default library at the first start, holds 48 synthetic glove gestures (six takes each of wave, point, fist, pinch, thumbs-up, ok, open and grab), made on this computer at the first start. Try it: on the &lt;i&gt;Record &amp;amp; match&lt;/i&gt; tab press &lt;b&gt;F5&lt;/b&gt; to replay a demo gesture as if a glove were moving, and watch the match list and the verdict. In the &lt;i&gt;Library&lt;/i&gt; tab, select a take and press &lt;b&gt;Ctrl+M&lt;/b&gt; to match it.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Your own library&lt;/b&gt;: &lt;i&gt;File ▸ New library…&lt;/i&gt; (Ctrl+N) creates an empty one. Import your recordings with &lt;i&gt;File ▸ Import files…&lt;/i&gt; (Ctrl+I) or &lt;i&gt;Import folder…&lt;/i&gt;: the label comes from the file name (or the folder, see &lt;i&gt;File ▸ Import options…&lt;/i&gt;). Or record with a glove on the &lt;i&gt;Record &amp;amp; match&lt;/i&gt; tab, trim, label and &lt;b&gt;Enroll&lt;/b&gt;.&lt;/p&gt;&lt;p&gt;The &lt;b&gt;user guide&lt;/b&gt; (F1) walks through a first session. &lt;b&gt;Shift+F1&lt;/b&gt; and a click on any control explains it.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
