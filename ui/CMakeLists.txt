@@ -45,16 +45,12 @@ qt_add_resources(motiondex-ui motiondex_guide PREFIX /help FILES ${motiondex_gui
 # Translations: lupdate (target motiondex-ui_lupdate, or update_translations)
 # refreshes resources/translations/*.ts from the sources; lrelease compiles
 # them into .qm files embedded under :/i18n, which installTranslations() loads.
-# Needs Qt6 LinguistTools (Debian: qt6-tools-dev, qt6-l10n-tools); without it
-# the application builds in English only.
-find_package(Qt6 QUIET COMPONENTS LinguistTools)
-if(Qt6LinguistTools_FOUND)
-    file(GLOB motiondex_ts_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/translations/motiondex_*.ts)
-    # The strings of ui/session (the match and take models) are the window's too.
-    file(GLOB motiondex_tr_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
-         ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session/*.h)
-    qt_add_translations(motiondex-ui TS_FILES ${motiondex_ts_files} RESOURCE_PREFIX /i18n SOURCES ${motiondex_tr_sources}
-                        LUPDATE_OPTIONS -no-obsolete -locations none)
-else()
-    message(STATUS "Qt6 LinguistTools not found: no translations are built (install qt6-tools-dev qt6-l10n-tools)")
-endif()
+# Needs Qt6 LinguistTools (Debian: qt6-tools-dev, qt6-l10n-tools).
+find_package(Qt6 REQUIRED COMPONENTS LinguistTools)
+file(GLOB motiondex_ts_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/resources/translations/motiondex_*.ts)
+# The strings of ui/session (the match and take models) are the window's too.
+file(GLOB motiondex_tr_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+     ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/session/*.h)
+qt_add_translations(motiondex-ui TS_FILES ${motiondex_ts_files} RESOURCE_PREFIX /i18n SOURCES ${motiondex_tr_sources}
+                    LUPDATE_OPTIONS -no-obsolete -locations none)
+
