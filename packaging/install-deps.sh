@@ -17,6 +17,13 @@ packages=(
     xvfb xauth fonts-dejavu-core                   # GUI tests and screenshots without a display
     clang libclang-rt-14-dev                       # libFuzzer harnesses of the readers
     clang-format                                   # packaging/check-format.sh (clang-format 14)
+    # The Debian package (packaging/build-deb.sh) and its checks:
+    dpkg-dev file                                  # CPack's dependencies: dpkg-shlibdeps reads the ELF files file(1) finds
+    help2man                                       # manual pages from each program's --help and --version
+    lintian                                        # run-tests.sh's package phase: the .deb must be lintian-clean
+    appstream                                      # appstreamcli validate on the AppStream metainfo (tests/packaging)
+    desktop-file-utils                             # desktop-file-validate on the desktop entry (tests/packaging)
+    shared-mime-info libxml2-utils                 # update-mime-database and xmllint on the MIME types (tests/packaging)
 )
 
 missing=()
