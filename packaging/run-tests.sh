@@ -9,6 +9,12 @@
 #             .clang-format-base must be clang-formatted
 #   fuzz      tests/fuzz/run-fuzzers.sh: each libFuzzer harness for FUZZ_SECONDS
 #   tests     every QTest suite through CTest
+#   package   packaging/check-package.sh build: the Debian package from the
+#             build above (stripped; no second compilation), lintian with no
+#             error or warning, then as root install it, run the installed
+#             motiondex-cli --version and an offscreen GUI start on its demo
+#             library, remove and purge it. Not root and not CI: the install
+#             part is skipped with a message; under CI=true nothing skips.
 #   asan      build-asan/ (ASan + UBSan, assertions on), every suite (CI=true or SANITIZERS=1)
 #   tsan      build-tsan/ (TSan), the ui_*, devices_*, session_* suites and tsan_canary (CI=true or SANITIZERS=1)
 # Every phase runs even when an earlier one failed (a phase whose build failed
@@ -87,6 +93,11 @@ run_ctest() {
     shift
     "${ctest_wrap[@]}" ctest "$@" 2>&1 | tee "$log"
 }
+run_logged() {   # LOG COMMAND...: COMMAND with its output also kept in LOG
+    local log=$1
+    shift
+    "$@" 2>&1 | tee "$log"
+}
 ctest_line() { grep -E 'tests passed, [0-9]+ tests? failed out of' "$1" | tail -1 || true; }
 ctest_not_run() {   # the suites CTest reports as skipped/not run, one line
     sed -n '/^The following tests did not run:/,/^$/p' "$1" | sed -n 's/^[[:space:]]*[0-9]* - //p' | paste -sd ' ' || true
@@ -119,6 +130,13 @@ if $build_ok; then
     [ -z "$nr" ] || summary[-1]+="; skipped: $nr"
 else
     skip_phase tests "the $preset build failed"
+    failed=1
+fi
+
+if $build_ok; then
+    phase package "from build/; lintian, install, run, purge" run_logged "$logs/package.log" bash packaging/check-package.sh build || true
+else
+    skip_phase package "the $preset build failed"
     failed=1
 fi
 
