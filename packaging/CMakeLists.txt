@@ -68,14 +68,15 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz DESTINATION ${doc_dir})
 
 # Manual pages from each program's own --help and --version (help2man), so they
 # cannot drift from the options. Both programs answer those without a display.
-# Optional for a developer build; build-deb.sh sets MOTIONDEX_MAN_PAGES=ON,
-# which makes a missing help2man an error instead of a silent omission.
-option(MOTIONDEX_MAN_PAGES "Require help2man and install the manual pages" OFF)
-find_program(MOTIONDEX_HELP2MAN help2man)
-if(NOT MOTIONDEX_HELP2MAN AND MOTIONDEX_MAN_PAGES)
-    message(FATAL_ERROR "MOTIONDEX_MAN_PAGES=ON needs help2man (packaging/install-deps.sh installs it)")
-endif()
-if(MOTIONDEX_HELP2MAN)
+# Off in developer builds, so that no build (the sanitizer ones included) runs
+# the programs it builds; build-deb.sh switches it on, and then a missing
+# help2man is an error, not a package without manual pages.
+option(MOTIONDEX_MAN_PAGES "Make and install the manual pages (needs help2man)" OFF)
+if(MOTIONDEX_MAN_PAGES)
+    find_program(MOTIONDEX_HELP2MAN help2man)
+    if(NOT MOTIONDEX_HELP2MAN)
+        message(FATAL_ERROR "MOTIONDEX_MAN_PAGES=ON needs help2man (packaging/install-deps.sh installs it)")
+    endif()
     set(man_pages "")
     foreach(program IN ITEMS motiondex motiondex-cli)
         if(NOT TARGET ${program})
