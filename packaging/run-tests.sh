@@ -134,7 +134,9 @@ else
 fi
 
 if $build_ok; then
-    phase package "from build/; lintian, install, run, purge" run_logged "$logs/package.log" bash packaging/check-package.sh build || true
+    package_note="from build/; lintian, install, run, purge"
+    [ "$(id -u)" -eq 0 ] || $ci || package_note="from build/; lintian only: install skipped (not root)"
+    phase package "$package_note" run_logged "$logs/package.log" bash packaging/check-package.sh build || true
 else
     skip_phase package "the $preset build failed"
     failed=1
