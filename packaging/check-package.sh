@@ -67,7 +67,9 @@ grep -q '^application/x-motiondex-library=.*motiondex.desktop' /usr/share/applic
     { echo "check-package: mimeinfo.cache does not open application/x-motiondex-library with motiondex.desktop" >&2; exit 1; }
 
 # Without a display (none of DISPLAY, WAYLAND_DISPLAY, QT_QPA_PLATFORM).
-nodisplay=(env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM HOME="$scratch" XDG_RUNTIME_DIR="$scratch")
+# HOME, TMPDIR and XDG_RUNTIME_DIR in the scratch folder: no settings, demo
+# library or runtime files of the run are left behind.
+nodisplay=(env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM HOME="$scratch" TMPDIR="$scratch" XDG_RUNTIME_DIR="$scratch")
 echo "--- installed motiondex-cli --version, motiondex --version and --help, without a display"
 "${nodisplay[@]}" /usr/bin/motiondex-cli --version
 "${nodisplay[@]}" /usr/bin/motiondex --version
@@ -76,7 +78,7 @@ echo "--- installed motiondex-cli --version, motiondex --version and --help, wit
 # every view, saves a screenshot of each and quits by itself (--screenshots).
 echo "--- installed motiondex --screenshots, offscreen"
 mkdir -p "$scratch/shots"
-env -u DISPLAY -u WAYLAND_DISPLAY QT_QPA_PLATFORM=offscreen HOME="$scratch" XDG_RUNTIME_DIR="$scratch" \
+env -u DISPLAY -u WAYLAND_DISPLAY QT_QPA_PLATFORM=offscreen HOME="$scratch" TMPDIR="$scratch" XDG_RUNTIME_DIR="$scratch" \
     timeout 300 /usr/bin/motiondex --screenshots "$scratch/shots"
 shots=$(find "$scratch/shots" -name '*.png' -size +1k | wc -l)
 [ "$shots" -ge 4 ] || { echo "check-package: the GUI saved $shots screenshots, expected 4" >&2; exit 1; }
