@@ -117,10 +117,9 @@ motion capture - and finds the takes most like a new recording, live from a
 HID glove or from a file, with a verdict of match, uncertain or no match.
 
 It reads delimited text (CSV, TSV), BVH, ASF/AMC, C3D, TRC and Xsens MVNX
-takes. The package
-holds the desktop application (motiondex), the command-line tool
-(motiondex-cli) and a udev rule that lets the logged-in user open supported
-HID gloves without root.")
+takes. The package holds the desktop application (motiondex), the
+command-line tool (motiondex-cli) and a udev rule that lets the logged-in user
+open supported HID gloves without root.")
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://github.com/motiondex/motiondex")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
