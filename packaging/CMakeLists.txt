@@ -47,6 +47,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/copyright
      "License: Expat\n"
      " ${license_body}\n")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/copyright DESTINATION ${doc_dir})
+# The user guide as a file too (F1 shows the copy built into the application),
+# with the screenshots its links point at.
+install(FILES ${CMAKE_SOURCE_DIR}/docs/user-guide.md DESTINATION ${doc_dir})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/docs/screenshots DESTINATION ${doc_dir} FILES_MATCHING PATTERN "*.png")
 
 # A version bump updates the changelog and the AppStream releases too.
 file(STRINGS deb/changelog changelog_head LIMIT_COUNT 1)
