@@ -3,6 +3,7 @@
 
 #include "tuning_panel.h"
 
+#include "chart_format.h"
 #include "library_session.h"
 #include "widget_help.h"
 
@@ -68,12 +69,17 @@ void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QStri
     marker->setName(QObject::tr("applied (%1)").arg(current));
     marker->append(current, 0.0);
     marker->append(current, 1.0);
-    QPen pen(QColor(120, 120, 120));
-    pen.setStyle(Qt::DashLine);
-    marker->setPen(pen);
     chart->addSeries(pruning);
     chart->addSeries(recall);
     chart->addSeries(marker);
+    // After addSeries (the chart's theme colours a series as it is added): the
+    // channel palette, which has 4.5:1 contrast on the white plot, and a grey
+    // (#5a5a5a, 6.9:1) for the marker.
+    pruning->setColor(channelColor(0));
+    recall->setColor(channelColor(1));
+    QPen pen(QColor(90, 90, 90));
+    pen.setStyle(Qt::DashLine);
+    marker->setPen(pen);
     auto *x = new QValueAxis;
     x->setTitleText(xTitle);
     auto *y = new QValueAxis;
@@ -130,6 +136,7 @@ void plotHistograms(QChart *chart, const std::vector<std::vector<double>> &sampl
             top = std::max<double>(top, counts[b]);
         }
         chart->addSeries(series);
+        series->setColor(channelColor(int(i)));
         series->attachAxis(x);
         series->attachAxis(y);
     }
