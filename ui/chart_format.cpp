@@ -3,6 +3,8 @@
 
 #include "chart_format.h"
 
+#include <QChart>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -69,6 +71,20 @@ double contrastRatio(const QColor &a, const QColor &b)
 {
     const double la = relativeLuminance(a), lb = relativeLuminance(b);
     return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
+
+QList<QColor> chartBackgrounds(const QChart &chart)
+{
+    const QBrush brush = chart.isPlotAreaBackgroundVisible() ? chart.plotAreaBackgroundBrush()
+                                                             : chart.backgroundBrush();
+    QList<QColor> colors;
+    if (const QGradient *gradient = brush.gradient()) {
+        for (const QGradientStop &stop : gradient->stops())
+            colors << stop.second;
+    } else {
+        colors << brush.color();
+    }
+    return colors;
 }
 
 } // namespace motiondex

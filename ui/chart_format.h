@@ -4,9 +4,12 @@
 #pragma once
 
 #include <QColor>
+#include <QList>
 #include <QString>
 
 #include <cstddef>
+
+class QChart;
 
 namespace motiondex {
 
@@ -28,5 +31,9 @@ int channelColorCount();
 // WCAG 2.x relative luminance (0 black … 1 white) and contrast ratio (1 … 21).
 double relativeLuminance(const QColor &color);
 double contrastRatio(const QColor &a, const QColor &b);
+
+// The colours a series is drawn on in `chart`: its plot area's brush (or the
+// chart's, when the plot area has none), every stop of a gradient.
+QList<QColor> chartBackgrounds(const QChart &chart);
 
 } // namespace motiondex

@@ -92,16 +92,7 @@ void LivePlot::describe(const QString &what, const QString &whatsThis)
 
 QList<QColor> LivePlot::plotBackgrounds() const
 {
-    const QBrush brush = m_chart->isPlotAreaBackgroundVisible() ? m_chart->plotAreaBackgroundBrush()
-                                                                : m_chart->backgroundBrush();
-    QList<QColor> colors;
-    if (const QGradient *gradient = brush.gradient()) {
-        for (const QGradientStop &stop : gradient->stops())
-            colors << stop.second;
-    } else {
-        colors << brush.color();
-    }
-    return colors;
+    return chartBackgrounds(*m_chart);
 }
 
 QColor LivePlot::listBackground() const

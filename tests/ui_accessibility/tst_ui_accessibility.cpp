@@ -21,11 +21,14 @@
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
 #include <QAction>
+#include <QChart>
+#include <QChartView>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QGraphicsView>
 #include <QHeaderView>
 #include <QLineEdit>
+#include <QLineSeries>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -156,6 +159,7 @@ private slots:
     void problemsAreFound();
     void channelColoursMeetContrast();
     void contrastRatioIsWcags();
+    void tuningChartsMeetContrast();
     void guideIsBuiltInWithItsPictures();
     void userGuideOpensOnceOnF1();
     void welcomeOnlyOnFirstStartWithSettings();
@@ -265,6 +269,47 @@ void TestUiAccessibility::channelColoursMeetContrast()
         for (int j = i + 1; j < channelColorCount(); ++j)
             QVERIFY(channelColor(i) != channelColor(j));
     QCOMPARE(channelColor(channelColorCount()), channelColor(0));
+}
+
+// The tuning panel's charts, after a sweep of the demo library, in colours
+// that read on their plot (Qt's chart theme alone gives a light green).
+void TestUiAccessibility::tuningChartsMeetContrast()
+{
+    QTemporaryDir dir;
+    MainWindowOptions options = testOptions(dir.filePath(QStringLiteral("charts.motiondex")));
+    options.seedDemoLibrary = true;
+    MainWindow window(options);
+    window.show();
+    window.showTab(MainWindow::TuningTab);
+    auto seriesOf = [&window] {
+        QList<QPair<QChart *, QLineSeries *>> all;
+        for (QChartView *view : window.findChildren<QChartView *>())
+            for (QAbstractSeries *series : view->chart()->series())
+                if (auto *line = qobject_cast<QLineSeries *>(series))
+                    all.append({view->chart(), line});
+        return all;
+    };
+    // The demo takes imported and indexed (the screenshot mode waits the same way).
+    auto indexed = [&window] {
+        const LibrarySession *session = window.session();
+        return session && session->summary().state == IndexSummary::State::UpToDate
+               && session->summary().stats.takes > 0;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(indexed(), 60000);
+    window.runSweep();
+    // Two sweep charts of three series (pruning, recall, the applied setting)
+    // and the two histograms: one series and four.
+    QTRY_VERIFY_WITH_TIMEOUT(seriesOf().size() >= 11, 60000);
+    QStringList problems;
+    for (const auto &[chart, series] : seriesOf())
+        for (const QColor &background : chartBackgrounds(*chart)) {
+            const double ratio = contrastRatio(series->color(), background);
+            if (ratio < 4.5)
+                problems << QStringLiteral("%1 / %2 (%3) on %4: %5:1")
+                                .arg(chart->title(), series->name(), series->color().name(), background.name())
+                                .arg(ratio, 0, 'f', 2);
+        }
+    QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QStringLiteral("\n  "))));
 }
 
 void TestUiAccessibility::contrastRatioIsWcags()
