@@ -35,6 +35,7 @@ add_library(motiondex-core STATIC
     library_derivation.cpp
     motion_index.cpp
     motion_signature.cpp
+    practice.cpp
     small_side_svd.cpp
     psi_similarity.cpp
     recall_tuning.cpp

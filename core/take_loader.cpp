@@ -36,12 +36,18 @@ std::string labelFor(const std::filesystem::path &file, LabelSource source)
     return labelFromFileName(file);
 }
 
+std::string labelFor(const std::filesystem::path &file, const LoadOptions &options)
+{
+    std::string label = labelFor(file, options.labelSource);
+    if (auto alias = options.labelAliases.find(label); alias != options.labelAliases.end())
+        label = alias->second;
+    return label;
+}
+
 Take loadTake(const std::filesystem::path &file, const LoadOptions &options)
 {
     Take take = ReaderRegistry::instance().read(file, options.read);
-    take.label = labelFor(file, options.labelSource);
-    if (auto alias = options.labelAliases.find(take.label); alias != options.labelAliases.end())
-        take.label = alias->second;
+    take.label = labelFor(file, options);
     if (take.performer.empty())
         take.performer = file.parent_path().filename().string();
     return take;

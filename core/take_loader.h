@@ -40,6 +40,10 @@ struct LoadOptions
     std::map<std::string, std::string> labelAliases; // e.g. Auslan tctodd1 "her" -> "his_hers"
 };
 
+// The label loadTake gives `file` (its name or folder, then the aliases),
+// known without reading it.
+std::string labelFor(const std::filesystem::path &file, const LoadOptions &options);
+
 // Every file under `root` (recursively, in path order) that a reader claims by
 // extension. A file that fails does not stop the rest: it is listed in failures.
 LoadedLibrary loadTakes(const std::filesystem::path &root, const LoadOptions &options = {});

@@ -9,6 +9,8 @@ add_executable(motiondex-cli
     eval_command.cpp
     info_command.cpp
     library_command.cpp
+    open_library.cpp
+    practice_command.cpp
     query_command.cpp
 )
 target_link_libraries(motiondex-cli PRIVATE motiondex-session motiondex-core Qt6::Core)

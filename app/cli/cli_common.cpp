@@ -347,14 +347,24 @@ MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &
     return std::move(derived.index);
 }
 
-bool writeJson(const QString &path, const QJsonArray &rows)
+bool writeFile(const QString &path, const QByteArray &bytes)
 {
     QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(QJsonDocument(rows).toJson()) < 0) {
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(bytes) < 0) {
         err() << "error: cannot write " << path << ": " << file.errorString() << "\n";
         return false;
     }
     return true;
+}
+
+bool writeJson(const QString &path, const QJsonArray &rows)
+{
+    return writeFile(path, QJsonDocument(rows).toJson());
+}
+
+bool writeJson(const QString &path, const QJsonObject &object)
+{
+    return writeFile(path, QJsonDocument(object).toJson());
 }
 
 namespace {

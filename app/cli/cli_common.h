@@ -8,6 +8,7 @@
 
 #include <QCommandLineParser>
 #include <QJsonArray>
+#include <QJsonObject>
 #include <QString>
 #include <QStringList>
 
@@ -37,8 +38,11 @@ LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &opt
 // verdict's calibration. Take ids are their positions. Throws std::invalid_argument.
 MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &params);
 
-// Writes a JSON array to a file; prints why and returns false when it cannot.
+// Writes a file whole; prints why and returns false when it cannot.
+bool writeFile(const QString &path, const QByteArray &bytes);
+// Writes a JSON array or object to a file, as writeFile.
 bool writeJson(const QString &path, const QJsonArray &rows);
+bool writeJson(const QString &path, const QJsonObject &object);
 
 // The subcommand being run ("info", "bench hostile"), for its usage line.
 void setCommandName(const QString &name);
@@ -53,6 +57,7 @@ int runBench(const QStringList &arguments);
 int runHostileBench(const QStringList &arguments);
 int runInfo(const QStringList &arguments);
 int runLibrary(const QStringList &arguments);
+int runPractice(const QStringList &arguments);
 
 QTextStream &out();
 QTextStream &err();

@@ -6,6 +6,8 @@
 #include "input_error.h"
 #include "reader_registry.h"
 
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QTextStream>
 
 namespace motiondex::cli {
@@ -15,6 +17,7 @@ int runInfo(const QStringList &arguments)
     QCommandLineParser parser;
     parser.addPositionalArgument("FILE", "A take file in any format MotionDex reads.");
     addLoadOptions(parser);
+    parser.addOption({"json", "Also write what the file holds as JSON to OUT.", "OUT"});
     if (!parseSubcommand(parser, arguments, "Prints a take file's format, frames, rate, attributes and channels."))
         return parser.isSet("help") ? 0 : 2;
     if (parser.positionalArguments().size() != 1) {
@@ -39,6 +42,22 @@ int runInfo(const QStringList &arguments)
         for (const auto &name : take.channelNames)
             out() << " " << QString::fromStdString(name);
         out() << "\n";
+        if (parser.isSet("json")) {
+            QJsonArray channels;
+            for (const auto &name : take.channelNames)
+                channels.append(QString::fromStdString(name));
+            const QJsonObject o{{"file", QString::fromStdString(file)},
+                                {"format", QString::fromStdString(reader ? reader->formatName() : "")},
+                                {"frames", qint64(take.frameCount())},
+                                {"rate", take.frameRate},
+                                {"duration", take.durationSeconds()},
+                                {"attributes", qint64(take.attributeCount())},
+                                {"label", QString::fromStdString(take.label)},
+                                {"performer", QString::fromStdString(take.performer)},
+                                {"channels", channels}};
+            if (!writeJson(parser.value("json"), o))
+                return 1;
+        }
         return 0;
     } catch (const InputError &error) {
         err() << "error: " << error.what() << "\n";

@@ -7,9 +7,8 @@
 #include "cli_common.h"
 #include "input_error.h"
 #include "library_session.h"
+#include "open_library.h"
 
-#include <QCoreApplication>
-#include <QDeadlineTimer>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -21,90 +20,6 @@
 namespace motiondex::cli {
 
 namespace {
-
-constexpr int kExitInput = 1;
-constexpr int kExitUsage = 2;
-
-// Runs the event loop until `done` holds (or the deadline passes: false).
-bool waitUntil(const std::function<bool()> &done, int timeoutMs = 600000)
-{
-    QDeadlineTimer deadline(timeoutMs);
-    while (!done()) {
-        if (deadline.hasExpired())
-            return false;
-        QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
-    }
-    return true;
-}
-
-// An open library for the length of one command.
-class OpenLibrary
-{
-public:
-    explicit OpenLibrary(const QString &path)
-        : m_session(std::make_unique<LibrarySession>(path))
-    {}
-    ~OpenLibrary()
-    {
-        m_session.reset();
-        LibrarySession::waitForClosedSessions(); // its derivation is finished and saved first
-    }
-
-    LibrarySession &session() { return *m_session; }
-
-    bool waitOpened()
-    {
-        waitUntil([this] { return m_session->state() != LibrarySession::State::Opening; });
-        if (m_session->state() == LibrarySession::State::Failed) {
-            err() << "error: " << m_session->failure() << "\n";
-            return false;
-        }
-        return true;
-    }
-    // Until the index is derived from the library as it is.
-    bool waitIndexed()
-    {
-        const bool ok = waitUntil([this] { return m_session->summary().state != IndexSummary::State::Rebuilding; });
-        if (!m_session->summary().error.isEmpty()) {
-            err() << "error: the index could not be derived: " << m_session->summary().error << "\n";
-            return false;
-        }
-        return ok;
-    }
-    // Runs a request and waits for its answer; prints the error when it failed.
-    bool request(const std::function<quint64()> &start)
-    {
-        bool finished = false, ok = false;
-        QString error;
-        quint64 id = 0;
-        const auto connection = QObject::connect(&*m_session, &LibrarySession::requestFinished,
-                                                 [&](quint64 request, bool success, const QString &message) {
-                                                     if (request != id)
-                                                         return;
-                                                     finished = true;
-                                                     ok = success;
-                                                     error = message;
-                                                 });
-        id = start();
-        waitUntil([&] { return finished; });
-        QObject::disconnect(connection);
-        if (!ok)
-            err() << "error: " << error << "\n";
-        return ok;
-    }
-
-private:
-    std::unique_ptr<LibrarySession> m_session;
-};
-
-bool requireExisting(const QString &path)
-{
-    if (QFileInfo::exists(path))
-        return true;
-    err() << "error: there is no library at " << path << " (make one with 'motiondex-cli library create " << path
-          << "')\n";
-    return false;
-}
 
 QJsonObject takeJson(const TakeInfo &t)
 {
@@ -120,16 +35,6 @@ QJsonObject takeJson(const TakeInfo &t)
     o["indexed"] = t.indexed;
     o["reason"] = t.reason;
     return o;
-}
-
-bool writeObject(const QString &path, const QJsonObject &object)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(QJsonDocument(object).toJson()) < 0) {
-        err() << "error: cannot write " << path << ": " << file.errorString() << "\n";
-        return false;
-    }
-    return true;
 }
 
 std::optional<QList<qint64>> idsFrom(const QStringList &args)
@@ -223,7 +128,7 @@ int import(const QCommandLineParser &parser, const QStringList &args)
         }
         QJsonObject o{
             {"library", args[0]}, {"imported", imported}, {"refused", refused}, {"failed", failed}, {"files", files}};
-        if (!writeObject(parser.value("json"), o))
+        if (!writeJson(parser.value("json"), o))
             return kExitInput;
     }
     // Not stored is data lost for the user; nothing imported at all is an input error too.
@@ -406,7 +311,7 @@ int query(const QCommandLineParser &parser, const QStringList &args)
                                               {"uncertain_threshold", v.uncertainThreshold},
                                               {"false_accept_rate", v.falseAcceptRate},
                                               {"reason", QString::fromStdString(v.reason)}}}};
-        if (!writeObject(parser.value("json"), o))
+        if (!writeJson(parser.value("json"), o))
             return kExitInput;
     }
     return 0;

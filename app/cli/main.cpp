@@ -22,7 +22,9 @@ static void printUsage(QTextStream &stream)
               "  bench hostile   time and memory of the answer to each hostile input (1 s, 256 MiB)\n"
               "  info FILE    format, frames, rate and channels of a take file\n"
               "  library ACTION FILE ...   create, import into, list, query, remove, relabel, check or configure a "
-              "library\n\n"
+              "library\n"
+              "  practice LIBRARY ATTEMPT... --csv OUT   grade each attempt against its target sign (match, wrong, "
+              "no-match) and name the channels that differed most\n\n"
               "'motiondex-cli <command> --help' describes a command's options; 'motiondex-cli --version' "
               "prints the version.\n";
 }
@@ -70,6 +72,8 @@ int main(int argc, char *argv[])
         return run(runInfo);
     if (command == "library")
         return run(runLibrary);
+    if (command == "practice")
+        return run(runPractice);
     err() << "error: unknown command '" << command << "'\n\n";
     printUsage(err());
     return 2;

@@ -4,6 +4,7 @@
 // `motiondex-cli library ...` as a user runs it: every subcommand's answer, its
 // JSON, and its exit status on good input (0), bad input (1) and bad usage (2),
 // including libraries that are missing, foreign, damaged or locked.
+#include "cli_process.h"
 #include "shared_data.h"
 #include "sqlite_access.h"
 
@@ -29,67 +30,15 @@
 
 namespace {
 
-struct Run
-{
-    int code = -1;
-    QString out;
-    QString err;
-    qint64 ms = 0;
-
-    QString text() const
-    {
-        return QStringLiteral("exit %1\nstdout: %2\nstderr: %3").arg(code).arg(out.left(3000), err.left(3000));
-    }
-};
-
-// motiondex-cli ARGS... (the whole command line)
-std::unique_ptr<QProcess> startCommand(const QStringList &arguments)
-{
-    auto process = std::make_unique<QProcess>();
-    process->setProgram(QStringLiteral(MOTIONDEX_CLI));
-    process->setArguments(arguments);
-    process->start();
-    return process;
-}
-
 std::unique_ptr<QProcess> start(const QStringList &arguments)
 {
     return startCommand(QStringList{QStringLiteral("library")} + arguments);
 }
 
-Run finish(QProcess &process, const QElapsedTimer &timer)
-{
-    Run run;
-    if (!process.waitForFinished(120000)) {
-        run.err = process.error() == QProcess::FailedToStart
-                      ? QStringLiteral("(%1 did not start: %2)").arg(process.program(), process.errorString())
-                      : QStringLiteral("(timed out)");
-        process.kill();
-        process.waitForFinished();
-        return run;
-    }
-    run.ms = timer.elapsed();
-    run.code = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -2;
-    run.out = QString::fromUtf8(process.readAllStandardOutput());
-    run.err += QString::fromUtf8(process.readAllStandardError());
-    return run;
-}
-
 // motiondex-cli library ARGS...
 Run cli(const QStringList &arguments)
 {
-    QElapsedTimer timer;
-    timer.start();
-    auto process = start(arguments);
-    return finish(*process, timer);
-}
-
-Run command(const QStringList &arguments)
-{
-    QElapsedTimer timer;
-    timer.start();
-    auto process = startCommand(arguments);
-    return finish(*process, timer);
+    return command(QStringList{QStringLiteral("library")} + arguments);
 }
 
 QJsonDocument readJson(const QString &path)
@@ -793,6 +742,21 @@ void TestCliLibrary::valuesBeyondTheLimitsAreRefused()
     QVERIFY2(
         info.err.contains(QStringLiteral("big-1.csv: frame 1, column 1: value 2e+200 is beyond the limit of ±1e+100")),
         qPrintable(info.text()));
+
+    // A file that reads: info --json says what it holds, as the text does.
+    const QString wave = QDir(folder).filePath(QStringLiteral("wave-2.csv"));
+    const QString infoJson = dir.filePath(QStringLiteral("info.json"));
+    const Run good = command({QStringLiteral("info"), wave, QStringLiteral("--json"), infoJson});
+    QVERIFY2(good.code == 0, qPrintable(good.text()));
+    const QJsonObject described = readJson(infoJson).object();
+    QCOMPARE(described.value("file").toString(), wave);
+    QCOMPARE(described.value("label").toString(), QStringLiteral("wave"));
+    QCOMPARE(described.value("attributes").toInt(), 3);
+    QCOMPARE(described.value("channels").toArray().size(), 3);
+    QCOMPARE(described.value("channels").toArray().at(0).toString(), QStringLiteral("a"));
+    QVERIFY2(good.out.contains(QStringLiteral("frames:     %1").arg(described.value("frames").toInt())),
+             qPrintable(good.out));
+    QVERIFY(described.value("frames").toInt() > 1);
 
     const Run tinyQuery = command({QStringLiteral("query"), tiny, folder});
     QVERIFY2(tinyQuery.code == 1, qPrintable(tinyQuery.text()));

@@ -1,0 +1,46 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#pragma once
+
+#include "library_session.h"
+
+#include <QString>
+
+#include <functional>
+#include <memory>
+
+namespace motiondex::cli {
+
+// Exit codes of the subcommands that work on a library file.
+constexpr int kExitInput = 1;
+constexpr int kExitUsage = 2;
+
+// Runs the event loop until `done` holds (or the deadline passes: false).
+bool waitUntil(const std::function<bool()> &done, int timeoutMs = 600000);
+
+// False (after saying so, and how to make one) when there is no library at `path`.
+bool requireExisting(const QString &path);
+
+// An open library for the length of one command: the same session the desktop
+// application opens, driven from the CLI's event loop.
+class OpenLibrary
+{
+public:
+    explicit OpenLibrary(const QString &path);
+    ~OpenLibrary(); // its derivation is finished and saved first
+
+    LibrarySession &session() { return *m_session; }
+
+    // False (after printing why) when the library could not be opened.
+    bool waitOpened();
+    // Until the index is derived from the library as it is.
+    bool waitIndexed();
+    // Runs a request and waits for its answer; prints the error when it failed.
+    bool request(const std::function<quint64()> &start);
+
+private:
+    std::unique_ptr<LibrarySession> m_session;
+};
+
+} // namespace motiondex::cli

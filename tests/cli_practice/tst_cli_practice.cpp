@@ -1,0 +1,327 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+// The teacher's practice session without a window, on real data: a library of
+// Auslan sessions 1–5, the attempts of session 6 (never in the library) as the
+// student's, graded by `motiondex-cli practice`; and the per-channel
+// comparison it reports, on motions whose difference is known.
+#include "cli_process.h"
+#include "input_normalisation.h"
+#include "practice.h"
+#include "shared_data.h"
+#include "take_loader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <map>
+
+namespace {
+
+using motiondex::channelDifferences;
+using motiondex::InputNormalisation;
+
+QString auslan(const QString &relative)
+{
+    return sharedDataPath(QStringLiteral("auslan-hq/") + relative);
+}
+
+// RFC 4180 rows: quoted fields may hold commas and doubled quotes.
+std::vector<QStringList> readCsv(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return {};
+    std::vector<QStringList> rows;
+    const QString text = QString::fromUtf8(file.readAll());
+    QStringList row;
+    QString field;
+    bool quoted = false;
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        const QChar c = text[i];
+        if (quoted) {
+            if (c == QLatin1Char('"') && i + 1 < text.size() && text[i + 1] == QLatin1Char('"'))
+                field += c, ++i;
+            else if (c == QLatin1Char('"'))
+                quoted = false;
+            else
+                field += c;
+        } else if (c == QLatin1Char('"')) {
+            quoted = true;
+        } else if (c == QLatin1Char(',')) {
+            row << field;
+            field.clear();
+        } else if (c == QLatin1Char('\n')) {
+            row << field;
+            field.clear();
+            rows.push_back(row);
+            row.clear();
+        } else {
+            field += c;
+        }
+    }
+    return rows;
+}
+
+// Column name -> value, for each data row.
+std::vector<std::map<QString, QString>> csvRecords(const QString &path)
+{
+    const std::vector<QStringList> rows = readCsv(path);
+    std::vector<std::map<QString, QString>> records;
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+        std::map<QString, QString> record;
+        for (qsizetype c = 0; c < rows[0].size() && c < rows[r].size(); ++c)
+            record[rows[0][c]] = rows[r][c];
+        records.push_back(record);
+    }
+    return records;
+}
+
+// A smooth five-channel course sampled at `frames` frames, with a little noise.
+Eigen::MatrixXd course(int frames, double noise, unsigned seed)
+{
+    Eigen::MatrixXd m(frames, 5);
+    std::srand(seed);
+    for (int r = 0; r < frames; ++r) {
+        const double t = double(r) / double(frames - 1);
+        for (int c = 0; c < 5; ++c)
+            m(r, c) = std::sin(3.0 * t + c) * (1.0 + 0.2 * c) + noise * (double(std::rand()) / RAND_MAX - 0.5);
+    }
+    return m;
+}
+
+} // namespace
+
+class TestCliPractice : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void channelDifferencesFindTheChannelThatDiffers();
+    void channelDifferencesRefuseWhatCannotBeCompared();
+    void heldOutSessionIsGraded();
+    void attemptsAtAnotherSignAreNotAccepted();
+    void unreadableAttemptIsAnErrorRow();
+    void usageErrors();
+
+private:
+    QString path(const QString &name) const { return m_dir.filePath(name); }
+
+    QTemporaryDir m_dir;
+    QString m_library;
+    QStringList m_session6;
+};
+
+void TestCliPractice::initTestCase()
+{
+    QVERIFY2(QFileInfo::exists(QStringLiteral(MOTIONDEX_CLI)), MOTIONDEX_CLI);
+    QVERIFY(m_dir.isValid());
+    if (!QFileInfo::exists(auslan(QStringLiteral("tctodd6"))))
+        return; // each test that needs it skips (or fails under CI) on its own
+    m_library = path(QStringLiteral("sessions1-5.motiondex"));
+    const Run created = command({QStringLiteral("library"), QStringLiteral("create"), m_library});
+    QVERIFY2(created.code == 0, qPrintable(created.text()));
+    QStringList import{QStringLiteral("library"), QStringLiteral("import"), m_library};
+    for (int s = 1; s <= 5; ++s)
+        import << auslan(QStringLiteral("tctodd%1").arg(s));
+    const Run imported = command(import + QStringList{QStringLiteral("--alias"), QStringLiteral("her=his_hers")});
+    QVERIFY2(imported.code == 0, qPrintable(imported.text()));
+    QVERIFY2(imported.out.contains(QStringLiteral("1425 take(s) imported")), qPrintable(imported.text()));
+    const QDir session6(auslan(QStringLiteral("tctodd6")));
+    for (const QString &name : session6.entryList({QStringLiteral("*.tsd")}, QDir::Files, QDir::Name))
+        m_session6 << session6.filePath(name);
+    QCOMPARE(m_session6.size(), 285);
+}
+
+void TestCliPractice::channelDifferencesFindTheChannelThatDiffers()
+{
+    // References of different lengths (speeds), an attempt at yet another speed.
+    std::vector<Eigen::MatrixXd> references;
+    for (int i = 0; i < 5; ++i)
+        references.push_back(course(40 + 10 * i, 0.05, 1 + i));
+    Eigen::MatrixXd attempt = course(57, 0.05, 99);
+    const InputNormalisation none;
+
+    // The same motion, slower: no channel stands out.
+    auto same = channelDifferences(attempt, references, none);
+    QCOMPARE(same.size(), std::size_t(5));
+    for (const auto &c : same)
+        QVERIFY2(c.deviations < 3.0, qPrintable(QStringLiteral("channel %1: %2").arg(c.channel).arg(c.deviations)));
+
+    // Channel 3 held half a unit higher: it is first, far beyond the references' spread.
+    attempt.col(3).array() += 0.5;
+    const auto off = channelDifferences(attempt, references, none);
+    QCOMPARE(off.front().channel, Eigen::Index(3));
+    QVERIFY2(off.front().deviations > 5.0, qPrintable(QString::number(off.front().deviations)));
+    QVERIFY(std::abs(off.front().difference - 0.5) < 0.05);
+    QVERIFY(off[1].deviations < 3.0);
+    for (std::size_t i = 1; i < off.size(); ++i)
+        QVERIFY(off[i - 1].deviations >= off[i].deviations);
+}
+
+void TestCliPractice::channelDifferencesRefuseWhatCannotBeCompared()
+{
+    const InputNormalisation none;
+    const Eigen::MatrixXd attempt = course(30, 0.0, 1);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, channelDifferences(attempt, {}, none));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, channelDifferences(attempt, {Eigen::MatrixXd::Zero(30, 4)}, none));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, channelDifferences(attempt, {Eigen::MatrixXd::Zero(1, 5)}, none));
+}
+
+void TestCliPractice::heldOutSessionIsGraded()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    QVERIFY(!m_library.isEmpty());
+    const QString csv = path(QStringLiteral("session6.csv"));
+    const Run run = command(QStringList{QStringLiteral("practice"), m_library} + m_session6
+                            + QStringList{QStringLiteral("--csv"), csv});
+    QVERIFY2(run.code == 0, qPrintable(run.text()));
+
+    const std::vector<QStringList> rows = readCsv(csv);
+    QVERIFY(!rows.empty());
+    for (const char *column :
+         {"file", "target", "verdict", "matched_label", "score", "threshold", "channel_1", "channel_2", "channel_3"})
+        QVERIFY2(rows[0].contains(QLatin1String(column)), column);
+    const auto records = csvRecords(csv);
+    QCOMPARE(records.size(), std::size_t(285));
+    std::map<QString, int> counts;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+        const auto &r = records[i];
+        const QString context = r.at("file");
+        QCOMPARE(r.at("file"), m_session6[int(i)]);
+        // The target is the sign the file name gives (the student was asked for it).
+        QCOMPARE(r.at("target"),
+                 QString::fromStdString(motiondex::labelFromFileName(m_session6[int(i)].toStdString())));
+        const QString verdict = r.at("verdict");
+        ++counts[verdict];
+        QVERIFY2(verdict == "match" || verdict == "wrong" || verdict == "no-match", qPrintable(context));
+        if (verdict == "match")
+            QCOMPARE(r.at("matched_label"), r.at("target"));
+        if (verdict == "wrong")
+            QVERIFY2(!r.at("matched_label").isEmpty() && r.at("matched_label") != r.at("target"), qPrintable(context));
+        if (verdict == "no-match")
+            QVERIFY2(r.at("matched_label").isEmpty(), qPrintable(context));
+        // A match is a score at or above the threshold, and only then.
+        bool ok = false;
+        const double score = r.at("score").toDouble(&ok);
+        QVERIFY2(ok && std::isfinite(score), qPrintable(context));
+        const double threshold = r.at("threshold").toDouble(&ok);
+        QVERIFY2(ok && threshold > 0.0, qPrintable(context));
+        if (std::abs(score - threshold) > 1e-3) // the CSV rounds both to four decimals
+            QCOMPARE(r.at("target_verdict") == "match", score >= threshold);
+        // Three channels named as the library names them (Auslan .tsd: "channel N").
+        for (const char *column : {"channel_1", "channel_2", "channel_3"})
+            QVERIFY2(r.at(column).startsWith(QLatin1String("channel ")), qPrintable(context + " " + column));
+        QVERIFY(r.at("deviations_1").toDouble() >= r.at("deviations_2").toDouble());
+    }
+    // What the held-out verdict measured (docs/results.md: 69% of session 6
+    // accepted with the right label, none with a wrong one), with room for
+    // small changes of the calibration but not for a broken one.
+    QVERIFY2(counts["match"] >= 0.6 * 285, qPrintable(QStringLiteral("%1 matches").arg(counts["match"])));
+    QVERIFY2(counts["wrong"] <= 0.02 * 285, qPrintable(QStringLiteral("%1 wrong").arg(counts["wrong"])));
+    QVERIFY2(run.out.contains(QStringLiteral("285 attempts: %1 match, %2 wrong, %3 no-match, 0 not graded")
+                                  .arg(counts["match"])
+                                  .arg(counts["wrong"])
+                                  .arg(counts["no-match"])),
+             qPrintable(run.out.right(400)));
+}
+
+void TestCliPractice::attemptsAtAnotherSignAreNotAccepted()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    QVERIFY(!m_library.isEmpty());
+    // Each session-6 attempt renamed after the next sign: the target it is
+    // graded against is a sign the student did not perform.
+    QStringList signs;
+    for (const QString &file : m_session6) {
+        const QString sign = QString::fromStdString(motiondex::labelFromFileName(file.toStdString()));
+        if (!signs.contains(sign))
+            signs << sign;
+    }
+    QDir().mkpath(path(QStringLiteral("renamed")));
+    QStringList attempts;
+    std::map<QString, QString> performed; // renamed file -> the sign it holds
+    for (const QString &file : m_session6) {
+        const QString name = QFileInfo(file).fileName();
+        const QString sign = QString::fromStdString(motiondex::labelFromFileName(file.toStdString()));
+        const QString next = signs[(signs.indexOf(sign) + 1) % signs.size()];
+        const QString renamed = path(QStringLiteral("renamed/") + next + name.mid(sign.size()));
+        QVERIFY(QFile::copy(file, renamed));
+        attempts << renamed;
+        performed[renamed] = sign;
+    }
+    const QString csv = path(QStringLiteral("renamed.csv"));
+    const Run run = command(QStringList{QStringLiteral("practice"), m_library} + attempts
+                            + QStringList{QStringLiteral("--csv"), csv});
+    QVERIFY2(run.code == 0, qPrintable(run.text()));
+    const auto records = csvRecords(csv);
+    QCOMPARE(records.size(), std::size_t(285));
+    int accepted = 0, wrong = 0, named = 0;
+    for (const auto &r : records) {
+        QVERIFY(r.at("target") != performed.at(r.at("file")));
+        if (r.at("verdict") == "match")
+            ++accepted;
+        if (r.at("verdict") == "wrong") {
+            ++wrong;
+            named += r.at("matched_label") == performed.at(r.at("file")) ? 1 : 0;
+        }
+    }
+    // Accepting an attempt as a sign it was not is the error a teacher cannot
+    // afford: the calibration allows 5% of wrong answers at its threshold,
+    // and held out it let none through.
+    QVERIFY2(accepted <= 0.03 * 285, qPrintable(QStringLiteral("%1 accepted").arg(accepted)));
+    // A "wrong" verdict names the sign that was performed.
+    QVERIFY2(wrong >= 0.5 * 285, qPrintable(QStringLiteral("%1 wrong").arg(wrong)));
+    QVERIFY2(named >= 0.95 * wrong, qPrintable(QStringLiteral("%1 of %2 named right").arg(named).arg(wrong)));
+}
+
+void TestCliPractice::unreadableAttemptIsAnErrorRow()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    QVERIFY(!m_library.isEmpty());
+    const QString narrow = path(QStringLiteral("narrow-1.csv"));
+    {
+        QFile f(narrow);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        for (int r = 0; r < 40; ++r)
+            f.write(QStringLiteral("%1,%2,%3\n").arg(r * 0.1).arg(std::sin(r * 0.2)).arg(std::cos(r * 0.3)).toUtf8());
+    }
+    const QString missing = path(QStringLiteral("missing-1.tsd"));
+    const QString csv = path(QStringLiteral("errors.csv"));
+    const Run run = command(
+        {QStringLiteral("practice"), m_library, narrow, m_session6.front(), missing, QStringLiteral("--csv"), csv});
+    QCOMPARE(run.code, 1); // graded what it could, and says that some could not be
+    const auto records = csvRecords(csv);
+    QCOMPARE(records.size(), std::size_t(3));
+    QCOMPARE(records[0].at("verdict"), QStringLiteral("error"));
+    QVERIFY2(records[0].at("reason").contains(narrow) && records[0].at("reason").contains(QLatin1String("3 channels")),
+             qPrintable(records[0].at("reason")));
+    QVERIFY(records[1].at("verdict") != "error");
+    QCOMPARE(records[2].at("verdict"), QStringLiteral("error"));
+    QVERIFY2(records[2].at("reason").contains(missing), qPrintable(records[2].at("reason")));
+    QVERIFY2(run.err.contains(narrow) && run.err.contains(missing), qPrintable(run.err));
+}
+
+void TestCliPractice::usageErrors()
+{
+    const QString library = m_library.isEmpty() ? path(QStringLiteral("none.motiondex")) : m_library;
+    QCOMPARE(command({QStringLiteral("practice"), library, QStringLiteral("a-1.tsd")}).code, 2); // no --csv
+    QCOMPARE(command({QStringLiteral("practice"), library, QStringLiteral("--csv"), path("x.csv")}).code, 2);
+    QCOMPARE(command({QStringLiteral("practice"), library, QStringLiteral("a-1.tsd"), QStringLiteral("--target-from"),
+                      QStringLiteral("colour"), QStringLiteral("--csv"), path("x.csv")})
+                 .code,
+             2);
+    const Run absent = command({QStringLiteral("practice"), path(QStringLiteral("absent.motiondex")),
+                                QStringLiteral("a-1.tsd"), QStringLiteral("--csv"), path("x.csv")});
+    QCOMPARE(absent.code, 1);
+    QVERIFY2(absent.err.contains(QLatin1String("there is no library")), qPrintable(absent.err));
+    QVERIFY(!QFileInfo::exists(path(QStringLiteral("absent.motiondex"))));
+}
+
+QTEST_GUILESS_MAIN(TestCliPractice)
+#include "tst_cli_practice.moc"
