@@ -262,6 +262,14 @@ void MainWindow::createActions()
     m_export = makeAction(QStringLiteral("exportAction"), tr("Export…"), QKeySequence(Qt::CTRL | Qt::Key_E),
                           tr("Export the selected takes as CSV or JSON"));
     connect(m_export, &QAction::triggered, this, &MainWindow::exportSelected);
+    m_exportMatches = makeAction(QStringLiteral("exportMatchesAction"), tr("Export &matches…"), {},
+                                 tr("Save the current matches, their Ψ and the verdict as CSV or JSON"));
+    connect(m_exportMatches, &QAction::triggered, this,
+            [this] { exportQuery(QueryExport::Matches, QStringLiteral("matches.csv")); });
+    m_exportTrace = makeAction(QStringLiteral("exportTraceAction"), tr("Export &trace…"), {},
+                               tr("Save the current query's per-level tree trace as CSV or JSON"));
+    connect(m_exportTrace, &QAction::triggered, this,
+            [this] { exportQuery(QueryExport::Trace, QStringLiteral("trace.csv")); });
     m_quit = makeAction(QStringLiteral("quitAction"), tr("&Quit"), QKeySequence::Quit, tr("Quit MotionDex"));
     connect(m_quit, &QAction::triggered, this, &QWidget::close);
 
@@ -350,6 +358,8 @@ void MainWindow::createMenus()
     file->addAction(m_importFolder);
     file->addAction(m_importOptions);
     file->addAction(m_export);
+    file->addAction(m_exportMatches);
+    file->addAction(m_exportTrace);
     file->addSeparator();
     file->addAction(m_quit);
 
@@ -446,6 +456,9 @@ void MainWindow::updateActions()
         a->setStatusTip(a->statusTip().section(tr(" — the library is read-only"), 0, 0)
                         + (a == m_export ? QString() : readOnly));
     }
+    const bool answered = ready && s->lastOutcome().hasResult();
+    m_exportMatches->setEnabled(answered);
+    m_exportTrace->setEnabled(answered);
     const bool hasTake = ready && m_library->currentTakeId() != 0;
     m_match->setEnabled(hasTake);
     m_replay->setEnabled(hasTake);
@@ -780,6 +793,17 @@ void MainWindow::exportSelected()
         session()->exportTakes(ids, file);
 }
 
+void MainWindow::exportQuery(QueryExport what, const QString &suggested)
+{
+    if (!session() || !session()->lastOutcome().hasResult()) {
+        say(tr("Match a take or start a source first: there is no query result to export."));
+        return;
+    }
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export"), suggested, tr("CSV (*.csv);;JSON (*.json)"));
+    if (!file.isEmpty() && session())
+        session()->exportQuery(what, file);
+}
+
 void MainWindow::deleteSelected()
 {
     const QList<qint64> ids = m_library->selectedIds();
@@ -883,6 +907,9 @@ void MainWindow::onQueryFinished(const QueryOutcome &outcome)
     ++m_rankingUpdates;
     if (outcome.newestSampleNs > 0)
         m_lastLatencyMs = double(monotonicNowNs() - outcome.newestSampleNs) / 1e6;
+    const bool answered = outcome.hasResult();
+    m_exportMatches->setEnabled(answered);
+    m_exportTrace->setEnabled(answered);
     emit matchesUpdated();
 }
 

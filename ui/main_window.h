@@ -127,6 +127,8 @@ private:
     void chooseLibrary(bool create);
     void importDialog(bool folder);
     void exportSelected();
+    // The last query's matches or trace, to a file the user picks (written by the session's worker).
+    void exportQuery(QueryExport what, const QString &suggested);
     void deleteSelected();
     void relabelSelected();
     void renameLabel();
@@ -157,6 +159,8 @@ private:
     QAction *m_importFolder = nullptr;
     QAction *m_importOptions = nullptr;
     QAction *m_export = nullptr;
+    QAction *m_exportMatches = nullptr;
+    QAction *m_exportTrace = nullptr;
     QAction *m_quit = nullptr;
     QAction *m_relabel = nullptr;
     QAction *m_renameLabel = nullptr;

@@ -8,6 +8,7 @@
 #include "input_error.h"
 #include "library_session.h"
 #include "open_library.h"
+#include "query_export.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -266,54 +267,16 @@ int query(const QCommandLineParser &parser, const QStringList &args)
                  .arg(v.matchThreshold, 0, 'f', 3)
                  .arg(100 * v.falseAcceptRate, 0, 'f', 1)
           << "\n\nrank  Psi       id     label                source\n";
-    QJsonArray matches;
     int rank = 1;
-    for (const Match &m : result.matches) {
+    for (const Match &m : result.matches)
         out() << QStringLiteral("%1  %2  %3  %4 %5\n")
                      .arg(rank++, 4)
                      .arg(m.psi, 8, 'f', 5)
                      .arg(m.id, 5)
                      .arg(QString::fromStdString(m.label), -20)
                      .arg(sourceOf(m.id));
-        matches.append(QJsonObject{{"id", qint64(m.id)},
-                                   {"label", QString::fromStdString(m.label)},
-                                   {"source", sourceOf(m.id)},
-                                   {"psi", m.psi}});
-    }
-    if (parser.isSet("json")) {
-        QJsonArray trace;
-        for (const TraceStep &s : result.trace)
-            trace.append(QJsonObject{{"level", s.level},
-                                     {"value", s.value},
-                                     {"entry", s.entry},
-                                     {"lower", s.lower},
-                                     {"upper", s.upper},
-                                     {"entries", s.nodeEntries},
-                                     {"reachable", qint64(s.reachable)}});
-        const SearchStats &st = result.search;
-        QJsonObject o{{"matches", matches},
-                      {"candidates", qint64(result.candidateCount)},
-                      {"trace", trace},
-                      {"search", QJsonObject{{"mode", searchModeName(st.mode)},
-                                             {"library_takes", qint64(st.libraryTakes)},
-                                             {"bounds_computed", qint64(st.considered)},
-                                             {"bounded", qint64(st.bounded)},
-                                             {"psi_evaluated", qint64(st.psiEvaluated)},
-                                             {"stopped_by_bound", st.stoppedByBound},
-                                             {"stop_bound", st.stopBound},
-                                             {"kth_best", st.kthBest}}},
-                      {"verdict", QJsonObject{{"kind", verdictKindName(v.kind)},
-                                              {"label", QString::fromStdString(v.label)},
-                                              {"target", QString::fromStdString(v.target)},
-                                              {"score", v.score},
-                                              {"psi", v.psi},
-                                              {"match_threshold", v.matchThreshold},
-                                              {"uncertain_threshold", v.uncertainThreshold},
-                                              {"false_accept_rate", v.falseAcceptRate},
-                                              {"reason", QString::fromStdString(v.reason)}}}};
-        if (!writeJson(parser.value("json"), o))
-            return kExitInput;
-    }
+    if (parser.isSet("json") && !writeJson(parser.value("json"), queryResultJson(result, sourceOf)))
+        return kExitInput;
     return 0;
 }
 

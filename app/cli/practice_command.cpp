@@ -9,6 +9,7 @@
 #include "input_error.h"
 #include "open_library.h"
 #include "practice.h"
+#include "query_export.h"
 #include "take_moments.h"
 
 #include <QJsonArray>
@@ -23,14 +24,6 @@ namespace motiondex::cli {
 namespace {
 
 constexpr int kChannelsReported = 3;
-
-// One field of a CSV row (RFC 4180 quoting).
-QString csvField(const QString &text)
-{
-    if (!text.contains(QLatin1Char(',')) && !text.contains(QLatin1Char('"')) && !text.contains(QLatin1Char('\n')))
-        return text;
-    return QLatin1Char('"') + QString(text).replace(QLatin1String("\""), QLatin1String("\"\"")) + QLatin1Char('"');
-}
 
 QString number(double value)
 {

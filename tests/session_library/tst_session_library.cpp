@@ -17,6 +17,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QPointer>
 #include <QSignalSpy>
 #include <QSqlDatabase>
@@ -245,6 +248,7 @@ private slots:
     void foreignAndNewerFilesAreLeftUntouched();
     void damagedBlobIsNotIndexed();
     void switchingLibrariesLeavesNothingBehind();
+    void queryAnswerIsExported();
 
 private:
     void compareIndexes(Library &reference, Library &other, const QStringList &queries);
@@ -1120,6 +1124,77 @@ void TestSessionLibrary::switchingLibrariesLeavesNothingBehind()
     manager.close();
     QVERIFY(!manager.current());
     QCOMPARE(changed.size(), 3);
+}
+
+// Export matches… / Export trace…: the file holds the answer the session shows,
+// CSV or JSON by the name, written by the worker (an existing file stays when
+// the write fails), and nothing is written before there is an answer.
+void TestSessionLibrary::queryAnswerIsExported()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
+    QTemporaryDir dir;
+    Library lib(dir.filePath(QStringLiteral("signs.motiondex")));
+    QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+    const QStringList files = auslanFiles("tctodd1").mid(0, 30);
+    QVERIFY(lib.import(files));
+    QVERIFY(lib.waitUpToDate(std::size_t(files.size())));
+
+    const QString early = dir.filePath(QStringLiteral("early.csv"));
+    const auto none = lib.waitRequest(lib->exportQuery(QueryExport::Matches, early));
+    QVERIFY(none && !none->first);
+    QVERIFY2(none->second.contains(QLatin1String("no query result")), qPrintable(none->second));
+    QVERIFY(!QFileInfo::exists(early));
+
+    QueryOptions options;
+    options.topK = 5;
+    const Take query = loadTake(files.at(4).toStdString(), auslanOptions());
+    const auto outcome = lib.query(query.frames, options);
+    QVERIFY(outcome && outcome->hasResult());
+    const QueryResult &result = outcome->result;
+    QCOMPARE(result.matches.size(), std::size_t(5));
+
+    const QString csv = dir.filePath(QStringLiteral("matches.csv"));
+    const auto wroteCsv = lib.waitRequest(lib->exportQuery(QueryExport::Matches, csv));
+    QVERIFY2(wroteCsv && wroteCsv->first, qPrintable(wroteCsv ? wroteCsv->second : QString()));
+    const QStringList lines = QString::fromUtf8(fileBytes(csv)).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 6);
+    QCOMPARE(lines[0], QStringLiteral("rank,id,label,source,psi,verdict,verdict_label,score,match_threshold,"
+                                      "false_accept_rate"));
+    for (int i = 0; i < 5; ++i) {
+        const QStringList f = lines[i + 1].split(QLatin1Char(','));
+        const Match &m = result.matches[std::size_t(i)];
+        QCOMPARE(f.value(0), QString::number(i + 1));
+        QCOMPARE(f.value(1).toLongLong(), qint64(m.id));
+        QCOMPARE(f.value(2), QString::fromStdString(m.label));
+        QCOMPARE(f.value(3), lib.sourceOf(m.id));
+        QVERIFY(std::abs(f.value(4).toDouble() - m.psi) < 1e-9);
+        QCOMPARE(f.value(5), QString::fromLatin1(verdictKindName(result.verdict.kind)));
+    }
+
+    const QString json = dir.filePath(QStringLiteral("matches.json"));
+    const auto wroteJson = lib.waitRequest(lib->exportQuery(QueryExport::Matches, json));
+    QVERIFY(wroteJson && wroteJson->first);
+    const QJsonObject o = QJsonDocument::fromJson(fileBytes(json)).object();
+    QCOMPARE(o.value("matches").toArray().size(), 5);
+    QCOMPARE(o.value("matches").toArray().at(0).toObject().value("id").toInteger(), qint64(result.matches[0].id));
+    QCOMPARE(o.value("verdict").toObject().value("kind").toString(),
+             QString::fromLatin1(verdictKindName(result.verdict.kind)));
+    QCOMPARE(o.value("search").toObject().value("psi_evaluated").toInteger(), qint64(result.search.psiEvaluated));
+    QCOMPARE(o.value("trace").toArray().size(), qsizetype(result.trace.size()));
+
+    const QString trace = dir.filePath(QStringLiteral("trace.csv"));
+    const auto wroteTrace = lib.waitRequest(lib->exportQuery(QueryExport::Trace, trace));
+    QVERIFY(wroteTrace && wroteTrace->first);
+    const QStringList levels = QString::fromUtf8(fileBytes(trace)).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    QVERIFY(!result.trace.empty());
+    QCOMPARE(levels.size(), qsizetype(result.trace.size()) + 1);
+    QCOMPARE(levels[1].split(QLatin1Char(',')).value(0), QString::number(result.trace.front().level));
+
+    // A folder that does not exist: the request fails and says where.
+    const QString nowhere = dir.filePath(QStringLiteral("no/such/folder/m.csv"));
+    const auto failed = lib.waitRequest(lib->exportQuery(QueryExport::Matches, nowhere));
+    QVERIFY(failed && !failed->first);
+    QVERIFY2(failed->second.contains(nowhere), qPrintable(failed->second));
 }
 
 QTEST_GUILESS_MAIN(TestSessionLibrary)

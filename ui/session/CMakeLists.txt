@@ -13,6 +13,7 @@ add_library(motiondex-session STATIC
     library_types.cpp library_types.h
     library_worker.cpp library_worker.h
     match_model.cpp match_model.h
+    query_export.cpp query_export.h
     query_runner.cpp query_runner.h
     session_manager.cpp session_manager.h
     sweep.cpp sweep.h

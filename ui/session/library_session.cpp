@@ -4,8 +4,11 @@
 #include "library_session.h"
 
 #include "library_worker.h"
+#include "query_export.h"
 
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QMutex>
 #include <QtConcurrent>
 #include <QThread>
@@ -278,6 +281,34 @@ quint64 LibrarySession::exportTakes(const QList<qint64> &ids, const QString &fil
 {
     const quint64 id = m_nextRequest++;
     post([w = m_worker, id, ids, file] { w->exportTakes(id, ids, file); });
+    return id;
+}
+
+quint64 LibrarySession::exportQuery(QueryExport what, const QString &file)
+{
+    const quint64 id = m_nextRequest++;
+    if (!m_lastOutcome.hasResult()) {
+        // Answered from the worker all the same, so that the id is known before the answer.
+        post([w = m_worker, id] {
+            emit w->requestFinished(id, false, LibraryWorker::tr("There is no query result to export yet."));
+        });
+        return id;
+    }
+    const QueryResult &result = m_lastOutcome.result;
+    const auto sourceOf = [this](qint64 take) {
+        const int row = m_takes->rowOf(take);
+        return row >= 0 ? m_takes->at(row).source : QString();
+    };
+    const bool json = file.endsWith(QLatin1String(".json"), Qt::CaseInsensitive);
+    QByteArray bytes;
+    if (what == QueryExport::Matches)
+        bytes = json ? QJsonDocument(queryResultJson(result, sourceOf)).toJson() : matchesCsv(result, sourceOf);
+    else
+        bytes = json ? QJsonDocument(queryResultJson(result, sourceOf).value("trace").toArray()).toJson()
+                     : traceCsv(result);
+    const QString described = what == QueryExport::Matches ? tr("%n match(es)", nullptr, int(result.matches.size()))
+                                                           : tr("the trace");
+    post([w = m_worker, id, file, bytes, described] { w->writeExport(id, file, bytes, described); });
     return id;
 }
 

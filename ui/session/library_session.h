@@ -84,6 +84,10 @@ public:
     void rebuild();
     quint64 fetchTake(qint64 id);
     quint64 exportTakes(const QList<qint64> &ids, const QString &file);
+    // Writes the last query's answer to `file`, JSON when its name ends in
+    // .json, else CSV: its matches with the verdict (query_export.h), or its
+    // tree trace. Fails (requestFinished) when there is no answer to export.
+    quint64 exportQuery(QueryExport what, const QString &file);
     quint64 check();
 
     // Queries run on the current snapshot; the answer updates matches(), trace() and lastOutcome().

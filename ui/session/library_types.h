@@ -31,6 +31,9 @@ struct LibraryLayout
     static LibraryLayout of(const Take &take);
 };
 
+// What of a query's answer an export writes (LibrarySession::exportQuery).
+enum class QueryExport { Matches, Trace };
+
 // What the library table shows of a take; the frames stay in the store.
 struct TakeInfo
 {

@@ -876,6 +876,17 @@ void LibraryWorker::exportTakes(quint64 request, const QList<qint64> &ids, const
     emit requestFinished(request, true, {});
 }
 
+void LibraryWorker::writeExport(quint64 request, const QString &file, const QByteArray &bytes, const QString &what)
+{
+    QSaveFile out(file);
+    if (!out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit()) {
+        emit requestFinished(request, false, tr("%1 could not be written: %2").arg(file, out.errorString()));
+        return;
+    }
+    emit notify({Notification::Severity::Info, tr("Exported %1 to %2").arg(what, QDir::toNativeSeparators(file))});
+    emit requestFinished(request, true, {});
+}
+
 void LibraryWorker::check(quint64 request)
 {
     if (!requireOpen(request))

@@ -73,6 +73,8 @@ public slots:
     void rederive();
     void fetchTake(quint64 request, qint64 id);
     void exportTakes(quint64 request, const QList<qint64> &ids, const QString &file);
+    // Writes `bytes` to `file` whole (a query's export): the old file stays if the write fails.
+    void writeExport(quint64 request, const QString &file, const QByteArray &bytes, const QString &what);
     void check(quint64 request);
     // Waits for a derivation in progress and closes the store (before the thread ends).
     void shutdown();
