@@ -236,7 +236,9 @@ std::vector<HostileCase> hostileCases()
     for (const auto &[name, input, fileName, size] :
          {std::tuple{"sparse-2GiB-c3d", "2 GiB sparse file named .c3d, not a C3D", "big.c3d", qint64(2) << 30},
           std::tuple{"sparse-2GiB-tsd", "2 GiB sparse file named .tsd", "big.tsd", qint64(2) << 30},
-          std::tuple{"sparse-9GiB-c3d", "9 GiB sparse file named .c3d", "big.c3d", qint64(9) << 30}}) {
+          std::tuple{"sparse-9GiB-c3d", "9 GiB sparse file named .c3d", "big.c3d", qint64(9) << 30},
+          std::tuple{"sparse-2GiB-trc", "2 GiB sparse file named .trc", "big.trc", qint64(2) << 30},
+          std::tuple{"sparse-2GiB-mvnx", "2 GiB sparse file named .mvnx", "big.mvnx", qint64(2) << 30}}) {
         const QString target = QString::fromLatin1(fileName);
         cases.push_back({name, input,
                          [=](const QDir &work, QString &) { return sparseFile(work.filePath(target), size); },
@@ -248,6 +250,35 @@ std::vector<HostileCase> hostileCases()
                          return f.open(QIODevice::WriteOnly) && f.resize(qint64(500) << 20);
                      },
                      loads("zeros.tsd")});
+    // Marker formats: counts their headers declare are not trusted for allocation.
+    cases.push_back({"trc-1000000-markers-declared", "TRC whose header declares 1,000,000 markers, 2 frames of 3",
+                     file("t.trc",
+                          [] {
+                              return QByteArray(
+                                  "PathFileType\t4\t(X/Y/Z)\tt.trc\n"
+                                  "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\t"
+                                  "OrigDataStartFrame\tOrigNumFrames\n"
+                                  "100\t100\t2\t1000000\tm\t100\t1\t2\n"
+                                  "Frame#\tTime\tm1\t\t\tm2\t\t\tm3\t\t\n"
+                                  "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\tX3\tY3\tZ3\n"
+                                  "1\t0.00\t1\t2\t3\t4\t5\t6\t7\t8\t9\n"
+                                  "2\t0.01\t1\t2\t3\t4\t5\t6\t7\t8\t9\n");
+                          }),
+                     loads("t.trc")});
+    cases.push_back({"mvnx-segment-count-1e9", "MVNX whose frames declare 1,000,000,000 segments, positions of one",
+                     file("t.mvnx",
+                          [] {
+                              QByteArray frames;
+                              for (int f = 0; f < 3; ++f)
+                                  frames += "<frame time=\"" + QByteArray::number(f * 17)
+                                            + "\" type=\"normal\"><orientation>1 0 0 0</orientation><position>0 0 "
+                                            + QByteArray::number(f) + "</position></frame>\n";
+                              return "<?xml version=\"1.0\"?>\n<mvnx version=\"4\"><subject frameRate=\"60\" "
+                                     "segmentCount=\"1000000000\"><segments><segment label=\"Pelvis\" "
+                                     "id=\"1\"/></segments><frames segmentCount=\"1000000000\">\n"
+                                     + frames + "</frames></subject></mvnx>\n";
+                          }),
+                     loads("t.mvnx")});
     cases.push_back({"csv-one-line-of-100MiB", "100 MiB CSV of one line without a separator",
                      file("line.csv", [] { return QByteArray(100 << 20, 'x'); }), loads("line.csv")});
     cases.push_back({"csv-10M-columns", "20 MB CSV: one row of 10,000,000 columns",
