@@ -38,6 +38,7 @@ private slots:
     void spreadsheetCsvWithDecimalCommaAndTimeColumn_data();
     void spreadsheetCsvWithDecimalCommaAndTimeColumn();
     void timeColumnMustIncrease();
+    void realWalkSavedByAEuropeanSpreadsheet();
     void readsHugadb();
 };
 
@@ -335,6 +336,32 @@ void tst_CoreDelimitedReader::timeColumnMustIncrease()
              qPrintable(refusal("time\n0\n1\n")));
     QVERIFY2(refusal("time,x\n0,1\n1000,2\n").contains(QStringLiteral("column 'time'")),
              qPrintable(refusal("time,x\n0,1\n1000,2\n")));
+}
+
+// A real recording (HuGaDB, 38 channels at 60 Hz) as a spreadsheet set to a
+// European locale saves it: ';' between fields, decimal commas, the frame
+// clock as its first column. It must read back as the same take.
+void tst_CoreDelimitedReader::realWalkSavedByAEuropeanSpreadsheet()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("hugadb/HuGaDB_v1_walking_01_00.txt");
+    const Take original = loadTake(sharedDataPath("hugadb/HuGaDB_v1_walking_01_00.txt").toStdString());
+    const double rate = 60.0;
+    QByteArray text = "Zeit (s)";
+    for (const std::string &name : original.channelNames)
+        text += ";" + QByteArray::fromStdString(name);
+    text += "\n";
+    for (Eigen::Index r = 0; r < original.frames.rows(); ++r) {
+        text += QByteArray::number(double(r) / rate, 'g', 17).replace('.', ',');
+        for (Eigen::Index c = 0; c < original.frames.cols(); ++c)
+            text += ";" + QByteArray::number(original.frames(r, c), 'g', 17).replace('.', ',');
+        text += "\n";
+    }
+    const Take sheet = DelimitedTextReader::parse(std::string_view(text.constData(), std::size_t(text.size())),
+                                                  "walk.csv", {});
+    QCOMPARE(sheet.channelNames, original.channelNames); // the clock is not a channel
+    QVERIFY2(std::abs(sheet.frameRate - rate) < 1e-9, qPrintable(QString::number(sheet.frameRate, 'g', 17)));
+    QCOMPARE(sheet.frames.rows(), original.frames.rows());
+    QVERIFY(sheet.frames == original.frames); // 17 digits: every value exactly
 }
 
 #include "tst_core_delimited_reader.moc"
