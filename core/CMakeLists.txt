@@ -26,6 +26,7 @@ set(MOTIONDEX_SKELETON_SOURCES
 
 add_library(motiondex-core STATIC
     candidate_filter.cpp
+    channel_difference.cpp
     delta_estimation.cpp
     evaluation.cpp
     feature_space.cpp

@@ -5,6 +5,7 @@ add_executable(motiondex-cli
     main.cpp
     cli_common.cpp
     bench_command.cpp
+    compare_command.cpp
     hostile_bench.cpp
     eval_command.cpp
     info_command.cpp

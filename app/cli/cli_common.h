@@ -58,6 +58,7 @@ int runHostileBench(const QStringList &arguments);
 int runInfo(const QStringList &arguments);
 int runLibrary(const QStringList &arguments);
 int runPractice(const QStringList &arguments);
+int runCompare(const QStringList &arguments);
 
 QTextStream &out();
 QTextStream &err();

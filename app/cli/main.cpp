@@ -24,7 +24,9 @@ static void printUsage(QTextStream &stream)
               "  library ACTION FILE ...   create, import into, list, query, remove, relabel, check or configure a "
               "library\n"
               "  practice LIBRARY ATTEMPT... --csv OUT   grade each attempt against its target sign (match, wrong, "
-              "no-match) and name the channels that differed most\n\n"
+              "no-match) and name the channels that differed most\n"
+              "  compare LIBRARY TAKE --reference-label L --csv OUT   a recording against one label's reference "
+              "takes: the verdict of each window and a per-channel profile\n\n"
               "'motiondex-cli <command> --help' describes a command's options; 'motiondex-cli --version' "
               "prints the version.\n";
 }
@@ -74,6 +76,8 @@ int main(int argc, char *argv[])
         return run(runLibrary);
     if (command == "practice")
         return run(runPractice);
+    if (command == "compare")
+        return run(runCompare);
     err() << "error: unknown command '" << command << "'\n\n";
     printUsage(err());
     return 2;

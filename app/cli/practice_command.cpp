@@ -39,43 +39,6 @@ struct AttemptRow
     QString reason;                          // why it could not be graded, or the verdict's reason
 };
 
-// The frames of every indexed take labelled `label`, fetched from the library.
-std::optional<std::vector<Eigen::MatrixXd>> referencesOf(OpenLibrary &library, const QString &label)
-{
-    LibrarySession &session = library.session();
-    std::vector<Eigen::MatrixXd> frames;
-    for (const TakeInfo &t : session.takes()->takes()) {
-        if (!t.indexed || t.label != label)
-            continue;
-        bool done = false;
-        QString error;
-        quint64 request = 0;
-        const auto fetched = QObject::connect(&session, &LibrarySession::takeFetched,
-                                              [&](quint64 r, qint64, const Take &take) {
-                                                  if (r != request)
-                                                      return;
-                                                  frames.push_back(take.frames);
-                                                  done = true;
-                                              });
-        const auto failed = QObject::connect(&session, &LibrarySession::requestFinished,
-                                             [&](quint64 r, bool ok, const QString &message) {
-                                                 if (r != request || ok)
-                                                     return;
-                                                 error = message;
-                                                 done = true;
-                                             });
-        request = session.fetchTake(t.id);
-        waitUntil([&] { return done; });
-        QObject::disconnect(fetched);
-        QObject::disconnect(failed);
-        if (!error.isEmpty()) {
-            err() << "error: take " << t.id << ": " << error << "\n";
-            return std::nullopt;
-        }
-    }
-    return frames;
-}
-
 QString channelName(const LibraryLayout &layout, Eigen::Index channel)
 {
     return channel < layout.count() ? layout.names.at(int(channel)) : QStringLiteral("channel %1").arg(channel + 1);
@@ -222,7 +185,7 @@ int runPractice(const QStringList &arguments)
             const PracticeGrade grade = gradeAttempt(*index, TakeMoments::of(take.frames), row.target.toStdString());
             row.reason = QString::fromStdString(grade.targeted.reason);
             if (!references.count(row.target)) {
-                auto fetched = referencesOf(library, row.target);
+                auto fetched = library.framesOfLabel(row.target);
                 if (!fetched)
                     return kExitInput;
                 references[row.target] = std::move(*fetched);

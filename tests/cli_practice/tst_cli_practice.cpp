@@ -6,6 +6,7 @@
 // student's, graded by `motiondex-cli practice`; and the per-channel
 // comparison it reports, on motions whose difference is known.
 #include "cli_process.h"
+#include "csv_file.h"
 #include "input_normalisation.h"
 #include "practice.h"
 #include "shared_data.h"
@@ -28,57 +29,6 @@ using motiondex::InputNormalisation;
 QString auslan(const QString &relative)
 {
     return sharedDataPath(QStringLiteral("auslan-hq/") + relative);
-}
-
-// RFC 4180 rows: quoted fields may hold commas and doubled quotes.
-std::vector<QStringList> readCsv(const QString &path)
-{
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return {};
-    std::vector<QStringList> rows;
-    const QString text = QString::fromUtf8(file.readAll());
-    QStringList row;
-    QString field;
-    bool quoted = false;
-    for (qsizetype i = 0; i < text.size(); ++i) {
-        const QChar c = text[i];
-        if (quoted) {
-            if (c == QLatin1Char('"') && i + 1 < text.size() && text[i + 1] == QLatin1Char('"'))
-                field += c, ++i;
-            else if (c == QLatin1Char('"'))
-                quoted = false;
-            else
-                field += c;
-        } else if (c == QLatin1Char('"')) {
-            quoted = true;
-        } else if (c == QLatin1Char(',')) {
-            row << field;
-            field.clear();
-        } else if (c == QLatin1Char('\n')) {
-            row << field;
-            field.clear();
-            rows.push_back(row);
-            row.clear();
-        } else {
-            field += c;
-        }
-    }
-    return rows;
-}
-
-// Column name -> value, for each data row.
-std::vector<std::map<QString, QString>> csvRecords(const QString &path)
-{
-    const std::vector<QStringList> rows = readCsv(path);
-    std::vector<std::map<QString, QString>> records;
-    for (std::size_t r = 1; r < rows.size(); ++r) {
-        std::map<QString, QString> record;
-        for (qsizetype c = 0; c < rows[0].size() && c < rows[r].size(); ++c)
-            record[rows[0][c]] = rows[r][c];
-        records.push_back(record);
-    }
-    return records;
 }
 
 // A smooth five-channel course sampled at `frames` frames, with a little noise.

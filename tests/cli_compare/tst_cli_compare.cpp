@@ -1,0 +1,220 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+// The therapist's comparison without a window, on real gait recordings
+// (HuGaDB): a library of five participants' walks, and new walks, none of
+// them in the library, compared with participant 04's references by
+// `motiondex-cli compare`: one of participant 04 and four of others.
+#include "channel_difference.h"
+#include "cli_process.h"
+#include "csv_file.h"
+#include "shared_data.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+const QString kReference = QStringLiteral("HuGaDB_v1_walking_04");
+
+QString walk(const QString &participantAndTake)
+{
+    return sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_%1.txt").arg(participantAndTake));
+}
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
+QJsonObject readJson(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object() : QJsonObject();
+}
+
+} // namespace
+
+class TestCliCompare : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase();
+    void profileMeasuresLevelAndRangeInReferenceSpreads();
+    void sameParticipantsNewWalkIsLikeTheReferences();
+    void otherParticipantsWalksAreNot();
+    void refusals();
+
+private:
+    // motiondex-cli compare on one walk: exit status, the CSV's rows and the JSON.
+    struct Comparison
+    {
+        Run run;
+        std::vector<std::map<QString, QString>> channels;
+        QJsonObject json;
+    };
+    Comparison compare(const QString &take, const QStringList &extra = {});
+
+    QTemporaryDir m_dir;
+    QString m_library;
+};
+
+void TestCliCompare::initTestCase()
+{
+    QVERIFY2(QFileInfo::exists(QStringLiteral(MOTIONDEX_CLI)), MOTIONDEX_CLI);
+    QVERIFY(m_dir.isValid());
+    if (!QFileInfo::exists(walk(QStringLiteral("04_04"))))
+        return; // each test that needs it skips (or fails under CI) on its own
+    m_library = m_dir.filePath(QStringLiteral("gait.motiondex"));
+    QCOMPARE(command({QStringLiteral("library"), QStringLiteral("create"), m_library}).code, 0);
+    QStringList import{QStringLiteral("library"), QStringLiteral("import"), m_library};
+    for (const char *take : {"01_00", "01_01", "01_02", "04_00", "04_01", "04_02", "04_03", "06_00", "06_01", "06_02",
+                             "09_00", "09_01", "09_02", "12_00", "12_01", "12_02"})
+        import << walk(QString::fromLatin1(take));
+    const Run imported = command(import);
+    QVERIFY2(imported.code == 0 && imported.out.contains(QLatin1String("16 take(s) imported")),
+             qPrintable(imported.text()));
+}
+
+TestCliCompare::Comparison TestCliCompare::compare(const QString &take, const QStringList &extra)
+{
+    Comparison c;
+    const QString name = QFileInfo(take).baseName() + extra.join(QString()).remove(QLatin1Char('-'));
+    const QString csv = m_dir.filePath(name + QStringLiteral(".csv"));
+    const QString json = m_dir.filePath(name + QStringLiteral(".json"));
+    c.run = command(QStringList{QStringLiteral("compare"), m_library, take, QStringLiteral("--reference-label"),
+                                kReference, QStringLiteral("--csv"), csv, QStringLiteral("--json"), json}
+                    + extra);
+    c.channels = csvRecords(csv);
+    c.json = readJson(json);
+    return c;
+}
+
+// The profile's numbers on recordings whose difference is known.
+void TestCliCompare::profileMeasuresLevelAndRangeInReferenceSpreads()
+{
+    std::vector<Eigen::MatrixXd> references;
+    for (int i = 0; i < 4; ++i) {
+        Eigen::MatrixXd r(200, 3);
+        for (int t = 0; t < 200; ++t)
+            r.row(t) << std::sin(0.1 * t + i) * (1.0 + 0.01 * i), 5.0 + 0.01 * i + std::cos(0.07 * t), 0.02 * i;
+        references.push_back(r);
+    }
+    Eigen::MatrixXd take = references[1];
+    take.col(1).array() += 2.0; // channel 1 two units higher: a difference of 2
+    const auto profile = motiondex::channelProfile(take, references);
+    QCOMPARE(profile.size(), std::size_t(3));
+    for (std::size_t c = 0; c < 3; ++c)
+        QCOMPARE(profile[c].channel, Eigen::Index(c)); // in channel order, like a profile
+    QVERIFY(std::abs(profile[1].difference - 2.0) < 0.02);
+    QVERIFY(profile[1].deviations > 50.0);
+    QVERIFY2(profile[0].deviations < 2.0, qPrintable(QString::number(profile[0].deviations)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, motiondex::channelProfile(take, {}));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, motiondex::channelProfile(take, {Eigen::MatrixXd::Zero(10, 2)}));
+}
+
+void TestCliCompare::sameParticipantsNewWalkIsLikeTheReferences()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_04_04.txt"));
+    QVERIFY(!m_library.isEmpty());
+    const Comparison whole = compare(walk(QStringLiteral("04_04")));
+    QVERIFY2(whole.run.code == 0, qPrintable(whole.run.text()));
+    QCOMPARE(whole.channels.size(), std::size_t(38)); // one row per sensor channel, by its HuGaDB name
+    QCOMPARE(whole.channels.front().at("channel"), QStringLiteral("acc_rf_x"));
+    std::vector<double> deviations;
+    for (const auto &row : whole.channels) {
+        bool ok = false;
+        deviations.push_back(row.at("deviations").toDouble(&ok));
+        QVERIFY(ok && std::isfinite(deviations.back()));
+        QVERIFY(row.at("spread").toDouble() > 0.0);
+    }
+    // Within the references' usual spread (measured: median 0.29).
+    QVERIFY2(median(deviations) < 1.0, qPrintable(QString::number(median(deviations))));
+    const QJsonArray verdicts = whole.json.value("windows").toArray();
+    QCOMPARE(verdicts.size(), 1);
+    QCOMPARE(verdicts.at(0).toObject().value("frames").toString(), QStringLiteral("1–6188"));
+    QCOMPARE(whole.json.value("references").toInt(), 4);
+    // The whole walk scores above every other participant's whole walk. (Its
+    // verdict is not asserted: a library of 16 walks calibrates on 16 samples,
+    // and measured it said "no match" at 1.45 against a threshold of 1.71,
+    // where a library of 23 walks said "match".)
+    const double own = verdicts.at(0).toObject().value("score").toDouble();
+    for (const char *other : {"06_06", "12_06", "01_03", "07_00"}) {
+        const Comparison c = compare(walk(QString::fromLatin1(other)));
+        QVERIFY2(c.run.code == 0, qPrintable(c.run.text()));
+        const double score = c.json.value("windows").toArray().at(0).toObject().value("score").toDouble();
+        QVERIFY2(own > score, qPrintable(QStringLiteral("04_04 %1, %2 %3").arg(own).arg(other).arg(score)));
+    }
+
+    // In windows of 128 frames every 64: one verdict per window, numbered by frames.
+    const Comparison windows = compare(
+        walk(QStringLiteral("04_04")),
+        {QStringLiteral("--window"), QStringLiteral("128"), QStringLiteral("--hop"), QStringLiteral("64")});
+    QVERIFY2(windows.run.code == 0, qPrintable(windows.run.text()));
+    const QJsonArray perWindow = windows.json.value("windows").toArray();
+    QCOMPARE(perWindow.size(), (6188 - 128) / 64 + 1);
+    QCOMPARE(perWindow.at(1).toObject().value("frames").toString(), QStringLiteral("65–192"));
+    QVERIFY2(windows.run.out.contains(QStringLiteral("%1 window(s):").arg(perWindow.size())),
+             qPrintable(windows.run.out));
+}
+
+void TestCliCompare::otherParticipantsWalksAreNot()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_04_04.txt"));
+    QVERIFY(!m_library.isEmpty());
+    int windows = 0, accepted = 0;
+    for (const char *other : {"06_06", "12_06", "01_03", "07_00"}) {
+        const Comparison c = compare(
+            walk(QString::fromLatin1(other)),
+            {QStringLiteral("--window"), QStringLiteral("128"), QStringLiteral("--hop"), QStringLiteral("64")});
+        QVERIFY2(c.run.code == 0, qPrintable(c.run.text()));
+        std::vector<double> deviations;
+        for (const auto &row : c.channels)
+            deviations.push_back(row.at("deviations").toDouble());
+        // Measured: medians 4.0 to 12.4, against 0.29 for participant 04's own walk.
+        QVERIFY2(median(deviations) > 2.0, qPrintable(QStringLiteral("%1: %2").arg(other).arg(median(deviations))));
+        for (const QJsonValue &w : c.json.value("windows").toArray()) {
+            ++windows;
+            accepted += w.toObject().value("verdict").toString() == QLatin1String("match") ? 1 : 0;
+        }
+    }
+    // Another person's walk taken for the patient's: the error the calibration bounds (5%).
+    QVERIFY(windows > 400);
+    QVERIFY2(accepted <= 0.03 * windows,
+             qPrintable(QStringLiteral("%1 of %2 windows accepted").arg(accepted).arg(windows)));
+}
+
+void TestCliCompare::refusals()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_04_04.txt"));
+    QVERIFY(!m_library.isEmpty());
+    const QString csv = m_dir.filePath(QStringLiteral("refused.csv"));
+    const Run unknown = command({QStringLiteral("compare"), m_library, walk(QStringLiteral("04_04")),
+                                 QStringLiteral("--reference-label"), QStringLiteral("nobody"), QStringLiteral("--csv"),
+                                 csv});
+    QCOMPARE(unknown.code, 1);
+    QVERIFY2(unknown.err.contains(QLatin1String("no indexed take labelled \"nobody\"")), qPrintable(unknown.err));
+    const Run shortWalk = command({QStringLiteral("compare"), m_library, walk(QStringLiteral("04_05")),
+                                   QStringLiteral("--reference-label"), kReference, QStringLiteral("--window"),
+                                   QStringLiteral("128"), QStringLiteral("--csv"), csv});
+    QCOMPARE(shortWalk.code, 1);
+    QVERIFY2(shortWalk.err.contains(QLatin1String("53 frames are fewer than one window of 128")),
+             qPrintable(shortWalk.err));
+    const Run noLabel = command(
+        {QStringLiteral("compare"), m_library, walk(QStringLiteral("04_04")), QStringLiteral("--csv"), csv});
+    QCOMPARE(noLabel.code, 2);
+    QVERIFY(!QFileInfo::exists(csv));
+}
+
+QTEST_GUILESS_MAIN(TestCliCompare)
+#include "tst_cli_compare.moc"
