@@ -3,6 +3,7 @@
 
 #include "cli_common.h"
 
+#include "input_error.h"
 #include "library_derivation.h"
 
 #include <QFile>
@@ -297,6 +298,16 @@ std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser)
         options.read.resampleRate = resample->front();
     }
     return options;
+}
+
+std::optional<Take> loadTakeReporting(const QString &file, const LoadOptions &options)
+{
+    try {
+        return loadTake(file.toStdString(), options);
+    } catch (const InputError &error) {
+        err() << "error: " << error.what() << "\n";
+        return std::nullopt;
+    }
 }
 
 LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &options)

@@ -29,6 +29,9 @@ std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser);
 std::optional<std::vector<int>> intList(const QString &text, const char *what);
 std::optional<std::vector<double>> doubleList(const QString &text, const char *what);
 
+// One take file; nothing (after printing the InputError: file, place, reason) when it cannot be read.
+std::optional<Take> loadTakeReporting(const QString &file, const LoadOptions &options);
+
 // Loads a folder, prints what was skipped and why (to stderr), and keeps only
 // the takes with the majority attribute count (a library shares one).
 LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &options);

@@ -7,7 +7,6 @@
 // profile of how far the recording lies from them.
 #include "channel_difference.h"
 #include "cli_common.h"
-#include "input_error.h"
 #include "open_library.h"
 #include "query_export.h"
 #include "take_moments.h"
@@ -76,25 +75,16 @@ int runCompare(const QStringList &arguments)
     const QString label = parser.value("reference-label");
     if (!requireExisting(args[0]))
         return kExitInput;
-    Take take;
-    try {
-        take = loadTake(args[1].toStdString(), *load);
-    } catch (const InputError &error) {
-        err() << "error: " << error.what() << "\n";
+    const std::optional<Take> take = loadTakeReporting(args[1], *load);
+    if (!take)
         return kExitInput;
-    }
     OpenLibrary library(args[0]);
-    if (!library.waitOpened() || !library.waitIndexed())
+    const std::shared_ptr<const MotionIndex> index = library.waitQueryable();
+    if (!index)
         return kExitInput;
     LibrarySession &session = library.session();
-    waitUntil([&] { return !session.takes()->isInserting(); });
-    const std::shared_ptr<const MotionIndex> index = session.snapshot();
-    if (!index || index->isEmpty()) {
-        err() << "error: " << args[0] << " has no indexed take to compare with\n";
-        return kExitInput;
-    }
-    if (take.frames.cols() != index->attributes()) {
-        err() << "error: " << args[1] << ": the take has " << take.frames.cols()
+    if (take->frames.cols() != index->attributes()) {
+        err() << "error: " << args[1] << ": the take has " << take->frames.cols()
               << " channels; the library's takes have " << session.layout().describe() << "\n";
         return kExitInput;
     }
@@ -108,10 +98,10 @@ int runCompare(const QStringList &arguments)
 
     // The verdict over time: each window asks "does this move like the references?".
     std::vector<WindowVerdict> windows;
-    const std::vector<Take> pieces = window > 0 ? cutIntoWindows(take, window, hop) : std::vector<Take>{take};
+    const std::vector<Take> pieces = window > 0 ? cutIntoWindows(*take, window, hop) : std::vector<Take>{*take};
     if (pieces.empty()) {
-        err() << "error: " << args[1] << ": " << take.frames.rows() << " frames are fewer than one window of " << window
-              << "\n";
+        err() << "error: " << args[1] << ": " << take->frames.rows() << " frames are fewer than one window of "
+              << window << "\n";
         return kExitInput;
     }
     QueryOptions options;
@@ -130,7 +120,7 @@ int runCompare(const QStringList &arguments)
         ++kinds[verdictKindName(w.verdict.kind)];
         windows.push_back(std::move(w));
     }
-    const std::vector<ChannelDifference> profile = channelProfile(take.frames, *references);
+    const std::vector<ChannelDifference> profile = channelProfile(take->frames, *references);
 
     const LibraryLayout &layout = session.layout();
     const auto nameOf = [&](Eigen::Index c) {

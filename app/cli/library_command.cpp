@@ -5,7 +5,6 @@
 // library file through the same session code as the desktop application
 // (same import batching, same layout rule, same re-derivation of the index).
 #include "cli_common.h"
-#include "input_error.h"
 #include "library_session.h"
 #include "open_library.h"
 #include "query_export.h"
@@ -219,13 +218,9 @@ int query(const QCommandLineParser &parser, const QStringList &args)
         return kExitUsage;
     if (!requireExisting(args[0]))
         return kExitInput;
-    Take take;
-    try {
-        take = loadTake(args[1].toStdString(), *load);
-    } catch (const InputError &error) {
-        err() << "error: " << error.what() << "\n";
+    const std::optional<Take> take = loadTakeReporting(args[1], *load);
+    if (!take)
         return kExitInput;
-    }
     OpenLibrary library(args[0]);
     if (!library.waitOpened() || !library.waitIndexed())
         return kExitInput;
@@ -245,7 +240,7 @@ int query(const QCommandLineParser &parser, const QStringList &args)
         options.targetLabel = parser.value("target").toStdString();
     bool answered = false;
     QObject::connect(&session, &LibrarySession::queryFinished, [&](const QueryOutcome &) { answered = true; });
-    session.query(take.frames, options);
+    session.query(take->frames, options);
     waitUntil([&] { return answered; });
     const QueryOutcome &outcome = session.lastOutcome();
     if (!outcome.hasResult()) {

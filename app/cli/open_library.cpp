@@ -61,6 +61,19 @@ bool OpenLibrary::waitIndexed()
     return ok;
 }
 
+std::shared_ptr<const MotionIndex> OpenLibrary::waitQueryable()
+{
+    if (!waitOpened() || !waitIndexed())
+        return nullptr;
+    waitUntil([this] { return !m_session->takes()->isInserting(); });
+    std::shared_ptr<const MotionIndex> index = m_session->snapshot();
+    if (!index || index->isEmpty()) {
+        err() << "error: " << m_session->path() << " has no indexed take to compare with\n";
+        return nullptr;
+    }
+    return index;
+}
+
 bool OpenLibrary::request(const std::function<quint64()> &start)
 {
     bool finished = false, ok = false;

@@ -38,6 +38,9 @@ public:
     bool waitOpened();
     // Until the index is derived from the library as it is.
     bool waitIndexed();
+    // Opened, derived and every take a row: the index to query, or null (after
+    // printing why) when the library cannot be opened or has no indexed take.
+    std::shared_ptr<const MotionIndex> waitQueryable();
     // Runs a request and waits for its answer; prints the error when it failed.
     bool request(const std::function<quint64()> &start);
     // The frames of every indexed take labelled `label`, fetched from the

@@ -157,15 +157,10 @@ int runPractice(const QStringList &arguments)
     if (!requireExisting(libraryPath))
         return kExitInput;
     OpenLibrary library(libraryPath);
-    if (!library.waitOpened() || !library.waitIndexed())
+    const std::shared_ptr<const MotionIndex> index = library.waitQueryable();
+    if (!index)
         return kExitInput;
     LibrarySession &session = library.session();
-    waitUntil([&] { return !session.takes()->isInserting(); });
-    const std::shared_ptr<const MotionIndex> index = session.snapshot();
-    if (!index || index->isEmpty()) {
-        err() << "error: " << libraryPath << " has no indexed take to compare with\n";
-        return kExitInput;
-    }
 
     std::map<QString, std::vector<Eigen::MatrixXd>> references; // by target, fetched once
     std::vector<AttemptRow> rows;
