@@ -294,6 +294,9 @@ private:
 
     void orientation(const std::string &where)
     {
+        // Without segments there is no root to read (and `values` would be empty).
+        if (m_document.segments.empty())
+            throw InputError(m_fileName, where, "an <orientation> before any <segment> is declared");
         const auto values = numbers(text(), 4 * m_document.segments.size(), "orientation", where, m_fileName);
         const std::size_t at = 4 * std::size_t(rootSegment(m_document));
         // MVNX quaternions are q0 (scalar) q1 q2 q3.

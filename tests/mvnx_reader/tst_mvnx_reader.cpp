@@ -244,6 +244,15 @@ private slots:
             "line 3, column ", "do not connect");
         add("frames before segments", replaced(doc, "<segments>", "<frames/><segments>"), "line 4, column ",
             "before any <segment>");
+        // Found by fuzz_mvnx_reader: <frames> outside <subject> (not checked for segments), no
+        // segments, an empty orientation: the root segment's quaternion was read from nothing.
+        const std::string noSegments = replaced(
+            doc, doc.substr(doc.find("<segments>"), doc.find("</segments>") + 11 - doc.find("<segments>")), "");
+        add("frames outside the subject, no segment, empty orientation",
+            replaced(replaced(replaced(noSegments, "<frames ", "<x><frames "), "</frames>", "</frames></x>"),
+                     "type=\"normal\"><orientation>1 0 0 0 1 0 0 0</orientation>",
+                     "type=\"normal\"><orientation></orientation>"),
+            "line ", "an <orientation> before any <segment>");
         add("two subjects", replaced(doc, "</subject>", "</subject><subject frameRate=\"60\"></subject>"),
             "line 16, column ", "a second <subject>");
         std::string deep;
