@@ -123,9 +123,6 @@ int runCompare(const QStringList &arguments)
     const std::vector<ChannelDifference> profile = channelProfile(take->frames, *references);
 
     const LibraryLayout &layout = session.layout();
-    const auto nameOf = [&](Eigen::Index c) {
-        return c < layout.count() ? layout.names.at(int(c)) : QStringLiteral("channel %1").arg(c + 1);
-    };
     out() << args[1] << " against " << references->size() << " reference take(s) labelled \"" << label << "\"\n"
           << QStringLiteral("%1 window(s): %2 match, %3 uncertain, %4 no-match\n")
                  .arg(windows.size())
@@ -139,22 +136,22 @@ int runCompare(const QStringList &arguments)
     out() << "most different channels (deviations = difference / the references' usual spread):\n";
     for (std::size_t i = 0; i < std::min<std::size_t>(5, ranked.size()); ++i)
         out() << QStringLiteral("  %1  %2 (difference %3, usual spread %4)\n")
-                     .arg(nameOf(ranked[i].channel), -20)
+                     .arg(layout.name(ranked[i].channel), -20)
                      .arg(ranked[i].deviations, 0, 'f', 2)
                      .arg(number(ranked[i].difference), number(ranked[i].spread));
 
     QString csv = QStringLiteral("channel,difference,spread,deviations\n");
     for (const ChannelDifference &c : profile)
-        csv +=
-            QStringList{csvField(nameOf(c.channel)), number(c.difference), number(c.spread), number(c.deviations)}.join(
-                QLatin1Char(','))
-            + QLatin1Char('\n');
+        csv += QStringList{csvField(layout.name(c.channel)), number(c.difference), number(c.spread),
+                           number(c.deviations)}
+                   .join(QLatin1Char(','))
+               + QLatin1Char('\n');
     if (!writeFile(parser.value("csv"), csv.toUtf8()))
         return kExitInput;
     if (parser.isSet("json")) {
         QJsonArray channels, verdicts;
         for (const ChannelDifference &c : profile)
-            channels.append(QJsonObject{{"channel", nameOf(c.channel)},
+            channels.append(QJsonObject{{"channel", layout.name(c.channel)},
                                         {"difference", c.difference},
                                         {"spread", c.spread},
                                         {"deviations", c.deviations}});

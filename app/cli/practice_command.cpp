@@ -39,11 +39,6 @@ struct AttemptRow
     QString reason;                          // why it could not be graded, or the verdict's reason
 };
 
-QString channelName(const LibraryLayout &layout, Eigen::Index channel)
-{
-    return channel < layout.count() ? layout.names.at(int(channel)) : QStringLiteral("channel %1").arg(channel + 1);
-}
-
 bool writeCsv(const QString &path, const std::vector<AttemptRow> &rows, const LibraryLayout &layout)
 {
     QString text = QStringLiteral(
@@ -66,7 +61,7 @@ bool writeCsv(const QString &path, const std::vector<AttemptRow> &rows, const Li
         }
         for (int i = 0; i < kChannelsReported; ++i) {
             if (std::size_t(i) < row.channels.size())
-                fields << csvField(channelName(layout, row.channels[std::size_t(i)].channel))
+                fields << csvField(layout.name(row.channels[std::size_t(i)].channel))
                        << number(row.channels[std::size_t(i)].deviations);
             else
                 fields << QString() << QString();
@@ -104,7 +99,7 @@ QJsonArray rowsJson(const std::vector<AttemptRow> &rows, const LibraryLayout &la
         }
         QJsonArray channels;
         for (const ChannelDifference &c : row.channels)
-            channels.append(QJsonObject{{"channel", channelName(layout, c.channel)},
+            channels.append(QJsonObject{{"channel", layout.name(c.channel)},
                                         {"difference", c.difference},
                                         {"spread", c.spread},
                                         {"deviations", c.deviations}});
@@ -203,7 +198,7 @@ int runPractice(const QStringList &arguments)
         if (row.grade && row.grade->outcome == PracticeOutcome::Wrong)
             out() << " (looked like " << QString::fromStdString(row.grade->matchedLabel) << ")";
         if (!row.channels.empty())
-            out() << ", most different: " << channelName(session.layout(), row.channels.front().channel);
+            out() << ", most different: " << session.layout().name(row.channels.front().channel);
         out() << "\n";
         rows.push_back(std::move(row));
     }

@@ -17,6 +17,11 @@ QString LibraryLayout::describe() const
         .arg(shown.join(QStringLiteral(", ")));
 }
 
+QString LibraryLayout::name(qsizetype index) const
+{
+    return index >= 0 && index < names.size() ? names.at(index) : QStringLiteral("channel %1").arg(index + 1);
+}
+
 LibraryLayout LibraryLayout::of(const Take &take)
 {
     LibraryLayout layout;

@@ -28,6 +28,8 @@ struct LibraryLayout
     bool operator==(const LibraryLayout &other) const = default;
     // "22 channels (sensor 1, sensor 2, …)".
     QString describe() const;
+    // The name of channel `index` (0-based), "channel N" past the layout's end.
+    QString name(qsizetype index) const;
     static LibraryLayout of(const Take &take);
 };
 
