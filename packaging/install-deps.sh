@@ -13,6 +13,8 @@ packages=(
     qt6-tools-dev qt6-l10n-tools                   # Qt6 LinguistTools: lupdate/lrelease build the translations
     qt6-translations-l10n                          # Qt's own .qm files: standard buttons and dialogs in the user's language
     libqt6sql6-sqlite                              # the SQLite driver behind the take library
+    libqt6sql6-psql                                # the PostgreSQL driver behind shared server libraries
+    postgresql                                     # tests/store_postgresql starts a throw-away server (initdb, pg_ctl)
     libeigen3-dev                                  # the SVDs and linear algebra in core/
     libhidapi-dev                                  # HID data gloves (hidraw backend)
     libudev-dev                                    # hot-plug events for the HID device list

@@ -19,6 +19,7 @@ add_library(motiondex-ui STATIC
     message_log.cpp
     psi_bar_delegate.cpp
     record_panel.cpp
+    server_library_dialog.cpp
     trace_panel.cpp
     translations.cpp
     tuning_panel.cpp

@@ -194,6 +194,7 @@ void LibraryPanel::updateHeader()
         m_header->setText(
             tr("Library: <b>%1</b> — %n take(s)%2", nullptr, m_session->takes()->totalCount())
                 .arg(path, m_session->isReadOnly() ? tr(" (read-only: it can be searched, not changed)") : QString()));
+        m_header->setToolTip(m_session->readOnlyReason());
         break;
     }
 }

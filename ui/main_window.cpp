@@ -8,10 +8,12 @@
 #include "demo_library.h"
 #include "help_browser.h"
 #include "import_options_dialog.h"
+#include "library_location.h"
 #include "library_panel.h"
 #include "library_session.h"
 #include "message_log.h"
 #include "record_panel.h"
+#include "server_library_dialog.h"
 #include "session_manager.h"
 #include "trace_panel.h"
 #include "tuning_panel.h"
@@ -249,6 +251,13 @@ void MainWindow::createActions()
     m_openLibrary = makeAction(QStringLiteral("openLibraryAction"), tr("&Open library…"), QKeySequence::Open,
                                tr("Open another library"));
     connect(m_openLibrary, &QAction::triggered, this, [this] { chooseLibrary(false); });
+    m_openServerLibrary = makeAction(QStringLiteral("openServerLibraryAction"), tr("Open &server library…"), {},
+                                     tr("Open a library shared on a PostgreSQL server"));
+    connect(m_openServerLibrary, &QAction::triggered, this, [this] {
+        ServerLibraryDialog dialog(this);
+        if (dialog.exec() == QDialog::Accepted)
+            openLibrary(dialog.location());
+    });
     m_importFiles = makeAction(QStringLiteral("importFilesAction"), tr("Import files…"),
                                QKeySequence(Qt::CTRL | Qt::Key_I), tr("Import take files into the library"));
     connect(m_importFiles, &QAction::triggered, this, [this] { importDialog(false); });
@@ -347,6 +356,7 @@ void MainWindow::createMenus()
     QMenu *file = menuBar()->addMenu(tr("&File"));
     file->addAction(m_newLibrary);
     file->addAction(m_openLibrary);
+    file->addAction(m_openServerLibrary);
     m_recentMenu = file->addMenu(tr("Open &recent"));
     m_recentMenu->menuAction()->setObjectName(QStringLiteral("recentMenuAction"));
     m_recentMenu->menuAction()->setToolTip(tr("Open one of the libraries opened last"));
@@ -450,11 +460,13 @@ void MainWindow::updateActions()
     LibrarySession *s = session();
     const bool ready = s && s->isReady();
     const bool writable = ready && !s->isReadOnly();
-    const QString readOnly = ready && s->isReadOnly() ? tr(" — the library is read-only") : QString();
+    // A disabled edit says why: the file's permissions or the server role's (readOnlyReason).
+    const QString marker = QStringLiteral(" — ");
+    const QString readOnly = ready && s->isReadOnly() ? marker + s->readOnlyReason() : QString();
     for (QAction *a : {m_importFiles, m_importFolder, m_export, m_relabel, m_renameLabel, m_delete}) {
         a->setEnabled(a == m_export ? ready : writable);
-        a->setStatusTip(a->statusTip().section(tr(" — the library is read-only"), 0, 0)
-                        + (a == m_export ? QString() : readOnly));
+        a->setStatusTip(a->statusTip().section(marker, 0, 0) + (a == m_export ? QString() : readOnly));
+        a->setToolTip(a->toolTip().section(marker, 0, 0) + (a == m_export ? QString() : readOnly));
     }
     const bool answered = ready && s->lastOutcome().hasResult();
     m_exportMatches->setEnabled(answered);
@@ -489,7 +501,7 @@ void MainWindow::openLibrary(const QString &path)
 {
     // A new library gets the extension its file dialog and the desktop know it by.
     QString file = path;
-    if (!QFileInfo::exists(file) && QFileInfo(file).suffix().isEmpty())
+    if (!isServerLocation(file) && !QFileInfo::exists(file) && QFileInfo(file).suffix().isEmpty())
         file += QStringLiteral(".motiondex");
     m_seedDemo = m_options.seedDemoLibrary && !QFileInfo::exists(file)
                  && (file == defaultLibraryPath() || file == m_options.libraryPath);
@@ -628,7 +640,8 @@ void MainWindow::onOpenFailed(const QString &message)
 
 void MainWindow::chooseLibrary(bool create)
 {
-    const QString current = session() ? session()->path() : defaultLibraryPath();
+    const QString current = session() && !isServerLocation(session()->path()) ? session()->path()
+                                                                              : defaultLibraryPath();
     const QString dir = QFileInfo(current).absolutePath();
     const QString filter = tr("MotionDex libraries (*.motiondex *.sqlite *.db);;All files (*)");
     QString path;

@@ -155,6 +155,7 @@ private:
     // Actions (object names in parentheses in createActions()).
     QAction *m_newLibrary = nullptr;
     QAction *m_openLibrary = nullptr;
+    QAction *m_openServerLibrary = nullptr;
     QAction *m_importFiles = nullptr;
     QAction *m_importFolder = nullptr;
     QAction *m_importOptions = nullptr;

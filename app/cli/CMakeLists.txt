@@ -13,6 +13,7 @@ add_executable(motiondex-cli
     open_library.cpp
     practice_command.cpp
     query_command.cpp
+    store_bench.cpp
 )
 target_link_libraries(motiondex-cli PRIVATE motiondex-session motiondex-core Qt6::Core)
 target_compile_definitions(motiondex-cli PRIVATE MOTIONDEX_SHARED_DATA="${MOTIONDEX_SHARED_DATA}"

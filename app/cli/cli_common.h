@@ -58,6 +58,7 @@ int runEval(const QStringList &arguments);
 int runQuery(const QStringList &arguments);
 int runBench(const QStringList &arguments);
 int runHostileBench(const QStringList &arguments);
+int runStoreBench(const QStringList &arguments);
 int runInfo(const QStringList &arguments);
 int runLibrary(const QStringList &arguments);
 int runPractice(const QStringList &arguments);

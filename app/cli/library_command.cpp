@@ -1,10 +1,11 @@
 // SPDX-FileCopyrightText: 2026 MotionDex developers
 // SPDX-License-Identifier: MIT
 
-// library create|import|list|query|remove|relabel|check|configure FILE ...: a
-// library file through the same session code as the desktop application
+// library create|import|list|query|remove|relabel|check|configure LIBRARY ...: a
+// library file or server database through the same session code as the desktop application
 // (same import batching, same layout rule, same re-derivation of the index).
 #include "cli_common.h"
+#include "library_location.h"
 #include "library_session.h"
 #include "open_library.h"
 #include "query_export.h"
@@ -67,10 +68,11 @@ bool unknownIds(LibrarySession &session, const QList<qint64> &ids)
 int create(const QStringList &args)
 {
     if (args.size() != 1) {
-        err() << "usage: motiondex-cli library create FILE\n";
+        err() << "usage: motiondex-cli library create LIBRARY   (a FILE, or postgresql://user@host:port/database)\n";
         return kExitUsage;
     }
-    if (QFileInfo::exists(args[0])) {
+    // A server's database is made by its administrator (createdb); `create` gives an empty one the schema.
+    if (!isServerLocation(args[0]) && QFileInfo::exists(args[0])) {
         err() << "error: " << args[0] << " already exists\n";
         return kExitInput;
     }
@@ -84,7 +86,7 @@ int create(const QStringList &args)
 int import(const QCommandLineParser &parser, const QStringList &args)
 {
     if (args.size() < 2) {
-        err() << "usage: motiondex-cli library import FILE PATH... [options]\n";
+        err() << "usage: motiondex-cli library import LIBRARY PATH... [options]\n";
         return kExitUsage;
     }
     const auto load = loadOptionsFrom(parser);
@@ -138,7 +140,7 @@ int import(const QCommandLineParser &parser, const QStringList &args)
 int list(const QCommandLineParser &parser, const QStringList &args)
 {
     if (args.size() != 1) {
-        err() << "usage: motiondex-cli library list FILE [--json OUT]\n";
+        err() << "usage: motiondex-cli library list LIBRARY [--json OUT]\n";
         return kExitUsage;
     }
     if (!requireExisting(args[0]))
@@ -208,7 +210,8 @@ std::optional<IndexParams> overriddenParams(const QCommandLineParser &parser, co
 int query(const QCommandLineParser &parser, const QStringList &args)
 {
     if (args.size() != 2) {
-        err() << "usage: motiondex-cli library query FILE TAKE_FILE [--top K] [--search exact|tree|scan] [options]\n";
+        err()
+            << "usage: motiondex-cli library query LIBRARY TAKE_FILE [--top K] [--search exact|tree|scan] [options]\n";
         return kExitUsage;
     }
     const auto load = loadOptionsFrom(parser);
@@ -293,7 +296,7 @@ std::unique_ptr<OpenLibrary> openForChange(const QString &path, const QList<qint
 int remove(const QStringList &args)
 {
     if (args.size() < 2) {
-        err() << "usage: motiondex-cli library remove FILE ID...\n";
+        err() << "usage: motiondex-cli library remove LIBRARY ID...\n";
         return kExitUsage;
     }
     const auto ids = idsFrom(args.mid(1));
@@ -309,7 +312,7 @@ int remove(const QStringList &args)
 int relabel(const QStringList &args)
 {
     if (args.size() != 3 || args[2].trimmed().isEmpty()) {
-        err() << "usage: motiondex-cli library relabel FILE ID LABEL\n";
+        err() << "usage: motiondex-cli library relabel LIBRARY ID LABEL\n";
         return kExitUsage;
     }
     const auto ids = idsFrom({args[1]});
@@ -326,7 +329,7 @@ int relabel(const QStringList &args)
 int check(const QStringList &args)
 {
     if (args.size() != 1) {
-        err() << "usage: motiondex-cli library check FILE\n";
+        err() << "usage: motiondex-cli library check LIBRARY\n";
         return kExitUsage;
     }
     if (!requireExisting(args[0]))
@@ -357,7 +360,7 @@ int check(const QStringList &args)
 int configure(const QCommandLineParser &parser, const QStringList &args)
 {
     if (args.size() != 1) {
-        err() << "usage: motiondex-cli library configure FILE [index options]\n";
+        err() << "usage: motiondex-cli library configure LIBRARY [index options]\n";
         return kExitUsage;
     }
     if (!indexParamsFrom(parser)) // before the library is opened: a usage error leaves it untouched
@@ -394,7 +397,10 @@ int runLibrary(const QStringList &arguments)
 {
     QCommandLineParser parser;
     parser.addPositionalArgument("ACTION", "create, import, list, query, remove, relabel, check or configure.");
-    parser.addPositionalArgument("FILE", "The library (a .motiondex file).");
+    parser.addPositionalArgument("LIBRARY",
+                                 "The library: a .motiondex file, or a PostgreSQL database as "
+                                 "postgresql://user@host:port/database[?sslmode=require] (the password from "
+                                 "~/.pgpass or PGPASSWORD).");
     parser.addPositionalArgument("ARGS", "import: PATH...; query: TAKE_FILE; remove: ID...; relabel: ID LABEL.",
                                  "[ARGS...]");
     addIndexOptions(parser, false);

@@ -20,9 +20,10 @@ static void printUsage(QTextStream &stream)
               "  query TAKE LIBRARY_DIR   top-k Psi matches of TAKE with the per-level trace\n"
               "  bench        search, insertion, feature and top-k timings on real and synthetic libraries\n"
               "  bench hostile   time and memory of the answer to each hostile input (1 s, 256 MiB)\n"
+              "  bench store --server URL   a SQLite file beside a PostgreSQL database: import, open, fetch, query\n"
               "  info FILE    format, frames, rate and channels of a take file\n"
-              "  library ACTION FILE ...   create, import into, list, query, remove, relabel, check or configure a "
-              "library\n"
+              "  library ACTION LIBRARY ...   create, import into, list, query, remove, relabel, check or configure a "
+              "library (a file, or postgresql://user@host:port/database)\n"
               "  practice LIBRARY ATTEMPT... --csv OUT   grade each attempt against its target sign (match, wrong, "
               "no-match) and name the channels that differed most\n"
               "  compare LIBRARY TAKE --reference-label L --csv OUT   a recording against one label's reference "
@@ -67,6 +68,11 @@ int main(int argc, char *argv[])
         arguments.removeAt(1);
         setCommandName(QStringLiteral("bench hostile"));
         return run(runHostileBench);
+    }
+    if (command == "bench" && arguments.value(1) == "store") {
+        arguments.removeAt(1);
+        setCommandName(QStringLiteral("bench store"));
+        return run(runStoreBench);
     }
     if (command == "bench")
         return run(runBench);

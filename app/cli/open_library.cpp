@@ -4,6 +4,7 @@
 #include "open_library.h"
 
 #include "cli_common.h"
+#include "library_location.h"
 
 #include <QCoreApplication>
 #include <QDeadlineTimer>
@@ -24,7 +25,8 @@ bool waitUntil(const std::function<bool()> &done, int timeoutMs)
 
 bool requireExisting(const QString &path)
 {
-    if (QFileInfo::exists(path))
+    // A server library's database is there or not: the server says so when it is opened.
+    if (isServerLocation(path) || QFileInfo::exists(path))
         return true;
     err() << "error: there is no library at " << path << " (make one with 'motiondex-cli library create " << path
           << "')\n";
@@ -33,7 +35,14 @@ bool requireExisting(const QString &path)
 
 OpenLibrary::OpenLibrary(const QString &path)
     : m_session(std::make_unique<LibrarySession>(path))
-{}
+{
+    // What the desktop shows in its message log, a script reads on stderr: a
+    // damaged take left out, a server connection lost and made again.
+    QObject::connect(&*m_session, &LibrarySession::notify, [](const Notification &notification) {
+        if (notification.severity != Notification::Severity::Info)
+            err() << "warning: " << notification.text << "\n";
+    });
+}
 
 OpenLibrary::~OpenLibrary()
 {

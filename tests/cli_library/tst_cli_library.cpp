@@ -696,7 +696,7 @@ void TestCliLibrary::usageErrors()
     const Run version = command({QStringLiteral("--version")});
     QCOMPARE(version.code, 0);
     QVERIFY2(version.out.startsWith(QLatin1String("motiondex-cli 0.")), qPrintable(version.text()));
-    QVERIFY2(help.out.startsWith(QLatin1String("Usage: motiondex-cli library [options] ACTION FILE")),
+    QVERIFY2(help.out.startsWith(QLatin1String("Usage: motiondex-cli library [options] ACTION LIBRARY")),
              qPrintable(help.out));
     const Run info = command({QStringLiteral("info"), QStringLiteral("--help")});
     QCOMPARE(info.code, 0);

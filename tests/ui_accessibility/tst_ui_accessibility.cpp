@@ -14,6 +14,7 @@
 #include "library_session.h"
 #include "live_plot.h"
 #include "main_window.h"
+#include "server_library_dialog.h"
 #include "welcome_dialog.h"
 
 #include <QAbstractButton>
@@ -182,17 +183,20 @@ void TestUiAccessibility::everyControlIsNamedAndExplained()
     window.showUserGuide();
     window.showWelcome();
     ImportOptionsDialog options(LoadOptions{}, &window);
+    ServerLibraryDialog server(&window);
     QMessageBox *about = createAboutDialog(&window);
 
     int checked = 0;
     QStringList problems = problemsUnder(&window, &checked); // the panels, the guide and the welcome are children
     problems += problemsUnder(&options, &checked);
+    problems += problemsUnder(&server, &checked);
     problems += problemsUnder(about, &checked);
     // What the walk must have met, so that a panel dropped from the tree cannot pass unseen.
-    for (const char *name :
-         {"takeTable", "searchEdit", "sourceCombo", "matchTable", "windowFrames", "epsilonSlider", "deltaTable",
-          "applyParams", "traceTable", "guideText", "welcomeText", "labelSource", "c3dContent", "channelList"})
-        QVERIFY2(window.findChild<QWidget *>(QLatin1String(name)) || options.findChild<QWidget *>(QLatin1String(name)),
+    for (const char *name : {"takeTable", "searchEdit", "sourceCombo", "matchTable", "windowFrames", "epsilonSlider",
+                             "deltaTable", "applyParams", "traceTable", "guideText", "welcomeText", "labelSource",
+                             "c3dContent", "channelList", "serverDatabase", "serverTls"})
+        QVERIFY2(window.findChild<QWidget *>(QLatin1String(name)) || options.findChild<QWidget *>(QLatin1String(name))
+                     || server.findChild<QWidget *>(QLatin1String(name)),
                  name);
     QVERIFY2(checked > 60, qPrintable(QStringLiteral("only %1 controls walked").arg(checked)));
     QVERIFY2(problems.isEmpty(),

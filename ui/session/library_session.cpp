@@ -3,6 +3,7 @@
 
 #include "library_session.h"
 
+#include "library_location.h"
 #include "library_worker.h"
 #include "query_export.h"
 
@@ -120,7 +121,7 @@ template<typename F> void LibrarySession::post(F &&call)
 
 QString LibrarySession::displayName() const
 {
-    return QFileInfo(m_path).fileName();
+    return locationDisplayName(m_path);
 }
 
 QString LibrarySession::filterText() const
@@ -173,8 +174,9 @@ void LibrarySession::connectWorker()
     };
     CallInbox *in = m_fromWorker;
     in->relay(m_worker, &LibraryWorker::opened,
-              [this](const QString &path, const QList<TakeInfo> &takes, const IndexParams &params, bool readOnly,
-                     const LibraryLayout &layout) { onOpened(path, takes, params, readOnly, layout); });
+              [this](const QString &path, const QList<TakeInfo> &takes, const IndexParams &params,
+                     const QString &readOnlyReason,
+                     const LibraryLayout &layout) { onOpened(path, takes, params, readOnlyReason, layout); });
     in->relay(m_worker, &LibraryWorker::openFailed, [this](const QString &, const QString &message) {
         m_state = State::Failed;
         m_failure = message;
@@ -206,11 +208,11 @@ void LibrarySession::connectWorker()
     in->relay(m_worker, &LibraryWorker::notify, reemit(&LibrarySession::notify));
 }
 
-void LibrarySession::onOpened(const QString &, const QList<TakeInfo> &takes, const IndexParams &params, bool readOnly,
-                              const LibraryLayout &layout)
+void LibrarySession::onOpened(const QString &, const QList<TakeInfo> &takes, const IndexParams &params,
+                              const QString &readOnlyReason, const LibraryLayout &layout)
 {
     m_params = params;
-    m_readOnly = readOnly;
+    m_readOnlyReason = readOnlyReason;
     m_layout = layout;
     m_takes->reset(takes);
     m_state = State::Ready;

@@ -51,7 +51,9 @@ public:
     QString path() const { return m_path; }
     QString displayName() const;
     QString failure() const { return m_failure; }
-    bool isReadOnly() const { return m_readOnly; }
+    bool isReadOnly() const { return !m_readOnlyReason.isEmpty(); }
+    // Why the library cannot be changed (a file's permissions, a server role); empty when it can.
+    QString readOnlyReason() const { return m_readOnlyReason; }
     const LibraryLayout &layout() const { return m_layout; }
 
     TakeTableModel *takes() const { return m_takes; }
@@ -120,13 +122,13 @@ signals:
 private:
     template<typename F> void post(F &&call);
     void connectWorker();
-    void onOpened(const QString &path, const QList<TakeInfo> &takes, const IndexParams &params, bool readOnly,
-                  const LibraryLayout &layout);
+    void onOpened(const QString &path, const QList<TakeInfo> &takes, const IndexParams &params,
+                  const QString &readOnlyReason, const LibraryLayout &layout);
 
     QString m_path;
     State m_state = State::Opening;
     QString m_failure;
-    bool m_readOnly = false;
+    QString m_readOnlyReason;
     LibraryLayout m_layout;
     IndexParams m_params;
     IndexSummary m_summary;

@@ -3,15 +3,20 @@
 
 #include "library_store.h"
 
+#include "library_location.h"
+
 #include <QAtomicInt>
+#include <QDeadlineTimer>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QSqlDriver>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QtEndian>
 #include <QThread>
+#include <QUuid>
 #include <QVariant>
 
 #include <chrono>
@@ -25,16 +30,57 @@ QAtomicInt connectionCounter;
 // SQLite refuses blobs above its length limit (10⁹ bytes by default).
 constexpr qint64 kMaxBlobBytes = 1'000'000'000;
 
+// Another writer is in the way: SQLite's lock, or PostgreSQL's serialisation
+// failure (40001) or deadlock (40P01) between two clients. Worth a retry.
 bool isLockError(const QSqlError &error)
 {
     const QString text = error.text();
-    return text.contains(QLatin1String("locked"), Qt::CaseInsensitive)
+    const QString state = error.nativeErrorCode();
+    return state == QLatin1String("40001") || state == QLatin1String("40P01")
+           || text.contains(QLatin1String("locked"), Qt::CaseInsensitive)
            || text.contains(QLatin1String("busy"), Qt::CaseInsensitive);
+}
+
+// The PostgreSQL server's own words for what went wrong, when it is one of the
+// cases a user can act on; empty otherwise.
+QString explainServer(const QSqlError &error, const QString &location)
+{
+    const QString text = error.text();
+    const QString state = error.nativeErrorCode();
+    if (state == QLatin1String("42501") || text.contains(QLatin1String("permission denied"), Qt::CaseInsensitive))
+        return QStringLiteral(
+                   "The server refused the change to %1: your role may not make it (%2). Nothing was "
+                   "changed.")
+            .arg(location, text.trimmed());
+    if (text.contains(QLatin1String("does not exist"), Qt::CaseInsensitive) && text.contains(QLatin1String("database")))
+        return QStringLiteral(
+                   "The database of %1 does not exist on the server. Ask its administrator to create it "
+                   "(createdb), then open it again.")
+            .arg(location);
+    if (text.contains(QLatin1String("password authentication failed"), Qt::CaseInsensitive)
+        || text.contains(QLatin1String("no password supplied"), Qt::CaseInsensitive))
+        return QStringLiteral(
+                   "The server of %1 refused the login: give the password to PostgreSQL in ~/.pgpass or "
+                   "PGPASSWORD (MotionDex does not keep passwords). The server said: %2")
+            .arg(location, text.trimmed());
+    if (text.contains(QLatin1String("Connection refused"), Qt::CaseInsensitive)
+        || text.contains(QLatin1String("could not connect"), Qt::CaseInsensitive)
+        || text.contains(QLatin1String("timeout expired"), Qt::CaseInsensitive)
+        || text.contains(QLatin1String("could not translate host name"), Qt::CaseInsensitive))
+        return QStringLiteral("The server of %1 cannot be reached: %2").arg(location, text.trimmed());
+    if (text.contains(QLatin1String("read-only transaction"), Qt::CaseInsensitive))
+        return QStringLiteral("The server of %1 accepts only reads; nothing was changed.").arg(location);
+    return {};
 }
 
 QString explain(const QSqlError &error, const QString &path)
 {
     const QString text = error.text();
+    if (isServerLocation(path)) {
+        const QString server = explainServer(error, path);
+        if (!server.isEmpty())
+            return server;
+    }
     if (isLockError(error))
         return QStringLiteral("The library %1 is locked by another program. Close it there or choose another library.")
             .arg(path);
@@ -68,7 +114,12 @@ std::vector<std::string> channelsFromJson(const QString &json)
     return names;
 }
 
-// One schema, built up by versions: a new file runs every step, an older one the steps it lacks.
+// One schema, built up by versions, for both back-ends: a new library runs
+// every step, an older one the steps it lacks. The statements name their
+// types through placeholders, because the two dialects spell them differently
+// (SQLite's REAL and INTEGER are 8 bytes; PostgreSQL's are 4):
+//   {id}    the take id, assigned in increasing order and never reused
+//   {int64} a 64-bit integer       {double} a double       {blob} bytes
 struct Migration
 {
     int version;
@@ -80,14 +131,44 @@ const std::vector<Migration> &migrations()
     static const std::vector<Migration> list = {
         {1,
          {"CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL)",
-          "CREATE TABLE takes(id INTEGER PRIMARY KEY AUTOINCREMENT, label TEXT NOT NULL, "
+          "CREATE TABLE takes(id {id}, label TEXT NOT NULL, "
           "performer TEXT NOT NULL DEFAULT '', source TEXT NOT NULL DEFAULT '', created TEXT NOT NULL, "
-          "frame_rate REAL NOT NULL, rows INTEGER NOT NULL, cols INTEGER NOT NULL, channels TEXT NOT NULL, "
-          "frames BLOB NOT NULL)"}},
+          "frame_rate {double} NOT NULL, rows {int64} NOT NULL, cols {int64} NOT NULL, channels TEXT NOT NULL, "
+          "frames {blob} NOT NULL)"}},
         // Version 2: a checksum of every frame blob, verified on read; filled in for older rows by migrate().
-        {2, {"ALTER TABLE takes ADD COLUMN checksum INTEGER"}},
+        {2, {"ALTER TABLE takes ADD COLUMN checksum {int64}"}},
     };
     return list;
+}
+
+QString inDialect(const char *statement, bool server)
+{
+    QString sql = QString::fromLatin1(statement);
+    sql.replace(QLatin1String("{id}"), server ? QLatin1String("BIGINT GENERATED BY DEFAULT AS IDENTITY PRIMARY KEY")
+                                              : QLatin1String("INTEGER PRIMARY KEY AUTOINCREMENT"));
+    sql.replace(QLatin1String("{int64}"), server ? QLatin1String("BIGINT") : QLatin1String("INTEGER"));
+    sql.replace(QLatin1String("{double}"), server ? QLatin1String("DOUBLE PRECISION") : QLatin1String("REAL"));
+    sql.replace(QLatin1String("{blob}"), server ? QLatin1String("BYTEA") : QLatin1String("BLOB"));
+    return sql;
+}
+
+// Both SQLite (3.24 and later) and PostgreSQL spell an upsert this way.
+const QString kUpsertMeta = QStringLiteral(
+    "INSERT INTO meta(key, value) VALUES(?, ?) ON CONFLICT(key) DO UPDATE SET value=excluded.value");
+
+// The channel every write of a server library announces itself on (LISTEN/NOTIFY).
+const QString kChangeChannel = QStringLiteral("motiondex_library_changed");
+// pg_advisory_xact_lock's key for creating or upgrading the schema ("MotionDx" in ASCII).
+constexpr qint64 kMigrationLock = 0x4d6f74696f6e4478;
+
+// After the last next(): whether the rows ended or the connection did (a
+// server's rows arrive one by one and can stop half-way).
+bool rowsComplete(const QSqlQuery &q, const QString &path, QString *failure)
+{
+    if (!q.lastError().isValid())
+        return true;
+    *failure = explain(q.lastError(), path);
+    return false;
 }
 
 TakeInfo infoFrom(const QSqlQuery &q)
@@ -108,6 +189,7 @@ TakeInfo infoFrom(const QSqlQuery &q)
 
 LibraryStore::LibraryStore()
     : m_connection(QStringLiteral("motiondex-store-%1").arg(connectionCounter.fetchAndAddRelaxed(1)))
+    , m_clientId(QUuid::createUuid().toString(QUuid::WithoutBraces))
 {}
 
 LibraryStore::~LibraryStore()
@@ -131,91 +213,189 @@ void LibraryStore::close()
     }
     m_path.clear();
     m_readOnly = false;
+    m_readOnlyReason.clear();
+    m_server = false;
+    m_watching = false;
 }
 
-bool LibraryStore::open(const QString &path, QString *error)
+bool LibraryStore::open(const QString &location, QString *error)
 {
     close();
-    const QFileInfo file(path);
-    if (file.exists() && !file.isFile()) {
-        *error = QStringLiteral("%1 is not a file. Choose a library file.").arg(path);
+    m_server = isServerLocation(location);
+    m_path = location;
+    const bool opened = m_server ? openServer(error) : openFile(error);
+    if (!opened) {
+        close();
         return false;
-    }
-    const bool exists = file.exists();
-    m_readOnly = exists && !file.isWritable();
-    int version = 0;
-    {
-        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), m_connection);
-        db.setDatabaseName(path);
-        // Another process holding a write lock: wait briefly, then report it.
-        db.setConnectOptions(m_readOnly ? QStringLiteral("QSQLITE_BUSY_TIMEOUT=1500;QSQLITE_OPEN_READONLY")
-                                        : QStringLiteral("QSQLITE_BUSY_TIMEOUT=1500"));
-        if (!db.open()) {
-            *error = explain(db.lastError(), path);
-            db = QSqlDatabase();
-            close();
-            return false;
-        }
-        m_path = path;
-        if (!inspect(db, &version, error)) {
-            db = QSqlDatabase();
-            close();
-            return false;
-        }
-        QSqlQuery(db).exec(QStringLiteral("PRAGMA synchronous=FULL"));
-    }
-    if (version < schemaVersion) {
-        if (m_readOnly) {
-            *error = version == 0 ? QStringLiteral("The library %1 is empty and read-only.").arg(path)
-                                  : QStringLiteral("The library %1 needs upgrading but is read-only.").arg(path);
-            close();
-            return false;
-        }
-        if (!migrate(version, error)) {
-            close();
-            return false;
-        }
-    } else if (!m_readOnly) {
-        // Take the write lock once (and write nothing), so that a library
-        // locked by another program is found now rather than at the first enroll.
-        const bool locked = !transact([](QSqlDatabase &, QString *) { return true; }, error);
-        if (locked) {
-            close();
-            return false;
-        }
     }
     return true;
 }
 
-bool LibraryStore::inspect(QSqlDatabase &db, int *version, QString *error)
+bool LibraryStore::openFile(QString *error)
 {
+    const QFileInfo file(m_path);
+    if (file.exists() && !file.isFile()) {
+        *error = QStringLiteral("%1 is not a file. Choose a library file.").arg(m_path);
+        return false;
+    }
+    m_readOnly = file.exists() && !file.isWritable();
+    if (m_readOnly)
+        m_readOnlyReason =
+            QStringLiteral("The library %1 is read-only: it can be searched but not changed.").arg(m_path);
+    int version = 0;
+    {
+        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), m_connection);
+        db.setDatabaseName(m_path);
+        // Another process holding a write lock: wait briefly, then report it.
+        db.setConnectOptions(m_readOnly ? QStringLiteral("QSQLITE_BUSY_TIMEOUT=1500;QSQLITE_OPEN_READONLY")
+                                        : QStringLiteral("QSQLITE_BUSY_TIMEOUT=1500"));
+        if (!db.open()) {
+            *error = explain(db.lastError(), m_path);
+            return false;
+        }
+        if (!inspect(db, &version, error))
+            return false;
+        QSqlQuery(db).exec(QStringLiteral("PRAGMA synchronous=FULL"));
+    }
+    if (version < schemaVersion)
+        return upgrade(version, error);
+    // Take the write lock once (and write nothing), so that a library locked
+    // by another program is found now rather than at the first enroll.
+    return m_readOnly || transact([](QSqlDatabase &, QString *) { return true; }, error);
+}
+
+bool LibraryStore::connectServer(QString *error) const
+{
+    const auto server = parseServerLocation(m_path, error);
+    if (!server)
+        return false;
+    if (!QSqlDatabase::isDriverAvailable(QStringLiteral("QPSQL"))) {
+        *error = QStringLiteral(
+                     "Opening the server library %1 needs the PostgreSQL driver of Qt SQL (the Debian "
+                     "package libqt6sql6-psql), which is not installed.")
+                     .arg(m_path);
+        return false;
+    }
+    QSqlDatabase db = QSqlDatabase::contains(m_connection)
+                          ? QSqlDatabase::database(m_connection, false)
+                          : QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), m_connection);
+    db.close();
+    db.setHostName(server->host);
+    db.setPort(server->port);
+    db.setDatabaseName(server->database);
+    db.setUserName(server->user);
+    db.setConnectOptions(server->options);
+    if (!db.open()) {
+        *error = explain(db.lastError(), m_path);
+        return false;
+    }
+    if (m_watching && !db.driver()->subscribeToNotification(kChangeChannel)) {
+        *error = explain(db.driver()->lastError(), m_path);
+        return false;
+    }
+    return true;
+}
+
+bool LibraryStore::openServer(QString *error)
+{
+    if (!connectServer(error))
+        return false;
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    int version = 0;
+    if (!inspect(db, &version, error) || !readPrivileges(db, version, error))
+        return false;
+    return version >= schemaVersion || upgrade(version, error);
+}
+
+bool LibraryStore::readPrivileges(QSqlDatabase &db, int version, QString *error)
+{
+    // What the server lets this role do decides what the application offers:
+    // a role that may only read opens the library for searching and practice.
     QSqlQuery q(db);
-    if (!q.exec(QStringLiteral("PRAGMA quick_check")) || !q.next()) {
+    const QString sql =
+        version == 0 ? QStringLiteral(
+            "SELECT has_schema_privilege(current_schema(), 'CREATE'), current_user, "
+            "current_setting('transaction_read_only')")
+                     // (A list of privileges would ask whether the role has any of them: each is asked alone.)
+                     : QStringLiteral(
+                         "SELECT has_table_privilege('takes', 'INSERT') AND has_table_privilege('takes', 'UPDATE') "
+                         "AND has_table_privilege('takes', 'DELETE') AND has_table_privilege('meta', 'INSERT') "
+                         "AND has_table_privilege('meta', 'UPDATE') AND has_table_privilege('meta', 'DELETE'), "
+                         "current_user, current_setting('transaction_read_only')");
+    if (!q.exec(sql) || !q.next()) {
         *error = explain(q.lastError(), m_path);
         return false;
     }
-    if (q.value(0).toString() != QLatin1String("ok")) {
-        *error = QStringLiteral("The library %1 is damaged (%2). Choose another library.")
-                     .arg(m_path, q.value(0).toString());
+    if (q.value(2).toString() == QLatin1String("on")) {
+        m_readOnly = true;
+        m_readOnlyReason = QStringLiteral(
+                               "The server of %1 accepts only reads (a standby or a read-only "
+                               "database): the library can be searched and practised, not changed.")
+                               .arg(m_path);
+    } else if (!q.value(0).toBool()) {
+        m_readOnly = true;
+        m_readOnlyReason = QStringLiteral(
+                               "The role %1 may not change the library %2 (it lacks the right to insert, "
+                               "update or delete): it can be searched and practised, not changed. Ask the "
+                               "server's administrator for write access.")
+                               .arg(q.value(1).toString(), m_path);
+    }
+    return true;
+}
+
+bool LibraryStore::upgrade(int version, QString *error)
+{
+    if (m_readOnly) {
+        *error = version == 0 ? QStringLiteral("The library %1 is empty and read-only.").arg(m_path)
+                              : QStringLiteral("The library %1 needs upgrading but is read-only.").arg(m_path);
         return false;
     }
+    return migrate(error);
+}
+
+bool LibraryStore::inspect(QSqlDatabase &db, int *version, QString *error)
+{
+    if (!m_server) {
+        QSqlQuery q(db);
+        if (!q.exec(QStringLiteral("PRAGMA quick_check")) || !q.next()) {
+            *error = explain(q.lastError(), m_path);
+            return false;
+        }
+        if (q.value(0).toString() != QLatin1String("ok")) {
+            *error = QStringLiteral("The library %1 is damaged (%2). Choose another library.")
+                         .arg(m_path, q.value(0).toString());
+            return false;
+        }
+    }
+    return readVersion(db, version, error);
+}
+
+bool LibraryStore::readVersion(QSqlDatabase &db, int *version, QString *error) const
+{
+    QSqlQuery q(db);
     QStringList tables;
-    if (!q.exec(QStringLiteral(
-            "SELECT name FROM sqlite_master WHERE type='table' AND name NOT LIKE 'sqlite_%' ORDER BY name"))) {
+    const QString listTables = m_server
+                                   ? QStringLiteral(
+                                       "SELECT table_name FROM information_schema.tables WHERE table_schema = "
+                                       "current_schema() AND table_type = 'BASE TABLE' ORDER BY table_name")
+                                   : QStringLiteral(
+                                       "SELECT name FROM sqlite_master WHERE type='table' AND name NOT LIKE 'sqlite_%' "
+                                       "ORDER BY name");
+    if (!q.exec(listTables)) {
         *error = explain(q.lastError(), m_path);
         return false;
     }
     while (q.next())
         tables << q.value(0).toString();
     if (tables.isEmpty()) {
-        *version = 0; // a new, empty file
+        *version = 0; // a new, empty file or database
         return true;
     }
     if (!tables.contains(QLatin1String("meta")) || !tables.contains(QLatin1String("takes"))) {
-        *error =
-            QStringLiteral(
-                "%1 is not a MotionDex library (it holds the tables %2). It was left unchanged; choose another file.")
-                .arg(m_path, tables.join(QStringLiteral(", ")));
+        *error = QStringLiteral(
+                     "%1 is not a MotionDex library (it holds the tables %2). It was left unchanged; choose another "
+                     "library.")
+                     .arg(m_path, tables.join(QStringLiteral(", ")));
         return false;
     }
     if (!q.exec(QStringLiteral("SELECT value FROM meta WHERE key='schema_version'")) || !q.next()) {
@@ -243,16 +423,27 @@ bool LibraryStore::inspect(QSqlDatabase &db, int *version, QString *error)
     return true;
 }
 
-bool LibraryStore::migrate(int from, QString *error)
+bool LibraryStore::migrate(QString *error)
 {
     return transact(
         [&](QSqlDatabase &db, QString *failure) {
             QSqlQuery q(db);
+            // Two workstations opening a new server library at once: one creates
+            // the schema, the other waits here and then finds it made.
+            if (m_server && !q.exec(QStringLiteral("SELECT pg_advisory_xact_lock(%1)").arg(kMigrationLock))) {
+                *failure = explain(q.lastError(), m_path);
+                return false;
+            }
+            int from = 0;
+            if (!readVersion(db, &from, failure))
+                return false;
+            if (from >= schemaVersion)
+                return true;
             for (const Migration &m : migrations()) {
                 if (m.version <= from)
                     continue;
                 for (const char *sql : m.statements) {
-                    if (!q.exec(QString::fromLatin1(sql))) {
+                    if (!q.exec(inDialect(sql, m_server))) {
                         *failure = explain(q.lastError(), m_path);
                         return false;
                     }
@@ -277,64 +468,185 @@ bool LibraryStore::migrate(int from, QString *error)
                     }
                 }
             }
-            q.prepare(QStringLiteral("INSERT OR REPLACE INTO meta(key, value) VALUES('schema_version', ?)"));
-            q.addBindValue(QString::number(schemaVersion));
-            if (!q.exec()) {
-                *failure = explain(q.lastError(), m_path);
-                return false;
-            }
-            return true;
+            return upsertMeta(db, QStringLiteral("schema_version"), QString::number(schemaVersion), failure);
         },
         error);
 }
 
-bool LibraryStore::transact(const std::function<bool(QSqlDatabase &, QString *)> &body, QString *error) const
+bool LibraryStore::upsertMeta(QSqlDatabase &db, const QString &key, const QString &value, QString *error) const
 {
-    QSqlDatabase db = QSqlDatabase::database(m_connection);
-    // Each attempt already waits up to the busy timeout (1.5 s) inside SQLite;
-    // three attempts give another program about five seconds to let go.
+    QSqlQuery q(db);
+    q.prepare(kUpsertMeta);
+    q.addBindValue(key);
+    q.addBindValue(value);
+    if (q.exec())
+        return true;
+    *error = explain(q.lastError(), m_path);
+    return false;
+}
+
+bool LibraryStore::connectionLost(QSqlDatabase &db) const
+{
+    if (!m_server)
+        return false;
+    QSqlQuery probe(db);
+    return !probe.exec(QStringLiteral("SELECT 1"));
+}
+
+bool LibraryStore::reconnect(QString *error) const
+{
+    // A server restart takes a few seconds; a network that stays down is
+    // reported after half a minute. Whatever the failed transaction held was
+    // rolled back by the server, so the caller may run it again.
+    QDeadlineTimer deadline(std::chrono::seconds(30));
+    QString failure;
+    while (!connectServer(&failure)) {
+        if (deadline.hasExpired()) {
+            *error = QStringLiteral("The connection to the server of %1 was lost and could not be made again: %2")
+                         .arg(m_path, failure);
+            return false;
+        }
+        QThread::msleep(500);
+    }
+    if (m_onReconnect)
+        m_onReconnect(QStringLiteral("The connection to the server of %1 was lost and is back.").arg(m_path));
+    return true;
+}
+
+bool LibraryStore::restoreConnection()
+{
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    if (!connectionLost(db))
+        return false;
+    QString error;
+    if (reconnect(&error))
+        return true;
+    if (m_onReconnect)
+        m_onReconnect(error);
+    return false;
+}
+
+bool LibraryStore::read(const Body &body, QString *error) const
+{
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    QString failure;
+    if (body(db, &failure))
+        return true;
+    if (connectionLost(db) && reconnect(&failure)) {
+        failure.clear();
+        if (body(db, &failure))
+            return true;
+    }
+    if (error)
+        *error = failure;
+    return false;
+}
+
+bool LibraryStore::transact(const Body &body, QString *error, const Landed &landed) const
+{
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    // A file: each attempt already waits up to the busy timeout (1.5 s) inside
+    // SQLite; three attempts give another program about five seconds to let go.
+    // A server: a serialisation failure or deadlock with another client is
+    // retried the same way, and a lost connection is made again first.
     constexpr int attempts = 3;
     for (int attempt = 1;; ++attempt) {
         QSqlQuery q(db);
-        bool lockFailure = false;
-        if (!q.exec(QStringLiteral("BEGIN IMMEDIATE"))) {
-            lockFailure = isLockError(q.lastError());
+        bool retry = false;
+        bool committing = false;
+        if (!q.exec(m_server ? QStringLiteral("BEGIN") : QStringLiteral("BEGIN IMMEDIATE"))) {
+            retry = isLockError(q.lastError());
             *error = explain(q.lastError(), m_path);
         } else {
             QString failure;
-            if (body(db, &failure) && q.exec(QStringLiteral("COMMIT")))
+            // Every other client of a server library hears of the change when it commits.
+            const bool prepared =
+                body(db, &failure)
+                && (!m_server
+                    || q.exec(QStringLiteral("SELECT pg_notify('%1', '%2')").arg(kChangeChannel, m_clientId)));
+            committing = prepared;
+            if (prepared && q.exec(QStringLiteral("COMMIT")))
                 return true;
-            lockFailure = failure.isEmpty() && isLockError(q.lastError());
+            retry = failure.isEmpty() && isLockError(q.lastError());
             *error = failure.isEmpty() ? explain(q.lastError(), m_path) : failure;
             QSqlQuery(db).exec(QStringLiteral("ROLLBACK"));
         }
-        if (!lockFailure || attempt == attempts)
+        if (connectionLost(db)) {
+            if (!reconnect(error))
+                return false;
+            // A connection lost during COMMIT leaves its outcome unknown: the
+            // server may have committed before the answer was lost. A write
+            // that must not happen twice (an insert) looks before it runs again.
+            if (committing && landed && landed(db))
+                return true;
+            retry = true;
+        }
+        if (!retry || attempt == attempts)
             return false;
         QThread::msleep(200);
     }
+}
+
+bool LibraryStore::allStored(QSqlDatabase &db, const std::vector<TakeInfo> &takes) const
+{
+    if (takes.empty())
+        return true;
+    // Ids are the server's and never reused: the batch is there when its first and last rows are.
+    QSqlQuery q(db);
+    q.prepare(QStringLiteral("SELECT count(*) FROM takes WHERE id IN (?, ?)"));
+    q.addBindValue(takes.front().id);
+    q.addBindValue(takes.back().id);
+    return q.exec() && q.next() && q.value(0).toLongLong() == (takes.size() == 1 ? 1 : 2);
+}
+
+bool LibraryStore::watchChanges(std::function<void()> onChange, QString *error)
+{
+    if (!m_server)
+        return false;
+    QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+    QSqlDriver *driver = db.driver();
+    if (!driver->subscribeToNotification(kChangeChannel)) {
+        *error = explain(driver->lastError(), m_path);
+        return false;
+    }
+    m_watching = true;
+    // The driver lives as long as the connection; its own writes come back as
+    // SelfSource and are not news.
+    QObject::connect(
+        driver, &QSqlDriver::notification, driver,
+        [onChange = std::move(onChange)](const QString &, QSqlDriver::NotificationSource source, const QVariant &) {
+            if (source != QSqlDriver::SelfSource)
+                onChange();
+        });
+    return true;
 }
 
 bool LibraryStore::requireWritable(QString *error) const
 {
     if (!m_readOnly)
         return true;
-    *error = QStringLiteral("The library %1 is read-only: it can be searched but not changed.").arg(m_path);
+    *error = m_readOnlyReason;
     return false;
 }
 
 std::vector<TakeInfo> LibraryStore::list(QString *error) const
 {
     std::vector<TakeInfo> result;
-    QSqlQuery q(QSqlDatabase::database(m_connection));
-    q.setForwardOnly(true);
-    if (!q.exec(QStringLiteral(
-            "SELECT id, label, performer, source, created, frame_rate, rows, cols FROM takes ORDER BY id"))) {
-        if (error)
-            *error = explain(q.lastError(), m_path);
-        return result;
-    }
-    while (q.next())
-        result.push_back(infoFrom(q));
+    read(
+        [&](QSqlDatabase &db, QString *failure) {
+            result.clear();
+            QSqlQuery q(db);
+            q.setForwardOnly(true);
+            if (!q.exec(QStringLiteral(
+                    "SELECT id, label, performer, source, created, frame_rate, rows, cols FROM takes ORDER BY id"))) {
+                *failure = explain(q.lastError(), m_path);
+                return false;
+            }
+            while (q.next())
+                result.push_back(infoFrom(q));
+            return rowsComplete(q, m_path, failure);
+        },
+        error);
     return result;
 }
 
@@ -369,44 +681,60 @@ const QString kTakeColumns = QStringLiteral(
 
 std::optional<Take> LibraryStore::take(qint64 id, QString *error) const
 {
-    QSqlQuery q(QSqlDatabase::database(m_connection));
-    q.prepare(QStringLiteral("SELECT %1 FROM takes WHERE id=?").arg(kTakeColumns));
-    q.addBindValue(id);
-    if (!q.exec()) {
-        if (error)
-            *error = explain(q.lastError(), m_path);
-        return std::nullopt;
-    }
-    if (!q.next()) {
-        if (error)
-            *error = QStringLiteral("Take %1 is no longer in the library.").arg(id);
-        return std::nullopt;
-    }
-    QString problem;
-    Take t = takeFrom(q, &problem, nullptr);
-    if (!problem.isEmpty()) {
-        if (error)
-            *error = QStringLiteral("Take %1 cannot be read: %2.").arg(id).arg(problem);
-        return std::nullopt;
-    }
-    return t;
+    std::optional<Take> result;
+    QString answer; // gone or damaged: an answer, not a failure to ask
+    QString failure;
+    const bool asked = read(
+        [&](QSqlDatabase &db, QString *readFailure) {
+            QSqlQuery q(db);
+            q.prepare(QStringLiteral("SELECT %1 FROM takes WHERE id=?").arg(kTakeColumns));
+            q.addBindValue(id);
+            if (!q.exec()) {
+                *readFailure = explain(q.lastError(), m_path);
+                return false;
+            }
+            if (!q.next()) {
+                answer = QStringLiteral("Take %1 is no longer in the library.").arg(id);
+                return rowsComplete(q, m_path, readFailure);
+            }
+            QString problem;
+            Take t = takeFrom(q, &problem, nullptr);
+            if (!problem.isEmpty())
+                answer = QStringLiteral("Take %1 cannot be read: %2.").arg(id).arg(problem);
+            else
+                result = std::move(t);
+            return true;
+        },
+        &failure);
+    if (!result && error)
+        *error = asked ? answer : failure;
+    return result;
 }
 
 bool LibraryStore::forEach(const Visitor &visit, QString *error) const
 {
-    QSqlQuery q(QSqlDatabase::database(m_connection));
-    q.setForwardOnly(true);
-    if (!q.exec(QStringLiteral("SELECT %1 FROM takes ORDER BY id").arg(kTakeColumns))) {
-        *error = explain(q.lastError(), m_path);
+    // Only the query is asked again after a lost connection: rows already
+    // visited cannot be taken back, so a connection lost among them is an error.
+    QSqlQuery q;
+    const bool started = read(
+        [&](QSqlDatabase &db, QString *failure) {
+            q = QSqlQuery(db);
+            q.setForwardOnly(true);
+            if (q.exec(QStringLiteral("SELECT %1 FROM takes ORDER BY id").arg(kTakeColumns)))
+                return true;
+            *failure = explain(q.lastError(), m_path);
+            return false;
+        },
+        error);
+    if (!started)
         return false;
-    }
     while (q.next()) {
         QString problem;
         quint64 sum = 0;
         Take t = takeFrom(q, &problem, &sum);
         visit(q.value(0).toLongLong(), std::move(t), sum, problem);
     }
-    return true;
+    return rowsComplete(q, m_path, error);
 }
 
 std::optional<std::vector<TakeInfo>> LibraryStore::insert(QSqlDatabase &db, const std::vector<Take> &takes,
@@ -418,9 +746,9 @@ std::optional<std::vector<TakeInfo>> LibraryStore::insert(QSqlDatabase &db, cons
     q.prepare(
         ids.empty()
             ? QStringLiteral("INSERT INTO takes(label, performer, source, created, frame_rate, rows, cols, channels, "
-                             "frames, checksum) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
+                             "frames, checksum) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id")
             : QStringLiteral("INSERT INTO takes(label, performer, source, created, frame_rate, rows, cols, channels, "
-                             "frames, checksum, id) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+                             "frames, checksum, id) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?) RETURNING id"));
     const QDateTime now = QDateTime::currentDateTime();
     for (std::size_t i = 0; i < takes.size(); ++i) {
         const Take &t = takes[i];
@@ -449,11 +777,13 @@ std::optional<std::vector<TakeInfo>> LibraryStore::insert(QSqlDatabase &db, cons
         q.addBindValue(qint64(checksum(*blob)));
         if (!ids.empty())
             q.addBindValue(ids[i]);
-        if (!q.exec()) {
+        // RETURNING (SQLite 3.35 and later, PostgreSQL): the id either back-end assigned.
+        if (!q.exec() || !q.next()) {
             *error = explain(q.lastError(), m_path);
             return std::nullopt;
         }
-        info.id = ids.empty() ? q.lastInsertId().toLongLong() : ids[i];
+        info.id = q.value(0).toLongLong();
+        q.finish();
         added.push_back(info);
     }
     return added;
@@ -470,20 +800,15 @@ std::optional<std::vector<TakeInfo>> LibraryStore::add(const std::vector<Take> &
             added = insert(db, takes, {}, {}, failure);
             if (!added)
                 return false;
-            if (layout) {
-                QSqlQuery q(db);
-                q.prepare(QStringLiteral("INSERT OR REPLACE INTO meta(key, value) VALUES('channel_layout', ?)"));
-                q.addBindValue(QString::fromUtf8(
-                    QJsonDocument(QJsonObject{{QStringLiteral("names"), QJsonArray::fromStringList(layout->names)}})
-                        .toJson(QJsonDocument::Compact)));
-                if (!q.exec()) {
-                    *failure = explain(q.lastError(), m_path);
-                    return false;
-                }
-            }
-            return true;
+            if (!layout)
+                return true;
+            return upsertMeta(db, QStringLiteral("channel_layout"),
+                              QString::fromUtf8(QJsonDocument(QJsonObject{{QStringLiteral("names"),
+                                                                           QJsonArray::fromStringList(layout->names)}})
+                                                    .toJson(QJsonDocument::Compact)),
+                              failure);
         },
-        error);
+        error, [&](QSqlDatabase &db) { return added && allStored(db, *added); });
     return ok ? added : std::nullopt;
 }
 
@@ -505,7 +830,7 @@ std::optional<std::vector<TakeInfo>> LibraryStore::restore(const StoredTakes &st
             added = insert(db, takes, ids, created, failure);
             return added.has_value();
         },
-        error);
+        error, [&](QSqlDatabase &db) { return added && allStored(db, *added); });
     return ok ? added : std::nullopt;
 }
 
@@ -576,18 +901,25 @@ bool LibraryStore::setLabels(const QList<qint64> &ids, const QStringList &labels
 
 std::optional<QJsonObject> LibraryStore::meta(const QString &key, QString *error) const
 {
-    QSqlQuery q(QSqlDatabase::database(m_connection));
-    q.prepare(QStringLiteral("SELECT value FROM meta WHERE key=?"));
-    q.addBindValue(key);
-    if (!q.exec()) {
-        if (error)
-            *error = explain(q.lastError(), m_path);
-        return std::nullopt;
-    }
-    if (!q.next())
+    std::optional<QString> text;
+    const bool asked = read(
+        [&](QSqlDatabase &db, QString *failure) {
+            QSqlQuery q(db);
+            q.prepare(QStringLiteral("SELECT value FROM meta WHERE key=?"));
+            q.addBindValue(key);
+            if (!q.exec()) {
+                *failure = explain(q.lastError(), m_path);
+                return false;
+            }
+            if (q.next())
+                text = q.value(0).toString();
+            return true;
+        },
+        error);
+    if (!asked || !text)
         return std::nullopt;
     QJsonParseError parse;
-    const QJsonDocument doc = QJsonDocument::fromJson(q.value(0).toString().toUtf8(), &parse);
+    const QJsonDocument doc = QJsonDocument::fromJson(text->toUtf8(), &parse);
     if (!doc.isObject()) {
         if (error)
             *error = QStringLiteral("The library's \"%1\" setting is unreadable (%2).").arg(key, parse.errorString());
@@ -602,15 +934,7 @@ bool LibraryStore::setMeta(const QString &key, const QJsonObject &value, QString
         return false;
     return transact(
         [&](QSqlDatabase &db, QString *failure) {
-            QSqlQuery q(db);
-            q.prepare(QStringLiteral("INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)"));
-            q.addBindValue(key);
-            q.addBindValue(QString::fromUtf8(QJsonDocument(value).toJson(QJsonDocument::Compact)));
-            if (!q.exec()) {
-                *failure = explain(q.lastError(), m_path);
-                return false;
-            }
-            return true;
+            return upsertMeta(db, key, QString::fromUtf8(QJsonDocument(value).toJson(QJsonDocument::Compact)), failure);
         },
         error);
 }
@@ -636,22 +960,26 @@ bool LibraryStore::removeMeta(const QString &key, QString *error)
 QStringList LibraryStore::checkIntegrity() const
 {
     QStringList problems;
-    QSqlQuery q(QSqlDatabase::database(m_connection));
-    if (!q.exec(QStringLiteral("PRAGMA integrity_check"))) {
-        problems << explain(q.lastError(), m_path);
-        return problems;
+    // A file: SQLite's own check of its pages and indexes. A server checks its
+    // own storage (and has no such statement); both have every row checked below.
+    if (!m_server) {
+        QSqlQuery q(QSqlDatabase::database(m_connection));
+        if (!q.exec(QStringLiteral("PRAGMA integrity_check"))) {
+            problems << explain(q.lastError(), m_path);
+            return problems;
+        }
+        while (q.next())
+            if (q.value(0).toString() != QLatin1String("ok"))
+                problems << QStringLiteral("SQLite: %1").arg(q.value(0).toString());
     }
-    while (q.next())
-        if (q.value(0).toString() != QLatin1String("ok"))
-            problems << QStringLiteral("SQLite: %1").arg(q.value(0).toString());
     QString error;
-    const bool read = forEach(
+    const bool readAll = forEach(
         [&](qint64 id, Take &&, quint64, const QString &problem) {
             if (!problem.isEmpty())
                 problems << QStringLiteral("take %1: %2").arg(id).arg(problem);
         },
         &error);
-    if (!read)
+    if (!readAll)
         problems << error;
     return problems;
 }

@@ -15,18 +15,23 @@
 
 namespace motiondex {
 
-// The persistent take library: one SQLite file through Qt SQL. Frames are a
-// BLOB of little-endian doubles, row by row, with rows, cols and a checksum
-// beside them; the library's parameters, channel layout and last derivation
-// are JSON values in its meta table.
+// The persistent take library, through Qt SQL: one SQLite file, or a
+// PostgreSQL database shared by several workstations (library_location.h).
+// Frames are a blob of little-endian doubles, row by row, with rows, cols and
+// a checksum beside them; the library's parameters, channel layout and last
+// derivation are JSON values in its meta table. Both back-ends are created
+// and upgraded by the same list of migrations.
 //
 // A QSqlDatabase connection belongs to the thread that opened it, so a store
 // is created, used and destroyed in one thread (the library worker's).
 //
-// Opening never writes until the file is known to be new and empty, or a
+// Opening never writes until the library is known to be new and empty, or a
 // MotionDex library of a schema this version knows; a newer one is refused
 // untouched. Every write is one transaction; a write that finds the file
-// locked by another program is retried for a few seconds before it fails.
+// locked by another program, or collides with another client of the server,
+// is retried for a few seconds before it fails. A server library whose
+// connection is lost is connected again (for up to 30 s) and the failed
+// transaction, which the server rolled back, runs again.
 class LibraryStore
 {
 public:
@@ -37,15 +42,30 @@ public:
     LibraryStore(const LibraryStore &) = delete;
     LibraryStore &operator=(const LibraryStore &) = delete;
 
-    // Creates the file when it does not exist. On failure returns false and
-    // sets `error` to a message a user can act on (not a library, newer,
-    // damaged, locked).
-    bool open(const QString &path, QString *error);
+    // Creates the file (or the schema in an empty database) when there is none.
+    // On failure returns false and sets `error` to a message a user can act
+    // on (not a library, newer, damaged, locked, unreachable, refused).
+    bool open(const QString &location, QString *error);
     void close();
     bool isOpen() const;
-    // A file this user may not write is opened read-only: it can be searched, not edited.
+    // A file this user may not write, or a database this role may only read,
+    // is opened read-only: it can be searched, not edited.
     bool isReadOnly() const { return m_readOnly; }
+    // Why (a sentence for the user); empty when the library can be changed.
+    QString readOnlyReason() const { return m_readOnlyReason; }
+    bool isServer() const { return m_server; }
     QString path() const { return m_path; }
+
+    // A server library: `onChange` runs (in this thread, from its event loop)
+    // whenever another client commits a change. False for a file, or with
+    // `error` when the server refuses to listen.
+    bool watchChanges(std::function<void()> onChange, QString *error);
+    // A server library: whether the connection still answers; when it does not, it is made
+    // again (for up to 30 s, subscriptions included). True when it was lost and is back now,
+    // so that whatever was announced meanwhile can be caught up on.
+    bool restoreConnection();
+    // Told once each time a lost connection is made again.
+    void setReconnectObserver(std::function<void(const QString &)> observer) { m_onReconnect = std::move(observer); }
 
     std::vector<TakeInfo> list(QString *error = nullptr) const;
     // One take, verified against its checksum; nothing (and `error`) when it is gone or damaged.
@@ -84,18 +104,40 @@ public:
     static quint64 checksum(const Eigen::MatrixXd &frames);
 
 private:
+    using Body = std::function<bool(QSqlDatabase &, QString *)>;
+    // Whether a transaction whose COMMIT went unanswered did land (see transact).
+    using Landed = std::function<bool(QSqlDatabase &)>;
+
+    bool openFile(QString *error);
+    bool openServer(QString *error);
+    bool connectServer(QString *error) const;
+    bool readPrivileges(QSqlDatabase &db, int version, QString *error);
     bool inspect(QSqlDatabase &db, int *version, QString *error);
-    bool migrate(int from, QString *error);
-    // Runs `body` in a transaction, retrying while the file is locked.
-    bool transact(const std::function<bool(QSqlDatabase &, QString *)> &body, QString *error) const;
+    bool readVersion(QSqlDatabase &db, int *version, QString *error) const;
+    bool upgrade(int version, QString *error);
+    bool migrate(QString *error);
+    bool upsertMeta(QSqlDatabase &db, const QString &key, const QString &value, QString *error) const;
+    bool connectionLost(QSqlDatabase &db) const;
+    bool reconnect(QString *error) const;
+    // Runs `body`, once more after making a lost server connection again.
+    bool read(const Body &body, QString *error) const;
+    // Runs `body` in a transaction, retrying while the file is locked or the
+    // server reports a collision with another client.
+    bool transact(const Body &body, QString *error, const Landed &landed = {}) const;
+    bool allStored(QSqlDatabase &db, const std::vector<TakeInfo> &takes) const;
     bool requireWritable(QString *error) const;
     std::optional<std::vector<TakeInfo>> insert(QSqlDatabase &db, const std::vector<Take> &takes,
                                                 const std::vector<qint64> &ids, const std::vector<QDateTime> &created,
                                                 QString *error) const;
 
     QString m_connection;
+    QString m_clientId; // the payload of this client's change notifications
     QString m_path;
     bool m_readOnly = false;
+    QString m_readOnlyReason;
+    bool m_server = false;
+    bool m_watching = false;
+    std::function<void(const QString &)> m_onReconnect;
 };
 
 } // namespace motiondex

@@ -5,6 +5,7 @@
 
 #include "input_error.h"
 #include "library_derivation.h"
+#include "library_location.h"
 #include "library_store.h"
 #include "readers/reader_registry.h"
 
@@ -18,6 +19,7 @@
 #include <QSaveFile>
 #include <QtConcurrent>
 #include <QTextStream>
+#include <QTimer>
 
 #include <algorithm>
 #include <unordered_set>
@@ -39,6 +41,8 @@ struct DerivationOutcome
 namespace {
 
 constexpr std::size_t kImportBatch = 64;
+// How often an idle session asks whether its server connection still answers.
+constexpr int kHeartbeatMs = 3000;
 
 // Files under the given paths that some reader claims, in path order.
 QStringList expandPaths(const QStringList &paths)
@@ -149,7 +153,8 @@ void LibraryWorker::open(const QString &path)
 {
     auto store = std::make_unique<LibraryStore>();
     QString error;
-    QDir().mkpath(QFileInfo(path).absolutePath());
+    if (!isServerLocation(path))
+        QDir().mkpath(QFileInfo(path).absolutePath());
     if (!store->open(path, &error)) {
         emit openFailed(path, error);
         return;
@@ -174,9 +179,58 @@ void LibraryWorker::open(const QString &path)
         emit openFailed(path, error);
         return;
     }
+    m_storedRecord.reset();
+    m_openMismatch.clear();
+    if (const auto stored = store->meta(QStringLiteral("derivation"), &error))
+        m_storedRecord = derivationFromJson(*stored, &error);
+    m_store = std::move(store);
+    m_entries.clear();
+    m_params = params;
+    m_paramsChosen = storedParams.has_value() || !infos.empty();
+    m_layout = layout;
+    m_derivedTakes = 0;
+    m_changes = 0;
+    // The derivation below is wanted from the start: the empty snapshot published
+    // first must not read "up to date" (what waits for the index would stop here).
+    m_derivationWanted = true;
+    m_reading = !infos.empty();
+    publish(std::make_shared<MotionIndex>());
+    // Several workstations on one server library: each follows the others' changes.
+    m_store->setReconnectObserver([this](const QString &message) {
+        emit notify({Notification::Severity::Warning, message});
+    });
+    if (m_store->isServer() && !m_store->watchChanges([this] { otherClientChanged(); }, &error))
+        emit notify(
+            {Notification::Severity::Warning,
+             tr("Changes made on other workstations will not show until the library is opened again: %1").arg(error)});
+    // An idle session would not notice a server restart (the notifications just
+    // stop): it asks every few seconds, and after a reconnection catches up.
+    if (m_store->isServer()) {
+        if (!m_heartbeat) {
+            m_heartbeat = new QTimer(this);
+            m_heartbeat->setInterval(kHeartbeatMs);
+            connect(m_heartbeat, &QTimer::timeout, this, [this] {
+                if (m_store && m_store->isServer() && m_store->restoreConnection())
+                    followOtherClients();
+            });
+        }
+        m_heartbeat->start();
+    } else if (m_heartbeat) {
+        m_heartbeat->stop();
+    }
+    // The window lists the takes now; their frames are read next (a large
+    // library's blobs take seconds: m_reading), and every request waits behind that.
+    emit opened(path, withStatus(infos), m_params, m_store->readOnlyReason(), m_layout);
+    readTakes(path, infos);
+}
+
+void LibraryWorker::readTakes(const QString &path, const std::vector<TakeInfo> &infos)
+{
+    QString error;
+    LibraryLayout layout = m_layout;
     std::unordered_map<qint64, Entry> entries;
     QStringList damaged;
-    const bool read = store->forEach(
+    const bool read = m_store->forEach(
         [&](qint64 id, Take &&take, quint64 checksum, const QString &problem) {
             // A library without a recorded layout takes its first take's (an older file).
             if (layout.isEmpty() && problem.isEmpty())
@@ -186,7 +240,9 @@ void LibraryWorker::open(const QString &path)
             entries.emplace(id, makeEntry(take, checksum, problem));
         },
         &error);
+    m_reading = false;
     if (!read) {
+        m_store.reset();
         emit openFailed(path, error);
         return;
     }
@@ -196,29 +252,19 @@ void LibraryWorker::open(const QString &path)
         emit notify({Notification::Severity::Warning,
                      tr("%n take(s) of %1 are damaged and left out of the index; the others opened.", nullptr,
                         int(damaged.size()))
-                         .arg(QFileInfo(path).fileName()),
+                         .arg(locationDisplayName(path)),
                      damaged.join(QLatin1Char('\n'))});
-    m_storedRecord.reset();
-    m_openMismatch.clear();
-    if (const auto stored = store->meta(QStringLiteral("derivation"), &error))
-        m_storedRecord = derivationFromJson(*stored, &error);
-    m_store = std::move(store);
     m_entries = std::move(entries);
-    m_params = params;
-    m_paramsChosen = storedParams.has_value() || !m_entries.empty();
-    m_layout = layout;
+    if (!(layout == m_layout)) {
+        m_layout = layout;
+        emit layoutChanged(m_layout);
+    }
     if (!m_store->isReadOnly() && !m_layout.isEmpty() && !m_store->meta(QStringLiteral("channel_layout")))
         m_store->setMeta(QStringLiteral("channel_layout"), toJson(m_layout), &error);
     for (auto &[id, entry] : m_entries)
         if (entry.moments && !(entry.layout == m_layout))
             entry.reason = layoutMismatch(entry.layout);
-    m_derivedTakes = 0;
-    m_changes = 0;
-    // The derivation below is wanted from the start: the empty snapshot published
-    // first must not read "up to date" (what waits for the index would stop here).
-    m_derivationWanted = true;
-    publish(std::make_shared<MotionIndex>());
-    emit opened(path, withStatus(infos), m_params, m_store->isReadOnly(), m_layout);
+    emit takeStatusChanged(withStatus(infos));
     scheduleDerivation();
 }
 
@@ -256,7 +302,7 @@ TakeInfo LibraryWorker::statusOf(qint64 id, TakeInfo info, const MotionIndex *in
     if (info.indexed)
         info.reason.clear();
     else if (it == m_entries.end())
-        info.reason = tr("no longer in the library");
+        info.reason = m_reading ? tr("being read from the library") : tr("no longer in the library");
     else if (!it->second.reason.isEmpty())
         info.reason = it->second.reason;
     else if (!it->second.signatureReason.isEmpty())
@@ -487,6 +533,12 @@ void LibraryWorker::removeTakes(quint64 request, const QList<qint64> &ids, UndoP
     }
     if (payload)
         *payload = *removed;
+    forget(ids);
+    emit requestFinished(request, true, {});
+}
+
+void LibraryWorker::forget(const QList<qint64> &ids)
+{
     const auto current = snapshot();
     auto next = current ? std::make_shared<MotionIndex>(*current) : std::make_shared<MotionIndex>();
     for (qint64 id : ids) {
@@ -495,14 +547,15 @@ void LibraryWorker::removeTakes(quint64 request, const QList<qint64> &ids, UndoP
     }
     if (m_entries.empty() && !m_layout.isEmpty()) {
         // An empty library takes the layout of whatever comes next.
-        m_store->removeMeta(QStringLiteral("channel_layout"), &error);
+        QString error;
+        if (!m_store->isReadOnly())
+            m_store->removeMeta(QStringLiteral("channel_layout"), &error);
         m_layout = {};
         emit layoutChanged(m_layout);
     }
     publish(next);
     changed(std::size_t(ids.size()));
     emit takesRemoved(ids);
-    emit requestFinished(request, true, {});
 }
 
 void LibraryWorker::restoreTakes(quint64 request, UndoPayload payload)
@@ -549,6 +602,12 @@ void LibraryWorker::relabel(quint64 request, const QList<qint64> &ids, const QSt
         emit requestFinished(request, false, error);
         return;
     }
+    applyLabels(ids, labels);
+    emit requestFinished(request, true, {});
+}
+
+void LibraryWorker::applyLabels(const QList<qint64> &ids, const QStringList &labels)
+{
     const auto current = snapshot();
     auto next = current ? std::make_shared<MotionIndex>(*current) : std::make_shared<MotionIndex>();
     for (qsizetype i = 0; i < ids.size(); ++i) {
@@ -559,7 +618,6 @@ void LibraryWorker::relabel(quint64 request, const QList<qint64> &ids, const QSt
     publish(next);
     changed(std::size_t(ids.size()));
     emit labelsChanged(ids, labels);
-    emit requestFinished(request, true, {});
 }
 
 void LibraryWorker::setParams(quint64 request, const IndexParams &params, bool persist)
@@ -583,6 +641,97 @@ void LibraryWorker::setParams(quint64 request, const IndexParams &params, bool p
     scheduleDerivation();
     emit paramsChanged(m_params);
     emit requestFinished(request, true, {});
+}
+
+// ---- other clients of a server library --------------------------------------------
+
+void LibraryWorker::otherClientChanged()
+{
+    // Another client's import commits batch by batch: a burst is followed once.
+    if (m_followPending)
+        return;
+    m_followPending = true;
+    QTimer::singleShot(150, this, [this] {
+        m_followPending = false;
+        followOtherClients();
+    });
+}
+
+// The library as the server holds it now, against what this session knows:
+// takes added, removed and relabelled elsewhere, and the parameters. The
+// server's rows are the truth (the last committed write wins); the index
+// follows through the usual re-derivation in the background.
+void LibraryWorker::followOtherClients()
+{
+    if (!m_store)
+        return;
+    QString error;
+    const std::vector<TakeInfo> rows = m_store->list(&error);
+    if (!error.isEmpty()) {
+        emit notify({Notification::Severity::Warning,
+                     tr("The changes made on another workstation could not be read: %1").arg(error)});
+        return;
+    }
+    std::unordered_set<qint64> stored;
+    QList<qint64> relabelled;
+    QStringList labels;
+    std::vector<TakeInfo> added;
+    std::vector<Take> addedTakes;
+    for (const TakeInfo &row : rows) {
+        stored.insert(row.id);
+        const auto it = m_entries.find(row.id);
+        if (it != m_entries.end()) {
+            if (it->second.label != row.label.toStdString()) {
+                relabelled << row.id;
+                labels << row.label;
+            }
+            continue;
+        }
+        QString problem;
+        std::optional<Take> take = m_store->take(row.id, &problem);
+        if (!take)
+            continue; // removed again meanwhile, or damaged: the next open names it
+        added.push_back(row);
+        addedTakes.push_back(std::move(*take));
+    }
+    QList<qint64> gone;
+    for (const auto &[id, entry] : m_entries)
+        if (!stored.count(id))
+            gone << id;
+    std::sort(gone.begin(), gone.end());
+
+    if (!gone.isEmpty())
+        forget(gone);
+    if (!relabelled.isEmpty())
+        applyLabels(relabelled, labels);
+    if (!added.empty()) {
+        if (m_layout.isEmpty()) {
+            m_layout = LibraryLayout::of(addedTakes.front());
+            emit layoutChanged(m_layout);
+        }
+        enterTakes(added, addedTakes, false);
+        scheduleDerivation();
+    }
+    if (const auto storedParams = m_store->meta(QStringLiteral("index_params"), &error);
+        storedParams && !m_transientParams) {
+        const auto parsed = indexParamsFromJson(*storedParams, &error);
+        if (parsed && !(*parsed == m_params)) {
+            m_params = *parsed;
+            m_paramsChosen = true;
+            emit paramsChanged(m_params);
+            scheduleDerivation();
+        }
+    }
+    QStringList what;
+    if (!added.empty())
+        what << tr("%n take(s) added", nullptr, int(added.size()));
+    if (!gone.isEmpty())
+        what << tr("%n removed", nullptr, int(gone.size()));
+    if (!relabelled.isEmpty())
+        what << tr("%n relabelled", nullptr, int(relabelled.size()));
+    if (!what.isEmpty())
+        emit notify({Notification::Severity::Info,
+                     tr("Another workstation changed the library: %1.").arg(what.join(QStringLiteral(", ")))});
 }
 
 void LibraryWorker::rederive()
@@ -777,7 +926,9 @@ IndexSummary LibraryWorker::summary() const
     s.changesSinceDerivation = m_changes;
     for (const auto &[id, entry] : m_entries)
         s.unindexed += entry.indexable() && entry.signatureReason.isEmpty() ? 0 : 1;
-    if (m_entries.empty())
+    if (m_reading)
+        s.state = IndexSummary::State::Rebuilding; // the takes are being read, the derivation follows
+    else if (m_entries.empty())
         s.state = IndexSummary::State::Empty;
     else if (m_deriving || m_derivationWanted)
         s.state = IndexSummary::State::Rebuilding;

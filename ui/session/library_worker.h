@@ -11,6 +11,7 @@
 #include <QMutex>
 #include <QObject>
 #include <QThreadPool>
+#include <QTimer>
 
 #include <memory>
 #include <optional>
@@ -80,8 +81,9 @@ public slots:
     void shutdown();
 
 signals:
+    // `readOnlyReason` is empty for a library that can be changed, else the sentence that says why not.
     void opened(const QString &path, const QList<motiondex::TakeInfo> &takes, const motiondex::IndexParams &params,
-                bool readOnly, const motiondex::LibraryLayout &layout);
+                const QString &readOnlyReason, const motiondex::LibraryLayout &layout);
     void openFailed(const QString &path, const QString &message);
     void takesAdded(const QList<motiondex::TakeInfo> &takes);
     void takesRemoved(const QList<qint64> &ids);
@@ -114,6 +116,8 @@ private:
     };
 
     bool requireOpen(quint64 request);
+    // The second half of open(): every take's frames and moments, then the derivation.
+    void readTakes(const QString &path, const std::vector<TakeInfo> &infos);
     Entry makeEntry(const Take &take, quint64 checksum, const QString &problem) const;
     TakeInfo statusOf(qint64 id, TakeInfo info, const MotionIndex *index = nullptr) const;
     QList<TakeInfo> withStatus(const std::vector<TakeInfo> &infos) const;
@@ -129,6 +133,12 @@ private:
     IndexSummary summary() const;
     void emitSummary();
     QString layoutMismatch(const LibraryLayout &layout) const;
+    // A server library: another client committed a change. Coalesced, then followed.
+    void otherClientChanged();
+    void followOtherClients();
+    // What a removal and a relabel do to the entries and the published index, wherever they were made.
+    void forget(const QList<qint64> &ids);
+    void applyLabels(const QList<qint64> &ids, const QStringList &labels);
 
     std::unique_ptr<LibraryStore> m_store;
     std::unordered_map<qint64, Entry> m_entries;
@@ -138,6 +148,9 @@ private:
     // chose the default for its kind of data (chooseDefaultsFor).
     bool m_paramsChosen = false;
     LibraryLayout m_layout;
+    bool m_followPending = false;
+    QTimer *m_heartbeat = nullptr; // a server library's connection check
+    bool m_reading = false;        // opened: the take list is out, the frames are being read
 
     // Derivation state.
     QThreadPool m_pool;

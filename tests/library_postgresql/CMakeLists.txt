@@ -1,0 +1,9 @@
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+
+# Server libraries against a real PostgreSQL server the suite starts itself
+# (tests/common/postgres_server.h): the CLI, two clients at once, roles, faults.
+motiondex_add_test(library_postgresql SOURCES tst_library_postgresql.cpp
+                   LIBRARIES motiondex-session Qt6::Sql)
+target_compile_definitions(tst_library_postgresql PRIVATE MOTIONDEX_CLI="$<TARGET_FILE:motiondex-cli>")
+add_dependencies(tst_library_postgresql motiondex-cli)
