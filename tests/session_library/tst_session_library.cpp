@@ -6,6 +6,7 @@
 // background re-derivation, the channel-layout rule, cancel, undo, per-library
 // parameters, what opening does to files that are not (or not yet) libraries,
 // and switching libraries through SessionManager.
+#include "library_location.h"
 #include "library_params.h"
 #include "library_session.h"
 #include "library_store.h"
@@ -249,6 +250,8 @@ private slots:
     void damagedBlobIsNotIndexed();
     void switchingLibrariesLeavesNothingBehind();
     void queryAnswerIsExported();
+    void serverAddressesAreRead_data();
+    void serverAddressesAreRead();
 
 private:
     void compareIndexes(Library &reference, Library &other, const QStringList &queries);
@@ -1195,6 +1198,78 @@ void TestSessionLibrary::queryAnswerIsExported()
     const auto failed = lib.waitRequest(lib->exportQuery(QueryExport::Matches, nowhere));
     QVERIFY(failed && !failed->first);
     QVERIFY2(failed->second.contains(nowhere), qPrintable(failed->second));
+}
+
+// ---- server library addresses ----------------------------------------------------
+
+void TestSessionLibrary::serverAddressesAreRead_data()
+{
+    QTest::addColumn<QString>("address");
+    QTest::addColumn<QString>("host");
+    QTest::addColumn<int>("port");
+    QTest::addColumn<QString>("database");
+    QTest::addColumn<QString>("user");
+    QTest::addColumn<QString>("options"); // the connect options, or the error's telling word
+    QTest::addColumn<bool>("usable");
+    QTest::newRow("full") << "postgresql://teacher@db.school.example:6543/signs?sslmode=require"
+                          << "db.school.example" << 6543 << "signs"
+                          << "teacher"
+                          << "sslmode='require';connect_timeout=5" << true;
+    QTest::newRow("short scheme, defaults") << "postgres:///signs"
+                                            << "" << -1 << "signs"
+                                            << ""
+                                            << "connect_timeout=5" << true;
+    QTest::newRow("socket directory") << "postgresql:///signs?host=/run/postgresql"
+                                      << "/run/postgresql" << -1 << "signs"
+                                      << ""
+                                      << "connect_timeout=5" << true;
+    QTest::newRow("own timeout kept") << "postgresql://h/signs?connect_timeout=12"
+                                      << "h" << -1 << "signs"
+                                      << ""
+                                      << "connect_timeout='12'" << true;
+    QTest::newRow("password in the address") << "postgresql://teacher:secret@h/signs"
+                                             << "" << -1 << ""
+                                             << ""
+                                             << "PGPASSWORD" << false;
+    QTest::newRow("password as an option") << "postgresql://h/signs?password=secret"
+                                           << "" << -1 << ""
+                                           << ""
+                                           << "PGPASSWORD" << false;
+    QTest::newRow("unknown option") << "postgresql://h/signs?colour=blue"
+                                    << "" << -1 << ""
+                                    << ""
+                                    << "\"colour\"" << false;
+    QTest::newRow("no database") << "postgresql://h:5432"
+                                 << "" << -1 << ""
+                                 << ""
+                                 << "names no database" << false;
+    QTest::newRow("a quote in a value") << "postgresql://h/signs?application_name=o'brien"
+                                        << "h" << -1 << "signs"
+                                        << ""
+                                        << "application_name='o\\'brien';connect_timeout=5" << true;
+}
+
+void TestSessionLibrary::serverAddressesAreRead()
+{
+    QFETCH(QString, address);
+    QFETCH(bool, usable);
+    QFETCH(QString, options);
+    QVERIFY(isServerLocation(address));
+    QString error;
+    const auto server = parseServerLocation(address, &error);
+    QCOMPARE(server.has_value(), usable);
+    if (!usable) {
+        QVERIFY2(error.contains(options), qPrintable(error));
+        QVERIFY2(!error.contains(QLatin1String("secret")), qPrintable(error)); // a password is never repeated
+        return;
+    }
+    QTEST(server->host, "host");
+    QTEST(server->port, "port");
+    QTEST(server->database, "database");
+    QTEST(server->user, "user");
+    QCOMPARE(server->options, options);
+    QVERIFY(!isServerLocation(QStringLiteral("/home/teacher/signs.motiondex")));
+    QCOMPARE(locationDisplayName(QStringLiteral("/home/teacher/signs.motiondex")), QStringLiteral("signs.motiondex"));
 }
 
 QTEST_GUILESS_MAIN(TestSessionLibrary)
