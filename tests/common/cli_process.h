@@ -39,7 +39,9 @@ inline std::unique_ptr<QProcess> startCommand(const QStringList &arguments)
 inline Run finish(QProcess &process, const QElapsedTimer &timer)
 {
     Run run;
-    if (!process.waitForFinished(120000)) {
+    // (waitForFinished is false for a process that already ended: that one is collected.)
+    if (process.error() == QProcess::FailedToStart
+        || (process.state() != QProcess::NotRunning && !process.waitForFinished(120000))) {
         run.err = process.error() == QProcess::FailedToStart
                       ? QStringLiteral("(%1 did not start: %2)").arg(process.program(), process.errorString())
                       : QStringLiteral("(timed out)");

@@ -13,6 +13,7 @@
 #include "postgres_server.h"
 #include "shared_data.h"
 #include "take_table_model.h"
+#include "tcp_proxy.h"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -96,6 +97,7 @@ private slots:
     void revokedRightIsAClearErrorAndChangesNothing();
     void serverRestartMidImportLosesNothing();
     void idleSessionFollowsAfterAServerRestart();
+    void networkDropMidImportLosesNothing();
     void killedClientLosesOnlyItsUncommittedBatch();
 
 private:
@@ -389,6 +391,15 @@ void TestLibraryPostgresql::anotherClientsChangesReachAnOpenSession()
         saidSo = saidSo || notice.at(0).value<Notification>().text.contains(QLatin1String("Another workstation"));
     QVERIFY(saidSo);
 
+    // The library's parameters are the library's: set elsewhere, they reach this session and its index.
+    QCOMPARE(session.params().normalisation, Normalisation::Centred);
+    run = cli({QStringLiteral("configure"), library, QStringLiteral("--normalise"), QStringLiteral("channels")});
+    QVERIFY2(run.code == 0, qPrintable(run.text()));
+    QTRY_COMPARE_WITH_TIMEOUT(session.params().normalisation, Normalisation::Channels, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(session.summary().state == IndexSummary::State::UpToDate
+                                 && session.snapshot()->params().normalisation == Normalisation::Channels,
+                             30000);
+
     // And this session's own edit reaches the server (the last writer wins).
     QSignalSpy finished(&session, &LibrarySession::requestFinished);
     const quint64 request = session.relabel({4}, {QStringLiteral("back")});
@@ -517,6 +528,37 @@ void TestLibraryPostgresql::idleSessionFollowsAfterAServerRestart()
     // And it hears the next change as it happens again (it listens on the new connection).
     QVERIFY(cli({QStringLiteral("relabel"), library, QStringLiteral("1"), QStringLiteral("heard")}).code == 0);
     QTRY_COMPARE_WITH_TIMEOUT(session.takes()->labelOf(1), QStringLiteral("heard"), 10000);
+}
+
+void TestLibraryPostgresql::networkDropMidImportLosesNothing()
+{
+    QString database;
+    QVERIFY(!createLibrary(&database).isEmpty());
+    // The client reaches the server through a relay; the relay drops every
+    // connection and refuses new ones for three seconds, as a network that goes away.
+    TcpProxy relay(quint16(m_server.port()));
+    QVERIFY(relay.port() > 0);
+    const QString library = QStringLiteral("postgresql://admin@127.0.0.1:%1/%2").arg(relay.port()).arg(database);
+    const QStringList files = auslanFiles(QStringLiteral("tctodd5"), 0, 285)
+                              + auslanFiles(QStringLiteral("tctodd6"), 0, 285);
+    QElapsedTimer timer;
+    timer.start();
+    auto import = startCommand(QStringList{QStringLiteral("library"), QStringLiteral("import"), library} + files);
+    QTRY_VERIFY_WITH_TIMEOUT(count(database) >= 64, 60000);
+    QVERIFY2(import->state() == QProcess::Running, "the import finished before the network could be dropped");
+    relay.setRefusing(true);
+    relay.cut();
+    QTest::qWait(3000);
+    relay.setRefusing(false);
+    // The relay runs on this event loop: wait with it running.
+    QTRY_VERIFY_WITH_TIMEOUT(import->state() == QProcess::NotRunning, 120000);
+    const Run run = finish(*import, timer);
+    QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("570 take(s) imported")), qPrintable(run.text()));
+    QVERIFY2(run.err.contains(QLatin1String("lost and is back")), qPrintable(run.text()));
+    QCOMPARE(count(database), 570);
+    QCOMPARE(count(database, QStringLiteral("WHERE id IN (SELECT min(id) FROM takes GROUP BY source)")), 570);
+    Run check;
+    QVERIFY2(checkPasses(m_server.url(database), &check), qPrintable(check.text()));
 }
 
 void TestLibraryPostgresql::killedClientLosesOnlyItsUncommittedBatch()
