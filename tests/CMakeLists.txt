@@ -57,6 +57,17 @@ function(motiondex_add_test name)
     endif()
 endfunction()
 
+# A second run of a suite's back-end-neutral test functions against a library on
+# PostgreSQL: the suite reads MOTIONDEX_TEST_BACKEND=postgresql and starts a
+# throw-away server (tests/common/postgres_server.h) for its libraries.
+function(motiondex_add_postgresql_run name suite)
+    add_test(NAME ${name} COMMAND tst_${suite} ${ARGN})
+    set_tests_properties(${name} PROPERTIES
+        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;MOTIONDEX_TEST_BACKEND=postgresql"
+        ENVIRONMENT_MODIFICATION "${MOTIONDEX_SANITIZER_ENVIRONMENT}"
+        SKIP_REGULAR_EXPRESSION "${MOTIONDEX_QTEST_SKIPPED}")
+endfunction()
+
 add_custom_target(motiondex-test-suites)
 add_custom_target(motiondex-ui-devices-test-suites)
 

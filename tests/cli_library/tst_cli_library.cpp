@@ -5,6 +5,7 @@
 // JSON, and its exit status on good input (0), bad input (1) and bad usage (2),
 // including libraries that are missing, foreign, damaged or locked.
 #include "cli_process.h"
+#include "postgres_server.h"
 #include "shared_data.h"
 #include "sqlite_access.h"
 
@@ -128,7 +129,17 @@ private:
     // A copy of the prepared library (all of tctodd1), for a test to change.
     QString copyOfLibrary(const QString &name);
     QString path(const QString &name) const { return m_dir.filePath(name); }
+    // Where a new library called `name` goes: a file in the temporary folder or,
+    // in the run against PostgreSQL (MOTIONDEX_TEST_BACKEND=postgresql, ctest's
+    // cli_library_postgresql), a new database on the server this suite started.
+    QString newLibrary(const QString &name);
+    static QString databaseName(const QString &name)
+    {
+        return QString(name).replace(QLatin1Char('.'), QLatin1Char('_')).replace(QLatin1Char('-'), QLatin1Char('_'));
+    }
 
+    const bool m_onServer = qEnvironmentVariable("MOTIONDEX_TEST_BACKEND") == QLatin1String("postgresql");
+    PostgresServer m_server;
     QTemporaryDir m_dir;
     QString m_library; // tctodd1, 285 takes
     int m_takes = 0;
@@ -138,9 +149,11 @@ void TestCliLibrary::initTestCase()
 {
     QVERIFY2(QFileInfo::exists(QStringLiteral(MOTIONDEX_CLI)), MOTIONDEX_CLI);
     QVERIFY(m_dir.isValid());
+    if (m_onServer)
+        MOTIONDEX_REQUIRE_POSTGRES(m_server);
     if (!QFileInfo::exists(auslan(QStringLiteral("tctodd1"))))
         return; // each test skips (or fails under CI) on its own
-    m_library = path(QStringLiteral("tctodd1.motiondex"));
+    m_library = newLibrary(QStringLiteral("tctodd1.motiondex"));
     const Run created = cli({QStringLiteral("create"), m_library});
     QVERIFY2(created.code == 0, qPrintable(created.text()));
     const Run imported = cli({QStringLiteral("import"), m_library, auslan(QStringLiteral("tctodd1")),
@@ -151,8 +164,33 @@ void TestCliLibrary::initTestCase()
     QVERIFY2(imported.out.contains(QStringLiteral("%1 take(s) imported").arg(m_takes)), qPrintable(imported.text()));
 }
 
+QString TestCliLibrary::newLibrary(const QString &name)
+{
+    if (!m_onServer)
+        return path(name);
+    QString error;
+    if (!m_server.sql(QStringLiteral("postgres"), QStringLiteral("CREATE DATABASE %1").arg(databaseName(name)),
+                      &error)) {
+        qWarning("%s", qPrintable(error));
+        return {};
+    }
+    return m_server.url(databaseName(name));
+}
+
 QString TestCliLibrary::copyOfLibrary(const QString &name)
 {
+    if (m_onServer) {
+        // A server's copy of a database: the prepared library as the template of a new one.
+        QString error;
+        const bool copied = m_server.sql(
+            QStringLiteral("postgres"),
+            QStringLiteral("CREATE DATABASE %1 TEMPLATE %2")
+                .arg(databaseName(name), databaseName(QStringLiteral("tctodd1.motiondex"))),
+            &error);
+        if (!copied)
+            qWarning("%s", qPrintable(error));
+        return copied ? m_server.url(databaseName(name)) : QString();
+    }
     const QString copy = path(name);
     QFile::remove(copy);
     return QFile::copy(m_library, copy) ? copy : QString();
@@ -189,7 +227,7 @@ void TestCliLibrary::import()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd2");
     MOTIONDEX_REQUIRE_SHARED_DATA("hugadb/HuGaDB_v1_walking_01_00.txt");
-    const QString library = path(QStringLiteral("import.motiondex"));
+    const QString library = newLibrary(QStringLiteral("import.motiondex"));
     {
         const Run r1 = cli({QStringLiteral("create"), library});
         QVERIFY2(r1.code == 0, qPrintable(r1.text()));

@@ -3,13 +3,15 @@
 
 #pragma once
 
-// Direct access to a library file for tests that damage, inspect or forge it
-// behind the store's back.
+// Direct access to a library file (or a server library's database, by its
+// postgresql:// address) for tests that damage, inspect or forge it behind
+// the store's back.
 #include <QSqlDatabase>
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QString>
 #include <QtGlobal>
+#include <QUrl>
 
 #include <functional>
 
@@ -20,8 +22,18 @@ inline bool withDatabase(const QString &path, const std::function<bool(QSqlDatab
     const QString name = QStringLiteral("tst-sqlite-%1").arg(++counter);
     bool ok = false;
     {
-        QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
-        db.setDatabaseName(path);
+        const QUrl server(path);
+        const bool onServer = server.scheme() == QLatin1String("postgresql");
+        QSqlDatabase db = QSqlDatabase::addDatabase(onServer ? QStringLiteral("QPSQL") : QStringLiteral("QSQLITE"),
+                                                    name);
+        if (onServer) {
+            db.setHostName(server.host());
+            db.setPort(server.port(-1));
+            db.setUserName(server.userName());
+            db.setDatabaseName(server.path().mid(1));
+        } else {
+            db.setDatabaseName(path);
+        }
         ok = db.open() && body(db);
         db.close();
     }

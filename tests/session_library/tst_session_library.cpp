@@ -10,6 +10,7 @@
 #include "library_params.h"
 #include "library_session.h"
 #include "library_store.h"
+#include "postgres_server.h"
 #include "session_manager.h"
 #include "shared_data.h"
 #include "sqlite_access.h"
@@ -235,6 +236,7 @@ class TestSessionLibrary : public QObject
     Q_OBJECT
 
 private slots:
+    void initTestCase();
     void cleanup() { LibrarySession::waitForClosedSessions(); }
 
     void batchedImportsGiveTheIndexOfOneImport();
@@ -255,7 +257,38 @@ private slots:
 
 private:
     void compareIndexes(Library &reference, Library &other, const QStringList &queries);
+    // Where a test's library `name` lives: a file in `dir` or, in the run against
+    // PostgreSQL (MOTIONDEX_TEST_BACKEND=postgresql, ctest's session_library_postgresql),
+    // a database of its own on the server this suite started. The same name in
+    // one test is the same library.
+    QString location(const QTemporaryDir &dir, const QString &name);
+
+    const bool m_onServer = qEnvironmentVariable("MOTIONDEX_TEST_BACKEND") == QLatin1String("postgresql");
+    PostgresServer m_server;
+    QSet<QString> m_databases;
 };
+
+void TestSessionLibrary::initTestCase()
+{
+    if (m_onServer)
+        MOTIONDEX_REQUIRE_POSTGRES(m_server);
+}
+
+QString TestSessionLibrary::location(const QTemporaryDir &dir, const QString &name)
+{
+    if (!m_onServer)
+        return dir.filePath(name);
+    const QString database = (QString::fromLatin1(QTest::currentTestFunction()) + QLatin1Char('_') + name)
+                                 .toLower()
+                                 .replace(QLatin1Char('.'), QLatin1Char('_'))
+                                 .replace(QLatin1Char('-'), QLatin1Char('_'));
+    QString error;
+    if (!m_databases.contains(database)
+        && !m_server.sql(QStringLiteral("postgres"), QStringLiteral("CREATE DATABASE %1").arg(database), &error))
+        qWarning("%s", qPrintable(error));
+    m_databases.insert(database);
+    return m_server.url(database);
+}
 
 // ---- the contract -----------------------------------------------------------
 
@@ -360,7 +393,7 @@ void TestSessionLibrary::batchedImportsGiveTheIndexOfOneImport()
     QVERIFY(dir.isValid());
 
     // One import of the three sessions.
-    Library once(dir.filePath(QStringLiteral("once.motiondex")));
+    Library once(location(dir, QStringLiteral("once.motiondex")));
     QVERIFY2(once.waitOpened(), qPrintable(once->failure()));
     const auto all = once.import({auslanDir("tctodd1"), auslanDir("tctodd2"), auslanDir("tctodd3")});
     QVERIFY(all);
@@ -368,7 +401,7 @@ void TestSessionLibrary::batchedImportsGiveTheIndexOfOneImport()
     QVERIFY(once.waitUpToDate(total));
 
     // Three requests queued at once: tctodd1, tctodd3, tctodd2.
-    Library queued(dir.filePath(QStringLiteral("queued.motiondex")));
+    Library queued(location(dir, QStringLiteral("queued.motiondex")));
     QVERIFY2(queued.waitOpened(), qPrintable(queued->failure()));
     const quint64 q1 = queued->importPaths({auslanDir("tctodd1")}, auslanOptions()).id;
     const quint64 q3 = queued->importPaths({auslanDir("tctodd3")}, auslanOptions()).id;
@@ -384,7 +417,7 @@ void TestSessionLibrary::batchedImportsGiveTheIndexOfOneImport()
     QVERIFY(queued.waitUpToDate(total));
 
     // Another order, each batch indexed before the next: tctodd2, tctodd1, tctodd3.
-    Library stepwise(dir.filePath(QStringLiteral("stepwise.motiondex")));
+    Library stepwise(location(dir, QStringLiteral("stepwise.motiondex")));
     QVERIFY2(stepwise.waitOpened(), qPrintable(stepwise->failure()));
     std::size_t sofar = 0;
     for (const char *session : {"tctodd2", "tctodd1", "tctodd3"}) {
@@ -413,7 +446,7 @@ void TestSessionLibrary::indexIsRederivedAsTheLibraryGrows()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
     QTemporaryDir dir;
-    Library lib(dir.filePath(QStringLiteral("grow.motiondex")));
+    Library lib(location(dir, QStringLiteral("grow.motiondex")));
     QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
     QCOMPARE(lib->summary().state, IndexSummary::State::Empty);
 
@@ -458,7 +491,7 @@ void TestSessionLibrary::openingIsNotUpToDateBeforeTheDerivation()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
     QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("reopen.motiondex"));
+    const QString path = location(dir, QStringLiteral("reopen.motiondex"));
     {
         Library lib(path);
         QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
@@ -493,7 +526,7 @@ void TestSessionLibrary::anotherChannelLayoutIsRefused()
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
     MOTIONDEX_REQUIRE_SHARED_DATA("hugadb/HuGaDB_v1_walking_01_00.txt");
     QTemporaryDir dir;
-    Library lib(dir.filePath(QStringLiteral("layout.motiondex")));
+    Library lib(location(dir, QStringLiteral("layout.motiondex")));
     QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
     QVERIFY(lib.import(auslanFiles("tctodd1").mid(0, 6)));
     QVERIFY(lib.waitUpToDate(6));
@@ -535,7 +568,7 @@ void TestSessionLibrary::anotherChannelLayoutIsRefused()
     }
     lib.close();
     int rows = -1;
-    QVERIFY(withDatabase(dir.filePath(QStringLiteral("layout.motiondex")), [&](QSqlDatabase &db) {
+    QVERIFY(withDatabase(location(dir, QStringLiteral("layout.motiondex")), [&](QSqlDatabase &db) {
         QSqlQuery q(db);
         if (!q.exec(QStringLiteral("SELECT COUNT(*) FROM takes")) || !q.next())
             return false;
@@ -550,7 +583,7 @@ void TestSessionLibrary::olderLibraryWithTwoLayoutsMigrates()
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd2");
     MOTIONDEX_REQUIRE_SHARED_DATA("hugadb/HuGaDB_v1_walking_01_00.txt");
     QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("old.motiondex"));
+    const QString path = location(dir, QStringLiteral("old.motiondex"));
 
     // Five Auslan takes and one HuGaDB walk, as a schema-1 MotionDex wrote them
     // (no checksum column, no channel layout in meta).
@@ -652,7 +685,7 @@ void TestSessionLibrary::cancelledQueuedImportImportsNothing()
     for (const char *session : {"tctodd1", "tctodd2", "tctodd3", "tctodd6"})
         MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/") + QLatin1String(session));
     QTemporaryDir dir;
-    Library lib(dir.filePath(QStringLiteral("cancel.motiondex")));
+    Library lib(location(dir, QStringLiteral("cancel.motiondex")));
     QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
 
     const auto large = lib->importPaths({auslanDir("tctodd1"), auslanDir("tctodd2"), auslanDir("tctodd3")},
@@ -685,7 +718,7 @@ void TestSessionLibrary::removedTakesComeBackUnderTheirIds()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd2");
     QTemporaryDir dir;
-    Library lib(dir.filePath(QStringLiteral("undo.motiondex")));
+    Library lib(location(dir, QStringLiteral("undo.motiondex")));
     QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
     const QStringList files = auslanFiles("tctodd2").mid(100, 20);
     const auto report = lib.import(files);
@@ -750,8 +783,8 @@ void TestSessionLibrary::parametersBelongToTheLibrary()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd3");
     QTemporaryDir dir;
-    const QString pathA = dir.filePath(QStringLiteral("a.motiondex"));
-    const QString pathB = dir.filePath(QStringLiteral("b.motiondex"));
+    const QString pathA = location(dir, QStringLiteral("a.motiondex"));
+    const QString pathB = location(dir, QStringLiteral("b.motiondex"));
     const QStringList files = auslanFiles("tctodd3");
 
     IndexParams p;
@@ -855,7 +888,7 @@ void TestSessionLibrary::bodyCaptureLibraryKeepsRawValues()
           QStringLiteral("dataset-2_walk-turn-left_normal_001.bvh")})
         files << folder + QLatin1Char('/') + name;
     QTemporaryDir dir;
-    const QString pathA = dir.filePath(QStringLiteral("body.motiondex"));
+    const QString pathA = location(dir, QStringLiteral("body.motiondex"));
     {
         Library a(pathA);
         QVERIFY2(a.waitOpened(), qPrintable(a->failure()));
@@ -873,7 +906,7 @@ void TestSessionLibrary::bodyCaptureLibraryKeepsRawValues()
         QVERIFY(reopened->params().normalisation == Normalisation::None);
     }
     // Chosen by hand before the first import: kept.
-    const QString pathB = dir.filePath(QStringLiteral("chosen.motiondex"));
+    const QString pathB = location(dir, QStringLiteral("chosen.motiondex"));
     Library b(pathB);
     QVERIFY2(b.waitOpened(), qPrintable(b->failure()));
     IndexParams centred;
@@ -898,14 +931,14 @@ void TestSessionLibrary::foreignAndNewerFilesAreLeftUntouched()
                && exec(db, QStringLiteral("INSERT INTO contacts VALUES('Ann', '555-0100')"));
     }));
     // A text file with a library's name.
-    const QString text = dir.filePath(QStringLiteral("notes.motiondex"));
+    const QString text = location(dir, QStringLiteral("notes.motiondex"));
     {
         QFile f(text);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write("shopping: milk, eggs\n");
     }
     // A library written by a newer MotionDex.
-    const QString newer = dir.filePath(QStringLiteral("newer.motiondex"));
+    const QString newer = location(dir, QStringLiteral("newer.motiondex"));
     {
         Library lib(newer);
         QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
@@ -950,7 +983,7 @@ void TestSessionLibrary::damagedBlobIsNotIndexed()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
     QTemporaryDir dir;
-    const QString path = dir.filePath(QStringLiteral("damaged.motiondex"));
+    const QString path = location(dir, QStringLiteral("damaged.motiondex"));
     {
         Library lib(path);
         QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
@@ -1040,8 +1073,8 @@ void TestSessionLibrary::switchingLibrariesLeavesNothingBehind()
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd2");
     QTemporaryDir dir;
-    const QString pathA = dir.filePath(QStringLiteral("a.motiondex"));
-    const QString pathB = dir.filePath(QStringLiteral("b.motiondex"));
+    const QString pathA = location(dir, QStringLiteral("a.motiondex"));
+    const QString pathB = location(dir, QStringLiteral("b.motiondex"));
     const QStringList filesA = auslanFiles("tctodd1").mid(0, 12);  // the first four signs
     const QStringList filesB = auslanFiles("tctodd2").mid(270, 6); // two of the last signs
     for (const auto &[path, files] : {std::pair{pathA, filesA}, std::pair{pathB, filesB}}) {
@@ -1136,7 +1169,7 @@ void TestSessionLibrary::queryAnswerIsExported()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
     QTemporaryDir dir;
-    Library lib(dir.filePath(QStringLiteral("signs.motiondex")));
+    Library lib(location(dir, QStringLiteral("signs.motiondex")));
     QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
     const QStringList files = auslanFiles("tctodd1").mid(0, 30);
     QVERIFY(lib.import(files));
