@@ -106,6 +106,8 @@ private:
     QString createLibrary(QString *database);
     qint64 count(const QString &database, const QString &where = QString());
     QStringList serverColumns(const QString &database);
+    // A 570-take import that lost its connection on the way: it said so, and every take is stored once.
+    void verifyImportOutlivedTheConnection(const Run &run, const QString &database, const QString &library);
 
     PostgresServer m_server;
     bool m_started = false;
@@ -157,6 +159,17 @@ QStringList TestLibraryPostgresql::serverColumns(const QString &database)
                                 "information_schema.columns WHERE table_schema = 'public' AND table_name = 'takes'"),
                  &error, &columns);
     return columns.toString().split(QLatin1Char(','));
+}
+
+void TestLibraryPostgresql::verifyImportOutlivedTheConnection(const Run &run, const QString &database,
+                                                              const QString &library)
+{
+    QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("570 take(s) imported")), qPrintable(run.text()));
+    QVERIFY2(run.err.contains(QLatin1String("lost and is back")), qPrintable(run.text()));
+    QCOMPARE(count(database), 570);
+    QCOMPARE(count(database, QStringLiteral("WHERE id IN (SELECT min(id) FROM takes GROUP BY source)")), 570);
+    Run check;
+    QVERIFY2(checkPasses(library, &check), qPrintable(check.text()));
 }
 
 void TestLibraryPostgresql::cliGivesTheAnswersOfASqliteFile()
@@ -494,13 +507,7 @@ void TestLibraryPostgresql::serverRestartMidImportLosesNothing()
     QVERIFY2(import->state() == QProcess::Running, "the import finished before the server could be restarted");
     QString error;
     QVERIFY2(m_server.restart(&error), qPrintable(error));
-    const Run run = finish(*import, timer);
-    QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("570 take(s) imported")), qPrintable(run.text()));
-    QVERIFY2(run.err.contains(QLatin1String("lost and is back")), qPrintable(run.text()));
-    QCOMPARE(count(database), 570);
-    QCOMPARE(count(database, QStringLiteral("WHERE id IN (SELECT min(id) FROM takes GROUP BY source)")), 570);
-    Run check;
-    QVERIFY2(checkPasses(library, &check), qPrintable(check.text()));
+    verifyImportOutlivedTheConnection(finish(*import, timer), database, library);
 }
 
 void TestLibraryPostgresql::idleSessionFollowsAfterAServerRestart()
@@ -552,13 +559,7 @@ void TestLibraryPostgresql::networkDropMidImportLosesNothing()
     relay.setRefusing(false);
     // The relay runs on this event loop: wait with it running.
     QTRY_VERIFY_WITH_TIMEOUT(import->state() == QProcess::NotRunning, 120000);
-    const Run run = finish(*import, timer);
-    QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("570 take(s) imported")), qPrintable(run.text()));
-    QVERIFY2(run.err.contains(QLatin1String("lost and is back")), qPrintable(run.text()));
-    QCOMPARE(count(database), 570);
-    QCOMPARE(count(database, QStringLiteral("WHERE id IN (SELECT min(id) FROM takes GROUP BY source)")), 570);
-    Run check;
-    QVERIFY2(checkPasses(m_server.url(database), &check), qPrintable(check.text()));
+    verifyImportOutlivedTheConnection(finish(*import, timer), database, m_server.url(database));
 }
 
 void TestLibraryPostgresql::killedClientLosesOnlyItsUncommittedBatch()
