@@ -199,24 +199,21 @@ void LibraryWorker::open(const QString &path)
     m_store->setReconnectObserver([this](const QString &message) {
         emit notify({Notification::Severity::Warning, message});
     });
-    if (m_store->isServer() && !m_store->watchChanges([this] { otherClientChanged(); }, &error))
-        emit notify(
-            {Notification::Severity::Warning,
-             tr("Changes made on other workstations will not show until the library is opened again: %1").arg(error)});
-    // An idle session would not notice a server restart (the notifications just
-    // stop): it asks every few seconds, and after a reconnection catches up.
     if (m_store->isServer()) {
-        if (!m_heartbeat) {
-            m_heartbeat = new QTimer(this);
-            m_heartbeat->setInterval(kHeartbeatMs);
-            connect(m_heartbeat, &QTimer::timeout, this, [this] {
-                if (m_store && m_store->isServer() && m_store->restoreConnection())
-                    followOtherClients();
-            });
-        }
-        m_heartbeat->start();
-    } else if (m_heartbeat) {
-        m_heartbeat->stop();
+        if (!m_store->watchChanges([this] { otherClientChanged(); }, &error))
+            emit notify({Notification::Severity::Warning,
+                         tr("Changes made on other workstations will not show until the library is opened again: %1")
+                             .arg(error)});
+        // An idle session would not notice a server restart (the notifications just
+        // stop): it asks every few seconds, and after a reconnection catches up.
+        // A worker opens one library in its life, so the timer is made once, here.
+        auto *heartbeat = new QTimer(this);
+        heartbeat->setInterval(kHeartbeatMs);
+        connect(heartbeat, &QTimer::timeout, this, [this] {
+            if (m_store && m_store->restoreConnection())
+                followOtherClients();
+        });
+        heartbeat->start();
     }
     // The window lists the takes now; their frames are read next (a large
     // library's blobs take seconds: m_reading), and every request waits behind that.

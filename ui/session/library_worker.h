@@ -11,7 +11,6 @@
 #include <QMutex>
 #include <QObject>
 #include <QThreadPool>
-#include <QTimer>
 
 #include <memory>
 #include <optional>
@@ -149,8 +148,7 @@ private:
     bool m_paramsChosen = false;
     LibraryLayout m_layout;
     bool m_followPending = false;
-    QTimer *m_heartbeat = nullptr; // a server library's connection check
-    bool m_reading = false;        // opened: the take list is out, the frames are being read
+    bool m_reading = false; // opened: the take list is out, the frames are being read
 
     // Derivation state.
     QThreadPool m_pool;
