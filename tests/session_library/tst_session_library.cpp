@@ -242,6 +242,7 @@ private slots:
     void batchedImportsGiveTheIndexOfOneImport();
     void indexIsRederivedAsTheLibraryGrows();
     void openingIsNotUpToDateBeforeTheDerivation();
+    void importIntoANewLibraryStoresWhatWasDerived();
     void anotherChannelLayoutIsRefused();
     void olderLibraryWithTwoLayoutsMigrates();
     void cancelledQueuedImportImportsNothing();
@@ -517,6 +518,40 @@ void TestSessionLibrary::openingIsNotUpToDateBeforeTheDerivation()
         if (s.state == IndexSummary::State::UpToDate)
             QVERIFY2(s.stats.takes == 9,
                      qPrintable(QStringLiteral("up to date with %1 take(s) indexed").arg(s.stats.takes)));
+}
+
+// A library created empty and opened again, with an import sent at once: the
+// derivation of no takes finishes after the first takes arrived. The record it
+// stores must describe no takes (before the overlay took them in), or each such
+// opening warns that "the index statistics stored in the library did not match"
+// (it did, on every `motiondex-cli library import` into a new library).
+void TestSessionLibrary::importIntoANewLibraryStoresWhatWasDerived()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
+    QTemporaryDir dir;
+    const QString path = location(dir, QStringLiteral("new.motiondex"));
+    const auto mismatches = [](const Library &lib) {
+        return lib.notifications().filter(QStringLiteral("did not match")).join(QLatin1Char('\n'));
+    };
+    {
+        Library created(path);
+        QVERIFY2(created.waitOpened(), qPrintable(created->failure()));
+        QTRY_VERIFY_WITH_TIMEOUT(created->summary().state != IndexSummary::State::Rebuilding, kWaitMs);
+    }
+    {
+        // Sent before the library is open, the import is queued on the worker
+        // before the end of the first derivation is (as the CLI's import often is).
+        Library lib(path);
+        const quint64 request = lib->importPaths(auslanFiles("tctodd5").mid(0, 12), auslanOptions()).id;
+        QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+        QVERIFY(lib.waitImport(request));
+        QVERIFY(lib.waitUpToDate(12));
+        QVERIFY2(mismatches(lib).isEmpty(), qPrintable(mismatches(lib)));
+    }
+    Library reopened(path);
+    QVERIFY2(reopened.waitOpened(), qPrintable(reopened->failure()));
+    QVERIFY(reopened.waitUpToDate(12));
+    QVERIFY2(mismatches(reopened).isEmpty(), qPrintable(mismatches(reopened)));
 }
 
 // ---- channel layouts ----------------------------------------------------------

@@ -819,6 +819,11 @@ void LibraryWorker::onDerived()
     } else {
         m_lastError.clear();
         MotionIndex &index = *outcome->index;
+        // What the derivation made of the takes it was given, before the overlay
+        // below adds what arrived meanwhile (into an empty index that would be a
+        // first Z): the record must describe those takes, or the next opening
+        // compares it with a derivation it never was.
+        const DerivationRecord record = DerivationRecord::of(index, outcome->fingerprint, outcome->takes);
         std::unordered_set<qint64> unindexed;
         QList<TakeInfo> statusChanges;
         for (const auto &[id, reason] : outcome->unindexed) {
@@ -869,7 +874,6 @@ void LibraryWorker::onDerived()
         publish(outcome->index);
         if (!m_store->isReadOnly() && !m_transientParams) {
             QString error, difference;
-            const DerivationRecord record = DerivationRecord::of(*outcome->index, outcome->fingerprint, outcome->takes);
             const bool sameTakes = m_storedRecord && m_storedRecord->fingerprint == record.fingerprint
                                    && m_storedRecord->takes == record.takes && m_storedRecord->params == record.params;
             if (sameTakes && m_storedRecord->agreesWith(record, 1e-9, &difference)) {
