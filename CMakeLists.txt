@@ -73,6 +73,7 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Sql Concurrent 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 
+add_subdirectory(ui/report)
 add_subdirectory(ui/session)
 if(MOTIONDEX_BUILD_DEVICES AND EXISTS "${CMAKE_SOURCE_DIR}/devices/CMakeLists.txt")
     add_subdirectory(devices)

@@ -18,7 +18,8 @@ packages=(
     libeigen3-dev                                  # the SVDs and linear algebra in core/
     libhidapi-dev                                  # HID data gloves (hidraw backend)
     libudev-dev                                    # hot-plug events for the HID device list
-    xvfb xauth fonts-dejavu-core                   # GUI tests and screenshots without a display
+    xvfb xauth fonts-dejavu-core                   # GUI tests and screenshots without a display; the reports' font
+    poppler-utils                                  # tests read the printed PDF reports back (pdfinfo, pdftotext)
     clang libclang-rt-14-dev                       # libFuzzer harnesses of the readers
     clang-format                                   # packaging/check-format.sh (clang-format 14)
     # The Debian package (packaging/build-deb.sh) and its checks:

@@ -17,6 +17,7 @@ add_library(motiondex-ui STATIC
     live_plot.cpp
     main_window.cpp
     message_log.cpp
+    practice_panel.cpp
     psi_bar_delegate.cpp
     record_panel.cpp
     server_library_dialog.cpp

@@ -12,6 +12,7 @@
 #include "library_panel.h"
 #include "library_session.h"
 #include "message_log.h"
+#include "practice_panel.h"
 #include "record_panel.h"
 #include "server_library_dialog.h"
 #include "session_manager.h"
@@ -87,18 +88,22 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     m_library = new LibraryPanel({m_importFiles, m_importFolder, m_export, m_relabel, m_delete, m_match, m_replay});
     m_record = new RecordPanel(m_capture, m_startSource, m_recordAction);
     m_trace = new TracePanel;
+    m_practice = new PracticePanel;
     m_tuning = new TuningPanel;
     m_tuning->setObjectName(QStringLiteral("tuningPanel"));
     m_tabs = new QTabWidget;
     m_tabs->setObjectName(QStringLiteral("tabs"));
     m_tabs->addTab(m_library, tr("&Library"));
     m_tabs->addTab(m_record, tr("&Record && match"));
+    m_tabs->addTab(m_practice, tr("&Practice"));
     m_tabs->addTab(m_trace, tr("&Traversal trace"));
     m_tabs->addTab(m_tuning, tr("T&uning"));
     const QString tabTips[] = {
         tr("The takes of the open library: import, label, select, match and replay them (Alt+L)"),
         tr("A live source (a glove or a replay), the live match list and verdict; record, trim and enroll "
            "takes (Alt+R)"),
+        tr("A practice session: a target sign, the student's attempts graded against it (correct, wrong sign, not "
+           "recognised) with the channels that were off, and the session's report (Alt+P)"),
         tr("How the last query went down the index tree: candidates per level and why a take was pruned (Alt+T)"),
         tr("The index parameters of this library (ε, δ, levels, verdict false-accept rate) and the sweeps that "
            "chart their effect (Alt+U)"),
@@ -107,7 +112,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
         m_tabs->setTabToolTip(i, tabTips[i]);
         m_tabs->setTabWhatsThis(i, tabTips[i]);
     }
-    describeControl(m_tabs->tabBar(), tr("Views"), tr("The four views of MotionDex; Ctrl+Tab moves to the next"));
+    describeControl(m_tabs->tabBar(), tr("Views"), tr("The five views of MotionDex; Ctrl+Tab moves to the next"));
     setCentralWidget(m_tabs);
 
     connect(m_library, &LibraryPanel::currentTakeChanged, m_trace, &TracePanel::setExplainedTake);
@@ -140,7 +145,18 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
         m_recordAction->setChecked(on);
         m_recordAction->setText(on ? tr("■ Stop recording") : tr("● Record"));
     });
-    connect(m_capture, &CaptureController::recordingFinished, this, [this] { showTab(RecordTab); });
+    // A recording made on the Practice tab is the student's attempt; elsewhere it is a take to trim and enroll.
+    connect(m_capture, &CaptureController::recordingFinished, this, [this](const Take &take) {
+        if (m_tabs->currentWidget() == m_practice && m_practice->gradesRecordings()) {
+            m_practice->gradeTake(take, tr("recording %1").arg(++m_practiceRecordings));
+            return;
+        }
+        showTab(RecordTab);
+    });
+    connect(m_practice, &PracticePanel::exportFinished, this, [this](bool ok, const QString &message) {
+        say(ok ? tr("Practice session written.") : message,
+            ok ? Notification::Severity::Info : Notification::Severity::Error);
+    });
     connect(m_capture, &CaptureController::message, this,
             [this](const QString &text) { say(text, Notification::Severity::Warning); });
 
@@ -518,6 +534,7 @@ void MainWindow::bindSession(LibrarySession *s)
     m_library->setSession(s);
     m_record->setSession(s);
     m_trace->setSession(s);
+    m_practice->setSession(s);
     m_tuning->setSession(s);
     if (m_sweepProgress)
         m_sweepProgress->close();

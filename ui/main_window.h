@@ -29,6 +29,7 @@ class LibrarySession;
 class MessageLog;
 class RecordPanel;
 class SessionManager;
+class PracticePanel;
 class TracePanel;
 class TuningPanel;
 class WelcomeDialog;
@@ -52,7 +53,7 @@ class MainWindow : public QMainWindow
     Q_OBJECT
 
 public:
-    enum Tab { LibraryTab, RecordTab, TraceTab, TuningTab };
+    enum Tab { LibraryTab, RecordTab, PracticeTab, TraceTab, TuningTab };
 
     explicit MainWindow(const MainWindowOptions &options = {}, QWidget *parent = nullptr);
     ~MainWindow() override;
@@ -87,6 +88,7 @@ public:
     LibraryPanel *libraryPanel() const { return m_library; }
     RecordPanel *recordPanel() const { return m_record; }
     TracePanel *tracePanel() const { return m_trace; }
+    PracticePanel *practicePanel() const { return m_practice; }
     TuningPanel *tuningPanel() const { return m_tuning; }
     QUndoStack *undoStack() const;
     MessageLog *messages() const { return m_log; }
@@ -147,6 +149,8 @@ private:
     LibraryPanel *m_library = nullptr;
     RecordPanel *m_record = nullptr;
     TracePanel *m_trace = nullptr;
+    PracticePanel *m_practice = nullptr;
+    int m_practiceRecordings = 0; // names the recordings graded on the Practice tab
     TuningPanel *m_tuning = nullptr;
     QLabel *m_indexStatus = nullptr;
     QMenu *m_recentMenu = nullptr;

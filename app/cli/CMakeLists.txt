@@ -15,7 +15,7 @@ add_executable(motiondex-cli
     query_command.cpp
     store_bench.cpp
 )
-target_link_libraries(motiondex-cli PRIVATE motiondex-session motiondex-core Qt6::Core)
+target_link_libraries(motiondex-cli PRIVATE motiondex-session motiondex-report motiondex-core Qt6::Core Qt6::Gui)
 target_compile_definitions(motiondex-cli PRIVATE MOTIONDEX_SHARED_DATA="${MOTIONDEX_SHARED_DATA}"
                                               MOTIONDEX_VERSION="${PROJECT_VERSION}")
 install(TARGETS motiondex-cli RUNTIME DESTINATION bin)

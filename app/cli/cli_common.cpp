@@ -5,6 +5,7 @@
 
 #include "input_error.h"
 #include "library_derivation.h"
+#include "pdf_report.h"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -366,6 +367,14 @@ bool writeFile(const QString &path, const QByteArray &bytes)
         return false;
     }
     return true;
+}
+
+bool writePdf(const QString &path, const QString &title, const std::function<void(QPagedPaintDevice &)> &paint)
+{
+    const QString error = report::writePdf(path, title, paint);
+    if (!error.isEmpty())
+        err() << "error: " << error << "\n";
+    return error.isEmpty();
 }
 
 bool writeJson(const QString &path, const QJsonArray &rows)

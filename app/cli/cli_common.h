@@ -12,8 +12,11 @@
 #include <QString>
 #include <QStringList>
 
+#include <functional>
 #include <optional>
 #include <vector>
+
+class QPagedPaintDevice;
 
 namespace motiondex::cli {
 
@@ -46,6 +49,9 @@ bool writeFile(const QString &path, const QByteArray &bytes);
 // Writes a JSON array or object to a file, as writeFile.
 bool writeJson(const QString &path, const QJsonArray &rows);
 bool writeJson(const QString &path, const QJsonObject &object);
+// Writes a printed report (ui/report: the pages `paint` lays out) as a PDF
+// file, as writeFile. Needs the QGuiApplication main() makes for --pdf.
+bool writePdf(const QString &path, const QString &title, const std::function<void(QPagedPaintDevice &)> &paint);
 
 // The subcommand being run ("info", "bench hostile"), for its usage line.
 void setCommandName(const QString &name);

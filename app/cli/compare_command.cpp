@@ -7,10 +7,13 @@
 // profile of how far the recording lies from them.
 #include "channel_difference.h"
 #include "cli_common.h"
+#include "comparison_report.h"
+#include "library_location.h"
 #include "open_library.h"
 #include "query_export.h"
 #include "take_moments.h"
 
+#include <QDateTime>
 #include <QJsonArray>
 #include <QJsonObject>
 #include <QMap>
@@ -28,8 +31,11 @@ QString number(double value)
 
 struct WindowVerdict
 {
-    QString frames; // "129–256"
+    int firstFrame = 1; // 1-based, inclusive
+    int lastFrame = 1;
     Verdict verdict;
+
+    QString frames() const { return QStringLiteral("%1–%2").arg(firstFrame).arg(lastFrame); }
 };
 
 } // namespace
@@ -45,6 +51,8 @@ int runCompare(const QStringList &arguments)
     parser.addOption({"hop", "Frames between window starts [the window length].", "H"});
     parser.addOption({"csv", "Write the per-channel profile to OUT, one row per channel (required).", "OUT"});
     parser.addOption({"json", "Also write the profile and the verdict of each window as JSON to OUT.", "OUT"});
+    parser.addOption(
+        {"pdf", "Also write the printable report (verdicts, score over time, difference profile) to OUT.", "OUT"});
     if (!parseSubcommand(parser, arguments,
                          "Compares a recording with a library's reference takes of one label: the calibrated verdict "
                          "of each window against them, and for every channel how far the recording's level and range "
@@ -53,7 +61,7 @@ int runCompare(const QStringList &arguments)
     const QStringList args = parser.positionalArguments();
     const char *usage =
         "usage: motiondex-cli compare LIBRARY TAKE --reference-label LABEL [--window N [--hop H]] "
-        "--csv OUT [--json OUT]\n";
+        "--csv OUT [--json OUT] [--pdf OUT]\n";
     if (args.size() != 2 || !parser.isSet("csv") || !parser.isSet("reference-label")) {
         err() << usage;
         return kExitUsage;
@@ -111,7 +119,7 @@ int runCompare(const QStringList &arguments)
     QMap<QString, int> kinds;
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         const int first = window > 0 ? int(i) * hop + 1 : 1;
-        WindowVerdict w{QStringLiteral("%1–%2").arg(first).arg(first + int(pieces[i].frames.rows()) - 1), {}};
+        WindowVerdict w{first, first + int(pieces[i].frames.rows()) - 1, {}};
         try {
             w.verdict = index->query(TakeMoments::of(pieces[i].frames), options).verdict;
         } catch (const std::invalid_argument &error) {
@@ -156,7 +164,7 @@ int runCompare(const QStringList &arguments)
                                         {"spread", c.spread},
                                         {"deviations", c.deviations}});
         for (const WindowVerdict &w : windows)
-            verdicts.append(QJsonObject{{"frames", w.frames},
+            verdicts.append(QJsonObject{{"frames", w.frames()},
                                         {"verdict", verdictKindName(w.verdict.kind)},
                                         {"score", w.verdict.score},
                                         {"match_threshold", w.verdict.matchThreshold},
@@ -168,6 +176,19 @@ int runCompare(const QStringList &arguments)
                             {"channels", channels},
                             {"windows", verdicts}};
         if (!writeJson(parser.value("json"), o))
+            return kExitInput;
+    }
+    if (parser.isSet("pdf")) {
+        report::ComparisonReport printed{
+            args[1], locationDisplayName(args[0]), label, int(references->size()), QDateTime::currentDateTime(), {},
+            {}};
+        for (const WindowVerdict &w : windows)
+            printed.windows.push_back({w.firstFrame, w.lastFrame, QString::fromLatin1(verdictKindName(w.verdict.kind)),
+                                       w.verdict.score, w.verdict.matchThreshold, w.verdict.falseAcceptRate});
+        for (const ChannelDifference &c : profile)
+            printed.channels.push_back({layout.name(c.channel), c.difference, c.spread, c.deviations});
+        if (!writePdf(parser.value("pdf"), QStringLiteral("Comparison with the references"),
+                      [&](QPagedPaintDevice &device) { report::paintComparisonReport(device, printed); }))
             return kExitInput;
     }
     return 0;

@@ -6,9 +6,12 @@
 #include "cli_common.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 #include <QTextStream>
 
+#include <cstring>
 #include <exception>
+#include <memory>
 
 using namespace motiondex::cli;
 
@@ -32,9 +35,26 @@ static void printUsage(QTextStream &stream)
               "prints the version.\n";
 }
 
+// A printed report (--pdf) lays out text, which needs Qt Gui's fonts; the
+// other commands stay on QCoreApplication. The CLI never opens a window, so
+// it paints on the offscreen platform and needs no display.
+static bool paintsReport(int argc, char *argv[])
+{
+    for (int i = 1; i < argc; ++i)
+        if (std::strcmp(argv[i], "--pdf") == 0 || std::strncmp(argv[i], "--pdf=", 6) == 0)
+            return true;
+    return false;
+}
+
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    std::unique_ptr<QCoreApplication> app;
+    if (paintsReport(argc, argv)) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        app = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        app = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QCoreApplication::setApplicationName("motiondex-cli");
     QCoreApplication::setOrganizationName("MotionDex");
     QCoreApplication::setApplicationVersion(MOTIONDEX_VERSION);

@@ -8,6 +8,7 @@
 #include "channel_difference.h"
 #include "cli_process.h"
 #include "csv_file.h"
+#include "pdf_text.h"
 #include "shared_data.h"
 
 #include <QDir>
@@ -15,6 +16,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QMap>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -53,6 +55,7 @@ private slots:
     void profileMeasuresLevelAndRangeInReferenceSpreads();
     void sameParticipantsNewWalkIsLikeTheReferences();
     void otherParticipantsWalksAreNot();
+    void reportIsPrinted();
     void refusals();
 
 private:
@@ -89,7 +92,9 @@ void TestCliCompare::initTestCase()
 TestCliCompare::Comparison TestCliCompare::compare(const QString &take, const QStringList &extra)
 {
     Comparison c;
-    const QString name = QFileInfo(take).baseName() + extra.join(QString()).remove(QLatin1Char('-'));
+    QStringList options = extra; // the output files' names say which options made them (not where a report went)
+    options.removeIf([](const QString &a) { return a.contains(QLatin1Char('/')); });
+    const QString name = QFileInfo(take).baseName() + options.join(QString()).remove(QLatin1Char('-'));
     const QString csv = m_dir.filePath(name + QStringLiteral(".csv"));
     const QString json = m_dir.filePath(name + QStringLiteral(".json"));
     c.run = command(QStringList{QStringLiteral("compare"), m_library, take, QStringLiteral("--reference-label"),
@@ -192,6 +197,41 @@ void TestCliCompare::otherParticipantsWalksAreNot()
     QVERIFY(windows > 400);
     QVERIFY2(accepted <= 0.03 * windows,
              qPrintable(QStringLiteral("%1 of %2 windows accepted").arg(accepted).arg(windows)));
+}
+
+// --pdf: the therapist's printed report, read back with poppler, says what the CSV and the JSON say.
+void TestCliCompare::reportIsPrinted()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_04_04.txt"));
+    QVERIFY(!m_library.isEmpty());
+    const QString pdf = m_dir.filePath(QStringLiteral("report.pdf"));
+    const Comparison c = compare(walk(QStringLiteral("04_04")),
+                                 {QStringLiteral("--window"), QStringLiteral("128"), QStringLiteral("--hop"),
+                                  QStringLiteral("64"), QStringLiteral("--pdf"), pdf});
+    QVERIFY2(c.run.code == 0, qPrintable(c.run.text()));
+    const PdfText printed = readPdf(pdf);
+    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+    QCOMPARE(printed.title, QStringLiteral("Comparison with the references"));
+    QVERIFY(printed.pages >= 1);
+    const QString &text = printed.text;
+    QVERIFY2(hasRow(text, {QStringLiteral("References"), QStringLiteral("4"), QStringLiteral("take(s)"),
+                           QStringLiteral("labelled"), QStringLiteral("\"%1\"").arg(kReference)}),
+             qPrintable(text.left(2000)));
+    QMap<QString, int> kinds;
+    const QJsonArray windows = c.json.value("windows").toArray();
+    for (const QJsonValue &w : windows)
+        ++kinds[w.toObject().value("verdict").toString()];
+    QVERIFY2(hasRow(text, {QStringLiteral("Windows"), QStringLiteral("%1:").arg(windows.size()),
+                           QString::number(kinds.value("match")), QStringLiteral("match,"),
+                           QString::number(kinds.value("uncertain")), QStringLiteral("uncertain,"),
+                           QString::number(kinds.value("no-match")), QStringLiteral("no-match")}),
+             qPrintable(text.left(2000)));
+    // Every channel's row of the table, with its deviations as the CSV has them.
+    QCOMPARE(c.channels.size(), std::size_t(38));
+    for (const auto &row : c.channels)
+        QVERIFY2(hasRow(text, {row.at("channel"), QStringLiteral("*"), QStringLiteral("*"),
+                               QString::number(row.at("deviations").toDouble(), 'f', 2)}),
+                 qPrintable(row.at("channel")));
 }
 
 void TestCliCompare::refusals()

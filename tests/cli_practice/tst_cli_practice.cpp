@@ -8,6 +8,7 @@
 #include "cli_process.h"
 #include "csv_file.h"
 #include "input_normalisation.h"
+#include "pdf_text.h"
 #include "practice.h"
 #include "shared_data.h"
 #include "take_loader.h"
@@ -57,6 +58,7 @@ private slots:
     void heldOutSessionIsGraded();
     void attemptsAtAnotherSignAreNotAccepted();
     void unreadableAttemptIsAnErrorRow();
+    void sessionReportIsPrinted();
     void usageErrors();
 
 private:
@@ -255,6 +257,65 @@ void TestCliPractice::unreadableAttemptIsAnErrorRow()
     QCOMPARE(records[2].at("verdict"), QStringLiteral("error"));
     QVERIFY2(records[2].at("reason").contains(missing), qPrintable(records[2].at("reason")));
     QVERIFY2(run.err.contains(narrow) && run.err.contains(missing), qPrintable(run.err));
+}
+
+// --pdf: the printed report, read back with poppler, says what the CSV says.
+void TestCliPractice::sessionReportIsPrinted()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    QVERIFY(!m_library.isEmpty());
+    const QString csv = path(QStringLiteral("printed.csv"));
+    const QString pdf = path(QStringLiteral("printed.pdf"));
+    const Run run = command(QStringList{QStringLiteral("practice"), m_library} + m_session6
+                            + QStringList{QStringLiteral("--csv"), csv, QStringLiteral("--pdf"), pdf,
+                                          QStringLiteral("--performer"), QStringLiteral("Student Ä")});
+    QVERIFY2(run.code == 0, qPrintable(run.text()));
+    const PdfText printed = readPdf(pdf);
+    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+    QCOMPARE(printed.title, QStringLiteral("Practice session"));
+    QVERIFY2(printed.pages >= 3, qPrintable(QString::number(printed.pages))); // summary, 95 signs, 285 attempts
+
+    // The summary and every sign's row, with the counts the CSV gives.
+    const auto records = csvRecords(csv);
+    std::map<QString, std::map<QString, int>> bySign;
+    std::map<QString, int> verdicts;
+    for (const auto &r : records) {
+        ++bySign[r.at("target")][r.at("verdict")];
+        ++bySign[r.at("target")][QStringLiteral("all")];
+        ++verdicts[r.at("verdict")];
+    }
+    const QString &text = printed.text;
+    QVERIFY(text.contains(QStringLiteral("Student Ä")));
+    QVERIFY2(hasRow(text, {QStringLiteral("Attempts"),
+                           QStringLiteral("%1 at %2 sign(s)").arg(records.size()).arg(bySign.size())}),
+             qPrintable(text.left(1500)));
+    const auto share = [&](const char *verdict) {
+        return QStringLiteral("%1 (%2%)")
+            .arg(verdicts[verdict])
+            .arg(100.0 * verdicts[verdict] / records.size(), 0, 'f', 1);
+    };
+    QVERIFY2(hasRow(text, {QStringLiteral("Correct"), share("match")}), qPrintable(text.left(1500)));
+    QVERIFY(hasRow(text, {QStringLiteral("Wrong sign"), share("wrong")}));
+    QVERIFY(hasRow(text, {QStringLiteral("Not recognised"), share("no-match")}));
+    for (auto &[sign, counts] : bySign)
+        QVERIFY2(hasRow(text, {sign, QString::number(counts["all"]), QString::number(counts["match"]),
+                               QString::number(counts["wrong"]), QString::number(counts["no-match"])}),
+                 qPrintable(sign));
+    // One row per attempt, numbered, with its file's name and target.
+    for (std::size_t i = 0; i < records.size(); ++i)
+        QVERIFY2(hasRow(text,
+                        {QString::number(i + 1), QFileInfo(records[i].at("file")).fileName(), records[i].at("target")}),
+                 qPrintable(records[i].at("file")));
+
+    // A report that cannot be written: exit 1, naming it; the CSV is still written.
+    const QString unwritable = path(QStringLiteral("no-such-folder/report.pdf"));
+    const QString csv2 = path(QStringLiteral("printed2.csv"));
+    const Run refused = command({QStringLiteral("practice"), m_library, m_session6.front(), QStringLiteral("--csv"),
+                                 csv2, QStringLiteral("--pdf"), unwritable});
+    QCOMPARE(refused.code, 1);
+    QVERIFY2(refused.err.contains(unwritable), qPrintable(refused.err));
+    QCOMPARE(csvRecords(csv2).size(), std::size_t(1));
+    QVERIFY(!QFileInfo::exists(unwritable));
 }
 
 void TestCliPractice::usageErrors()

@@ -14,6 +14,7 @@ add_library(motiondex-session STATIC
     library_types.cpp library_types.h
     library_worker.cpp library_worker.h
     match_model.cpp match_model.h
+    practice_attempt.cpp practice_attempt.h
     query_export.cpp query_export.h
     query_runner.cpp query_runner.h
     session_manager.cpp session_manager.h
@@ -21,4 +22,4 @@ add_library(motiondex-session STATIC
     take_table_model.cpp take_table_model.h
 )
 target_include_directories(motiondex-session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motiondex-session PUBLIC motiondex-core motiondex-devices Qt6::Core Qt6::Gui Qt6::Sql Qt6::Concurrent)
+target_link_libraries(motiondex-session PUBLIC motiondex-core motiondex-devices motiondex-report Qt6::Core Qt6::Gui Qt6::Sql Qt6::Concurrent)

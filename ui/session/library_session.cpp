@@ -205,6 +205,7 @@ void LibrarySession::connectWorker()
     in->relay(m_worker, &LibraryWorker::requestFinished, reemit(&LibrarySession::requestFinished));
     in->relay(m_worker, &LibraryWorker::takeFetched, reemit(&LibrarySession::takeFetched));
     in->relay(m_worker, &LibraryWorker::checkFinished, reemit(&LibrarySession::checkFinished));
+    in->relay(m_worker, &LibraryWorker::attemptGraded, reemit(&LibrarySession::attemptGraded));
     in->relay(m_worker, &LibraryWorker::notify, reemit(&LibrarySession::notify));
 }
 
@@ -276,6 +277,22 @@ quint64 LibrarySession::fetchTake(qint64 take)
 {
     const quint64 id = m_nextRequest++;
     post([w = m_worker, id, take] { w->fetchTake(id, take); });
+    return id;
+}
+
+quint64 LibrarySession::gradeAttempt(const QString &file, const LoadOptions &options, const QString &target)
+{
+    const quint64 id = m_nextRequest++;
+    post([w = m_worker, id, file, options, target] { w->gradeAttempt(id, file, options, std::nullopt, target); });
+    return id;
+}
+
+quint64 LibrarySession::gradeAttempt(Take take, const QString &name, const QString &target)
+{
+    const quint64 id = m_nextRequest++;
+    post([w = m_worker, id, name, target, take = std::optional<Take>(std::move(take))] {
+        w->gradeAttempt(id, name, LoadOptions{}, take, target);
+    });
     return id;
 }
 

@@ -6,6 +6,7 @@
 #include "call_inbox.h"
 #include "library_types.h"
 #include "match_model.h"
+#include "practice_attempt.h"
 #include "query_runner.h"
 #include "sweep.h"
 #include "take_loader.h"
@@ -91,6 +92,11 @@ public:
     // tree trace. Fails (requestFinished) when there is no answer to export.
     quint64 exportQuery(QueryExport what, const QString &file);
     quint64 check();
+    // A practice attempt graded against `target` on the worker thread (file
+    // read there too); answered by attemptGraded. The second form grades a take
+    // already in memory (a recording), called `name`.
+    quint64 gradeAttempt(const QString &file, const LoadOptions &options, const QString &target);
+    quint64 gradeAttempt(Take take, const QString &name, const QString &target);
 
     // Queries run on the current snapshot; the answer updates matches(), trace() and lastOutcome().
     void query(Eigen::MatrixXd frames, const QueryOptions &options, qint64 newestSampleNs = 0);
@@ -113,6 +119,7 @@ signals:
     void requestFinished(quint64 request, bool ok, const QString &error);
     void takeFetched(quint64 request, qint64 id, const motiondex::Take &take);
     void checkFinished(quint64 request, const QStringList &problems, const QString &derivation, bool derivationOk);
+    void attemptGraded(quint64 request, const motiondex::PracticeAttempt &attempt);
     void queryFinished(const motiondex::QueryOutcome &outcome);
     void sweepProgress(int done, int total);
     void sweepFinished(const motiondex::SweepResult &result);

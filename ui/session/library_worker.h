@@ -5,6 +5,7 @@
 
 #include "library_params.h"
 #include "library_types.h"
+#include "practice_attempt.h"
 #include "take_loader.h"
 
 #include <QFutureWatcher>
@@ -76,6 +77,12 @@ public slots:
     // Writes `bytes` to `file` whole (a query's export): the old file stays if the write fails.
     void writeExport(quint64 request, const QString &file, const QByteArray &bytes, const QString &what);
     void check(quint64 request);
+    // Grades a practice attempt against `target` (practice_attempt.h): the take
+    // read from `file` with `options`, or `take` when it holds one (a recording;
+    // `file` then names it). Always answers attemptGraded, with the reason when
+    // the attempt could not be read or graded.
+    void gradeAttempt(quint64 request, const QString &file, const motiondex::LoadOptions &options,
+                      const std::optional<motiondex::Take> &take, const QString &target);
     // Waits for a derivation in progress and closes the store (before the thread ends).
     void shutdown();
 
@@ -98,6 +105,7 @@ signals:
     void indexChanged(const motiondex::IndexSummary &summary);
     void takeFetched(quint64 request, qint64 id, const motiondex::Take &take);
     void checkFinished(quint64 request, const QStringList &problems, const QString &derivation, bool derivationOk);
+    void attemptGraded(quint64 request, const motiondex::PracticeAttempt &attempt);
     void notify(const motiondex::Notification &notification);
 
 private:

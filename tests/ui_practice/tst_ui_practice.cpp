@@ -1,0 +1,268 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+// The Practice tab as a teacher uses it, offscreen, on real glove data: a
+// library of Auslan sessions 1–5 (20 signs), the student's attempts are
+// session 6's takes of those signs, never in the library, graded in the window
+// against the sign asked for; then the session's CSV and printed report.
+#include "csv_file.h"
+#include "pdf_text.h"
+#include "shared_data.h"
+
+#include "capture_controller.h"
+#include "library_session.h"
+#include "main_window.h"
+#include "practice_panel.h"
+#include "take_loader.h"
+#include "take_table_model.h"
+
+#include <QComboBox>
+#include <QFileInfo>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <map>
+
+using namespace motiondex;
+
+namespace {
+
+constexpr int kWaitMs = 120000;
+
+// The file-name stems of the first 20 signs of the data set's (alphabetical) listing.
+QStringList signs()
+{
+    QStringList names;
+    for (const QFileInfo &f : QDir(sharedDataPath(QStringLiteral("auslan-hq/tctodd1")))
+                                  .entryInfoList({QStringLiteral("*-1.tsd")}, QDir::Files, QDir::Name))
+        names << f.fileName().chopped(6);
+    return names.mid(0, 20);
+}
+
+QString attemptFile(const QString &session, const QString &sign, int take)
+{
+    return sharedDataPath(QStringLiteral("auslan-hq/%1/%2-%3.tsd").arg(session, sign).arg(take));
+}
+
+// The label the library gives a sign's takes ("change_mind_-1.tsd" is "change_mind").
+QString labelOf(const QString &sign)
+{
+    return QString::fromStdString(labelFor(QStringLiteral("%1-1.tsd").arg(sign).toStdString(), LabelSource::FileName));
+}
+
+MainWindowOptions optionsFor(const QString &path)
+{
+    MainWindowOptions options;
+    options.libraryPath = path;
+    options.seedDemoLibrary = false;
+    options.useSettings = false;
+    return options;
+}
+
+} // namespace
+
+class TestUiPractice : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase();
+    void cleanup() { LibrarySession::waitForClosedSessions(); }
+    void heldOutAttemptsAreGradedAndReported();
+    void aRecordingOnThePracticeTabIsAnAttempt();
+    void switchingLibrariesStartsANewSession();
+
+private:
+    // A window on a library of the 20 signs' takes of sessions 1–5, indexed.
+    bool openLibrary(MainWindow &window, const QString &name);
+
+    QTemporaryDir m_dir;
+};
+
+void TestUiPractice::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+}
+
+bool TestUiPractice::openLibrary(MainWindow &window, const QString &)
+{
+    if (!QTest::qWaitFor([&] { return window.session() && window.session()->isReady(); }, kWaitMs))
+        return false;
+    QStringList files;
+    for (const QString &sign : signs())
+        for (const char *session : {"tctodd1", "tctodd2", "tctodd3", "tctodd4", "tctodd5"})
+            for (int take = 1; take <= 3; ++take)
+                files << attemptFile(QString::fromLatin1(session), sign, take);
+    window.session()->importPaths(files);
+    return QTest::qWaitFor(
+        [&] {
+            const IndexSummary &s = window.session()->summary();
+            return s.state == IndexSummary::State::UpToDate && s.stats.takes == std::size_t(files.size());
+        },
+        kWaitMs);
+}
+
+void TestUiPractice::heldOutAttemptsAreGradedAndReported()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("signs.motiondex"))));
+    window.show();
+    QVERIFY(openLibrary(window, QStringLiteral("signs")));
+    PracticePanel *panel = window.practicePanel();
+    auto *tabs = window.findChild<QTabWidget *>(QStringLiteral("tabs"));
+    QVERIFY(tabs);
+    // Alt+P opens the tab, and a second press keeps it.
+    for (int press = 0; press < 2; ++press) {
+        QTest::keyClick(&window, Qt::Key_P, Qt::AltModifier);
+        QTRY_COMPARE(tabs->currentWidget(), static_cast<QWidget *>(panel));
+    }
+    auto *combo = panel->findChild<QComboBox *>(QStringLiteral("practiceTarget"));
+    QVERIFY(combo);
+    QTRY_COMPARE(combo->count(), 20); // every sign of the library, once
+
+    // The student performs each sign three times (session 6), asked for that sign.
+    int asked = 0;
+    for (const QString &sign : signs()) {
+        QVERIFY2(panel->setTarget(labelOf(sign)), qPrintable(sign));
+        panel->gradeFiles({attemptFile(QStringLiteral("tctodd6"), sign, 1),
+                           attemptFile(QStringLiteral("tctodd6"), sign, 2),
+                           attemptFile(QStringLiteral("tctodd6"), sign, 3)},
+                          LoadOptions{});
+        asked += 3;
+    }
+    QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), asked, kWaitMs);
+    std::map<QString, int> verdicts;
+    for (const PracticeAttempt &a : panel->attempts()) {
+        QCOMPARE(a.target, QString::fromStdString(labelFor(a.file.toStdString(), LabelSource::FileName)));
+        ++verdicts[a.outcome()];
+        if (a.outcome() == QLatin1String("match"))
+            QCOMPARE(QString::fromStdString(a.grade->matchedLabel), a.target);
+        QVERIFY2(a.grade, qPrintable(a.reason));
+        QCOMPARE(a.channelNames.size(), qsizetype(22)); // every channel ranked, by name
+    }
+    // Held out and in a library of 20 signs: most attempts are recognised, few
+    // taken for another sign (measured: printed below; the bounds leave room
+    // for calibration changes, not for a broken verdict).
+    qInfo("held-out session 6 in the window: %d correct, %d wrong sign, %d not recognised of %d", verdicts["match"],
+          verdicts["wrong"], verdicts["no-match"], asked);
+    QVERIFY2(verdicts["match"] >= asked / 2, qPrintable(QString::number(verdicts["match"])));
+    QVERIFY2(verdicts["wrong"] <= asked / 20, qPrintable(QString::number(verdicts["wrong"])));
+
+    // What the window shows is what was graded.
+    auto *table = panel->findChild<QTableWidget *>(QStringLiteral("practiceAttempts"));
+    QVERIFY(table);
+    QCOMPARE(table->rowCount(), asked);
+    auto *summary = panel->findChild<QLabel *>(QStringLiteral("practiceSummary"));
+    QVERIFY2(summary->text().contains(QStringLiteral("%1 correct, %2 wrong sign, %3 not recognised")
+                                          .arg(verdicts["match"])
+                                          .arg(verdicts["wrong"])
+                                          .arg(verdicts["no-match"])),
+             qPrintable(summary->text()));
+    const PracticeAttempt &last = panel->attempts().back();
+    auto *verdict = panel->findChild<QLabel *>(QStringLiteral("practiceVerdict"));
+    QVERIFY2(verdict->text().contains(last.outcome() == QLatin1String("wrong")
+                                          ? QString::fromStdString(last.grade->matchedLabel)
+                                          : last.target),
+             qPrintable(verdict->text()));
+
+    // Asked for another sign than the one performed: never "correct".
+    const int before = int(panel->attempts().size());
+    const QStringList all = signs();
+    for (int i = 0; i < all.size(); ++i) {
+        QVERIFY(panel->setTarget(labelOf(all[(i + 7) % all.size()])));
+        panel->gradeFiles({attemptFile(QStringLiteral("tctodd6"), all[i], 1)}, LoadOptions{});
+    }
+    QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), before + int(all.size()), kWaitMs);
+    for (std::size_t i = std::size_t(before); i < panel->attempts().size(); ++i)
+        QVERIFY2(panel->attempts()[i].outcome() != QLatin1String("match"), qPrintable(panel->attempts()[i].file));
+
+    // A file that cannot be read is a row that says why, naming it.
+    const QString missing = m_dir.filePath(QStringLiteral("absent-1.tsd"));
+    panel->gradeFiles({missing}, LoadOptions{});
+    QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), before + int(all.size()) + 1, kWaitMs);
+    QCOMPARE(panel->attempts().back().outcome(), QStringLiteral("error"));
+    QVERIFY2(panel->attempts().back().reason.contains(missing), qPrintable(panel->attempts().back().reason));
+
+    // The session out: CSV rows as graded, and the printed report.
+    QSignalSpy exported(panel, &PracticePanel::exportFinished);
+    const QString csv = m_dir.filePath(QStringLiteral("session.csv"));
+    panel->exportCsv(csv);
+    QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 1, kWaitMs);
+    QVERIFY2(exported.at(0).at(0).toBool(), qPrintable(exported.at(0).at(1).toString()));
+    const auto rows = csvRecords(csv);
+    QCOMPARE(rows.size(), panel->attempts().size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        QCOMPARE(rows[i].at("file"), panel->attempts()[i].file);
+        QCOMPARE(rows[i].at("verdict"), panel->attempts()[i].outcome());
+    }
+    const QString pdf = m_dir.filePath(QStringLiteral("session.pdf"));
+    panel->saveReport(pdf);
+    QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 2, kWaitMs);
+    QVERIFY2(exported.at(1).at(0).toBool(), qPrintable(exported.at(1).at(1).toString()));
+    const PdfText printed = readPdf(pdf);
+    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+    QCOMPARE(printed.title, QStringLiteral("Practice session"));
+    const int n = int(rows.size());
+    QVERIFY2(hasRow(printed.text, {QStringLiteral("Attempts"), QStringLiteral("%1 at 20 sign(s)").arg(n)}),
+             qPrintable(printed.text.left(1500))); // every attempt was asked for one of the 20 signs
+    // An export to a folder that does not exist fails, naming the file.
+    const QString unwritable = m_dir.filePath(QStringLiteral("no-such-folder/session.csv"));
+    panel->exportCsv(unwritable);
+    QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 3, kWaitMs);
+    QVERIFY(!exported.at(2).at(0).toBool());
+    QVERIFY2(exported.at(2).at(1).toString().contains(unwritable), qPrintable(exported.at(2).at(1).toString()));
+}
+
+void TestUiPractice::aRecordingOnThePracticeTabIsAnAttempt()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("recorded.motiondex"))));
+    window.show();
+    QVERIFY(openLibrary(window, QStringLiteral("recorded")));
+    PracticePanel *panel = window.practicePanel();
+    window.showTab(MainWindow::PracticeTab);
+    const QString sign = signs().at(3);
+    QVERIFY(panel->setTarget(labelOf(sign)));
+    // What the capture controller hands over when the student stops recording.
+    Take recording = loadTake(attemptFile(QStringLiteral("tctodd6"), sign, 2).toStdString(), LoadOptions{});
+    recording.label.clear();
+    emit window.capture()->recordingFinished(recording);
+    QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), 1, kWaitMs);
+    QCOMPARE(panel->attempts().front().file, QStringLiteral("recording 1"));
+    QCOMPARE(panel->attempts().front().target, labelOf(sign));
+    QVERIFY(panel->attempts().front().grade);
+    auto *tabs = window.findChild<QTabWidget *>(QStringLiteral("tabs"));
+    QCOMPARE(tabs->currentWidget(), static_cast<QWidget *>(panel)); // the teacher stays on the Practice tab
+    // Elsewhere a recording is a take to enroll: the Record tab, and no attempt.
+    window.showTab(MainWindow::LibraryTab);
+    emit window.capture()->recordingFinished(recording);
+    QTRY_COMPARE(tabs->currentIndex(), int(MainWindow::RecordTab));
+    QTest::qWait(200);
+    QCOMPARE(int(panel->attempts().size()), 1);
+}
+
+void TestUiPractice::switchingLibrariesStartsANewSession()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("first.motiondex"))));
+    QVERIFY(openLibrary(window, QStringLiteral("first")));
+    PracticePanel *panel = window.practicePanel();
+    QVERIFY(panel->setTarget(labelOf(signs().front())));
+    panel->gradeFiles({attemptFile(QStringLiteral("tctodd6"), signs().front(), 1)}, LoadOptions{});
+    QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), 1, kWaitMs);
+    // Another, empty library: no attempt and no target of the first one remains.
+    window.openLibrary(m_dir.filePath(QStringLiteral("second.motiondex")));
+    QTRY_VERIFY_WITH_TIMEOUT(window.session() && window.session()->isReady()
+                                 && window.session()->path().endsWith(QLatin1String("second.motiondex")),
+                             kWaitMs);
+    QCOMPARE(int(panel->attempts().size()), 0);
+    QTRY_COMPARE(panel->findChild<QComboBox *>(QStringLiteral("practiceTarget"))->count(), 0);
+    QVERIFY(!panel->setTarget(labelOf(signs().front())));
+}
+
+QTEST_MAIN(TestUiPractice)
+#include "tst_ui_practice.moc"

@@ -1,0 +1,446 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#include "practice_panel.h"
+
+#include "library_session.h"
+#include "pdf_report.h"
+#include "widget_help.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRandomGenerator>
+#include <QSaveFile>
+#include <QTableWidget>
+#include <QtConcurrent>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace motiondex {
+
+namespace {
+
+constexpr int kChannelsShown = 5;
+
+QString verdictWords(const QString &outcome)
+{
+    if (outcome == QLatin1String("match"))
+        return PracticePanel::tr("correct");
+    if (outcome == QLatin1String("wrong"))
+        return PracticePanel::tr("wrong sign");
+    if (outcome == QLatin1String("no-match"))
+        return PracticePanel::tr("not recognised");
+    return PracticePanel::tr("not graded");
+}
+
+QColor verdictColour(const QString &outcome)
+{
+    if (outcome == QLatin1String("match"))
+        return QColor(0x1e, 0x7a, 0x34);
+    if (outcome == QLatin1String("wrong"))
+        return QColor(0xb0, 0x2a, 0x1e);
+    return QColor(0x55, 0x55, 0x55);
+}
+
+QTableWidgetItem *cell(const QString &text)
+{
+    auto *item = new QTableWidgetItem(text);
+    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
+    return item;
+}
+
+QTableWidget *makeTable(const QStringList &headers)
+{
+    auto *table = new QTableWidget(0, int(headers.size()));
+    table->setHorizontalHeaderLabels(headers);
+    table->verticalHeader()->hide();
+    table->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table->horizontalHeader()->setStretchLastSection(true);
+    return table;
+}
+
+} // namespace
+
+PracticePanel::PracticePanel(QWidget *parent)
+    : QWidget(parent)
+{
+    m_pool.setMaxThreadCount(1);
+    setObjectName(QStringLiteral("practicePanel"));
+
+    m_target = new QComboBox;
+    m_target->setObjectName(QStringLiteral("practiceTarget"));
+    m_target->setMinimumContentsLength(16);
+    describeControl(m_target, tr("Target sign"),
+                    tr("The sign the student is asked to perform: each attempt is graded against its references"));
+    // Mnemonics: none of the tabs' (L, R, P, T, U) or the menus' (F, E, C, I, V, H).
+    m_random = new QPushButton(tr("Ran&dom target"));
+    describeControl(m_random, tr("Random target"), tr("Picks another sign of the library at random (a quiz)"));
+    m_performer = new QLineEdit;
+    m_performer->setPlaceholderText(tr("student's name"));
+    describeControl(m_performer, tr("Performer"), tr("Who performs the attempts; printed on the session report"));
+    auto *targetRow = new QHBoxLayout;
+    auto *targetLabel = new QLabel(tr("T&arget:"));
+    targetLabel->setBuddy(m_target);
+    auto *performerLabel = new QLabel(tr("Perfor&mer:"));
+    performerLabel->setBuddy(m_performer);
+    targetRow->addWidget(targetLabel);
+    targetRow->addWidget(m_target, 1);
+    targetRow->addWidget(m_random);
+    targetRow->addSpacing(12);
+    targetRow->addWidget(performerLabel);
+    targetRow->addWidget(m_performer, 1);
+
+    m_gradeRecordings = new QCheckBox(tr("&Grade each recording made on this tab"));
+    m_gradeRecordings->setChecked(true);
+    describeControl(m_gradeRecordings, tr("Grade recordings"),
+                    tr("A recording made while this tab is shown (Capture ▸ Record) is graded as an attempt at the "
+                       "target"));
+    m_gradeFile = new QPushButton(tr("Grade attempt file&s…"));
+    describeControl(m_gradeFile, tr("Grade attempt files"),
+                    tr("Grades take files (a replayed session, a student's recordings) against the target"));
+    auto *attemptRow = new QHBoxLayout;
+    attemptRow->addWidget(m_gradeRecordings);
+    attemptRow->addStretch(1);
+    attemptRow->addWidget(m_gradeFile);
+
+    // The last attempt.
+    m_verdict = new QLabel(tr("No attempt yet."));
+    m_verdict->setObjectName(QStringLiteral("practiceVerdict"));
+    QFont big = m_verdict->font();
+    big.setPointSizeF(big.pointSizeF() * 1.6);
+    big.setBold(true);
+    m_verdict->setFont(big);
+    describeControl(m_verdict, tr("Verdict of the last attempt"),
+                    tr("Correct, wrong sign (and the sign it looked like) or not recognised"), verdictExplanation());
+    m_details = new QLabel;
+    m_details->setWordWrap(true);
+    m_details->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    describeControl(m_details, tr("Score against the threshold"),
+                    tr("The attempt's score against the target's references, the threshold a match needs and the "
+                       "false-accept rate at that score"));
+    m_nearest = new QLabel;
+    m_nearest->setWordWrap(true);
+    describeControl(m_nearest, tr("Nearest references"), tr("The library takes most similar to the attempt"));
+    m_channels = makeTable({tr("Channel"), tr("Deviations"), tr("Difference"), tr("Usual spread")});
+    m_channels->setObjectName(QStringLiteral("practiceChannels"));
+    describeControl(m_channels, tr("Channels that differed most"),
+                    tr("How far each channel lay from the target's references, in their usual spread (1 = as far as "
+                       "a reference usually lies)"));
+    auto *lastBox = new QGroupBox(tr("Last attempt"));
+    auto *lastLayout = new QVBoxLayout(lastBox);
+    lastLayout->addWidget(m_verdict);
+    lastLayout->addWidget(m_details);
+    lastLayout->addWidget(m_nearest);
+    lastLayout->addWidget(m_channels, 1);
+
+    // The session so far.
+    m_table = makeTable(
+        {tr("#"), tr("Attempt"), tr("Target"), tr("Verdict"), tr("Score"), tr("Threshold"), tr("Most different")});
+    m_table->setObjectName(QStringLiteral("practiceAttempts"));
+    describeControl(m_table, tr("Attempts of this session"), tr("Every attempt graded since the session began"));
+    m_summary = new QLabel;
+    m_summary->setObjectName(QStringLiteral("practiceSummary"));
+    describeControl(m_summary, tr("Session summary"), tr("Attempts, correct, wrong sign, not recognised"));
+    m_exportCsv = new QPushButton(tr("E&xport CSV…"));
+    describeControl(m_exportCsv, tr("Export CSV"), tr("One row per attempt, as motiondex-cli practice writes it"));
+    m_saveReport = new QPushButton(tr("Save rep&ort (PDF)…"));
+    describeControl(m_saveReport, tr("Save report"),
+                    tr("The printable session report: summary, plots, a table per sign and per attempt"));
+    m_clear = new QPushButton(tr("&New session"));
+    describeControl(m_clear, tr("New session"), tr("Forgets this session's attempts (export them first)"));
+    auto *buttons = new QHBoxLayout;
+    buttons->addWidget(m_summary, 1);
+    buttons->addWidget(m_clear);
+    buttons->addWidget(m_exportCsv);
+    buttons->addWidget(m_saveReport);
+    auto *sessionBox = new QGroupBox(tr("This session"));
+    auto *sessionLayout = new QVBoxLayout(sessionBox);
+    sessionLayout->addWidget(m_table, 1);
+    sessionLayout->addLayout(buttons);
+
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(targetRow);
+    layout->addLayout(attemptRow);
+    auto *panes = new QHBoxLayout;
+    panes->addWidget(lastBox, 2);
+    panes->addWidget(sessionBox, 3);
+    layout->addLayout(panes, 1);
+
+    connect(m_random, &QPushButton::clicked, this, &PracticePanel::chooseRandomTarget);
+    connect(m_gradeFile, &QPushButton::clicked, this, [this] {
+        const QStringList files = QFileDialog::getOpenFileNames(this, tr("Grade attempt files"));
+        if (!files.isEmpty())
+            gradeFiles(files, LoadOptions{});
+    });
+    connect(m_clear, &QPushButton::clicked, this, &PracticePanel::clearAttempts);
+    connect(m_exportCsv, &QPushButton::clicked, this, [this] {
+        const QString file = QFileDialog::getSaveFileName(this, tr("Export the session"),
+                                                          QStringLiteral("practice.csv"), tr("CSV (*.csv)"));
+        if (!file.isEmpty())
+            exportCsv(file);
+    });
+    connect(m_saveReport, &QPushButton::clicked, this, [this] {
+        const QString file = QFileDialog::getSaveFileName(this, tr("Save the session report"),
+                                                          QStringLiteral("practice.pdf"), tr("PDF (*.pdf)"));
+        if (!file.isEmpty())
+            saveReport(file);
+    });
+    connect(&m_export, &QFutureWatcher<QString>::finished, this, [this] {
+        const QString error = m_export.result();
+        updateSummary();
+        emit exportFinished(error.isEmpty(), error.isEmpty() ? tr("Written.") : error);
+    });
+    updateSummary();
+}
+
+PracticePanel::~PracticePanel()
+{
+    m_export.waitForFinished();
+}
+
+void PracticePanel::setSession(LibrarySession *session)
+{
+    if (m_session)
+        disconnect(m_session, nullptr, this, nullptr);
+    m_session = session;
+    m_pending.clear();
+    clearAttempts(); // the attempts were graded against the other library's references
+    if (session) {
+        connect(session, &LibrarySession::attemptGraded, this, &PracticePanel::onGraded);
+        TakeTableModel *takes = session->takes();
+        connect(takes, &QAbstractItemModel::rowsInserted, this, &PracticePanel::refreshTargets);
+        connect(takes, &QAbstractItemModel::rowsRemoved, this, &PracticePanel::refreshTargets);
+        connect(takes, &QAbstractItemModel::dataChanged, this, &PracticePanel::refreshTargets);
+        connect(takes, &QAbstractItemModel::modelReset, this, &PracticePanel::refreshTargets);
+    }
+    refreshTargets();
+}
+
+void PracticePanel::refreshTargets()
+{
+    QStringList labels;
+    if (m_session)
+        for (const TakeInfo &t : m_session->takes()->takes())
+            if (!t.label.isEmpty() && !labels.contains(t.label))
+                labels << t.label;
+    labels.sort(Qt::CaseInsensitive);
+    const QString current = m_target->currentText();
+    QStringList shown;
+    for (int i = 0; i < m_target->count(); ++i)
+        shown << m_target->itemText(i);
+    if (shown != labels) {
+        const QSignalBlocker block(m_target);
+        m_target->clear();
+        m_target->addItems(labels);
+        m_target->setCurrentIndex(std::max(0, int(labels.indexOf(current))));
+    }
+    const bool any = !labels.isEmpty();
+    m_random->setEnabled(labels.size() > 1);
+    m_gradeFile->setEnabled(any);
+}
+
+QString PracticePanel::target() const
+{
+    return m_target->currentText();
+}
+
+bool PracticePanel::setTarget(const QString &label)
+{
+    const int i = m_target->findText(label);
+    if (i >= 0)
+        m_target->setCurrentIndex(i);
+    return i >= 0;
+}
+
+bool PracticePanel::gradesRecordings() const
+{
+    return m_gradeRecordings->isChecked() && m_session && !target().isEmpty();
+}
+
+void PracticePanel::chooseRandomTarget()
+{
+    const int count = m_target->count();
+    if (count < 2)
+        return;
+    int next = int(QRandomGenerator::global()->bounded(count - 1));
+    if (next >= m_target->currentIndex())
+        ++next; // never the same sign twice in a row
+    m_target->setCurrentIndex(next);
+}
+
+void PracticePanel::gradeFiles(const QStringList &files, const LoadOptions &options)
+{
+    if (!m_session || target().isEmpty())
+        return;
+    for (const QString &file : files)
+        m_pending.insert(m_session->gradeAttempt(file, options, target()));
+    m_verdict->setText(tr("Grading…"));
+}
+
+void PracticePanel::gradeTake(const Take &take, const QString &name)
+{
+    if (!m_session || target().isEmpty())
+        return;
+    m_pending.insert(m_session->gradeAttempt(take, name, target()));
+    m_verdict->setText(tr("Grading…"));
+}
+
+void PracticePanel::onGraded(quint64 request, const PracticeAttempt &attempt)
+{
+    if (!m_pending.erase(request))
+        return; // another panel's, or a session's before a New session
+    m_attempts.push_back(attempt);
+    appendRow(attempt);
+    showAttempt(attempt);
+    updateSummary();
+    emit attemptGraded(attempt);
+}
+
+void PracticePanel::showAttempt(const PracticeAttempt &a)
+{
+    const QString outcome = a.outcome();
+    QString headline;
+    if (outcome == QLatin1String("match"))
+        headline = tr("Correct: %1").arg(a.target);
+    else if (outcome == QLatin1String("wrong"))
+        headline = tr("Wrong sign: it looked like %1").arg(QString::fromStdString(a.grade->matchedLabel));
+    else if (outcome == QLatin1String("no-match"))
+        headline = tr("Not recognised as %1").arg(a.target);
+    else
+        headline = tr("Not graded");
+    m_verdict->setText(headline);
+    QPalette palette = m_verdict->palette();
+    palette.setColor(QPalette::WindowText, verdictColour(outcome));
+    m_verdict->setPalette(palette);
+
+    m_channels->setRowCount(0);
+    if (!a.grade) {
+        m_details->setText(a.reason);
+        m_nearest->clear();
+        return;
+    }
+    const Verdict &v = a.grade->targeted;
+    m_details->setText(tr("Score %1 against the threshold %2 of \"%3\" (%4); false-accept rate at this score %5%.")
+                           .arg(v.score, 0, 'f', 3)
+                           .arg(v.matchThreshold, 0, 'f', 3)
+                           .arg(a.target, QString::fromLatin1(verdictKindName(v.kind)))
+                           .arg(100.0 * v.falseAcceptRate, 0, 'f', 1));
+    QStringList nearest;
+    for (const Match &m : a.grade->nearest)
+        nearest << tr("%1 (Ψ %2)").arg(QString::fromStdString(m.label)).arg(m.psi, 0, 'f', 3);
+    m_nearest->setText(tr("Nearest references: %1").arg(nearest.join(QStringLiteral(", "))));
+    const int shown = std::min<int>(kChannelsShown, int(a.channels.size()));
+    m_channels->setRowCount(shown);
+    for (int r = 0; r < shown; ++r) {
+        const ChannelDifference &c = a.channels[std::size_t(r)];
+        m_channels->setItem(r, 0, cell(a.channelNames.value(r)));
+        m_channels->setItem(r, 1, cell(QString::number(c.deviations, 'f', 2)));
+        m_channels->setItem(r, 2, cell(QString::number(c.difference, 'g', 4)));
+        m_channels->setItem(r, 3, cell(QString::number(c.spread, 'g', 4)));
+    }
+}
+
+void PracticePanel::appendRow(const PracticeAttempt &a)
+{
+    const int row = m_table->rowCount();
+    m_table->insertRow(row);
+    QString verdict = verdictWords(a.outcome());
+    if (a.grade && a.grade->outcome == PracticeOutcome::Wrong)
+        verdict += QStringLiteral(" (%1)").arg(QString::fromStdString(a.grade->matchedLabel));
+    QStringList off;
+    for (int i = 0; i < std::min<int>(3, int(a.channelNames.size())); ++i)
+        off << a.channelNames[i];
+    const QStringList cells{QString::number(row + 1),
+                            QFileInfo(a.file).fileName(),
+                            a.target,
+                            verdict,
+                            a.grade ? QString::number(a.grade->targeted.score, 'f', 3) : QString(),
+                            a.grade ? QString::number(a.grade->targeted.matchThreshold, 'f', 3) : QString(),
+                            a.grade ? off.join(QStringLiteral(", ")) : a.reason};
+    for (int c = 0; c < int(cells.size()); ++c) {
+        QTableWidgetItem *item = cell(cells[c]);
+        if (c == 3)
+            item->setForeground(verdictColour(a.outcome()));
+        m_table->setItem(row, c, item);
+    }
+    m_table->scrollToBottom();
+}
+
+void PracticePanel::updateSummary()
+{
+    int correct = 0, wrong = 0, unknown = 0, failed = 0;
+    for (const PracticeAttempt &a : m_attempts) {
+        const QString o = a.outcome();
+        (o == QLatin1String("match")      ? correct
+         : o == QLatin1String("wrong")    ? wrong
+         : o == QLatin1String("no-match") ? unknown
+                                          : failed)++;
+    }
+    m_summary->setText(tr("%n attempt(s): %1 correct, %2 wrong sign, %3 not recognised, %4 not graded", nullptr,
+                          int(m_attempts.size()))
+                           .arg(correct)
+                           .arg(wrong)
+                           .arg(unknown)
+                           .arg(failed));
+    const bool idle = !m_export.isRunning();
+    m_exportCsv->setEnabled(idle && !m_attempts.empty());
+    m_saveReport->setEnabled(idle && !m_attempts.empty());
+    m_clear->setEnabled(!m_attempts.empty());
+}
+
+void PracticePanel::clearAttempts()
+{
+    m_attempts.clear();
+    m_pending.clear();
+    m_table->setRowCount(0);
+    m_channels->setRowCount(0);
+    m_verdict->setText(tr("No attempt yet."));
+    m_verdict->setPalette(QPalette());
+    m_details->clear();
+    m_nearest->clear();
+    updateSummary();
+}
+
+void PracticePanel::writeInBackground(const QString &file, std::function<QString()> write)
+{
+    if (m_export.isRunning()) {
+        emit exportFinished(false, tr("%1: another export is still being written").arg(file));
+        return;
+    }
+    m_export.setFuture(QtConcurrent::run(&m_pool, std::move(write)));
+    updateSummary();
+}
+
+void PracticePanel::exportCsv(const QString &file)
+{
+    const QByteArray bytes = practiceCsv(m_attempts);
+    writeInBackground(file, [file, bytes] {
+        QSaveFile out(file);
+        if (!out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
+            return tr("%1 could not be written: %2").arg(file, out.errorString());
+        return QString();
+    });
+}
+
+void PracticePanel::saveReport(const QString &file)
+{
+    const report::PracticeReport printed = practiceReport(m_attempts, m_session ? m_session->displayName() : QString(),
+                                                          m_performer->text().trimmed());
+    writeInBackground(file, [file, printed] {
+        return report::writePdf(file, tr("Practice session"),
+                                [&](QPagedPaintDevice &device) { report::paintPracticeReport(device, printed); });
+    });
+}
+
+} // namespace motiondex

@@ -1,0 +1,99 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#pragma once
+
+#include "practice_attempt.h"
+#include "take.h"
+
+#include <QFutureWatcher>
+#include <QThreadPool>
+#include <QWidget>
+
+#include <set>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTableWidget;
+
+namespace motiondex {
+
+class LibrarySession;
+struct LoadOptions;
+
+// The Practice tab, the teacher's practice session: a target sign chosen from
+// the library (or at random), the student's attempt (a recording just made,
+// or an attempt file) graded against it on the session's worker thread —
+// correct / wrong sign (with the sign it looked like) / not recognised, the
+// score against the target's threshold, the nearest references and the
+// channels that differed most — and the session's attempts, exported as CSV
+// or as the printed report (ui/report), both written off the GUI thread.
+class PracticePanel : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit PracticePanel(QWidget *parent = nullptr);
+    ~PracticePanel() override;
+
+    void setSession(LibrarySession *session);
+
+    QString target() const;
+    // Selects `label` when the library has it; false otherwise.
+    bool setTarget(const QString &label);
+    // The session's attempts, oldest first.
+    const std::vector<PracticeAttempt> &attempts() const { return m_attempts; }
+    // Whether a recording just made is graded (the teacher's glove flow).
+    bool gradesRecordings() const;
+
+    // Each file graded against the current target, in order.
+    void gradeFiles(const QStringList &files, const LoadOptions &options);
+    // A take in memory (a recording), called `name`.
+    void gradeTake(const Take &take, const QString &name);
+
+public slots:
+    void chooseRandomTarget();
+    void clearAttempts();
+    // Written on a pool thread; `exportFinished` says how it went.
+    void exportCsv(const QString &file);
+    void saveReport(const QString &file);
+
+signals:
+    // An attempt's answer arrived (and is in attempts()).
+    void attemptGraded(const motiondex::PracticeAttempt &attempt);
+    void exportFinished(bool ok, const QString &message);
+
+private:
+    void refreshTargets();
+    void onGraded(quint64 request, const PracticeAttempt &attempt);
+    void showAttempt(const PracticeAttempt &attempt);
+    void appendRow(const PracticeAttempt &attempt);
+    void updateSummary();
+    void writeInBackground(const QString &file, std::function<QString()> write);
+
+    LibrarySession *m_session = nullptr;
+    std::set<quint64> m_pending; // requests of this panel, answered in order
+    std::vector<PracticeAttempt> m_attempts;
+    QComboBox *m_target = nullptr;
+    QPushButton *m_random = nullptr;
+    QLineEdit *m_performer = nullptr;
+    QCheckBox *m_gradeRecordings = nullptr;
+    QPushButton *m_gradeFile = nullptr;
+    QLabel *m_verdict = nullptr;
+    QLabel *m_details = nullptr;
+    QLabel *m_nearest = nullptr;
+    QTableWidget *m_channels = nullptr;
+    QTableWidget *m_table = nullptr;
+    QLabel *m_summary = nullptr;
+    QPushButton *m_exportCsv = nullptr;
+    QPushButton *m_saveReport = nullptr;
+    QPushButton *m_clear = nullptr;
+    QThreadPool m_pool; // exports: a file is never written on the GUI thread
+    QFutureWatcher<QString> m_export;
+};
+
+} // namespace motiondex

@@ -1,0 +1,50 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#pragma once
+
+#include <QDateTime>
+#include <QString>
+
+#include <vector>
+
+class QPagedPaintDevice;
+
+namespace motiondex::report {
+
+// The verdict of one window of the new recording against the references.
+struct ComparisonWindowLine
+{
+    int firstFrame = 1; // 1-based, inclusive
+    int lastFrame = 1;
+    QString verdict; // "match", "uncertain", "no-match"
+    double score = 0.0;
+    double threshold = 0.0;
+    double falseAcceptRate = 0.0;
+};
+
+// One channel of the level-and-range profile (core/channel_difference.h, channelProfile).
+struct ComparisonChannelLine
+{
+    QString channel;
+    double difference = 0.0;
+    double spread = 0.0;
+    double deviations = 0.0;
+};
+
+struct ComparisonReport
+{
+    QString take;           // the new recording's file
+    QString library;        // as the user named it
+    QString referenceLabel; // the patient's references
+    int references = 0;     // how many takes carry it
+    QDateTime when;
+    std::vector<ComparisonWindowLine> windows;   // in time order; one for the whole recording
+    std::vector<ComparisonChannelLine> channels; // in channel order
+};
+
+// The therapist's report on A4 pages: the verdict counts, the score over time
+// against the threshold, the per-channel difference profile, and its table.
+void paintComparisonReport(QPagedPaintDevice &device, const ComparisonReport &report);
+
+} // namespace motiondex::report

@@ -1,0 +1,194 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#include "practice_report.h"
+
+#include "report_painter.h"
+
+#include <QFileInfo>
+#include <QMap>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace motiondex::report {
+
+namespace {
+
+QColor verdictColor(const QString &verdict)
+{
+    if (verdict == QLatin1String("match"))
+        return QColor(0x2e, 0x8b, 0x3e);
+    if (verdict == QLatin1String("wrong"))
+        return QColor(0xc0, 0x39, 0x2b);
+    if (verdict == QLatin1String("no-match"))
+        return QColor(0x8a, 0x8a, 0x8a);
+    return QColor(0xe0, 0x9a, 0x1a); // not graded
+}
+
+QString verdictText(const QString &verdict)
+{
+    if (verdict == QLatin1String("match"))
+        return QStringLiteral("correct");
+    if (verdict == QLatin1String("wrong"))
+        return QStringLiteral("wrong sign");
+    if (verdict == QLatin1String("no-match"))
+        return QStringLiteral("not recognised");
+    return QStringLiteral("not graded");
+}
+
+QString share(int part, int whole)
+{
+    return whole > 0 ? QStringLiteral("%1 (%2%)").arg(part).arg(100.0 * part / whole, 0, 'f', 1)
+                     : QString::number(part);
+}
+
+QString number(double value)
+{
+    return std::isfinite(value) ? QString::number(value, 'f', 3) : QString();
+}
+
+struct SignTally
+{
+    int attempts = 0;
+    QMap<QString, int> verdicts;
+    QMap<QString, int> lookedLike;
+};
+
+} // namespace
+
+void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report)
+{
+    const QString when = report.when.toString(QStringLiteral("yyyy-MM-dd HH:mm"));
+    ReportPainter page(device, QStringLiteral("MotionDex practice report · %1 · %2").arg(report.library, when));
+    if (!page.isActive())
+        return;
+    QStringList subtitle;
+    if (!report.performer.isEmpty())
+        subtitle << report.performer;
+    subtitle << when << QFileInfo(report.library).fileName();
+    page.title(QStringLiteral("Practice session"), subtitle.join(QStringLiteral(" · ")));
+
+    QMap<QString, int> verdicts;
+    std::map<QString, SignTally> signs;
+    for (const PracticeAttemptLine &a : report.attempts) {
+        ++verdicts[a.verdict];
+        SignTally &tally = signs[a.target];
+        ++tally.attempts;
+        ++tally.verdicts[a.verdict];
+        if (a.verdict == QLatin1String("wrong"))
+            ++tally.lookedLike[a.matchedLabel];
+    }
+    const int n = int(report.attempts.size());
+    page.facts({{QStringLiteral("Attempts"), QStringLiteral("%1 at %2 sign(s)").arg(n).arg(signs.size())},
+                {QStringLiteral("Correct"), share(verdicts.value(QStringLiteral("match")), n)},
+                {QStringLiteral("Wrong sign"), share(verdicts.value(QStringLiteral("wrong")), n)},
+                {QStringLiteral("Not recognised"), share(verdicts.value(QStringLiteral("no-match")), n)},
+                {QStringLiteral("Not graded"), share(verdicts.value(QStringLiteral("error")), n)}});
+    page.paragraph(QStringLiteral(
+        "Correct: the library's calibrated verdict accepts the attempt as the target sign (its score against the "
+        "target's references reaches the threshold calibrated on the library). Wrong sign: it confidently matches "
+        "another sign, named below. Not recognised: neither. A channel's deviation is how far it lay from the "
+        "target's references, in the references' own usual spread (1 = as far as a reference usually lies)."));
+
+    // Each attempt's score against its target's threshold (thresholds differ per sign: the margin is plotted).
+    LineChart margins{QStringLiteral("Score minus the target's threshold, per attempt"),
+                      QStringLiteral("attempt"),
+                      QStringLiteral("score − threshold"),
+                      {}};
+    for (const char *verdict : {"match", "wrong", "no-match"}) {
+        PlotSeries dots{verdictText(QString::fromLatin1(verdict)),
+                        verdictColor(QString::fromLatin1(verdict)),
+                        {},
+                        PlotSeries::Dots};
+        for (int i = 0; i < n; ++i) {
+            const PracticeAttemptLine &a = report.attempts[std::size_t(i)];
+            if (a.verdict == QLatin1String(verdict) && std::isfinite(a.score - a.threshold))
+                dots.points.emplace_back(i + 1, a.score - a.threshold);
+        }
+        margins.series.push_back(std::move(dots));
+    }
+    margins.series.push_back({QStringLiteral("threshold"),
+                              QColor(0xb0, 0x30, 0x30),
+                              {QPointF(1, 0.0), QPointF(std::max(2, n), 0.0)},
+                              PlotSeries::DashedLine});
+    page.lineChart(margins);
+
+    // What was off: how often each channel was among an attempt's most different
+    // ones, over the attempts that were not correct (all of them when every one was).
+    const bool allCorrect = verdicts.value(QStringLiteral("match")) == n;
+    QMap<QString, int> offCounts;
+    QStringList channelOrder;
+    for (const PracticeAttemptLine &a : report.attempts)
+        for (const QString &channel : a.channels) {
+            if (!channelOrder.contains(channel))
+                channelOrder << channel;
+            if (allCorrect || a.verdict != QLatin1String("match"))
+                ++offCounts[channel];
+        }
+    std::stable_sort(channelOrder.begin(), channelOrder.end(),
+                     [&](const QString &a, const QString &b) { return offCounts.value(a) > offCounts.value(b); });
+    if (!channelOrder.isEmpty()) {
+        BarChart off{allCorrect ? QStringLiteral("Channels most often among the most different (all attempts)")
+                                : QStringLiteral("Channels most often among the most different (attempts not correct)"),
+                     QStringLiteral("attempts in which the channel was among the %1 most different")
+                         .arg(report.attempts.front().channels.size()),
+                     {},
+                     {},
+                     {},
+                     {}};
+        for (const QString &channel : channelOrder) {
+            off.labels << channel;
+            off.values.push_back(offCounts.value(channel));
+        }
+        page.barChart(off);
+    }
+
+    page.heading(QStringLiteral("Per sign"));
+    std::vector<QStringList> signRows;
+    std::vector<QColor> signMarks;
+    for (const auto &[sign, tally] : signs) {
+        QString lookedLike;
+        int most = 0;
+        for (auto it = tally.lookedLike.begin(); it != tally.lookedLike.end(); ++it)
+            if (it.value() > most) {
+                most = it.value();
+                lookedLike = it.key();
+            }
+        signRows.push_back({sign, QString::number(tally.attempts),
+                            QString::number(tally.verdicts.value(QStringLiteral("match"))),
+                            QString::number(tally.verdicts.value(QStringLiteral("wrong"))),
+                            QString::number(tally.verdicts.value(QStringLiteral("no-match"))), lookedLike});
+        signMarks.push_back(tally.verdicts.value(QStringLiteral("match")) == tally.attempts
+                                ? verdictColor(QStringLiteral("match"))
+                                : verdictColor(QStringLiteral("no-match")));
+    }
+    page.table({QStringLiteral("Sign"), QStringLiteral("Attempts"), QStringLiteral("Correct"),
+                QStringLiteral("Wrong sign"), QStringLiteral("Not recognised"), QStringLiteral("Most often taken for")},
+               signRows, signMarks);
+
+    page.heading(QStringLiteral("Attempts"));
+    std::vector<QStringList> rows;
+    std::vector<QColor> marks;
+    for (int i = 0; i < n; ++i) {
+        const PracticeAttemptLine &a = report.attempts[std::size_t(i)];
+        QStringList off;
+        for (int c = 0; c < a.channels.size(); ++c)
+            off << (std::size_t(c) < a.deviations.size()
+                        ? QStringLiteral("%1 (%2)").arg(a.channels[c]).arg(a.deviations[std::size_t(c)], 0, 'f', 1)
+                        : a.channels[c]);
+        rows.push_back({QString::number(i + 1), QFileInfo(a.file).fileName(), a.target, verdictText(a.verdict),
+                        a.verdict == QLatin1String("error")   ? a.reason
+                        : a.verdict == QLatin1String("wrong") ? a.matchedLabel
+                                                              : QString(),
+                        number(a.score), number(a.threshold), off.join(QStringLiteral(", "))});
+        marks.push_back(verdictColor(a.verdict));
+    }
+    page.table({QStringLiteral("#"), QStringLiteral("File"), QStringLiteral("Target"), QStringLiteral("Verdict"),
+                QStringLiteral("Taken for"), QStringLiteral("Score"), QStringLiteral("Threshold"),
+                QStringLiteral("Most different channels")},
+               rows, marks, 7.5);
+}
+
+} // namespace motiondex::report
