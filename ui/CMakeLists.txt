@@ -8,11 +8,14 @@
 
 add_library(motiondex-ui STATIC
     about_dialog.cpp
+    background_writer.cpp
+    comparison_panel.cpp
     help_browser.cpp
     capture_controller.cpp
     chart_format.cpp
     demo_library.cpp
     import_options_dialog.cpp
+    label_combo.cpp
     library_panel.cpp
     live_plot.cpp
     main_window.cpp

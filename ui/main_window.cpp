@@ -5,6 +5,7 @@
 
 #include "about_dialog.h"
 #include "capture_controller.h"
+#include "comparison_panel.h"
 #include "demo_library.h"
 #include "help_browser.h"
 #include "import_options_dialog.h"
@@ -89,6 +90,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     m_record = new RecordPanel(m_capture, m_startSource, m_recordAction);
     m_trace = new TracePanel;
     m_practice = new PracticePanel;
+    m_comparison = new ComparisonPanel;
     m_tuning = new TuningPanel;
     m_tuning->setObjectName(QStringLiteral("tuningPanel"));
     m_tabs = new QTabWidget;
@@ -96,6 +98,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     m_tabs->addTab(m_library, tr("&Library"));
     m_tabs->addTab(m_record, tr("&Record && match"));
     m_tabs->addTab(m_practice, tr("&Practice"));
+    m_tabs->addTab(m_comparison, tr("Co&mpare"));
     m_tabs->addTab(m_trace, tr("&Traversal trace"));
     m_tabs->addTab(m_tuning, tr("T&uning"));
     const QString tabTips[] = {
@@ -104,6 +107,8 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
            "takes (Alt+R)"),
         tr("A practice session: a target sign, the student's attempts graded against it (correct, wrong sign, not "
            "recognised) with the channels that were off, and the session's report (Alt+P)"),
+        tr("A new recording against one label's reference takes (a patient's reference walks): the verdict over "
+           "time and how far each channel lies from the references, and the report (Alt+M)"),
         tr("How the last query went down the index tree: candidates per level and why a take was pruned (Alt+T)"),
         tr("The index parameters of this library (ε, δ, levels, verdict false-accept rate) and the sweeps that "
            "chart their effect (Alt+U)"),
@@ -112,7 +117,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
         m_tabs->setTabToolTip(i, tabTips[i]);
         m_tabs->setTabWhatsThis(i, tabTips[i]);
     }
-    describeControl(m_tabs->tabBar(), tr("Views"), tr("The five views of MotionDex; Ctrl+Tab moves to the next"));
+    describeControl(m_tabs->tabBar(), tr("Views"), tr("The six views of MotionDex; Ctrl+Tab moves to the next"));
     setCentralWidget(m_tabs);
 
     connect(m_library, &LibraryPanel::currentTakeChanged, m_trace, &TracePanel::setExplainedTake);
@@ -145,18 +150,20 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
         m_recordAction->setChecked(on);
         m_recordAction->setText(on ? tr("■ Stop recording") : tr("● Record"));
     });
-    // A recording made on the Practice tab is the student's attempt; elsewhere it is a take to trim and enroll.
+    // A recording made on the Practice tab is the student's attempt, on the Compare tab the patient's new
+    // walk; elsewhere it is a take to trim and enroll.
     connect(m_capture, &CaptureController::recordingFinished, this, [this](const Take &take) {
-        if (m_tabs->currentWidget() == m_practice && m_practice->gradesRecordings()) {
-            m_practice->gradeTake(take, tr("recording %1").arg(++m_practiceRecordings));
-            return;
-        }
+        if (m_tabs->currentWidget() == m_practice && m_practice->gradesRecordings())
+            return m_practice->gradeTake(take, tr("recording %1").arg(++m_tabRecordings));
+        if (m_tabs->currentWidget() == m_comparison && m_comparison->comparesRecordings())
+            return m_comparison->compareTake(take, tr("recording %1").arg(++m_tabRecordings));
         showTab(RecordTab);
     });
-    connect(m_practice, &PracticePanel::exportFinished, this, [this](bool ok, const QString &message) {
-        say(ok ? tr("Practice session written.") : message,
-            ok ? Notification::Severity::Info : Notification::Severity::Error);
-    });
+    const auto reportWritten = [this](bool ok, const QString &message) {
+        say(ok ? tr("Written.") : message, ok ? Notification::Severity::Info : Notification::Severity::Error);
+    };
+    connect(m_practice, &PracticePanel::exportFinished, this, reportWritten);
+    connect(m_comparison, &ComparisonPanel::exportFinished, this, reportWritten);
     connect(m_capture, &CaptureController::message, this,
             [this](const QString &text) { say(text, Notification::Severity::Warning); });
 
@@ -535,6 +542,7 @@ void MainWindow::bindSession(LibrarySession *s)
     m_record->setSession(s);
     m_trace->setSession(s);
     m_practice->setSession(s);
+    m_comparison->setSession(s);
     m_tuning->setSession(s);
     if (m_sweepProgress)
         m_sweepProgress->close();

@@ -29,6 +29,7 @@ class LibrarySession;
 class MessageLog;
 class RecordPanel;
 class SessionManager;
+class ComparisonPanel;
 class PracticePanel;
 class TracePanel;
 class TuningPanel;
@@ -53,7 +54,7 @@ class MainWindow : public QMainWindow
     Q_OBJECT
 
 public:
-    enum Tab { LibraryTab, RecordTab, PracticeTab, TraceTab, TuningTab };
+    enum Tab { LibraryTab, RecordTab, PracticeTab, CompareTab, TraceTab, TuningTab };
 
     explicit MainWindow(const MainWindowOptions &options = {}, QWidget *parent = nullptr);
     ~MainWindow() override;
@@ -89,6 +90,7 @@ public:
     RecordPanel *recordPanel() const { return m_record; }
     TracePanel *tracePanel() const { return m_trace; }
     PracticePanel *practicePanel() const { return m_practice; }
+    ComparisonPanel *comparisonPanel() const { return m_comparison; }
     TuningPanel *tuningPanel() const { return m_tuning; }
     QUndoStack *undoStack() const;
     MessageLog *messages() const { return m_log; }
@@ -150,7 +152,8 @@ private:
     RecordPanel *m_record = nullptr;
     TracePanel *m_trace = nullptr;
     PracticePanel *m_practice = nullptr;
-    int m_practiceRecordings = 0; // names the recordings graded on the Practice tab
+    ComparisonPanel *m_comparison = nullptr;
+    int m_tabRecordings = 0; // names the recordings graded or compared on the Practice and Compare tabs
     TuningPanel *m_tuning = nullptr;
     QLabel *m_indexStatus = nullptr;
     QMenu *m_recentMenu = nullptr;

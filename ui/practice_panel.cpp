@@ -3,12 +3,13 @@
 
 #include "practice_panel.h"
 
+#include "background_writer.h"
+#include "label_combo.h"
 #include "library_session.h"
 #include "pdf_report.h"
 #include "widget_help.h"
 
 #include <QCheckBox>
-#include <QComboBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGroupBox>
@@ -18,9 +19,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRandomGenerator>
-#include <QSaveFile>
 #include <QTableWidget>
-#include <QtConcurrent>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -75,15 +74,14 @@ QTableWidget *makeTable(const QStringList &headers)
 PracticePanel::PracticePanel(QWidget *parent)
     : QWidget(parent)
 {
-    m_pool.setMaxThreadCount(1);
     setObjectName(QStringLiteral("practicePanel"));
+    m_writer = new BackgroundWriter(this);
 
-    m_target = new QComboBox;
+    m_target = new LabelCombo;
     m_target->setObjectName(QStringLiteral("practiceTarget"));
-    m_target->setMinimumContentsLength(16);
     describeControl(m_target, tr("Target sign"),
                     tr("The sign the student is asked to perform: each attempt is graded against its references"));
-    // Mnemonics: none of the tabs' (L, R, P, T, U) or the menus' (F, E, C, I, V, H).
+    // Mnemonics: none of the tabs' (L, R, P, M, T, U) or the menus' (F, E, C, I, V, H).
     m_random = new QPushButton(tr("Ran&dom target"));
     describeControl(m_random, tr("Random target"), tr("Picks another sign of the library at random (a quiz)"));
     m_performer = new QLineEdit;
@@ -92,7 +90,7 @@ PracticePanel::PracticePanel(QWidget *parent)
     auto *targetRow = new QHBoxLayout;
     auto *targetLabel = new QLabel(tr("T&arget:"));
     targetLabel->setBuddy(m_target);
-    auto *performerLabel = new QLabel(tr("Perfor&mer:"));
+    auto *performerLabel = new QLabel(tr("Performer:"));
     performerLabel->setBuddy(m_performer);
     targetRow->addWidget(targetLabel);
     targetRow->addWidget(m_target, 1);
@@ -178,6 +176,10 @@ PracticePanel::PracticePanel(QWidget *parent)
     layout->addLayout(panes, 1);
 
     connect(m_random, &QPushButton::clicked, this, &PracticePanel::chooseRandomTarget);
+    connect(m_target, &LabelCombo::labelsChanged, this, [this](int count) {
+        m_random->setEnabled(count > 1);
+        m_gradeFile->setEnabled(count > 0);
+    });
     connect(m_gradeFile, &QPushButton::clicked, this, [this] {
         const QStringList files = QFileDialog::getOpenFileNames(this, tr("Grade attempt files"));
         if (!files.isEmpty())
@@ -196,17 +198,11 @@ PracticePanel::PracticePanel(QWidget *parent)
         if (!file.isEmpty())
             saveReport(file);
     });
-    connect(&m_export, &QFutureWatcher<QString>::finished, this, [this] {
-        const QString error = m_export.result();
+    connect(m_writer, &BackgroundWriter::finished, this, [this](const QString &error) {
         updateSummary();
         emit exportFinished(error.isEmpty(), error.isEmpty() ? tr("Written.") : error);
     });
     updateSummary();
-}
-
-PracticePanel::~PracticePanel()
-{
-    m_export.waitForFinished();
 }
 
 void PracticePanel::setSession(LibrarySession *session)
@@ -216,38 +212,9 @@ void PracticePanel::setSession(LibrarySession *session)
     m_session = session;
     m_pending.clear();
     clearAttempts(); // the attempts were graded against the other library's references
-    if (session) {
+    if (session)
         connect(session, &LibrarySession::attemptGraded, this, &PracticePanel::onGraded);
-        TakeTableModel *takes = session->takes();
-        connect(takes, &QAbstractItemModel::rowsInserted, this, &PracticePanel::refreshTargets);
-        connect(takes, &QAbstractItemModel::rowsRemoved, this, &PracticePanel::refreshTargets);
-        connect(takes, &QAbstractItemModel::dataChanged, this, &PracticePanel::refreshTargets);
-        connect(takes, &QAbstractItemModel::modelReset, this, &PracticePanel::refreshTargets);
-    }
-    refreshTargets();
-}
-
-void PracticePanel::refreshTargets()
-{
-    QStringList labels;
-    if (m_session)
-        for (const TakeInfo &t : m_session->takes()->takes())
-            if (!t.label.isEmpty() && !labels.contains(t.label))
-                labels << t.label;
-    labels.sort(Qt::CaseInsensitive);
-    const QString current = m_target->currentText();
-    QStringList shown;
-    for (int i = 0; i < m_target->count(); ++i)
-        shown << m_target->itemText(i);
-    if (shown != labels) {
-        const QSignalBlocker block(m_target);
-        m_target->clear();
-        m_target->addItems(labels);
-        m_target->setCurrentIndex(std::max(0, int(labels.indexOf(current))));
-    }
-    const bool any = !labels.isEmpty();
-    m_random->setEnabled(labels.size() > 1);
-    m_gradeFile->setEnabled(any);
+    m_target->setSession(session);
 }
 
 QString PracticePanel::target() const
@@ -257,10 +224,7 @@ QString PracticePanel::target() const
 
 bool PracticePanel::setTarget(const QString &label)
 {
-    const int i = m_target->findText(label);
-    if (i >= 0)
-        m_target->setCurrentIndex(i);
-    return i >= 0;
+    return m_target->select(label);
 }
 
 bool PracticePanel::gradesRecordings() const
@@ -393,7 +357,7 @@ void PracticePanel::updateSummary()
                            .arg(wrong)
                            .arg(unknown)
                            .arg(failed));
-    const bool idle = !m_export.isRunning();
+    const bool idle = !m_writer->isRunning();
     m_exportCsv->setEnabled(idle && !m_attempts.empty());
     m_saveReport->setEnabled(idle && !m_attempts.empty());
     m_clear->setEnabled(!m_attempts.empty());
@@ -414,23 +378,17 @@ void PracticePanel::clearAttempts()
 
 void PracticePanel::writeInBackground(const QString &file, std::function<QString()> write)
 {
-    if (m_export.isRunning()) {
+    if (!m_writer->start(std::move(write))) {
         emit exportFinished(false, tr("%1: another export is still being written").arg(file));
         return;
     }
-    m_export.setFuture(QtConcurrent::run(&m_pool, std::move(write)));
     updateSummary();
 }
 
 void PracticePanel::exportCsv(const QString &file)
 {
     const QByteArray bytes = practiceCsv(m_attempts);
-    writeInBackground(file, [file, bytes] {
-        QSaveFile out(file);
-        if (!out.open(QIODevice::WriteOnly) || out.write(bytes) != bytes.size() || !out.commit())
-            return tr("%1 could not be written: %2").arg(file, out.errorString());
-        return QString();
-    });
+    writeInBackground(file, [file, bytes] { return BackgroundWriter::writeFile(file, bytes); });
 }
 
 void PracticePanel::saveReport(const QString &file)

@@ -6,15 +6,12 @@
 #include "practice_attempt.h"
 #include "take.h"
 
-#include <QFutureWatcher>
-#include <QThreadPool>
 #include <QWidget>
 
 #include <set>
 #include <vector>
 
 class QCheckBox;
-class QComboBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -22,6 +19,8 @@ class QTableWidget;
 
 namespace motiondex {
 
+class BackgroundWriter;
+class LabelCombo;
 class LibrarySession;
 struct LoadOptions;
 
@@ -38,7 +37,6 @@ class PracticePanel : public QWidget
 
 public:
     explicit PracticePanel(QWidget *parent = nullptr);
-    ~PracticePanel() override;
 
     void setSession(LibrarySession *session);
 
@@ -68,7 +66,6 @@ signals:
     void exportFinished(bool ok, const QString &message);
 
 private:
-    void refreshTargets();
     void onGraded(quint64 request, const PracticeAttempt &attempt);
     void showAttempt(const PracticeAttempt &attempt);
     void appendRow(const PracticeAttempt &attempt);
@@ -78,7 +75,7 @@ private:
     LibrarySession *m_session = nullptr;
     std::set<quint64> m_pending; // requests of this panel, answered in order
     std::vector<PracticeAttempt> m_attempts;
-    QComboBox *m_target = nullptr;
+    LabelCombo *m_target = nullptr;
     QPushButton *m_random = nullptr;
     QLineEdit *m_performer = nullptr;
     QCheckBox *m_gradeRecordings = nullptr;
@@ -92,8 +89,7 @@ private:
     QPushButton *m_exportCsv = nullptr;
     QPushButton *m_saveReport = nullptr;
     QPushButton *m_clear = nullptr;
-    QThreadPool m_pool; // exports: a file is never written on the GUI thread
-    QFutureWatcher<QString> m_export;
+    BackgroundWriter *m_writer = nullptr; // exports: a file is never written on the GUI thread
 };
 
 } // namespace motiondex

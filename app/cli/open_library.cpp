@@ -104,40 +104,4 @@ bool OpenLibrary::request(const std::function<quint64()> &start)
     return ok;
 }
 
-std::optional<std::vector<Eigen::MatrixXd>> OpenLibrary::framesOfLabel(const QString &label)
-{
-    LibrarySession &session = *m_session;
-    std::vector<Eigen::MatrixXd> frames;
-    for (const TakeInfo &t : session.takes()->takes()) {
-        if (!t.indexed || t.label != label)
-            continue;
-        bool done = false;
-        QString error;
-        quint64 request = 0;
-        const auto fetched = QObject::connect(&session, &LibrarySession::takeFetched,
-                                              [&](quint64 r, qint64, const Take &take) {
-                                                  if (r != request)
-                                                      return;
-                                                  frames.push_back(take.frames);
-                                                  done = true;
-                                              });
-        const auto failed = QObject::connect(&session, &LibrarySession::requestFinished,
-                                             [&](quint64 r, bool ok, const QString &message) {
-                                                 if (r != request || ok)
-                                                     return;
-                                                 error = message;
-                                                 done = true;
-                                             });
-        request = session.fetchTake(t.id);
-        waitUntil([&] { return done; });
-        QObject::disconnect(fetched);
-        QObject::disconnect(failed);
-        if (!error.isEmpty()) {
-            err() << "error: take " << t.id << ": " << error << "\n";
-            return std::nullopt;
-        }
-    }
-    return frames;
-}
-
 } // namespace motiondex::cli

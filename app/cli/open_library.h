@@ -9,8 +9,6 @@
 
 #include <functional>
 #include <memory>
-#include <optional>
-#include <vector>
 
 namespace motiondex::cli {
 
@@ -43,9 +41,6 @@ public:
     std::shared_ptr<const MotionIndex> waitQueryable();
     // Runs a request and waits for its answer; prints the error when it failed.
     bool request(const std::function<quint64()> &start);
-    // The frames of every indexed take labelled `label`, fetched from the
-    // library; nothing (after printing why) when a take cannot be read.
-    std::optional<std::vector<Eigen::MatrixXd>> framesOfLabel(const QString &label);
 
 private:
     std::unique_ptr<LibrarySession> m_session;

@@ -7,6 +7,7 @@
 # colours of the trace model's highlighted row.
 
 add_library(motiondex-session STATIC
+    comparison.cpp comparison.h
     library_location.cpp library_location.h
     library_params.cpp library_params.h
     library_session.cpp library_session.h

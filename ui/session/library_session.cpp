@@ -206,6 +206,7 @@ void LibrarySession::connectWorker()
     in->relay(m_worker, &LibraryWorker::takeFetched, reemit(&LibrarySession::takeFetched));
     in->relay(m_worker, &LibraryWorker::checkFinished, reemit(&LibrarySession::checkFinished));
     in->relay(m_worker, &LibraryWorker::attemptGraded, reemit(&LibrarySession::attemptGraded));
+    in->relay(m_worker, &LibraryWorker::compared, reemit(&LibrarySession::compared));
     in->relay(m_worker, &LibraryWorker::notify, reemit(&LibrarySession::notify));
 }
 
@@ -292,6 +293,26 @@ quint64 LibrarySession::gradeAttempt(Take take, const QString &name, const QStri
     const quint64 id = m_nextRequest++;
     post([w = m_worker, id, name, target, take = std::optional<Take>(std::move(take))] {
         w->gradeAttempt(id, name, LoadOptions{}, take, target);
+    });
+    return id;
+}
+
+quint64 LibrarySession::compareRecording(const QString &file, const LoadOptions &options, const QString &referenceLabel,
+                                         int window, int hop)
+{
+    const quint64 id = m_nextRequest++;
+    post([w = m_worker, id, file, options, referenceLabel, window, hop] {
+        w->compareRecording(id, file, options, std::nullopt, referenceLabel, window, hop);
+    });
+    return id;
+}
+
+quint64 LibrarySession::compareRecording(Take take, const QString &name, const QString &referenceLabel, int window,
+                                         int hop)
+{
+    const quint64 id = m_nextRequest++;
+    post([w = m_worker, id, name, referenceLabel, window, hop, take = std::optional<Take>(std::move(take))] {
+        w->compareRecording(id, name, LoadOptions{}, take, referenceLabel, window, hop);
     });
     return id;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "call_inbox.h"
+#include "comparison.h"
 #include "library_types.h"
 #include "match_model.h"
 #include "practice_attempt.h"
@@ -97,6 +98,12 @@ public:
     // already in memory (a recording), called `name`.
     quint64 gradeAttempt(const QString &file, const LoadOptions &options, const QString &target);
     quint64 gradeAttempt(Take take, const QString &name, const QString &target);
+    // A recording compared with the takes labelled `referenceLabel` on the
+    // worker thread (comparison.h), in windows of `window` frames every `hop`
+    // (0: whole); answered by compared.
+    quint64 compareRecording(const QString &file, const LoadOptions &options, const QString &referenceLabel, int window,
+                             int hop);
+    quint64 compareRecording(Take take, const QString &name, const QString &referenceLabel, int window, int hop);
 
     // Queries run on the current snapshot; the answer updates matches(), trace() and lastOutcome().
     void query(Eigen::MatrixXd frames, const QueryOptions &options, qint64 newestSampleNs = 0);
@@ -120,6 +127,7 @@ signals:
     void takeFetched(quint64 request, qint64 id, const motiondex::Take &take);
     void checkFinished(quint64 request, const QStringList &problems, const QString &derivation, bool derivationOk);
     void attemptGraded(quint64 request, const motiondex::PracticeAttempt &attempt);
+    void compared(quint64 request, const motiondex::Comparison &comparison);
     void queryFinished(const motiondex::QueryOutcome &outcome);
     void sweepProgress(int done, int total);
     void sweepFinished(const motiondex::SweepResult &result);

@@ -962,47 +962,75 @@ void LibraryWorker::fetchTake(quint64 request, qint64 id)
         emit requestFinished(request, false, error);
 }
 
+std::optional<LibraryWorker::Judgement> LibraryWorker::prepareJudgement(const QString &file, const LoadOptions &options,
+                                                                         const std::optional<Take> &take,
+                                                                         const QString &label, QString *error) const
+{
+    if (!m_store) {
+        *error = tr("No library is open.");
+        return std::nullopt;
+    }
+    Judgement j;
+    if (take) {
+        j.take = *take;
+    } else {
+        try {
+            j.take = loadTake(file.toStdString(), options);
+        } catch (const InputError &e) {
+            *error = QString::fromStdString(e.what());
+            return std::nullopt;
+        } catch (const std::exception &e) {
+            *error = file + QStringLiteral(": ") + QString::fromUtf8(e.what());
+            return std::nullopt;
+        }
+    }
+    j.index = snapshot();
+    if (!j.index || j.index->size() == 0) {
+        *error = tr("%1: the library has no indexed take to judge it against").arg(file);
+        return std::nullopt;
+    }
+    // The label's takes as the index holds them, in id order.
+    std::vector<qint64> ids;
+    for (const auto &[id, entry] : m_entries)
+        if (entry.label == label.toStdString() && j.index->slotOf(id))
+            ids.push_back(id);
+    std::sort(ids.begin(), ids.end());
+    for (const qint64 id : ids) {
+        QString why;
+        std::optional<Take> reference = m_store->take(id, &why);
+        if (!reference) {
+            *error = tr("%1: take %2 of \"%3\" could not be read: %4").arg(file).arg(id).arg(label, why);
+            return std::nullopt;
+        }
+        j.references.push_back(std::move(reference->frames));
+    }
+    return j;
+}
+
 void LibraryWorker::gradeAttempt(quint64 request, const QString &file, const LoadOptions &options,
                                  const std::optional<Take> &take, const QString &target)
 {
-    if (!requireOpen(request))
-        return;
     PracticeAttempt refused;
     refused.file = file;
     refused.target = target;
-    const auto refuse = [&](const QString &reason) {
-        refused.reason = reason;
+    if (const auto j = prepareJudgement(file, options, take, target, &refused.reason))
+        emit attemptGraded(request, gradePracticeAttempt(*j->index, j->take, file, target, j->references, m_layout));
+    else
         emit attemptGraded(request, refused);
-    };
-    std::optional<Take> attempt = take;
-    if (!attempt) {
-        try {
-            attempt = loadTake(file.toStdString(), options);
-        } catch (const InputError &error) {
-            return refuse(QString::fromStdString(error.what()));
-        } catch (const std::exception &error) {
-            return refuse(file + QStringLiteral(": ") + QString::fromUtf8(error.what()));
-        }
-    }
-    const std::shared_ptr<const MotionIndex> index = snapshot();
-    if (!index || index->size() == 0)
-        return refuse(tr("%1: the library has no indexed take to grade it against").arg(file));
-    // The target's references as the index holds them, in id order (the channel comparison's input).
-    std::vector<qint64> ids;
-    for (const auto &[id, entry] : m_entries)
-        if (entry.label == target.toStdString() && index->slotOf(id))
-            ids.push_back(id);
-    std::sort(ids.begin(), ids.end());
-    std::vector<Eigen::MatrixXd> references;
-    for (const qint64 id : ids) {
-        QString error;
-        std::optional<Take> reference = m_store->take(id, &error);
-        if (!reference)
-            return refuse(
-                tr("%1: reference take %2 of \"%3\" could not be read: %4").arg(file).arg(id).arg(target, error));
-        references.push_back(std::move(reference->frames));
-    }
-    emit attemptGraded(request, gradePracticeAttempt(*index, *attempt, file, target, references, m_layout));
+}
+
+void LibraryWorker::compareRecording(quint64 request, const QString &file, const LoadOptions &options,
+                                     const std::optional<Take> &take, const QString &referenceLabel, int window,
+                                     int hop)
+{
+    Comparison refused;
+    refused.take = file;
+    refused.referenceLabel = referenceLabel;
+    if (const auto j = prepareJudgement(file, options, take, referenceLabel, &refused.error))
+        emit compared(request, compareWithReferences(*j->index, j->take, file, referenceLabel, j->references, window,
+                                                     hop, m_layout));
+    else
+        emit compared(request, refused);
 }
 
 void LibraryWorker::exportTakes(quint64 request, const QList<qint64> &ids, const QString &file)

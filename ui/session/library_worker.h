@@ -3,6 +3,7 @@
 
 #pragma once
 
+#include "comparison.h"
 #include "library_params.h"
 #include "library_types.h"
 #include "practice_attempt.h"
@@ -83,6 +84,12 @@ public slots:
     // the attempt could not be read or graded.
     void gradeAttempt(quint64 request, const QString &file, const motiondex::LoadOptions &options,
                       const std::optional<motiondex::Take> &take, const QString &target);
+    // Compares a recording (read as gradeAttempt reads an attempt) with the takes
+    // labelled `referenceLabel` (comparison.h), in windows of `window` frames
+    // every `hop` (0: the whole recording). Always answers compared.
+    void compareRecording(quint64 request, const QString &file, const motiondex::LoadOptions &options,
+                          const std::optional<motiondex::Take> &take, const QString &referenceLabel, int window,
+                          int hop);
     // Waits for a derivation in progress and closes the store (before the thread ends).
     void shutdown();
 
@@ -106,6 +113,7 @@ signals:
     void takeFetched(quint64 request, qint64 id, const motiondex::Take &take);
     void checkFinished(quint64 request, const QStringList &problems, const QString &derivation, bool derivationOk);
     void attemptGraded(quint64 request, const motiondex::PracticeAttempt &attempt);
+    void compared(quint64 request, const motiondex::Comparison &comparison);
     void notify(const motiondex::Notification &notification);
 
 private:
@@ -123,6 +131,19 @@ private:
     };
 
     bool requireOpen(quint64 request);
+    // What grading an attempt and comparing a recording start from: the take
+    // (`take`, or read from `file`), the index that judges it, and the frames of
+    // the takes labelled `label` that it holds (in id order); nothing, with why
+    // (naming the file).
+    struct Judgement
+    {
+        Take take;
+        std::shared_ptr<const MotionIndex> index;
+        std::vector<Eigen::MatrixXd> references;
+    };
+    std::optional<Judgement> prepareJudgement(const QString &file, const LoadOptions &options,
+                                              const std::optional<Take> &take, const QString &label,
+                                              QString *error) const;
     // The second half of open(): every take's frames and moments, then the derivation.
     void readTakes(const QString &path, const std::vector<TakeInfo> &infos);
     Entry makeEntry(const Take &take, quint64 checksum, const QString &problem) const;

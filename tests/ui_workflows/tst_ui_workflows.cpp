@@ -1,15 +1,19 @@
 // SPDX-FileCopyrightText: 2026 MotionDex developers
 // SPDX-License-Identifier: MIT
 
-// The Practice tab as a teacher uses it, offscreen, on real glove data: a
-// library of Auslan sessions 1–5 (20 signs), the student's attempts are
-// session 6's takes of those signs, never in the library, graded in the window
-// against the sign asked for; then the session's CSV and printed report.
+// The users' workflows in the window, offscreen, on real data. The Practice
+// tab as a teacher uses it: a library of Auslan sessions 1–5 (20 signs), the
+// student's attempts are session 6's takes of those signs, never in the
+// library, graded against the sign asked for; then the session's CSV and
+// printed report. The Compare tab as a therapist uses it: HuGaDB walks of five
+// participants, a new walk of one of them and walks of others compared with
+// that participant's references.
 #include "csv_file.h"
 #include "pdf_text.h"
 #include "shared_data.h"
 
 #include "capture_controller.h"
+#include "comparison_panel.h"
 #include "library_session.h"
 #include "main_window.h"
 #include "practice_panel.h"
@@ -25,7 +29,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <map>
+#include <optional>
 
 using namespace motiondex;
 
@@ -65,7 +71,7 @@ MainWindowOptions optionsFor(const QString &path)
 
 } // namespace
 
-class TestUiPractice : public QObject
+class TestUiWorkflows : public QObject
 {
     Q_OBJECT
 
@@ -75,6 +81,7 @@ private Q_SLOTS:
     void heldOutAttemptsAreGradedAndReported();
     void aRecordingOnThePracticeTabIsAnAttempt();
     void switchingLibrariesStartsANewSession();
+    void aNewWalkIsComparedWithThePatientsReferences();
 
 private:
     // A window on a library of the 20 signs' takes of sessions 1–5, indexed.
@@ -83,12 +90,12 @@ private:
     QTemporaryDir m_dir;
 };
 
-void TestUiPractice::initTestCase()
+void TestUiWorkflows::initTestCase()
 {
     QVERIFY(m_dir.isValid());
 }
 
-bool TestUiPractice::openLibrary(MainWindow &window, const QString &)
+bool TestUiWorkflows::openLibrary(MainWindow &window, const QString &)
 {
     if (!QTest::qWaitFor([&] { return window.session() && window.session()->isReady(); }, kWaitMs))
         return false;
@@ -106,7 +113,7 @@ bool TestUiPractice::openLibrary(MainWindow &window, const QString &)
         kWaitMs);
 }
 
-void TestUiPractice::heldOutAttemptsAreGradedAndReported()
+void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
     MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("signs.motiondex"))));
@@ -217,7 +224,7 @@ void TestUiPractice::heldOutAttemptsAreGradedAndReported()
     QVERIFY2(exported.at(2).at(1).toString().contains(unwritable), qPrintable(exported.at(2).at(1).toString()));
 }
 
-void TestUiPractice::aRecordingOnThePracticeTabIsAnAttempt()
+void TestUiWorkflows::aRecordingOnThePracticeTabIsAnAttempt()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
     MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("recorded.motiondex"))));
@@ -245,7 +252,7 @@ void TestUiPractice::aRecordingOnThePracticeTabIsAnAttempt()
     QCOMPARE(int(panel->attempts().size()), 1);
 }
 
-void TestUiPractice::switchingLibrariesStartsANewSession()
+void TestUiWorkflows::switchingLibrariesStartsANewSession()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
     MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("first.motiondex"))));
@@ -264,5 +271,106 @@ void TestUiPractice::switchingLibrariesStartsANewSession()
     QVERIFY(!panel->setTarget(labelOf(signs().front())));
 }
 
-QTEST_MAIN(TestUiPractice)
-#include "tst_ui_practice.moc"
+void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_04_04.txt"));
+    const auto walk = [](const char *participantAndTake) {
+        return sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_%1.txt").arg(QLatin1String(participantAndTake)));
+    };
+    MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("gait.motiondex"))));
+    window.show();
+    QVERIFY(QTest::qWaitFor([&] { return window.session() && window.session()->isReady(); }, kWaitMs));
+    QStringList files;
+    for (const char *take : {"01_00", "01_01", "01_02", "04_00", "04_01", "04_02", "04_03", "06_00", "06_01", "06_02",
+                             "09_00", "09_01", "09_02", "12_00", "12_01", "12_02"})
+        files << walk(take);
+    window.session()->importPaths(files);
+    QVERIFY(QTest::qWaitFor(
+        [&] {
+            const IndexSummary &s = window.session()->summary();
+            return s.state == IndexSummary::State::UpToDate && s.stats.takes == 16;
+        },
+        kWaitMs));
+    ComparisonPanel *panel = window.comparisonPanel();
+    auto *tabs = window.findChild<QTabWidget *>(QStringLiteral("tabs"));
+    QTest::keyClick(&window, Qt::Key_M, Qt::AltModifier);
+    QTRY_COMPARE(tabs->currentWidget(), static_cast<QWidget *>(panel));
+    QTRY_VERIFY(panel->setReferenceLabel(QStringLiteral("HuGaDB_v1_walking_04")));
+    panel->setWindow(128, 64);
+    const auto median = [](const Comparison &c) {
+        std::vector<double> d;
+        for (const ChannelDifference &p : c.profile)
+            d.push_back(p.deviations);
+        std::sort(d.begin(), d.end());
+        return d.empty() ? -1.0 : d[d.size() / 2];
+    };
+    const auto compare = [&](const QString &file) -> std::optional<Comparison> {
+        QSignalSpy done(panel, &ComparisonPanel::compared);
+        panel->compareFile(file, LoadOptions{});
+        if (!done.wait(kWaitMs))
+            return std::nullopt;
+        return panel->comparison();
+    };
+
+    // Participant 04's new walk (not in the library): within the references' spread.
+    const auto own = compare(walk("04_04"));
+    QVERIFY(own);
+    QVERIFY2(own->error.isEmpty(), qPrintable(own->error));
+    QCOMPARE(int(own->windows.size()), (6188 - 128) / 64 + 1);
+    QCOMPARE(own->references, 4);
+    QCOMPARE(own->channelNames.size(), qsizetype(38));
+    QVERIFY2(median(*own) < 1.0, qPrintable(QString::number(median(*own))));
+    auto *channels = panel->findChild<QTableWidget *>(QStringLiteral("comparisonChannels"));
+    QCOMPARE(channels->rowCount(), 38);
+    for (int r = 1; r < channels->rowCount(); ++r) // most different first
+        QVERIFY(channels->item(r - 1, 1)->text().toDouble() >= channels->item(r, 1)->text().toDouble());
+    auto *summary = panel->findChild<QLabel *>(QStringLiteral("comparisonSummary"));
+    QVERIFY2(summary->text().contains(QStringLiteral("%1 window(s)").arg(own->windows.size())),
+             qPrintable(summary->text()));
+
+    // Other participants' walks: far from participant 04's, and their windows not taken for theirs.
+    int windows = 0, accepted = 0;
+    for (const char *other : {"06_06", "12_06"}) {
+        const auto c = compare(walk(other));
+        QVERIFY(c && c->error.isEmpty());
+        QVERIFY2(median(*c) > 2.0, qPrintable(QStringLiteral("%1: %2").arg(QLatin1String(other)).arg(median(*c))));
+        windows += int(c->windows.size());
+        accepted += c->count(VerdictKind::Match);
+    }
+    QVERIFY2(accepted <= 0.03 * windows, qPrintable(QStringLiteral("%1 of %2").arg(accepted).arg(windows)));
+
+    // A recording made on this tab is compared too; a file of another layout is refused, naming it.
+    Take recorded = loadTake(walk("04_04").toStdString(), LoadOptions{});
+    emit window.capture()->recordingFinished(recorded);
+    QTRY_VERIFY_WITH_TIMEOUT(panel->comparison() && panel->comparison()->take.startsWith(QLatin1String("recording")),
+                             kWaitMs);
+    QCOMPARE(tabs->currentWidget(), static_cast<QWidget *>(panel));
+    const auto glove = compare(sharedDataPath(QStringLiteral("auslan-hq/tctodd6/hello-1.tsd")));
+    QVERIFY(glove);
+    QVERIFY2(glove->error.contains(QLatin1String("hello-1.tsd")) && glove->error.contains(QLatin1String("22 channels")),
+             qPrintable(glove->error));
+
+    // The report and the CSV of the last comparison that succeeded.
+    QVERIFY(compare(walk("04_04")));
+    QSignalSpy exported(panel, &ComparisonPanel::exportFinished);
+    const QString csv = m_dir.filePath(QStringLiteral("profile.csv"));
+    panel->exportCsv(csv);
+    QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 1, kWaitMs);
+    QVERIFY2(exported.at(0).at(0).toBool(), qPrintable(exported.at(0).at(1).toString()));
+    const auto rows = csvRecords(csv);
+    QCOMPARE(rows.size(), std::size_t(38));
+    QCOMPARE(rows.front().at("channel"), QStringLiteral("acc_rf_x"));
+    const QString pdf = m_dir.filePath(QStringLiteral("comparison.pdf"));
+    panel->saveReport(pdf);
+    QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 2, kWaitMs);
+    QVERIFY2(exported.at(1).at(0).toBool(), qPrintable(exported.at(1).at(1).toString()));
+    const PdfText printed = readPdf(pdf);
+    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+    for (const auto &row : rows)
+        QVERIFY2(hasRow(printed.text, {row.at("channel"), QStringLiteral("*"), QStringLiteral("*"),
+                                       QString::number(row.at("deviations").toDouble(), 'f', 2)}),
+                 qPrintable(row.at("channel")));
+}
+
+QTEST_MAIN(TestUiWorkflows)
+#include "tst_ui_workflows.moc"

@@ -1,0 +1,36 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#pragma once
+
+#include <QComboBox>
+
+namespace motiondex {
+
+class LibrarySession;
+
+// The labels of an open library's takes (sorted, each once) to choose from:
+// the Practice tab's target sign, the Compare tab's references. Follows the
+// library as takes come, go and are relabelled, keeping the choice while its
+// label still exists.
+class LabelCombo : public QComboBox
+{
+    Q_OBJECT
+
+public:
+    explicit LabelCombo(QWidget *parent = nullptr);
+
+    void setSession(LibrarySession *session);
+    // Selects `label` when the library has it; false otherwise.
+    bool select(const QString &label);
+
+signals:
+    void labelsChanged(int count);
+
+private:
+    void refresh();
+
+    LibrarySession *m_session = nullptr;
+};
+
+} // namespace motiondex

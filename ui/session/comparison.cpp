@@ -1,0 +1,130 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#include "comparison.h"
+
+#include "query_export.h"
+#include "take_loader.h"
+#include "take_moments.h"
+
+#include <QDateTime>
+#include <QJsonArray>
+
+namespace motiondex {
+
+namespace {
+
+QString number(double value)
+{
+    return QString::number(value, 'g', 6);
+}
+
+} // namespace
+
+int Comparison::count(VerdictKind kind) const
+{
+    int n = 0;
+    for (const ComparisonWindow &w : windows)
+        n += w.verdict.kind == kind ? 1 : 0;
+    return n;
+}
+
+Comparison compareWithReferences(const MotionIndex &index, const Take &take, const QString &name,
+                                 const QString &referenceLabel, const std::vector<Eigen::MatrixXd> &references,
+                                 int window, int hop, const LibraryLayout &layout)
+{
+    Comparison c;
+    c.take = name;
+    c.referenceLabel = referenceLabel;
+    c.references = int(references.size());
+    if (take.frames.cols() != index.attributes()) {
+        c.error = QStringLiteral("%1: the take has %2 channels; the library's takes have %3")
+                      .arg(name)
+                      .arg(take.frames.cols())
+                      .arg(layout.describe());
+        return c;
+    }
+    if (references.empty()) {
+        c.error = QStringLiteral("the library has no indexed take labelled \"%1\"").arg(referenceLabel);
+        return c;
+    }
+    // The verdict over time: each window asks "does this move like the references?".
+    const std::vector<Take> pieces = window > 0 ? cutIntoWindows(take, window, hop) : std::vector<Take>{take};
+    if (pieces.empty()) {
+        c.error = QStringLiteral("%1: %2 frames are fewer than one window of %3")
+                      .arg(name)
+                      .arg(take.frames.rows())
+                      .arg(window);
+        return c;
+    }
+    QueryOptions options;
+    options.topK = 1;
+    options.withTrace = false;
+    options.targetLabel = referenceLabel.toStdString();
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const int first = window > 0 ? int(i) * hop + 1 : 1;
+        ComparisonWindow w{first, first + int(pieces[i].frames.rows()) - 1, {}};
+        try {
+            w.verdict = index.query(TakeMoments::of(pieces[i].frames), options).verdict;
+        } catch (const std::invalid_argument &error) {
+            w.verdict.reason = error.what(); // a window in which nothing moves: no match, and why
+        }
+        c.windows.push_back(std::move(w));
+    }
+    try {
+        c.profile = channelProfile(take.frames, references);
+    } catch (const std::invalid_argument &error) {
+        c.error = name + QStringLiteral(": ") + QString::fromStdString(error.what());
+        return c;
+    }
+    for (const ChannelDifference &d : c.profile)
+        c.channelNames << layout.name(d.channel);
+    return c;
+}
+
+QByteArray comparisonCsv(const Comparison &c)
+{
+    QString csv = QStringLiteral("channel,difference,spread,deviations\n");
+    for (std::size_t i = 0; i < c.profile.size(); ++i)
+        csv += QStringList{csvField(c.channelNames.value(int(i))), number(c.profile[i].difference),
+                           number(c.profile[i].spread), number(c.profile[i].deviations)}
+                   .join(QLatin1Char(','))
+               + QLatin1Char('\n');
+    return csv.toUtf8();
+}
+
+QJsonObject comparisonJson(const Comparison &c)
+{
+    QJsonArray channels, verdicts;
+    for (std::size_t i = 0; i < c.profile.size(); ++i)
+        channels.append(QJsonObject{{"channel", c.channelNames.value(int(i))},
+                                    {"difference", c.profile[i].difference},
+                                    {"spread", c.profile[i].spread},
+                                    {"deviations", c.profile[i].deviations}});
+    for (const ComparisonWindow &w : c.windows)
+        verdicts.append(QJsonObject{{"frames", w.frames()},
+                                    {"verdict", verdictKindName(w.verdict.kind)},
+                                    {"score", w.verdict.score},
+                                    {"match_threshold", w.verdict.matchThreshold},
+                                    {"false_accept_rate", w.verdict.falseAcceptRate},
+                                    {"reason", QString::fromStdString(w.verdict.reason)}});
+    return QJsonObject{{"take", c.take},
+                       {"reference_label", c.referenceLabel},
+                       {"references", c.references},
+                       {"channels", channels},
+                       {"windows", verdicts}};
+}
+
+report::ComparisonReport comparisonReport(const Comparison &c, const QString &library)
+{
+    report::ComparisonReport r{c.take, library, c.referenceLabel, c.references, QDateTime::currentDateTime(), {}, {}};
+    for (const ComparisonWindow &w : c.windows)
+        r.windows.push_back({w.firstFrame, w.lastFrame, QString::fromLatin1(verdictKindName(w.verdict.kind)),
+                             w.verdict.score, w.verdict.matchThreshold, w.verdict.falseAcceptRate});
+    for (std::size_t i = 0; i < c.profile.size(); ++i)
+        r.channels.push_back(
+            {c.channelNames.value(int(i)), c.profile[i].difference, c.profile[i].spread, c.profile[i].deviations});
+    return r;
+}
+
+} // namespace motiondex
