@@ -3,6 +3,7 @@
 
 #include "chart_format.h"
 
+#include <QAbstractAxis>
 #include <QChart>
 
 #include <algorithm>
@@ -85,6 +86,15 @@ QList<QColor> chartBackgrounds(const QChart &chart)
         colors << brush.color();
     }
     return colors;
+}
+
+void clearChart(QChart *chart)
+{
+    chart->removeAllSeries();
+    for (QAbstractAxis *axis : chart->axes()) {
+        chart->removeAxis(axis);
+        delete axis;
+    }
 }
 
 } // namespace motiondex

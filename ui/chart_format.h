@@ -32,6 +32,10 @@ int channelColorCount();
 double relativeLuminance(const QColor &color);
 double contrastRatio(const QColor &a, const QColor &b);
 
+// Removes and deletes every series and axis of `chart` (QChart::removeAxis only
+// gives an axis back: it must be deleted, or each redraw leaks one).
+void clearChart(QChart *chart);
+
 // The colours a series is drawn on in `chart`: its plot area's brush (or the
 // chart's, when the plot area has none), every stop of a gradient.
 QList<QColor> chartBackgrounds(const QChart &chart);

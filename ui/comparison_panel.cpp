@@ -4,6 +4,7 @@
 #include "comparison_panel.h"
 
 #include "background_writer.h"
+#include "chart_format.h"
 #include "label_combo.h"
 #include "library_session.h"
 #include "pdf_report.h"
@@ -195,9 +196,7 @@ void ComparisonPanel::setSession(LibrarySession *session)
     m_request = 0;
     m_comparison.reset(); // it was made against the other library's references
     m_summary->setText(tr("No comparison yet."));
-    m_chart->removeAllSeries();
-    for (QAbstractAxis *axis : m_chart->axes())
-        m_chart->removeAxis(axis);
+    clearChart(m_chart);
     m_channels->setRowCount(0);
     if (session)
         connect(session, &LibrarySession::compared, this, &ComparisonPanel::onCompared);
@@ -254,9 +253,7 @@ void ComparisonPanel::onCompared(quint64 request, const Comparison &comparison)
 
 void ComparisonPanel::display(const Comparison &c)
 {
-    m_chart->removeAllSeries();
-    for (QAbstractAxis *axis : m_chart->axes())
-        m_chart->removeAxis(axis);
+    clearChart(m_chart);
     m_channels->setRowCount(0);
     if (!c.error.isEmpty()) {
         m_summary->setText(tr("Not compared: %1").arg(c.error));

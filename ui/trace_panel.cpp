@@ -94,11 +94,7 @@ void TracePanel::showEvent(QShowEvent *event)
 void TracePanel::refresh()
 {
     m_dirty = false;
-    m_chart->removeAllSeries();
-    for (QAbstractAxis *axis : m_chart->axes()) {
-        m_chart->removeAxis(axis);
-        delete axis;
-    }
+    clearChart(m_chart);
     updateExplanation();
     const QueryOutcome *outcome = m_session ? &m_session->lastOutcome() : nullptr;
     if (!outcome || !outcome->hasResult()) {

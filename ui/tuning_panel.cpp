@@ -43,19 +43,10 @@ QChart *makeChart(const QString &title)
     return chart;
 }
 
-void resetChart(QChart *chart)
-{
-    chart->removeAllSeries();
-    for (QAbstractAxis *axis : chart->axes()) {
-        chart->removeAxis(axis);
-        delete axis;
-    }
-}
-
 void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QString &xTitle, bool integerX,
                double current)
 {
-    resetChart(chart);
+    clearChart(chart);
     auto *pruning = new QLineSeries;
     pruning->setName(QObject::tr("pruning rate"));
     auto *recall = new QLineSeries;
@@ -110,7 +101,7 @@ void plotSweep(QChart *chart, const std::vector<SweepPoint> &points, const QStri
 // A histogram as a line per series (bars for several series overlap unreadably).
 void plotHistograms(QChart *chart, const std::vector<std::vector<double>> &samples, const QStringList &names, int bins)
 {
-    resetChart(chart);
+    clearChart(chart);
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto &s : samples)
         for (double v : s) {
@@ -402,7 +393,7 @@ void TuningPanel::setSession(LibrarySession *session)
         disconnect(m_session, nullptr, this, nullptr);
     m_session = session;
     for (QChart *c : {m_epsilonChart, m_levelsChart, m_shareChart, m_componentChart})
-        resetChart(c);
+        clearChart(c);
     m_status->clear();
     if (!session) {
         setEnabled(false);

@@ -21,6 +21,7 @@
 #include "take_table_model.h"
 
 #include <QComboBox>
+#include <QFile>
 #include <QFileInfo>
 #include <QLabel>
 #include <QSignalSpy>
@@ -38,6 +39,27 @@ using namespace motiondex;
 namespace {
 
 constexpr int kWaitMs = 120000;
+
+// Under ThreadSanitizer this multi-threaded test cannot start poppler: QProcess's
+// child trips TSan's fork check, and the next thread the test starts dies
+// ("starting new threads after multi-threaded fork is not supported"). There
+// the report is only checked to be a whole PDF file; the default and ASan runs
+// read it back with pdftotext.
+#if defined(__SANITIZE_THREAD__)
+constexpr bool kReadsPdfBack = false;
+#else
+constexpr bool kReadsPdfBack = true;
+#endif
+
+// A whole PDF file: its header and its end-of-file marker.
+bool isWholePdf(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        return false;
+    const QByteArray bytes = file.readAll();
+    return bytes.startsWith("%PDF-") && bytes.trimmed().endsWith("%%EOF");
+}
 
 // The file-name stems of the first 20 signs of the data set's (alphabetical) listing.
 QStringList signs()
@@ -210,12 +232,15 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     panel->saveReport(pdf);
     QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 2, kWaitMs);
     QVERIFY2(exported.at(1).at(0).toBool(), qPrintable(exported.at(1).at(1).toString()));
-    const PdfText printed = readPdf(pdf);
-    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
-    QCOMPARE(printed.title, QStringLiteral("Practice session"));
-    const int n = int(rows.size());
-    QVERIFY2(hasRow(printed.text, {QStringLiteral("Attempts"), QStringLiteral("%1 at 20 sign(s)").arg(n)}),
-             qPrintable(printed.text.left(1500))); // every attempt was asked for one of the 20 signs
+    QVERIFY(isWholePdf(pdf));
+    if (kReadsPdfBack) {
+        const PdfText printed = readPdf(pdf);
+        QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+        QCOMPARE(printed.title, QStringLiteral("Practice session"));
+        const int n = int(rows.size());
+        QVERIFY2(hasRow(printed.text, {QStringLiteral("Attempts"), QStringLiteral("%1 at 20 sign(s)").arg(n)}),
+                 qPrintable(printed.text.left(1500))); // every attempt was asked for one of the 20 signs
+    }
     // An export to a folder that does not exist fails, naming the file.
     const QString unwritable = m_dir.filePath(QStringLiteral("no-such-folder/session.csv"));
     panel->exportCsv(unwritable);
@@ -364,6 +389,9 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     panel->saveReport(pdf);
     QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 2, kWaitMs);
     QVERIFY2(exported.at(1).at(0).toBool(), qPrintable(exported.at(1).at(1).toString()));
+    QVERIFY(isWholePdf(pdf));
+    if (!kReadsPdfBack)
+        return;
     const PdfText printed = readPdf(pdf);
     QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
     for (const auto &row : rows)

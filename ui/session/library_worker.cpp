@@ -963,8 +963,8 @@ void LibraryWorker::fetchTake(quint64 request, qint64 id)
 }
 
 std::optional<LibraryWorker::Judgement> LibraryWorker::prepareJudgement(const QString &file, const LoadOptions &options,
-                                                                         const std::optional<Take> &take,
-                                                                         const QString &label, QString *error) const
+                                                                        const std::optional<Take> &take,
+                                                                        const QString &label, QString *error) const
 {
     if (!m_store) {
         *error = tr("No library is open.");
