@@ -63,17 +63,10 @@ int runCompare(const QStringList &arguments)
         return kExitInput;
     LibrarySession &session = library.session();
     // Compared on the library's worker, as the window's Compare tab compares.
-    std::optional<Comparison> answer;
-    quint64 request = 0;
-    const auto connection = QObject::connect(&session, &LibrarySession::compared, [&](quint64 r, const Comparison &c) {
-        if (r == request)
-            answer = c;
-    });
-    request = session.compareRecording(args[1], *load, label, window, hop);
-    const bool answered = waitUntil([&] { return answer.has_value(); });
-    QObject::disconnect(connection);
-    if (!answered || !answer->error.isEmpty()) {
-        err() << "error: " << (answered ? answer->error : args[1] + QStringLiteral(": no answer from the library"))
+    const std::optional<Comparison> answer = library.answer(
+        &LibrarySession::compared, [&] { return session.compareRecording(args[1], *load, label, window, hop); });
+    if (!answer || !answer->error.isEmpty()) {
+        err() << "error: " << (answer ? answer->error : args[1] + QStringLiteral(": no answer from the library"))
               << "\n";
         return kExitInput;
     }

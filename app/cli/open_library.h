@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 namespace motiondex::cli {
 
@@ -41,6 +42,24 @@ public:
     std::shared_ptr<const MotionIndex> waitQueryable();
     // Runs a request and waits for its answer; prints the error when it failed.
     bool request(const std::function<quint64()> &start);
+    // Runs a request whose answer is `signal(request id, Answer)` (gradeAttempt's
+    // attemptGraded, compareRecording's compared) and waits for it; nothing when
+    // none came before waitUntil's deadline.
+    template<typename Answer>
+    std::optional<Answer> answer(void (LibrarySession::*signal)(quint64, const Answer &),
+                                 const std::function<quint64()> &start)
+    {
+        std::optional<Answer> answered;
+        quint64 id = 0;
+        const auto connection = QObject::connect(&*m_session, signal, [&](quint64 request, const Answer &a) {
+            if (request == id)
+                answered = a;
+        });
+        id = start();
+        waitUntil([&] { return answered.has_value(); });
+        QObject::disconnect(connection);
+        return answered;
+    }
 
 private:
     std::unique_ptr<LibrarySession> m_session;

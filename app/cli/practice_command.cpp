@@ -70,17 +70,9 @@ int runPractice(const QStringList &arguments)
     for (const QString &file : args) {
         const QString target = parser.isSet("target") ? parser.value("target")
                                                       : QString::fromStdString(labelFor(file.toStdString(), *load));
-        std::optional<PracticeAttempt> graded;
-        quint64 request = 0;
-        const auto answer = QObject::connect(&session, &LibrarySession::attemptGraded,
-                                             [&](quint64 r, const PracticeAttempt &a) {
-                                                 if (r == request)
-                                                     graded = a;
-                                             });
-        request = session.gradeAttempt(file, *load, target);
-        const bool answered = waitUntil([&] { return graded.has_value(); });
-        QObject::disconnect(answer);
-        if (!answered) {
+        const std::optional<PracticeAttempt> graded = library.answer(
+            &LibrarySession::attemptGraded, [&] { return session.gradeAttempt(file, *load, target); });
+        if (!graded) {
             err() << "error: " << file << ": no answer from the library\n";
             return kExitInput;
         }
