@@ -46,6 +46,7 @@ add_library(motiondex-core STATIC
     input_limits.h
     take_validation.cpp
     verdict.cpp
+    window_calibration.cpp
     ${MOTIONDEX_READER_SOURCES}
     ${MOTIONDEX_SKELETON_SOURCES}
 )

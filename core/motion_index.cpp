@@ -1103,12 +1103,14 @@ QueryResult MotionIndex::query(const PsiProfile &profile, const QueryOptions &op
     if (options.withTrace)
         result.trace = trace(result.feature);
     if (options.withVerdict)
-        result.verdict = judge(profile, options);
+        result.verdict = calibration().judge(evidence(profile, options), options.targetLabel.value_or(std::string()));
     return result;
 }
 
-Verdict MotionIndex::judge(const PsiProfile &profile, const QueryOptions &options) const
+VerdictEvidence MotionIndex::evidence(const PsiProfile &profile, const QueryOptions &options) const
 {
+    if (!m_core || m_core->space.isEmpty() || m_alive == 0 || profile.vectors.rows() != m_core->attributes)
+        return {};
     // The verdict always looks at the exact answer, whatever mode ranked the list.
     QueryOptions probe = options;
     probe.topK = 1;
@@ -1118,9 +1120,8 @@ Verdict MotionIndex::judge(const PsiProfile &profile, const QueryOptions &option
     probe.targetLabel.reset();
     SearchStats ignored;
     VerdictEvidence evidence;
-    std::string target;
     if (options.targetLabel) {
-        target = *options.targetLabel;
+        const std::string &target = *options.targetLabel;
         const int targetId = labelId(target);
         if (targetId >= 0) {
             // The best of the target's own takes: a label has few, so they are scanned.
@@ -1141,7 +1142,7 @@ Verdict MotionIndex::judge(const PsiProfile &profile, const QueryOptions &option
     } else {
         evidence = bestTwoLabels(profile, probe);
     }
-    return calibration().judge(evidence, target);
+    return evidence;
 }
 
 void MotionIndex::calibrate()

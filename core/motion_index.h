@@ -242,6 +242,11 @@ public:
     QueryResult query(const TakeMoments &take, const QueryOptions &options) const;
     QueryResult query(const PsiProfile &profile, const QueryOptions &options) const;
     std::optional<PruneExplanation> explain(std::int64_t id, const PsiProfile &query) const;
+    // What the verdict of query(profile, options) scores: the best label and
+    // the best of the others, or with options.targetLabel the target's best
+    // take against the best of every other label. The exact answer, whatever
+    // the search mode; the options' exclusions apply.
+    VerdictEvidence evidence(const PsiProfile &profile, const QueryOptions &options) const;
     std::vector<TraceStep> trace(const Eigen::VectorXd &feature) const;
 
     // Per-slot access (evaluation, UI).
@@ -278,7 +283,6 @@ private:
     Eigen::ArrayXd allBounds(const BoundQuery &q) const;
     std::vector<double> boundPointOf(const PsiProfile &profile) const;
     std::vector<Slot> slotsOfLabel(int labelId) const;
-    Verdict judge(const PsiProfile &profile, const QueryOptions &options) const;
     std::vector<Match> rankSlots(const PsiProfile &query, const std::vector<Slot> &slots, const QueryOptions &options,
                                  SearchStats &stats) const;
     std::vector<Match> exactSearch(const PsiProfile &query, const QueryOptions &options, SearchStats &stats) const;

@@ -149,6 +149,12 @@ const VerdictCalibration::Thresholds &VerdictCalibration::thresholdsFor(const st
     return it != m_perLabel.end() && it->label == label ? *it : m_pooled;
 }
 
+VerdictCalibration::Thresholds VerdictCalibration::thresholdsOf(std::string label,
+                                                                std::vector<double> wrongScores) const
+{
+    return makeThresholds(std::move(label), std::move(wrongScores), m_params);
+}
+
 double VerdictCalibration::falseAcceptRate(const Thresholds &t, double score)
 {
     if (t.wrong.empty())
@@ -159,25 +165,37 @@ double VerdictCalibration::falseAcceptRate(const Thresholds &t, double score)
 
 Verdict VerdictCalibration::judge(const VerdictEvidence &evidence, const std::string &target) const
 {
+    const Thresholds &t = thresholdsFor(evidence.label);
+    Verdict verdict = judgeWith(evidence, t, target);
+    if (evidence.found && !isCalibrated()) {
+        verdict = Verdict{VerdictKind::Uncertain,
+                          evidence.label,
+                          verdict.score,
+                          evidence.psi,
+                          0.0,
+                          0.0,
+                          1.0,
+                          false,
+                          target,
+                          "the library is too small to calibrate a verdict (it needs takes of at least two labels)"};
+    }
+    verdict.labelThresholds = evidence.found && &t != &m_pooled;
+    return verdict;
+}
+
+Verdict VerdictCalibration::judgeWith(const VerdictEvidence &evidence, const Thresholds &t,
+                                      const std::string &target) const
+{
     Verdict verdict;
     verdict.target = target;
     verdict.label = evidence.label;
     verdict.psi = evidence.psi;
+    verdict.score = score(evidence);
     if (!evidence.found) {
-        verdict.kind = VerdictKind::NoMatch;
         verdict.reason = target.empty() ? "the library has no take to compare with"
                                         : "the library has no take labelled \"" + target + "\"";
         return verdict;
     }
-    if (!isCalibrated()) {
-        verdict.kind = VerdictKind::Uncertain;
-        verdict.score = score(evidence);
-        verdict.reason = "the library is too small to calibrate a verdict (it needs takes of at least two labels)";
-        return verdict;
-    }
-    const Thresholds &t = thresholdsFor(evidence.label);
-    verdict.labelThresholds = &t != &m_pooled;
-    verdict.score = score(evidence);
     verdict.matchThreshold = t.match;
     verdict.uncertainThreshold = t.uncertain;
     verdict.falseAcceptRate = falseAcceptRate(t, verdict.score);

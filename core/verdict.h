@@ -96,6 +96,11 @@ public:
     // The answer for a query's best match; `target` non-empty asks "was this an attempt at target?":
     // evidence then scores the target label (its Ψ against the best of the other labels).
     Verdict judge(const VerdictEvidence &evidence, const std::string &target = {}) const;
+    // The same answer against thresholds calibrated elsewhere (windows of a
+    // recording: core/window_calibration.h) rather than the library's own.
+    struct Thresholds;
+    Verdict judgeWith(const VerdictEvidence &evidence, const Thresholds &thresholds,
+                      const std::string &target = {}) const;
 
     // For storing with the library and the trace panel.
     struct Thresholds
@@ -108,12 +113,14 @@ public:
     };
     const Thresholds &pooled() const { return m_pooled; }
     const std::vector<Thresholds> &perLabel() const { return m_perLabel; }
+    // Thresholds at this calibration's rates from a set of wrong-answer scores.
+    Thresholds thresholdsOf(std::string label, std::vector<double> wrongScores) const;
+    static double falseAcceptRate(const Thresholds &t, double score);
     static VerdictCalibration fromParts(VerdictParams params, Thresholds pooled, std::vector<Thresholds> perLabel,
                                         std::size_t samples, double accuracy);
 
 private:
     const Thresholds &thresholdsFor(const std::string &label) const;
-    static double falseAcceptRate(const Thresholds &t, double score);
 
     VerdictParams m_params;
     Thresholds m_pooled;

@@ -114,6 +114,14 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     describeControl(m_summary, tr("Comparison summary"),
                     tr("The recording, its references, and how many windows moved like them"), verdictExplanation());
 
+    m_calibration = new QLabel;
+    m_calibration->setObjectName(QStringLiteral("comparisonCalibration"));
+    m_calibration->setWordWrap(true);
+    describeControl(m_calibration, tr("How the windows are judged"),
+                    tr("The windows' thresholds are calibrated on windows of the same length cut from the library's "
+                       "other takes; the share of the references' own windows that reach them says what a new "
+                       "recording of the same person may expect"));
+
     m_chart = new QChart;
     m_chart->setTitle(tr("Score of each window against the references"));
     m_chart->legend()->setAlignment(Qt::AlignBottom);
@@ -150,6 +158,7 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     auto *chartBox = new QGroupBox(tr("Verdict over time"));
     auto *chartLayout = new QVBoxLayout(chartBox);
     chartLayout->addWidget(m_summary);
+    chartLayout->addWidget(m_calibration);
     chartLayout->addWidget(view, 1);
     auto *profileBox = new QGroupBox(tr("Difference profile"));
     auto *profileLayout = new QVBoxLayout(profileBox);
@@ -196,6 +205,7 @@ void ComparisonPanel::setSession(LibrarySession *session)
     m_request = 0;
     m_comparison.reset(); // it was made against the other library's references
     m_summary->setText(tr("No comparison yet."));
+    m_calibration->clear();
     clearChart(m_chart);
     m_channels->setRowCount(0);
     if (session)
@@ -255,6 +265,7 @@ void ComparisonPanel::display(const Comparison &c)
 {
     clearChart(m_chart);
     m_channels->setRowCount(0);
+    m_calibration->setText(c.calibrationNote);
     if (!c.error.isEmpty()) {
         m_summary->setText(tr("Not compared: %1").arg(c.error));
         return;

@@ -73,6 +73,7 @@ private:
     QCheckBox *m_compareRecordings = nullptr;
     QPushButton *m_compareFile = nullptr;
     QLabel *m_summary = nullptr;
+    QLabel *m_calibration = nullptr;
     QChart *m_chart = nullptr;
     QTableWidget *m_channels = nullptr;
     QPushButton *m_exportCsv = nullptr;

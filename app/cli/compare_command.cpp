@@ -78,6 +78,8 @@ int runCompare(const QStringList &arguments)
                  .arg(c.count(VerdictKind::Match))
                  .arg(c.count(VerdictKind::Uncertain))
                  .arg(c.count(VerdictKind::NoMatch));
+    if (!c.calibrationNote.isEmpty())
+        out() << c.calibrationNote << "\n";
     std::vector<std::size_t> ranked(c.profile.size());
     for (std::size_t i = 0; i < ranked.size(); ++i)
         ranked[i] = i;

@@ -171,6 +171,27 @@ void TestCliCompare::sameParticipantsNewWalkIsLikeTheReferences()
     QCOMPARE(perWindow.at(1).toObject().value("frames").toString(), QStringLiteral("65–192"));
     QVERIFY2(windows.run.out.contains(QStringLiteral("%1 window(s):").arg(perWindow.size())),
              qPrintable(windows.run.out));
+    // The windows are judged by thresholds calibrated on windows of the library's
+    // takes: 16 of each of the 12 other participants' walks, each scored with its
+    // walk and with its participant left out; 16 of each reference, each with its
+    // reference left out. By the whole-walk thresholds not one of the 95 windows
+    // matched; measured now 52 (a third is asserted).
+    const QJsonObject calibration = windows.json.value("window_calibration").toObject();
+    QCOMPARE(calibration.value("window").toInt(), 128);
+    QCOMPARE(calibration.value("other_takes").toInt(), 12);
+    QCOMPARE(calibration.value("wrong_windows").toInt(), 12 * 16 * 2);
+    QCOMPARE(calibration.value("reference_windows").toInt(), 4 * 16);
+    int matched = 0;
+    for (const QJsonValue &w : perWindow) {
+        const QJsonObject o = w.toObject();
+        QCOMPARE(o.value("match_threshold").toDouble(), calibration.value("match_threshold").toDouble());
+        matched += o.value("verdict").toString() == QLatin1String("match") ? 1 : 0;
+    }
+    QVERIFY2(matched >= perWindow.size() / 3, qPrintable(QString::number(matched)));
+    QVERIFY2(windows.run.out.contains(QLatin1String("calibrated on 384 windows of 128 frames from 12 other take(s)")),
+             qPrintable(windows.run.out));
+    // A whole recording is judged as a whole take: no window calibration.
+    QVERIFY(!whole.json.contains("window_calibration"));
 }
 
 void TestCliCompare::otherParticipantsWalksAreNot()

@@ -352,6 +352,15 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     auto *summary = panel->findChild<QLabel *>(QStringLiteral("comparisonSummary"));
     QVERIFY2(summary->text().contains(QStringLiteral("%1 window(s)").arg(own->windows.size())),
              qPrintable(summary->text()));
+    // Its windows are judged by thresholds calibrated on windows, so the patient's own
+    // walk is recognised in time (measured 52 of 95; by whole-walk thresholds none was).
+    QVERIFY(own->windowCalibration.isCalibrated());
+    QVERIFY2(own->count(VerdictKind::Match) >= int(own->windows.size()) / 3,
+             qPrintable(QString::number(own->count(VerdictKind::Match))));
+    auto *calibration = panel->findChild<QLabel *>(QStringLiteral("comparisonCalibration"));
+    QVERIFY2(calibration->text().contains(QStringLiteral("calibrated on %1 windows of 128 frames")
+                                              .arg(own->windowCalibration.thresholds.wrongSamples)),
+             qPrintable(calibration->text()));
 
     // Other participants' walks: far from participant 04's, and their windows not taken for theirs.
     int windows = 0, accepted = 0;

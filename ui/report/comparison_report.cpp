@@ -72,6 +72,8 @@ void paintComparisonReport(QPagedPaintDevice &device, const ComparisonReport &re
         "library. The profile compares each channel's level and range (mean and standard deviation over the "
         "recording) with the references', in the channel's own units; deviations divide that difference by the "
         "references' own usual distance from their mean (1 = as far as a reference usually lies)."));
+    if (!report.calibration.isEmpty())
+        page.paragraph(report.calibration);
 
     if (!whole) {
         LineChart overTime{QStringLiteral("Score of each window against the references"),

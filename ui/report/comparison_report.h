@@ -39,6 +39,7 @@ struct ComparisonReport
     QString referenceLabel; // the patient's references
     int references = 0;     // how many takes carry it
     QDateTime when;
+    QString calibration; // how the windows' thresholds were calibrated (empty for a whole recording)
     std::vector<ComparisonWindowLine> windows;   // in time order; one for the whole recording
     std::vector<ComparisonChannelLine> channels; // in channel order
 };

@@ -31,7 +31,7 @@ int Comparison::count(VerdictKind kind) const
 
 Comparison compareWithReferences(const MotionIndex &index, const Take &take, const QString &name,
                                  const QString &referenceLabel, const std::vector<Eigen::MatrixXd> &references,
-                                 int window, int hop, const LibraryLayout &layout)
+                                 int window, int hop, const WindowCalibration *windows, const LibraryLayout &layout)
 {
     Comparison c;
     c.take = name;
@@ -61,11 +61,33 @@ Comparison compareWithReferences(const MotionIndex &index, const Take &take, con
     options.topK = 1;
     options.withTrace = false;
     options.targetLabel = referenceLabel.toStdString();
+    const bool windowThresholds = window > 0 && windows && windows->isCalibrated();
+    if (windowThresholds) {
+        c.windowCalibration = *windows;
+        c.calibrationNote =
+            QStringLiteral(
+                "Each window is judged against thresholds calibrated on %1 windows of %2 frames from %3 "
+                "other take(s) of the library; of the references' own windows, each with its reference "
+                "left out, %4% reach the match threshold.")
+                .arg(windows->thresholds.wrongSamples)
+                .arg(window)
+                .arg(windows->otherTakes)
+                .arg(100.0 * windows->referenceAcceptance(), 0, 'f', 0);
+    } else if (window > 0) {
+        c.calibrationNote = QStringLiteral(
+                                "The library has no take of another label long enough for windows of %1 "
+                                "frames, so the windows are judged by thresholds calibrated on whole takes, "
+                                "which a window rarely reaches.")
+                                .arg(window);
+    }
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         const int first = window > 0 ? int(i) * hop + 1 : 1;
         ComparisonWindow w{first, first + int(pieces[i].frames.rows()) - 1, {}};
         try {
-            w.verdict = index.query(TakeMoments::of(pieces[i].frames), options).verdict;
+            const PsiProfile profile = index.describe(TakeMoments::of(pieces[i].frames));
+            w.verdict = windowThresholds ? index.calibration().judgeWith(index.evidence(profile, options),
+                                                                         windows->thresholds, *options.targetLabel)
+                                         : index.query(profile, options).verdict;
         } catch (const std::invalid_argument &error) {
             w.verdict.reason = error.what(); // a window in which nothing moves: no match, and why
         }
@@ -108,16 +130,30 @@ QJsonObject comparisonJson(const Comparison &c)
                                     {"match_threshold", w.verdict.matchThreshold},
                                     {"false_accept_rate", w.verdict.falseAcceptRate},
                                     {"reason", QString::fromStdString(w.verdict.reason)}});
-    return QJsonObject{{"take", c.take},
-                       {"reference_label", c.referenceLabel},
-                       {"references", c.references},
-                       {"channels", channels},
-                       {"windows", verdicts}};
+    QJsonObject json{{"take", c.take},
+                     {"reference_label", c.referenceLabel},
+                     {"references", c.references},
+                     {"channels", channels},
+                     {"windows", verdicts}};
+    if (c.windowCalibration.isCalibrated()) {
+        const WindowCalibration &w = c.windowCalibration;
+        json["window_calibration"] = QJsonObject{{"window", w.window},
+                                                 {"wrong_windows", qint64(w.thresholds.wrongSamples)},
+                                                 {"other_takes", qint64(w.otherTakes)},
+                                                 {"match_threshold", w.thresholds.match},
+                                                 {"uncertain_threshold", w.thresholds.uncertain},
+                                                 {"reference_windows", qint64(w.referenceWindows)},
+                                                 {"reference_windows_accepted", qint64(w.referenceWindowsAccepted)}};
+    }
+    if (!c.calibrationNote.isEmpty())
+        json["calibration"] = c.calibrationNote;
+    return json;
 }
 
 report::ComparisonReport comparisonReport(const Comparison &c, const QString &library)
 {
-    report::ComparisonReport r{c.take, library, c.referenceLabel, c.references, QDateTime::currentDateTime(), {}, {}};
+    report::ComparisonReport r{
+        c.take, library, c.referenceLabel, c.references, QDateTime::currentDateTime(), c.calibrationNote, {}, {}};
     for (const ComparisonWindow &w : c.windows)
         r.windows.push_back({w.firstFrame, w.lastFrame, QString::fromLatin1(verdictKindName(w.verdict.kind)),
                              w.verdict.score, w.verdict.matchThreshold, w.verdict.falseAcceptRate});

@@ -7,6 +7,7 @@
 #include "comparison_report.h"
 #include "library_types.h"
 #include "motion_index.h"
+#include "window_calibration.h"
 
 #include <QByteArray>
 #include <QJsonObject>
@@ -41,17 +42,25 @@ struct Comparison
     std::vector<ComparisonWindow> windows;  // in time order; one for the whole recording
     std::vector<ChannelDifference> profile; // in channel order
     QStringList channelNames;               // of `profile`
-    QString error;                          // why there is no comparison (naming the file); empty when there is one
+    // Windows are judged against thresholds calibrated on windows
+    // (core/window_calibration.h); uncalibrated for a whole recording, or when
+    // the library has no other label's takes long enough to cut into windows
+    // (then the library's whole-take thresholds judge, and `calibrationNote` says so).
+    WindowCalibration windowCalibration;
+    QString calibrationNote; // how the windows' thresholds were calibrated, in words
+    QString error;           // why there is no comparison (naming the file); empty when there is one
 
     int count(VerdictKind kind) const;
 };
 
-// `window` 0: the whole recording. Never throws; a recording that cannot be
-// compared (another channel count, fewer frames than a window, no
+// `window` 0: the whole recording, judged by the library's own thresholds;
+// otherwise each window, by `windows` (calibrateWindows for the same label and
+// window length) when it is calibrated. Never throws; a recording that cannot
+// be compared (another channel count, fewer frames than a window, no
 // references) comes back with its error.
 Comparison compareWithReferences(const MotionIndex &index, const Take &take, const QString &name,
                                  const QString &referenceLabel, const std::vector<Eigen::MatrixXd> &references,
-                                 int window, int hop, const LibraryLayout &layout);
+                                 int window, int hop, const WindowCalibration *windows, const LibraryLayout &layout);
 
 // The profile as CSV (channel, difference, spread, deviations), everything as
 // JSON, and the printed report's lines.

@@ -1002,6 +1002,7 @@ std::optional<LibraryWorker::Judgement> LibraryWorker::prepareJudgement(const QS
             *error = tr("%1: take %2 of \"%3\" could not be read: %4").arg(file).arg(id).arg(label, why);
             return std::nullopt;
         }
+        j.referenceIds.push_back(id);
         j.references.push_back(std::move(reference->frames));
     }
     return j;
@@ -1026,11 +1027,40 @@ void LibraryWorker::compareRecording(quint64 request, const QString &file, const
     Comparison refused;
     refused.take = file;
     refused.referenceLabel = referenceLabel;
-    if (const auto j = prepareJudgement(file, options, take, referenceLabel, &refused.error))
-        emit compared(request, compareWithReferences(*j->index, j->take, file, referenceLabel, j->references, window,
-                                                     hop, m_layout));
-    else
+    const auto j = prepareJudgement(file, options, take, referenceLabel, &refused.error);
+    if (!j) {
         emit compared(request, refused);
+        return;
+    }
+    const WindowCalibration *windows = window > 0 ? &windowCalibration(*j, referenceLabel, window) : nullptr;
+    emit compared(request, compareWithReferences(*j->index, j->take, file, referenceLabel, j->references, window, hop,
+                                                 windows, m_layout));
+}
+
+const WindowCalibration &LibraryWorker::windowCalibration(const Judgement &j, const QString &label, int window)
+{
+    WindowCalibrationCache &cache = m_windowCalibration;
+    if (cache.index.lock() == j.index && cache.label == label && cache.calibration.window == window)
+        return cache.calibration;
+    // The references, and other labels' takes: every one up to a bound, beyond
+    // it a reproducible spread over them in id order (each gives up to 16 windows).
+    constexpr std::size_t kMostOtherTakes = 240;
+    std::vector<CalibrationTake> takes;
+    for (std::size_t i = 0; i < j.referenceIds.size(); ++i)
+        takes.push_back({j.referenceIds[i], label.toStdString(), j.references[i]});
+    std::vector<qint64> others;
+    for (const auto &[id, entry] : m_entries)
+        if (entry.label != label.toStdString() && j.index->slotOf(id))
+            others.push_back(id);
+    std::sort(others.begin(), others.end());
+    const std::size_t count = std::min(others.size(), kMostOtherTakes);
+    for (std::size_t i = 0; i < count; ++i) {
+        const qint64 id = others[i * others.size() / count];
+        if (std::optional<Take> take = m_store->take(id))
+            takes.push_back({id, take->label, std::move(take->frames)});
+    }
+    cache = {j.index, label, calibrateWindows(*j.index, label.toStdString(), takes, window)};
+    return cache.calibration;
 }
 
 void LibraryWorker::exportTakes(quint64 request, const QList<qint64> &ids, const QString &file)

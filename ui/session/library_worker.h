@@ -139,11 +139,24 @@ private:
     {
         Take take;
         std::shared_ptr<const MotionIndex> index;
+        std::vector<qint64> referenceIds;
         std::vector<Eigen::MatrixXd> references;
     };
     std::optional<Judgement> prepareJudgement(const QString &file, const LoadOptions &options,
                                               const std::optional<Take> &take, const QString &label,
                                               QString *error) const;
+    // The thresholds for windows of `window` frames judged against `label`'s
+    // references (core/window_calibration.h), from the library's takes; kept
+    // until the index or the question changes, so recording after recording on
+    // the Compare tab calibrates once.
+    const WindowCalibration &windowCalibration(const Judgement &judgement, const QString &label, int window);
+    struct WindowCalibrationCache
+    {
+        std::weak_ptr<const MotionIndex> index;
+        QString label;
+        WindowCalibration calibration;
+    };
+    WindowCalibrationCache m_windowCalibration;
     // The second half of open(): every take's frames and moments, then the derivation.
     void readTakes(const QString &path, const std::vector<TakeInfo> &infos);
     Entry makeEntry(const Take &take, quint64 checksum, const QString &problem) const;
