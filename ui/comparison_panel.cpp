@@ -143,6 +143,21 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
                     tr("Each channel, most different first: how far its level and range (mean and standard deviation) "
                        "lie from the references', in its own units and in the references' usual spread"));
 
+    m_trend = new QTableWidget(0, 4);
+    m_trend->setObjectName(QStringLiteral("comparisonTrend"));
+    m_trend->setHorizontalHeaderLabels({tr("When"), tr("Windows matched"), tr("Median deviations"), tr("Recording")});
+    m_trend->verticalHeader()->hide();
+    m_trend->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_trend->setSelectionBehavior(QAbstractItemView::SelectRows);
+    m_trend->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_trend->horizontalHeader()->setStretchLastSection(true);
+    describeControl(m_trend, tr("Trend"),
+                    tr("The earlier comparisons with these references, kept in the library, oldest first, and this "
+                       "one last: how many windows moved like the references, and the profile's median deviations"));
+    m_history = new QLabel;
+    m_history->setObjectName(QStringLiteral("comparisonHistory"));
+    m_history->setWordWrap(true);
+
     m_exportCsv = new QPushButton(tr("E&xport CSV…"));
     describeControl(m_exportCsv, tr("Export CSV"),
                     tr("The profile, one row per channel, as motiondex-cli compare "
@@ -162,7 +177,12 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     chartLayout->addWidget(view, 1);
     auto *profileBox = new QGroupBox(tr("Difference profile"));
     auto *profileLayout = new QVBoxLayout(profileBox);
-    profileLayout->addWidget(m_channels);
+    profileLayout->addWidget(m_channels, 2);
+    auto *trendTitle = new QLabel(tr("Trend over this patient's comparisons:"));
+    trendTitle->setBuddy(m_trend);
+    profileLayout->addWidget(trendTitle);
+    profileLayout->addWidget(m_trend, 1);
+    profileLayout->addWidget(m_history);
     auto *panes = new QHBoxLayout;
     panes->addWidget(chartBox, 3);
     panes->addWidget(profileBox, 2);
@@ -206,6 +226,8 @@ void ComparisonPanel::setSession(LibrarySession *session)
     m_comparison.reset(); // it was made against the other library's references
     m_summary->setText(tr("No comparison yet."));
     m_calibration->clear();
+    m_history->clear();
+    m_trend->setRowCount(0);
     clearChart(m_chart);
     m_channels->setRowCount(0);
     if (session)
@@ -235,11 +257,17 @@ bool ComparisonPanel::comparesRecordings() const
     return m_compareRecordings->isChecked() && m_session && !referenceLabel().isEmpty();
 }
 
+ComparisonQuestion ComparisonPanel::question() const
+{
+    // Every comparison made here is kept: the trend is built from them.
+    return {referenceLabel(), m_window->value(), m_hop->value(), true};
+}
+
 void ComparisonPanel::compareFile(const QString &file, const LoadOptions &options)
 {
     if (!m_session || referenceLabel().isEmpty())
         return;
-    m_request = m_session->compareRecording(file, options, referenceLabel(), m_window->value(), m_hop->value());
+    m_request = m_session->compareRecording(file, options, question());
     m_summary->setText(tr("Comparing %1…").arg(QFileInfo(file).fileName()));
 }
 
@@ -247,7 +275,7 @@ void ComparisonPanel::compareTake(const Take &take, const QString &name)
 {
     if (!m_session || referenceLabel().isEmpty())
         return;
-    m_request = m_session->compareRecording(take, name, referenceLabel(), m_window->value(), m_hop->value());
+    m_request = m_session->compareRecording(take, name, question());
     m_summary->setText(tr("Comparing %1…").arg(name));
 }
 
@@ -266,6 +294,8 @@ void ComparisonPanel::display(const Comparison &c)
     clearChart(m_chart);
     m_channels->setRowCount(0);
     m_calibration->setText(c.calibrationNote);
+    m_history->setText(c.historyNote);
+    showTrend(c);
     if (!c.error.isEmpty()) {
         m_summary->setText(tr("Not compared: %1").arg(c.error));
         return;
@@ -336,6 +366,29 @@ void ComparisonPanel::display(const Comparison &c)
         m_channels->setItem(r, 2, cell(QString::number(d.difference, 'g', 4)));
         m_channels->setItem(r, 3, cell(QString::number(d.spread, 'g', 4)));
     }
+}
+
+void ComparisonPanel::showTrend(const Comparison &c)
+{
+    m_trend->setRowCount(0);
+    if (!c.error.isEmpty())
+        return;
+    std::vector<ComparisonSummary> trend = c.history;
+    trend.push_back(c.summary(QDateTime::currentDateTimeUtc()));
+    m_trend->setRowCount(int(trend.size()));
+    for (int r = 0; r < int(trend.size()); ++r) {
+        const ComparisonSummary &s = trend[std::size_t(r)];
+        const bool current = r + 1 == int(trend.size());
+        m_trend->setItem(r, 0,
+                         cell(current ? tr("now") : s.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))));
+        m_trend->setItem(
+            r, 1, cell(tr("%1 of %2 (%3%)").arg(s.matched).arg(s.windows).arg(100.0 * s.matchedShare(), 0, 'f', 0)));
+        QTableWidgetItem *deviations = cell(QString::number(s.medianDeviations, 'f', 2));
+        deviations->setForeground(deviationColour(s.medianDeviations));
+        m_trend->setItem(r, 2, deviations);
+        m_trend->setItem(r, 3, cell(QFileInfo(s.take).fileName()));
+    }
+    m_trend->scrollToBottom();
 }
 
 void ComparisonPanel::updateButtons()

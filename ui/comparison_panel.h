@@ -61,6 +61,8 @@ signals:
 private:
     void onCompared(quint64 request, const Comparison &comparison);
     void display(const Comparison &comparison);
+    void showTrend(const Comparison &comparison);
+    ComparisonQuestion question() const;
     void writeInBackground(const QString &file, std::function<QString()> write);
     void updateButtons();
 
@@ -74,6 +76,8 @@ private:
     QPushButton *m_compareFile = nullptr;
     QLabel *m_summary = nullptr;
     QLabel *m_calibration = nullptr;
+    QLabel *m_history = nullptr;
+    QTableWidget *m_trend = nullptr;
     QChart *m_chart = nullptr;
     QTableWidget *m_channels = nullptr;
     QPushButton *m_exportCsv = nullptr;

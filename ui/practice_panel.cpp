@@ -3,6 +3,8 @@
 
 #include "practice_panel.h"
 
+#include "session_records.h"
+
 #include "background_writer.h"
 #include "label_combo.h"
 #include "library_session.h"
@@ -85,6 +87,7 @@ PracticePanel::PracticePanel(QWidget *parent)
     m_random = new QPushButton(tr("Ran&dom target"));
     describeControl(m_random, tr("Random target"), tr("Picks another sign of the library at random (a quiz)"));
     m_performer = new QLineEdit;
+    m_performer->setObjectName(QStringLiteral("practicePerformer"));
     m_performer->setPlaceholderText(tr("student's name"));
     describeControl(m_performer, tr("Performer"), tr("Who performs the attempts; printed on the session report"));
     auto *targetRow = new QHBoxLayout;
@@ -155,10 +158,16 @@ PracticePanel::PracticePanel(QWidget *parent)
     m_saveReport = new QPushButton(tr("Save rep&ort (PDF)…"));
     describeControl(m_saveReport, tr("Save report"),
                     tr("The printable session report: summary, plots, a table per sign and per attempt"));
+    m_kept = new QLabel;
+    m_kept->setObjectName(QStringLiteral("practiceKept"));
+    describeControl(m_kept, tr("Kept in the library"),
+                    tr("Each session is saved in the library with its date and performer, after every attempt"));
     m_clear = new QPushButton(tr("&New session"));
-    describeControl(m_clear, tr("New session"), tr("Forgets this session's attempts (export them first)"));
+    describeControl(m_clear, tr("New session"),
+                    tr("Starts a new session; this one stays saved in the library (export it for a CSV or a report)"));
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(m_summary, 1);
+    buttons->addWidget(m_kept);
     buttons->addWidget(m_clear);
     buttons->addWidget(m_exportCsv);
     buttons->addWidget(m_saveReport);
@@ -212,8 +221,16 @@ void PracticePanel::setSession(LibrarySession *session)
     m_session = session;
     m_pending.clear();
     clearAttempts(); // the attempts were graded against the other library's references
-    if (session)
+    if (session) {
         connect(session, &LibrarySession::attemptGraded, this, &PracticePanel::onGraded);
+        connect(
+            session, &LibrarySession::requestFinished, this, [this](quint64 request, bool ok, const QString &error) {
+                if (request == m_keepRequest)
+                    m_kept->setText(ok ? tr("Saved in the library (session of %1).")
+                                             .arg(m_started.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
+                                       : tr("Not saved in the library: %1").arg(error));
+            });
+    }
     m_target->setSession(session);
 }
 
@@ -268,7 +285,25 @@ void PracticePanel::onGraded(quint64 request, const PracticeAttempt &attempt)
     appendRow(attempt);
     showAttempt(attempt);
     updateSummary();
+    keepSession();
     emit attemptGraded(attempt);
+}
+
+void PracticePanel::keepSession()
+{
+    if (m_session->isReadOnly()) {
+        m_kept->setText(tr("Not saved in the library: %1").arg(m_session->readOnlyReason()));
+        return;
+    }
+    // The whole session under one key, rewritten after each attempt: a session
+    // ended by closing the window is kept up to its last attempt.
+    const QDateTime now = QDateTime::currentDateTimeUtc();
+    if (!m_started.isValid())
+        m_started = now;
+    m_kept->setText(tr("Saving in the library…"));
+    m_keepRequest = m_session->saveRecord(
+        practiceSessionKey(m_started),
+        practiceSessionRecord(m_attempts, m_performer->text().trimmed(), m_started, now));
 }
 
 void PracticePanel::showAttempt(const PracticeAttempt &a)
@@ -367,6 +402,9 @@ void PracticePanel::clearAttempts()
 {
     m_attempts.clear();
     m_pending.clear();
+    m_started = {};
+    m_keepRequest = 0;
+    m_kept->clear();
     m_table->setRowCount(0);
     m_channels->setRowCount(0);
     m_verdict->setText(tr("No attempt yet."));

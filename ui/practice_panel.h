@@ -6,6 +6,7 @@
 #include "practice_attempt.h"
 #include "take.h"
 
+#include <QDateTime>
 #include <QWidget>
 
 #include <set>
@@ -70,11 +71,14 @@ private:
     void showAttempt(const PracticeAttempt &attempt);
     void appendRow(const PracticeAttempt &attempt);
     void updateSummary();
+    void keepSession();
     void writeInBackground(const QString &file, std::function<QString()> write);
 
     LibrarySession *m_session = nullptr;
     std::set<quint64> m_pending; // requests of this panel, answered in order
     std::vector<PracticeAttempt> m_attempts;
+    QDateTime m_started;       // of the session kept in the library (UTC); invalid before its first attempt
+    quint64 m_keepRequest = 0; // the latest save of it
     LabelCombo *m_target = nullptr;
     QPushButton *m_random = nullptr;
     QLineEdit *m_performer = nullptr;
@@ -86,6 +90,7 @@ private:
     QTableWidget *m_channels = nullptr;
     QTableWidget *m_table = nullptr;
     QLabel *m_summary = nullptr;
+    QLabel *m_kept = nullptr;
     QPushButton *m_exportCsv = nullptr;
     QPushButton *m_saveReport = nullptr;
     QPushButton *m_clear = nullptr;

@@ -10,6 +10,8 @@
 #include "library_location.h"
 #include "open_library.h"
 
+#include <QFileInfo>
+
 #include <algorithm>
 #include <optional>
 
@@ -28,6 +30,9 @@ int runCompare(const QStringList &arguments)
     parser.addOption({"json", "Also write the profile and the verdict of each window as JSON to OUT.", "OUT"});
     parser.addOption(
         {"pdf", "Also write the printable report (verdicts, score over time, difference profile) to OUT.", "OUT"});
+    parser.addOption({"keep",
+                      "Add this comparison to the library's history, where the trend over the patient's "
+                      "sessions comes from (the Compare tab always does)."});
     if (!parseSubcommand(parser, arguments,
                          "Compares a recording with a library's reference takes of one label: the calibrated verdict "
                          "of each window against them, and for every channel how far the recording's level and range "
@@ -36,7 +41,7 @@ int runCompare(const QStringList &arguments)
     const QStringList args = parser.positionalArguments();
     const char *usage =
         "usage: motiondex-cli compare LIBRARY TAKE --reference-label LABEL [--window N [--hop H]] "
-        "--csv OUT [--json OUT] [--pdf OUT]\n";
+        "--csv OUT [--json OUT] [--pdf OUT] [--keep]\n";
     if (args.size() != 2 || !parser.isSet("csv") || !parser.isSet("reference-label")) {
         err() << usage;
         return kExitUsage;
@@ -55,7 +60,8 @@ int runCompare(const QStringList &arguments)
         window = w->front();
         hop = h->front();
     }
-    const QString label = parser.value("reference-label");
+    const ComparisonQuestion question{parser.value("reference-label"), window, hop, parser.isSet("keep")};
+    const QString &label = question.referenceLabel;
     if (!requireExisting(args[0]))
         return kExitInput;
     OpenLibrary library(args[0]);
@@ -64,7 +70,7 @@ int runCompare(const QStringList &arguments)
     LibrarySession &session = library.session();
     // Compared on the library's worker, as the window's Compare tab compares.
     const std::optional<Comparison> answer = library.answer(
-        &LibrarySession::compared, [&] { return session.compareRecording(args[1], *load, label, window, hop); });
+        &LibrarySession::compared, [&] { return session.compareRecording(args[1], *load, question); });
     if (!answer || !answer->error.isEmpty()) {
         err() << "error: " << (answer ? answer->error : args[1] + QStringLiteral(": no answer from the library"))
               << "\n";
@@ -80,6 +86,17 @@ int runCompare(const QStringList &arguments)
                  .arg(c.count(VerdictKind::NoMatch));
     if (!c.calibrationNote.isEmpty())
         out() << c.calibrationNote << "\n";
+    if (!c.history.empty())
+        out() << "earlier comparisons with these references (windows matched, median deviations):\n";
+    for (const ComparisonSummary &earlier : c.history)
+        out() << QStringLiteral("  %1  %2  %3 of %4, %5\n")
+                     .arg(earlier.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
+                          QFileInfo(earlier.take).fileName())
+                     .arg(earlier.matched)
+                     .arg(earlier.windows)
+                     .arg(earlier.medianDeviations, 0, 'f', 2);
+    if (c.kept)
+        out() << c.historyNote << "\n";
     std::vector<std::size_t> ranked(c.profile.size());
     for (std::size_t i = 0; i < ranked.size(); ++i)
         ranked[i] = i;
@@ -102,6 +119,10 @@ int runCompare(const QStringList &arguments)
         if (!writePdf(parser.value("pdf"), QStringLiteral("Comparison with the references"),
                       [&](QPagedPaintDevice &device) { report::paintComparisonReport(device, printed); }))
             return kExitInput;
+    }
+    if (question.keep && !c.kept) { // the CSV and the reports are written: only the keeping failed
+        err() << "error: " << c.historyNote << "\n";
+        return kExitInput;
     }
     return 0;
 }

@@ -9,6 +9,7 @@
 #include "library_location.h"
 #include "open_library.h"
 #include "practice_attempt.h"
+#include "session_records.h"
 
 #include <QMap>
 
@@ -30,7 +31,10 @@ int runPractice(const QStringList &arguments)
         {"json", "Also write the attempts, their verdicts and channel differences as JSON to OUT.", "OUT"});
     parser.addOption(
         {"pdf", "Also write the printable session report (summary, plots, per sign, per attempt) to OUT.", "OUT"});
-    parser.addOption({"performer", "The student's name, printed on the report.", "NAME"});
+    parser.addOption({"performer", "The student's name, printed on the report and kept with the session.", "NAME"});
+    parser.addOption({"keep",
+                      "Save the session in the library (with its date and performer), as the window's "
+                      "Practice tab saves each of its sessions."});
     if (!parseSubcommand(parser, arguments,
                          "Grades each attempt file against its target with the library's calibrated verdict: match "
                          "(it was the target), wrong (it was confidently another label) or no-match (not recognised), "
@@ -40,7 +44,7 @@ int runPractice(const QStringList &arguments)
     QStringList args = parser.positionalArguments();
     if (args.size() < 2 || !parser.isSet("csv")) {
         err() << "usage: motiondex-cli practice LIBRARY ATTEMPT... [--target-from name|folder] [--target LABEL] "
-                 "--csv OUT [--json OUT] [--pdf OUT [--performer NAME]]\n";
+                 "--csv OUT [--json OUT] [--pdf OUT] [--performer NAME] [--keep]\n";
         return kExitUsage;
     }
     auto load = loadOptionsFrom(parser);
@@ -64,6 +68,7 @@ int runPractice(const QStringList &arguments)
     LibrarySession &session = library.session();
 
     // Graded one after another on the library's worker, as the window's practice panel grades them.
+    const QDateTime started = QDateTime::currentDateTimeUtc();
     std::vector<PracticeAttempt> attempts;
     int failures = 0;
     QMap<QString, int> outcomes;
@@ -106,6 +111,15 @@ int runPractice(const QStringList &arguments)
         if (!writePdf(parser.value("pdf"), QStringLiteral("Practice session"),
                       [&](QPagedPaintDevice &device) { report::paintPracticeReport(device, printed); }))
             return kExitInput;
+    }
+    if (parser.isSet("keep")) {
+        const QString key = practiceSessionKey(started);
+        if (!library.request([&] {
+                return session.saveRecord(key, practiceSessionRecord(attempts, parser.value("performer"), started,
+                                                                     QDateTime::currentDateTimeUtc()));
+            }))
+            return kExitInput; // the CSV and the reports are written: only the keeping failed
+        out() << "saved in the library as " << key << "\n";
     }
     return failures > 0 ? kExitInput : 0;
 }

@@ -56,6 +56,7 @@ private slots:
     void sameParticipantsNewWalkIsLikeTheReferences();
     void otherParticipantsWalksAreNot();
     void reportIsPrinted();
+    void keptComparisonsMakeTheTrend();
     void refusals();
 
 private:
@@ -253,6 +254,65 @@ void TestCliCompare::reportIsPrinted()
         QVERIFY2(hasRow(text, {row.at("channel"), QStringLiteral("*"), QStringLiteral("*"),
                                QString::number(row.at("deviations").toDouble(), 'f', 2)}),
                  qPrintable(row.at("channel")));
+}
+
+// --keep adds a comparison to the library's history; every comparison with the
+// same references lists the kept ones, oldest first, and the report charts them.
+void TestCliCompare::keptComparisonsMakeTheTrend()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_04_04.txt"));
+    QVERIFY(!m_library.isEmpty());
+    const QStringList windows{QStringLiteral("--window"), QStringLiteral("128"), QStringLiteral("--hop"),
+                              QStringLiteral("64")};
+    const Comparison first = compare(walk(QStringLiteral("04_04")), windows + QStringList{QStringLiteral("--keep")});
+    QVERIFY2(first.run.code == 0, qPrintable(first.run.text()));
+    const int before = first.json.value("earlier_comparisons").toArray().size();
+    QVERIFY2(first.run.out.contains(QStringLiteral("after %1 earlier comparison(s)").arg(before)),
+             qPrintable(first.run.out));
+    const Comparison other = compare(walk(QStringLiteral("06_06")), windows + QStringList{QStringLiteral("--keep")});
+    QVERIFY2(other.run.code == 0, qPrintable(other.run.text()));
+
+    // Without --keep nothing is added, but the kept ones are listed, in the order they were made.
+    const QString pdf = m_dir.filePath(QStringLiteral("trend.pdf"));
+    const Comparison later = compare(walk(QStringLiteral("12_06")),
+                                     windows + QStringList{QStringLiteral("--pdf"), pdf});
+    QVERIFY2(later.run.code == 0, qPrintable(later.run.text()));
+    QVERIFY(!later.run.out.contains(QLatin1String("Kept in the library's history")));
+    const QJsonArray earlier = later.json.value("earlier_comparisons").toArray();
+    QCOMPARE(earlier.size(), before + 2);
+    const QJsonObject kept = earlier.at(before).toObject();
+    QCOMPARE(QFileInfo(kept.value("take").toString()).fileName(), QStringLiteral("HuGaDB_v1_walking_04_04.txt"));
+    QCOMPARE(kept.value("windows").toInt(), first.json.value("windows").toArray().size());
+    int matched = 0;
+    for (const QJsonValue &w : first.json.value("windows").toArray())
+        matched += w.toObject().value("verdict").toString() == QLatin1String("match") ? 1 : 0;
+    QCOMPARE(kept.value("matched").toInt(), matched);
+    std::vector<double> deviations;
+    for (const auto &row : first.channels)
+        deviations.push_back(row.at("deviations").toDouble());
+    std::sort(deviations.begin(), deviations.end());
+    const double median = 0.5 * (deviations[18] + deviations[19]); // 38 channels; the CSV has 6 digits
+    QVERIFY2(std::abs(kept.value("median_deviations").toDouble() - median) < 1e-5 * median,
+             qPrintable(QStringLiteral("%1 %2").arg(kept.value("median_deviations").toDouble()).arg(median)));
+    QCOMPARE(QFileInfo(earlier.at(before + 1).toObject().value("take").toString()).fileName(),
+             QStringLiteral("HuGaDB_v1_walking_06_06.txt"));
+    QVERIFY(compare(walk(QStringLiteral("12_06")), windows).json.value("earlier_comparisons").toArray().size()
+            == before + 2);
+
+    // The report's trend: the kept comparisons, then this recording.
+    const PdfText printed = readPdf(pdf);
+    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+    QVERIFY2(printed.text.contains(QLatin1String("Trend over the earlier comparisons with these references")),
+             qPrintable(printed.text.right(2000)));
+    QVERIFY2(hasRow(printed.text, {QString::number(before + 1), QStringLiteral("*"), QStringLiteral("*"),
+                                   QStringLiteral("%1 of %2").arg(matched).arg(kept.value("windows").toInt()),
+                                   QString::number(kept.value("median_deviations").toDouble(), 'f', 2),
+                                   QStringLiteral("HuGaDB_v1_walking_04_04.txt")}),
+             qPrintable(printed.text.right(2000)));
+    QVERIFY2(hasRow(printed.text, {QString::number(before + 3), QStringLiteral("this"), QStringLiteral("recording"),
+                                   QStringLiteral("*"), QStringLiteral("of"), QStringLiteral("*"), QStringLiteral("*"),
+                                   QStringLiteral("HuGaDB_v1_walking_12_06.txt")}),
+             qPrintable(printed.text.right(2000)));
 }
 
 void TestCliCompare::refusals()

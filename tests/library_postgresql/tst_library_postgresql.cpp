@@ -217,6 +217,38 @@ void TestLibraryPostgresql::cliGivesTheAnswersOfASqliteFile()
     QCOMPARE(answers[0][QStringLiteral("matches")], answers[1][QStringLiteral("matches")]);
     QCOMPARE(answers[0][QStringLiteral("verdict")], answers[1][QStringLiteral("verdict")]);
 
+    // The users' history (session_records.h) is kept on a server as in a file: a
+    // practice session, and two comparisons, the second listing the first.
+    const QString label = QFileInfo(attempt).baseName().section(QLatin1Char('-'), 0, 0);
+    for (int i = 0; i < 2; ++i) {
+        const QString library = i == 0 ? server : file;
+        const QString csv = dir.filePath(QStringLiteral("out%1.csv").arg(i));
+        Run run = command({QStringLiteral("practice"), library, attempt, QStringLiteral("--csv"), csv,
+                           QStringLiteral("--performer"), QStringLiteral("Kim"), QStringLiteral("--keep")});
+        QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("saved in the library as practice_session/")),
+                 qPrintable(run.text()));
+        const QString json = dir.filePath(QStringLiteral("compare%1.json").arg(i));
+        for (int k = 0; k < 2; ++k) {
+            run = command({QStringLiteral("compare"), library, attempt, QStringLiteral("--reference-label"), label,
+                           QStringLiteral("--csv"), csv, QStringLiteral("--json"), json, QStringLiteral("--keep")});
+            QVERIFY2(run.code == 0, qPrintable(run.text()));
+        }
+        QVERIFY2(run.out.contains(QLatin1String("after 1 earlier comparison(s)")), qPrintable(run.text()));
+        const QJsonArray earlier = readJson(json).object().value("earlier_comparisons").toArray();
+        QCOMPARE(earlier.size(), 1);
+        QCOMPARE(earlier.at(0).toObject().value("reference_label").toString(), label);
+        QCOMPARE(earlier.at(0).toObject().value("channels").toInt(), 22);
+    }
+    QCOMPARE(count(database), 90); // the takes are untouched
+    QVariant records;
+    QString sqlError;
+    QVERIFY2(m_server.sql(database,
+                          QStringLiteral("SELECT count(*) FILTER (WHERE key LIKE 'practice_session/%') * 10 + "
+                                         "count(*) FILTER (WHERE key LIKE 'comparison/%') FROM meta"),
+                          &sqlError, &records),
+             qPrintable(sqlError));
+    QCOMPARE(records.toInt(), 12); // one practice session, two comparisons
+
     // Edits land on the server and `check` reads every row back against its checksum.
     Run run = cli({QStringLiteral("relabel"), server, QStringLiteral("1"), QStringLiteral("renamed")});
     QVERIFY2(run.code == 0, qPrintable(run.text()));
@@ -448,6 +480,24 @@ void TestLibraryPostgresql::readOnlyRoleSearchesButCannotChange()
         QVERIFY2(run.code == 1 && (run.err + run.out).contains(QLatin1String("The role student may not change")),
                  qPrintable(edit.first() + QLatin1Char('\n') + run.text()));
     }
+    // Nor keep a practice session or a comparison in it; the grading and the
+    // comparing themselves are allowed, and their CSVs are written.
+    const QString attempt = auslanFiles(QStringLiteral("tctodd2"), 0, 1).value(0);
+    const QString label = QFileInfo(attempt).baseName().section(QLatin1Char('-'), 0, 0);
+    for (const QString &kind : {QStringLiteral("practice"), QStringLiteral("compare")}) {
+        const QString csv = dir.filePath(kind + QStringLiteral(".csv"));
+        QStringList edit{kind, reader, attempt, QStringLiteral("--csv"), csv, QStringLiteral("--keep")};
+        if (kind == QLatin1String("compare"))
+            edit << QStringLiteral("--reference-label") << label;
+        run = command(edit);
+        QVERIFY2(run.code == 1 && (run.err + run.out).contains(QLatin1String("The role student may not change")),
+                 qPrintable(kind + QLatin1Char('\n') + run.text()));
+        QVERIFY2(QFileInfo::exists(csv), qPrintable(csv));
+    }
+    QVariant records;
+    QVERIFY2(m_server.sql(database, QStringLiteral("SELECT count(*) FROM meta WHERE key LIKE '%/%'"), &error, &records),
+             qPrintable(error));
+    QCOMPARE(records.toInt(), 0);
     QCOMPARE(count(database), 40);
     QCOMPARE(count(database, QStringLiteral("WHERE label = 'x'")), 0);
 

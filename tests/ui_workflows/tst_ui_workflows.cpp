@@ -15,15 +15,19 @@
 #include "capture_controller.h"
 #include "comparison_panel.h"
 #include "library_session.h"
+#include "library_store.h"
 #include "main_window.h"
 #include "practice_panel.h"
+#include "session_records.h"
 #include "take_loader.h"
 #include "take_table_model.h"
 
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QLabel>
+#include <QLineEdit>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTabWidget>
@@ -152,6 +156,9 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     auto *combo = panel->findChild<QComboBox *>(QStringLiteral("practiceTarget"));
     QVERIFY(combo);
     QTRY_COMPARE(combo->count(), 20); // every sign of the library, once
+    auto *performer = panel->findChild<QLineEdit *>(QStringLiteral("practicePerformer"));
+    QVERIFY(performer);
+    performer->setText(QStringLiteral("Kim"));
 
     // The student performs each sign three times (session 6), asked for that sign.
     int asked = 0;
@@ -247,6 +254,38 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     QTRY_COMPARE_WITH_TIMEOUT(exported.count(), 3, kWaitMs);
     QVERIFY(!exported.at(2).at(0).toBool());
     QVERIFY2(exported.at(2).at(1).toString().contains(unwritable), qPrintable(exported.at(2).at(1).toString()));
+
+    // The session is kept in the library (its real file, read here with a store
+    // of its own) with its date and performer, up to its last attempt; a new
+    // session is a second record, and the first stays.
+    auto *kept = panel->findChild<QLabel *>(QStringLiteral("practiceKept"));
+    QTRY_VERIFY2_WITH_TIMEOUT(kept->text().startsWith(QLatin1String("Saved in the library")), qPrintable(kept->text()),
+                              kWaitMs);
+    auto sessions = [&] {
+        LibraryStore store;
+        QString error;
+        std::vector<std::pair<QString, QJsonObject>> records;
+        if (store.open(window.session()->path(), &error))
+            records = store.metaWithPrefix(QLatin1String(kPracticeSessionPrefix), &error).value_or(records);
+        return records;
+    };
+    auto records = sessions();
+    QCOMPARE(records.size(), std::size_t(1));
+    const QJsonObject record = records.front().second;
+    QCOMPARE(record.value("performer").toString(), QStringLiteral("Kim"));
+    QCOMPARE(record.value("attempts").toInt(), int(panel->attempts().size()));
+    QCOMPARE(record.value("graded").toArray().size(), int(panel->attempts().size()));
+    QCOMPARE(record.value("outcomes").toObject().value("error").toInt(), 1);
+    QCOMPARE(record.value("graded").toArray().last().toObject().value("file").toString(), missing);
+    QVERIFY(QDateTime::fromString(record.value("started").toString(), Qt::ISODateWithMs).isValid());
+    panel->clearAttempts();
+    QVERIFY(kept->text().isEmpty());
+    panel->gradeFiles({attemptFile(QStringLiteral("tctodd6"), all[0], 1)}, LoadOptions{});
+    QTRY_VERIFY_WITH_TIMEOUT(kept->text().startsWith(QLatin1String("Saved in the library")), kWaitMs);
+    records = sessions();
+    QCOMPARE(records.size(), std::size_t(2));
+    QCOMPARE(records.front().second, record);
+    QCOMPARE(records.back().second.value("attempts").toInt(), 1);
 }
 
 void TestUiWorkflows::aRecordingOnThePracticeTabIsAnAttempt()
@@ -361,6 +400,13 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     QVERIFY2(calibration->text().contains(QStringLiteral("calibrated on %1 windows of 128 frames")
                                               .arg(own->windowCalibration.thresholds.wrongSamples)),
              qPrintable(calibration->text()));
+    // Every comparison on the tab is kept in the library: the trend starts with this one.
+    auto *trend = panel->findChild<QTableWidget *>(QStringLiteral("comparisonTrend"));
+    QCOMPARE(trend->rowCount(), 1);
+    QCOMPARE(trend->item(0, 1)->text(), QStringLiteral("%1 of 95 (%2%)")
+                                            .arg(own->count(VerdictKind::Match))
+                                            .arg(100.0 * own->count(VerdictKind::Match) / 95.0, 0, 'f', 0));
+    QVERIFY(own->kept);
 
     // Other participants' walks: far from participant 04's, and their windows not taken for theirs.
     int windows = 0, accepted = 0;
@@ -372,6 +418,9 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
         accepted += c->count(VerdictKind::Match);
     }
     QVERIFY2(accepted <= 0.03 * windows, qPrintable(QStringLiteral("%1 of %2").arg(accepted).arg(windows)));
+    QCOMPARE(trend->rowCount(), 3); // 04_04 and 06_06 kept before, and 12_06 now
+    QCOMPARE(trend->item(0, 3)->text(), QStringLiteral("HuGaDB_v1_walking_04_04.txt"));
+    QCOMPARE(trend->item(2, 0)->text(), QStringLiteral("now"));
 
     // A recording made on this tab is compared too; a file of another layout is refused, naming it.
     Take recorded = loadTake(walk("04_04").toStdString(), LoadOptions{});

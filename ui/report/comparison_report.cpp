@@ -114,6 +114,34 @@ void paintComparisonReport(QPagedPaintDevice &device, const ComparisonReport &re
     page.table({QStringLiteral("Channel"), QStringLiteral("Difference"), QStringLiteral("Usual spread"),
                 QStringLiteral("Deviations")},
                rows, marks);
+
+    if (report.trend.size() < 2)
+        return;
+    // The trend over the patient's sessions: this comparison after the earlier ones.
+    page.heading(QStringLiteral("Trend over the earlier comparisons with these references"));
+    LineChart trend{QStringLiteral("Windows matched and median deviations, comparison by comparison"),
+                    QStringLiteral("comparison (oldest first)"),
+                    QStringLiteral("share matched / deviations"),
+                    {}};
+    PlotSeries matched{QStringLiteral("share of windows matched"), QColor(0x3b, 0x6e, 0xa8), {}, PlotSeries::Line};
+    PlotSeries deviations{QStringLiteral("median deviations"), QColor(0xb0, 0x70, 0x20), {}, PlotSeries::Line};
+    std::vector<QStringList> sessions;
+    for (std::size_t i = 0; i < report.trend.size(); ++i) {
+        const ComparisonTrendLine &t = report.trend[i];
+        const double share = t.windows ? double(t.matched) / double(t.windows) : 0.0;
+        matched.points.emplace_back(double(i + 1), share);
+        deviations.points.emplace_back(double(i + 1), t.medianDeviations);
+        sessions.push_back({QString::number(i + 1),
+                            t.current ? QStringLiteral("this recording")
+                                      : t.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
+                            QStringLiteral("%1 of %2").arg(t.matched).arg(t.windows),
+                            QString::number(t.medianDeviations, 'f', 2), QFileInfo(t.take).fileName()});
+    }
+    trend.series = {matched, deviations};
+    page.lineChart(trend);
+    page.table({QStringLiteral("#"), QStringLiteral("When"), QStringLiteral("Windows matched"),
+                QStringLiteral("Median deviations"), QStringLiteral("Recording")},
+               sessions);
 }
 
 } // namespace motiondex::report

@@ -32,6 +32,18 @@ struct ComparisonChannelLine
     double deviations = 0.0;
 };
 
+// One comparison in the patient's trend: an earlier one from the library's
+// history, or this one (`current`).
+struct ComparisonTrendLine
+{
+    QDateTime when;
+    QString take;
+    int windows = 0;
+    int matched = 0;
+    double medianDeviations = 0.0;
+    bool current = false;
+};
+
 struct ComparisonReport
 {
     QString take;           // the new recording's file
@@ -42,6 +54,7 @@ struct ComparisonReport
     QString calibration; // how the windows' thresholds were calibrated (empty for a whole recording)
     std::vector<ComparisonWindowLine> windows;   // in time order; one for the whole recording
     std::vector<ComparisonChannelLine> channels; // in channel order
+    std::vector<ComparisonTrendLine> trend;      // oldest first, this comparison last; empty without history
 };
 
 // The therapist's report on A4 pages: the verdict counts, the score over time

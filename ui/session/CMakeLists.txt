@@ -19,6 +19,7 @@ add_library(motiondex-session STATIC
     query_export.cpp query_export.h
     query_runner.cpp query_runner.h
     session_manager.cpp session_manager.h
+    session_records.cpp session_records.h
     sweep.cpp sweep.h
     take_table_model.cpp take_table_model.h
 )

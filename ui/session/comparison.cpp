@@ -4,11 +4,14 @@
 #include "comparison.h"
 
 #include "query_export.h"
+#include "session_records.h"
 #include "take_loader.h"
 #include "take_moments.h"
 
 #include <QDateTime>
 #include <QJsonArray>
+
+#include <algorithm>
 
 namespace motiondex {
 
@@ -29,6 +32,31 @@ int Comparison::count(VerdictKind kind) const
     return n;
 }
 
+ComparisonSummary Comparison::summary(const QDateTime &when) const
+{
+    ComparisonSummary s;
+    s.when = when;
+    s.take = take;
+    s.window = window;
+    s.windows = int(windows.size());
+    s.matched = count(VerdictKind::Match);
+    std::vector<double> scores, deviations;
+    for (const ComparisonWindow &w : windows)
+        scores.push_back(w.verdict.score);
+    for (const ChannelDifference &d : profile) {
+        deviations.push_back(d.deviations);
+        s.channelsWithinSpread += d.deviations <= 1.0 ? 1 : 0;
+    }
+    s.channels = int(profile.size());
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    };
+    s.medianScore = median(std::move(scores));
+    s.medianDeviations = median(std::move(deviations));
+    return s;
+}
+
 Comparison compareWithReferences(const MotionIndex &index, const Take &take, const QString &name,
                                  const QString &referenceLabel, const std::vector<Eigen::MatrixXd> &references,
                                  int window, int hop, const WindowCalibration *windows, const LibraryLayout &layout)
@@ -37,6 +65,8 @@ Comparison compareWithReferences(const MotionIndex &index, const Take &take, con
     c.take = name;
     c.referenceLabel = referenceLabel;
     c.references = int(references.size());
+    c.window = window;
+    c.hop = window > 0 ? hop : 0;
     if (take.frames.cols() != index.attributes()) {
         c.error = QStringLiteral("%1: the take has %2 channels; the library's takes have %3")
                       .arg(name)
@@ -147,19 +177,32 @@ QJsonObject comparisonJson(const Comparison &c)
     }
     if (!c.calibrationNote.isEmpty())
         json["calibration"] = c.calibrationNote;
+    QJsonArray earlier;
+    for (const ComparisonSummary &s : c.history)
+        earlier.append(comparisonRecord(s, c.referenceLabel));
+    json["earlier_comparisons"] = earlier;
+    if (!c.historyNote.isEmpty())
+        json["history"] = c.historyNote;
     return json;
 }
 
 report::ComparisonReport comparisonReport(const Comparison &c, const QString &library)
 {
     report::ComparisonReport r{
-        c.take, library, c.referenceLabel, c.references, QDateTime::currentDateTime(), c.calibrationNote, {}, {}};
+        c.take, library, c.referenceLabel, c.references, QDateTime::currentDateTime(), c.calibrationNote, {}, {}, {}};
     for (const ComparisonWindow &w : c.windows)
         r.windows.push_back({w.firstFrame, w.lastFrame, QString::fromLatin1(verdictKindName(w.verdict.kind)),
                              w.verdict.score, w.verdict.matchThreshold, w.verdict.falseAcceptRate});
     for (std::size_t i = 0; i < c.profile.size(); ++i)
         r.channels.push_back(
             {c.channelNames.value(int(i)), c.profile[i].difference, c.profile[i].spread, c.profile[i].deviations});
+    if (!c.history.empty()) {
+        std::vector<ComparisonSummary> trend = c.history;
+        trend.push_back(c.summary(r.when.toUTC()));
+        for (std::size_t i = 0; i < trend.size(); ++i)
+            r.trend.push_back({trend[i].when, trend[i].take, trend[i].windows, trend[i].matched,
+                               trend[i].medianDeviations, i + 1 == trend.size()});
+    }
     return r;
 }
 

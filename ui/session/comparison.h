@@ -10,6 +10,7 @@
 #include "window_calibration.h"
 
 #include <QByteArray>
+#include <QDateTime>
 #include <QJsonObject>
 #include <QMetaType>
 #include <QString>
@@ -34,11 +35,41 @@ struct ComparisonWindow
     QString frames() const { return QStringLiteral("%1–%2").arg(firstFrame).arg(lastFrame); }
 };
 
+// What the therapist asks: compare with the takes labelled `referenceLabel`,
+// in windows of `window` frames every `hop` (0: the whole recording); `keep`
+// adds the comparison to the library's history (session_records.h).
+struct ComparisonQuestion
+{
+    QString referenceLabel;
+    int window = 0;
+    int hop = 0;
+    bool keep = false;
+};
+
+// One comparison as the library's history keeps it: what a trend over a
+// patient's sessions needs.
+struct ComparisonSummary
+{
+    QDateTime when; // UTC
+    QString take;
+    int window = 0;
+    int windows = 0;
+    int matched = 0;
+    double medianScore = 0.0;
+    double medianDeviations = 0.0; // of the profile's channels
+    int channelsWithinSpread = 0;
+    int channels = 0;
+
+    double matchedShare() const { return windows ? double(matched) / double(windows) : 0.0; }
+};
+
 struct Comparison
 {
     QString take; // the recording's file, or what it was called
     QString referenceLabel;
     int references = 0;
+    int window = 0; // 0: the whole recording
+    int hop = 0;
     std::vector<ComparisonWindow> windows;  // in time order; one for the whole recording
     std::vector<ChannelDifference> profile; // in channel order
     QStringList channelNames;               // of `profile`
@@ -48,9 +79,15 @@ struct Comparison
     // (then the library's whole-take thresholds judge, and `calibrationNote` says so).
     WindowCalibration windowCalibration;
     QString calibrationNote; // how the windows' thresholds were calibrated, in words
-    QString error;           // why there is no comparison (naming the file); empty when there is one
+    // The earlier comparisons with the same references, oldest first (the trend),
+    // and whether this one was kept with them, in words.
+    std::vector<ComparisonSummary> history;
+    QString historyNote;
+    bool kept = false; // this comparison was added to the history
+    QString error;     // why there is no comparison (naming the file); empty when there is one
 
     int count(VerdictKind kind) const;
+    ComparisonSummary summary(const QDateTime &when) const;
 };
 
 // `window` 0: the whole recording, judged by the library's own thresholds;

@@ -297,23 +297,29 @@ quint64 LibrarySession::gradeAttempt(Take take, const QString &name, const QStri
     return id;
 }
 
-quint64 LibrarySession::compareRecording(const QString &file, const LoadOptions &options, const QString &referenceLabel,
-                                         int window, int hop)
+quint64 LibrarySession::compareRecording(const QString &file, const LoadOptions &options,
+                                         const ComparisonQuestion &question)
 {
     const quint64 id = m_nextRequest++;
-    post([w = m_worker, id, file, options, referenceLabel, window, hop] {
-        w->compareRecording(id, file, options, std::nullopt, referenceLabel, window, hop);
+    post([w = m_worker, id, file, options, question] {
+        w->compareRecording(id, file, options, std::nullopt, question);
     });
     return id;
 }
 
-quint64 LibrarySession::compareRecording(Take take, const QString &name, const QString &referenceLabel, int window,
-                                         int hop)
+quint64 LibrarySession::compareRecording(Take take, const QString &name, const ComparisonQuestion &question)
 {
     const quint64 id = m_nextRequest++;
-    post([w = m_worker, id, name, referenceLabel, window, hop, take = std::optional<Take>(std::move(take))] {
-        w->compareRecording(id, name, LoadOptions{}, take, referenceLabel, window, hop);
+    post([w = m_worker, id, name, question, take = std::optional<Take>(std::move(take))] {
+        w->compareRecording(id, name, LoadOptions{}, take, question);
     });
+    return id;
+}
+
+quint64 LibrarySession::saveRecord(const QString &key, const QJsonObject &record)
+{
+    const quint64 id = m_nextRequest++;
+    post([w = m_worker, id, key, record] { w->saveRecord(id, key, record); });
     return id;
 }
 

@@ -101,9 +101,10 @@ public:
     // A recording compared with the takes labelled `referenceLabel` on the
     // worker thread (comparison.h), in windows of `window` frames every `hop`
     // (0: whole); answered by compared.
-    quint64 compareRecording(const QString &file, const LoadOptions &options, const QString &referenceLabel, int window,
-                             int hop);
-    quint64 compareRecording(Take take, const QString &name, const QString &referenceLabel, int window, int hop);
+    quint64 compareRecording(const QString &file, const LoadOptions &options, const ComparisonQuestion &question);
+    quint64 compareRecording(Take take, const QString &name, const ComparisonQuestion &question);
+    // Writes a record of the library's history (session_records.h); answered by requestFinished.
+    quint64 saveRecord(const QString &key, const QJsonObject &record);
 
     // Queries run on the current snapshot; the answer updates matches(), trace() and lastOutcome().
     void query(Eigen::MatrixXd frames, const QueryOptions &options, qint64 newestSampleNs = 0);

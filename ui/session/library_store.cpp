@@ -928,6 +928,44 @@ std::optional<QJsonObject> LibraryStore::meta(const QString &key, QString *error
     return doc.object();
 }
 
+std::optional<std::vector<std::pair<QString, QJsonObject>>> LibraryStore::metaWithPrefix(const QString &prefix,
+                                                                                         QString *error) const
+{
+    std::vector<std::pair<QString, QString>> rows;
+    const bool asked = read(
+        [&](QSqlDatabase &db, QString *failure) {
+            rows.clear();
+            QSqlQuery q(db);
+            // substr rather than LIKE: a label may hold % or _.
+            q.prepare(QStringLiteral("SELECT key, value FROM meta WHERE substr(key, 1, ?) = ? ORDER BY key"));
+            q.addBindValue(int(prefix.size()));
+            q.addBindValue(prefix);
+            if (!q.exec()) {
+                *failure = explain(q.lastError(), m_path);
+                return false;
+            }
+            while (q.next())
+                rows.emplace_back(q.value(0).toString(), q.value(1).toString());
+            return true;
+        },
+        error);
+    if (!asked)
+        return std::nullopt;
+    std::vector<std::pair<QString, QJsonObject>> values;
+    for (const auto &[key, text] : rows) {
+        QJsonParseError parse;
+        const QJsonDocument doc = QJsonDocument::fromJson(text.toUtf8(), &parse);
+        if (!doc.isObject()) {
+            if (error)
+                *error = QStringLiteral("%1: the library's \"%2\" record is unreadable (%3).")
+                             .arg(m_path, key, parse.errorString());
+            return std::nullopt;
+        }
+        values.emplace_back(key, doc.object());
+    }
+    return values;
+}
+
 bool LibraryStore::setMeta(const QString &key, const QJsonObject &value, QString *error)
 {
     if (!requireWritable(error))

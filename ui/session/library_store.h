@@ -88,6 +88,10 @@ public:
     bool setLabels(const QList<qint64> &ids, const QStringList &labels, QString *error);
 
     std::optional<QJsonObject> meta(const QString &key, QString *error = nullptr) const;
+    // Every setting whose key starts with `prefix`, in key order (the records of
+    // session_records.h); nothing, with why, when a value is unreadable.
+    std::optional<std::vector<std::pair<QString, QJsonObject>>> metaWithPrefix(const QString &prefix,
+                                                                               QString *error = nullptr) const;
     bool setMeta(const QString &key, const QJsonObject &value, QString *error);
     bool removeMeta(const QString &key, QString *error);
 

@@ -3,6 +3,8 @@
 
 #include "library_worker.h"
 
+#include "session_records.h"
+
 #include "input_error.h"
 #include "library_derivation.h"
 #include "library_location.h"
@@ -1021,20 +1023,58 @@ void LibraryWorker::gradeAttempt(quint64 request, const QString &file, const Loa
 }
 
 void LibraryWorker::compareRecording(quint64 request, const QString &file, const LoadOptions &options,
-                                     const std::optional<Take> &take, const QString &referenceLabel, int window,
-                                     int hop)
+                                     const std::optional<Take> &take, const ComparisonQuestion &question)
 {
+    const QString &label = question.referenceLabel;
     Comparison refused;
     refused.take = file;
-    refused.referenceLabel = referenceLabel;
-    const auto j = prepareJudgement(file, options, take, referenceLabel, &refused.error);
+    refused.referenceLabel = label;
+    const auto j = prepareJudgement(file, options, take, label, &refused.error);
     if (!j) {
         emit compared(request, refused);
         return;
     }
-    const WindowCalibration *windows = window > 0 ? &windowCalibration(*j, referenceLabel, window) : nullptr;
-    emit compared(request, compareWithReferences(*j->index, j->take, file, referenceLabel, j->references, window, hop,
-                                                 windows, m_layout));
+    const WindowCalibration *windows = question.window > 0 ? &windowCalibration(*j, label, question.window) : nullptr;
+    Comparison c = compareWithReferences(*j->index, j->take, file, label, j->references, question.window, question.hop,
+                                         windows, m_layout);
+    if (c.error.isEmpty())
+        keepInHistory(c, question.keep);
+    emit compared(request, c);
+}
+
+void LibraryWorker::keepInHistory(Comparison &c, bool keep)
+{
+    QString why;
+    const auto earlier = m_store->metaWithPrefix(comparisonKeyPrefix(c.referenceLabel), &why);
+    if (!earlier) {
+        c.historyNote = tr("The earlier comparisons could not be read: %1").arg(why);
+        return;
+    }
+    for (const auto &[key, record] : *earlier)
+        if (const auto summary = comparisonFromRecord(record, c.referenceLabel))
+            c.history.push_back(*summary);
+    if (!keep)
+        return;
+    const QDateTime now = QDateTime::currentDateTimeUtc();
+    if (m_store->isReadOnly())
+        c.historyNote = tr("Not kept in the library's history: %1").arg(m_store->readOnlyReason());
+    else if (!m_store->setMeta(comparisonKey(c.referenceLabel, now), comparisonRecord(c.summary(now), c.referenceLabel),
+                               &why))
+        c.historyNote = tr("Not kept in the library's history: %1").arg(why);
+    else
+        c.kept = true;
+    if (c.kept)
+        c.historyNote = tr("Kept in the library's history, after %n earlier comparison(s) with these references.",
+                           nullptr, int(c.history.size()));
+}
+
+void LibraryWorker::saveRecord(quint64 request, const QString &key, const QJsonObject &record)
+{
+    if (!requireOpen(request))
+        return;
+    QString why;
+    const bool ok = m_store->setMeta(key, record, &why);
+    emit requestFinished(request, ok, ok ? QString() : why);
 }
 
 const WindowCalibration &LibraryWorker::windowCalibration(const Judgement &j, const QString &label, int window)

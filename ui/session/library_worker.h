@@ -85,11 +85,14 @@ public slots:
     void gradeAttempt(quint64 request, const QString &file, const motiondex::LoadOptions &options,
                       const std::optional<motiondex::Take> &take, const QString &target);
     // Compares a recording (read as gradeAttempt reads an attempt) with the takes
-    // labelled `referenceLabel` (comparison.h), in windows of `window` frames
-    // every `hop` (0: the whole recording). Always answers compared.
+    // labelled question.referenceLabel (comparison.h), with the earlier
+    // comparisons with them from the library's history, and keeps it there when
+    // question.keep. Always answers compared.
     void compareRecording(quint64 request, const QString &file, const motiondex::LoadOptions &options,
-                          const std::optional<motiondex::Take> &take, const QString &referenceLabel, int window,
-                          int hop);
+                          const std::optional<motiondex::Take> &take, const motiondex::ComparisonQuestion &question);
+    // Writes one record of the library's history (session_records.h), replacing
+    // one of the same key; answers requestFinished.
+    void saveRecord(quint64 request, const QString &key, const QJsonObject &record);
     // Waits for a derivation in progress and closes the store (before the thread ends).
     void shutdown();
 
@@ -150,6 +153,8 @@ private:
     // until the index or the question changes, so recording after recording on
     // the Compare tab calibrates once.
     const WindowCalibration &windowCalibration(const Judgement &judgement, const QString &label, int window);
+    // Adds the earlier comparisons with c's references to c, and c to them when `keep`.
+    void keepInHistory(Comparison &c, bool keep);
     struct WindowCalibrationCache
     {
         std::weak_ptr<const MotionIndex> index;

@@ -1,0 +1,41 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#pragma once
+
+#include "comparison.h"
+#include "practice_attempt.h"
+
+#include <QDateTime>
+#include <QJsonObject>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace motiondex {
+
+// What a library keeps of its users' work beside its takes, as records in its
+// meta table (so in either back-end, each written in one transaction): every
+// practice session, so a teacher finds a student's earlier sessions, and
+// every comparison, so a therapist sees a patient's trend. Keys sort by time
+// within their kind: "practice_session/<started>",
+// "comparison/<reference label>/<when>" (times in UTC, ISO 8601 with ms).
+inline constexpr char kPracticeSessionPrefix[] = "practice_session/";
+inline constexpr char kComparisonPrefix[] = "comparison/";
+
+QString practiceSessionKey(const QDateTime &started);
+QString comparisonKeyPrefix(const QString &referenceLabel);
+QString comparisonKey(const QString &referenceLabel, const QDateTime &when);
+
+// A practice session: when it started and was last graded, who performed, the
+// counts, and every attempt as practiceJson gives it.
+QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
+                                  const QDateTime &started, const QDateTime &updated);
+
+QJsonObject comparisonRecord(const ComparisonSummary &summary, const QString &referenceLabel);
+// Nothing when the record is not a comparison with `referenceLabel` (a longer
+// label sharing the key prefix, or a record this version cannot read).
+std::optional<ComparisonSummary> comparisonFromRecord(const QJsonObject &record, const QString &referenceLabel);
+
+} // namespace motiondex
