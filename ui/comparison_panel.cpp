@@ -386,7 +386,9 @@ void ComparisonPanel::showTrend(const Comparison &c)
         QTableWidgetItem *deviations = cell(QString::number(s.medianDeviations, 'f', 2));
         deviations->setForeground(deviationColour(s.medianDeviations));
         m_trend->setItem(r, 2, deviations);
-        m_trend->setItem(r, 3, cell(QFileInfo(s.take).fileName()));
+        QTableWidgetItem *recording = cell(QFileInfo(s.take).fileName());
+        recording->setToolTip(s.take);
+        m_trend->setItem(r, 3, recording);
     }
     m_trend->scrollToBottom();
 }

@@ -160,6 +160,7 @@ PracticePanel::PracticePanel(QWidget *parent)
                     tr("The printable session report: summary, plots, a table per sign and per attempt"));
     m_kept = new QLabel;
     m_kept->setObjectName(QStringLiteral("practiceKept"));
+    m_kept->setWordWrap(true); // a long reason (a read-only server library) must not widen the window
     describeControl(m_kept, tr("Kept in the library"),
                     tr("Each session is saved in the library with its date and performer, after every attempt"));
     m_clear = new QPushButton(tr("&New session"));
@@ -167,13 +168,13 @@ PracticePanel::PracticePanel(QWidget *parent)
                     tr("Starts a new session; this one stays saved in the library (export it for a CSV or a report)"));
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(m_summary, 1);
-    buttons->addWidget(m_kept);
     buttons->addWidget(m_clear);
     buttons->addWidget(m_exportCsv);
     buttons->addWidget(m_saveReport);
     auto *sessionBox = new QGroupBox(tr("This session"));
     auto *sessionLayout = new QVBoxLayout(sessionBox);
     sessionLayout->addWidget(m_table, 1);
+    sessionLayout->addWidget(m_kept);
     sessionLayout->addLayout(buttons);
 
     auto *layout = new QVBoxLayout(this);

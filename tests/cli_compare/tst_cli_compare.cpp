@@ -271,6 +271,12 @@ void TestCliCompare::keptComparisonsMakeTheTrend()
              qPrintable(first.run.out));
     const Comparison other = compare(walk(QStringLiteral("06_06")), windows + QStringList{QStringLiteral("--keep")});
     QVERIFY2(other.run.code == 0, qPrintable(other.run.text()));
+    // The same file compared again replaces its record: one point per recording.
+    const Comparison again = compare(walk(QStringLiteral("04_04")), windows + QStringList{QStringLiteral("--keep")});
+    QVERIFY2(again.run.code == 0
+                 && again.run.out.contains(QLatin1String("in place of the earlier comparison of this file")),
+             qPrintable(again.run.text()));
+    QCOMPARE(again.json.value("earlier_comparisons").toArray().size(), before + 1);
 
     // Without --keep nothing is added, but the kept ones are listed, in the order they were made.
     const QString pdf = m_dir.filePath(QStringLiteral("trend.pdf"));
@@ -280,8 +286,10 @@ void TestCliCompare::keptComparisonsMakeTheTrend()
     QVERIFY(!later.run.out.contains(QLatin1String("Kept in the library's history")));
     const QJsonArray earlier = later.json.value("earlier_comparisons").toArray();
     QCOMPARE(earlier.size(), before + 2);
-    const QJsonObject kept = earlier.at(before).toObject();
-    QCOMPARE(QFileInfo(kept.value("take").toString()).fileName(), QStringLiteral("HuGaDB_v1_walking_04_04.txt"));
+    QCOMPARE(QFileInfo(earlier.at(before).toObject().value("take").toString()).fileName(),
+             QStringLiteral("HuGaDB_v1_walking_06_06.txt"));
+    const QJsonObject kept = earlier.at(before + 1).toObject();
+    QCOMPARE(kept.value("take").toString(), QFileInfo(walk(QStringLiteral("04_04"))).absoluteFilePath());
     QCOMPARE(kept.value("windows").toInt(), first.json.value("windows").toArray().size());
     int matched = 0;
     for (const QJsonValue &w : first.json.value("windows").toArray())
@@ -294,8 +302,6 @@ void TestCliCompare::keptComparisonsMakeTheTrend()
     const double median = 0.5 * (deviations[18] + deviations[19]); // 38 channels; the CSV has 6 digits
     QVERIFY2(std::abs(kept.value("median_deviations").toDouble() - median) < 1e-5 * median,
              qPrintable(QStringLiteral("%1 %2").arg(kept.value("median_deviations").toDouble()).arg(median)));
-    QCOMPARE(QFileInfo(earlier.at(before + 1).toObject().value("take").toString()).fileName(),
-             QStringLiteral("HuGaDB_v1_walking_06_06.txt"));
     QVERIFY(compare(walk(QStringLiteral("12_06")), windows).json.value("earlier_comparisons").toArray().size()
             == before + 2);
 
@@ -304,7 +310,7 @@ void TestCliCompare::keptComparisonsMakeTheTrend()
     QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
     QVERIFY2(printed.text.contains(QLatin1String("Trend over the earlier comparisons with these references")),
              qPrintable(printed.text.right(2000)));
-    QVERIFY2(hasRow(printed.text, {QString::number(before + 1), QStringLiteral("*"), QStringLiteral("*"),
+    QVERIFY2(hasRow(printed.text, {QString::number(before + 2), QStringLiteral("*"), QStringLiteral("*"),
                                    QStringLiteral("%1 of %2").arg(matched).arg(kept.value("windows").toInt()),
                                    QString::number(kept.value("median_deviations").toDouble(), 'f', 2),
                                    QStringLiteral("HuGaDB_v1_walking_04_04.txt")}),

@@ -218,7 +218,7 @@ void TestLibraryPostgresql::cliGivesTheAnswersOfASqliteFile()
     QCOMPARE(answers[0][QStringLiteral("verdict")], answers[1][QStringLiteral("verdict")]);
 
     // The users' history (session_records.h) is kept on a server as in a file: a
-    // practice session, and two comparisons, the second listing the first.
+    // practice session, and a comparison, kept again in place of the first.
     const QString label = QFileInfo(attempt).baseName().section(QLatin1Char('-'), 0, 0);
     for (int i = 0; i < 2; ++i) {
         const QString library = i == 0 ? server : file;
@@ -228,15 +228,27 @@ void TestLibraryPostgresql::cliGivesTheAnswersOfASqliteFile()
         QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("saved in the library as practice_session/")),
                  qPrintable(run.text()));
         const QString json = dir.filePath(QStringLiteral("compare%1.json").arg(i));
-        for (int k = 0; k < 2; ++k) {
-            run = command({QStringLiteral("compare"), library, attempt, QStringLiteral("--reference-label"), label,
-                           QStringLiteral("--csv"), csv, QStringLiteral("--json"), json, QStringLiteral("--keep")});
-            QVERIFY2(run.code == 0, qPrintable(run.text()));
-        }
-        QVERIFY2(run.out.contains(QLatin1String("after 1 earlier comparison(s)")), qPrintable(run.text()));
+        const QStringList compare{QStringLiteral("compare"),
+                                  library,
+                                  attempt,
+                                  QStringLiteral("--reference-label"),
+                                  label,
+                                  QStringLiteral("--csv"),
+                                  csv,
+                                  QStringLiteral("--json"),
+                                  json};
+        run = command(compare + QStringList{QStringLiteral("--keep")});
+        QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("after 0 earlier comparison(s)")),
+                 qPrintable(run.text()));
+        run = command(compare + QStringList{QStringLiteral("--keep")});
+        QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("in place of the earlier comparison of this file")),
+                 qPrintable(run.text()));
+        run = command(compare);
+        QVERIFY2(run.code == 0, qPrintable(run.text()));
         const QJsonArray earlier = readJson(json).object().value("earlier_comparisons").toArray();
         QCOMPARE(earlier.size(), 1);
         QCOMPARE(earlier.at(0).toObject().value("reference_label").toString(), label);
+        QCOMPARE(earlier.at(0).toObject().value("take").toString(), QFileInfo(attempt).absoluteFilePath());
         QCOMPARE(earlier.at(0).toObject().value("channels").toInt(), 22);
     }
     QCOMPARE(count(database), 90); // the takes are untouched
@@ -247,7 +259,7 @@ void TestLibraryPostgresql::cliGivesTheAnswersOfASqliteFile()
                                          "count(*) FILTER (WHERE key LIKE 'comparison/%') FROM meta"),
                           &sqlError, &records),
              qPrintable(sqlError));
-    QCOMPARE(records.toInt(), 12); // one practice session, two comparisons
+    QCOMPARE(records.toInt(), 11); // one practice session, one comparison
 
     // Edits land on the server and `check` reads every row back against its checksum.
     Run run = cli({QStringLiteral("relabel"), server, QStringLiteral("1"), QStringLiteral("renamed")});

@@ -966,12 +966,21 @@ std::optional<std::vector<std::pair<QString, QJsonObject>>> LibraryStore::metaWi
     return values;
 }
 
-bool LibraryStore::setMeta(const QString &key, const QJsonObject &value, QString *error)
+bool LibraryStore::setMeta(const QString &key, const QJsonObject &value, QString *error, const QStringList &replacing)
 {
     if (!requireWritable(error))
         return false;
     return transact(
         [&](QSqlDatabase &db, QString *failure) {
+            for (const QString &old : replacing) {
+                QSqlQuery q(db);
+                q.prepare(QStringLiteral("DELETE FROM meta WHERE key=?"));
+                q.addBindValue(old);
+                if (!q.exec()) {
+                    *failure = explain(q.lastError(), m_path);
+                    return false;
+                }
+            }
             return upsertMeta(db, key, QString::fromUtf8(QJsonDocument(value).toJson(QJsonDocument::Compact)), failure);
         },
         error);

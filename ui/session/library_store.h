@@ -92,7 +92,8 @@ public:
     // session_records.h); nothing, with why, when a value is unreadable.
     std::optional<std::vector<std::pair<QString, QJsonObject>>> metaWithPrefix(const QString &prefix,
                                                                                QString *error = nullptr) const;
-    bool setMeta(const QString &key, const QJsonObject &value, QString *error);
+    // Writes `value` under `key` and removes the settings `replacing` in the same transaction.
+    bool setMeta(const QString &key, const QJsonObject &value, QString *error, const QStringList &replacing = {});
     bool removeMeta(const QString &key, QString *error);
 
     // SQLite's integrity check and every row's size and checksum: one line per problem.

@@ -1050,22 +1050,54 @@ void LibraryWorker::keepInHistory(Comparison &c, bool keep)
         c.historyNote = tr("The earlier comparisons could not be read: %1").arg(why);
         return;
     }
-    for (const auto &[key, record] : *earlier)
-        if (const auto summary = comparisonFromRecord(record, c.referenceLabel))
-            c.history.push_back(*summary);
-    if (!keep)
+    // A file is kept under its absolute path, and the same file compared again in
+    // the same windows replaces its earlier record: the trend has one point per
+    // recording, not per press of the button. (A recording made in the window has
+    // no file: each is its own.)
+    const QFileInfo file(c.take);
+    const QString path = file.isFile() ? file.absoluteFilePath() : QString();
+    QStringList replaced;
+    std::vector<ComparisonSummary> again;
+    for (const auto &[key, record] : *earlier) {
+        const auto summary = comparisonFromRecord(record, c.referenceLabel);
+        if (!summary)
+            continue;
+        const bool same = !path.isEmpty() && summary->take == path && summary->window == c.window;
+        if (same)
+            replaced << key;
+        (same ? again : c.history).push_back(*summary);
+    }
+    auto replaceNone = [&] { // the trend then lists this file's earlier comparisons too
+        c.history.insert(c.history.end(), again.begin(), again.end());
+        std::stable_sort(c.history.begin(), c.history.end(),
+                         [](const auto &a, const auto &b) { return a.when < b.when; });
+    };
+    if (!keep) {
+        replaceNone();
         return;
+    }
     const QDateTime now = QDateTime::currentDateTimeUtc();
+    ComparisonSummary summary = c.summary(now);
+    if (!path.isEmpty())
+        summary.take = path;
     if (m_store->isReadOnly())
         c.historyNote = tr("Not kept in the library's history: %1").arg(m_store->readOnlyReason());
-    else if (!m_store->setMeta(comparisonKey(c.referenceLabel, now), comparisonRecord(c.summary(now), c.referenceLabel),
-                               &why))
+    else if (!m_store->setMeta(comparisonKey(c.referenceLabel, now), comparisonRecord(summary, c.referenceLabel), &why,
+                               replaced))
         c.historyNote = tr("Not kept in the library's history: %1").arg(why);
     else
         c.kept = true;
-    if (c.kept)
-        c.historyNote = tr("Kept in the library's history, after %n earlier comparison(s) with these references.",
-                           nullptr, int(c.history.size()));
+    if (!c.kept) {
+        replaceNone();
+        return;
+    }
+    c.historyNote = again.empty()
+                        ? tr("Kept in the library's history, after %n earlier comparison(s) with these references.",
+                             nullptr, int(c.history.size()))
+                        : tr(
+                            "Kept in the library's history in place of the earlier comparison of this file, after "
+                            "%n other comparison(s) with these references.",
+                            nullptr, int(c.history.size()));
 }
 
 void LibraryWorker::saveRecord(quint64 request, const QString &key, const QJsonObject &record)
