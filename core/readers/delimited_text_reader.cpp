@@ -12,10 +12,30 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <optional>
+#include <string_view>
 
 namespace motiondex {
+
+namespace {
+
+// The 22 channels of an Auslan .tsd take (UCI KDD "Australian Sign Language
+// signs (High Quality)", M. W. Kadous): 11 per hand, position, orientation and
+// five finger bends. Which block is which hand is not documented with the data;
+// the second carries about three times the first's motion (mean within-take
+// standard deviation over all 1,710 takes: y 0.119 against 0.034, thumb bend
+// 0.264 against 0.078), so it is the signer's dominant hand, and that is what
+// the names say rather than left or right.
+constexpr std::array<std::string_view, 22> kAuslanChannels{
+    "non-dominant x",      "non-dominant y",     "non-dominant z",    "non-dominant roll",   "non-dominant pitch",
+    "non-dominant yaw",    "non-dominant thumb", "non-dominant fore", "non-dominant middle", "non-dominant ring",
+    "non-dominant little", "dominant x",         "dominant y",        "dominant z",          "dominant roll",
+    "dominant pitch",      "dominant yaw",       "dominant thumb",    "dominant fore",       "dominant middle",
+    "dominant ring",       "dominant little"};
+
+} // namespace
 
 namespace {
 
@@ -280,8 +300,12 @@ Take DelimitedTextReader::parse(std::string_view text, const std::string &fileNa
     for (std::size_t r = 0; r < frameCount; ++r)
         for (std::size_t k = 0; k < keep.size(); ++k)
             take.frames(Eigen::Index(r), Eigen::Index(k)) = values[r * columnCount + std::size_t(keep[k])];
+    const bool auslan = header.empty() && keep.size() == kAuslanChannels.size()
+                        && std::filesystem::path(fileName).extension() == ".tsd";
     for (int c : keep)
-        take.channelNames.push_back(header.empty() ? "channel " + std::to_string(c + 1) : header[std::size_t(c)]);
+        take.channelNames.push_back(auslan           ? std::string(kAuslanChannels[std::size_t(c)])
+                                    : header.empty() ? "channel " + std::to_string(c + 1)
+                                                     : header[std::size_t(c)]);
     validateTake(take);
     return take;
 }

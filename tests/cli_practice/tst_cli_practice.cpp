@@ -16,6 +16,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -166,9 +167,12 @@ void TestCliPractice::heldOutSessionIsGraded()
         QVERIFY2(ok && threshold > 0.0, qPrintable(context));
         if (std::abs(score - threshold) > 1e-3) // the CSV rounds both to four decimals
             QCOMPARE(r.at("target_verdict") == "match", score >= threshold);
-        // Three channels named as the library names them (Auslan .tsd: "channel N").
+        // Three channels named as the library names them: an Auslan .tsd's are each
+        // hand's position, orientation and finger bends ("dominant thumb").
+        static const QRegularExpression auslan(
+            QStringLiteral("^(non-)?dominant (x|y|z|roll|pitch|yaw|thumb|fore|middle|ring|little)$"));
         for (const char *column : {"channel_1", "channel_2", "channel_3"})
-            QVERIFY2(r.at(column).startsWith(QLatin1String("channel ")), qPrintable(context + " " + column));
+            QVERIFY2(auslan.match(r.at(column)).hasMatch(), qPrintable(context + " " + column + " " + r.at(column)));
         QVERIFY(r.at("deviations_1").toDouble() >= r.at("deviations_2").toDouble());
     }
     // What the held-out verdict measured (docs/results.md: 69% of session 6

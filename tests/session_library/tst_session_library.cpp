@@ -245,6 +245,7 @@ private slots:
     void importIntoANewLibraryStoresWhatWasDerived();
     void anotherChannelLayoutIsRefused();
     void olderLibraryWithTwoLayoutsMigrates();
+    void unnamedChannelsTakeTheirNames();
     void cancelledQueuedImportImportsNothing();
     void removedTakesComeBackUnderTheirIds();
     void parametersBelongToTheLibrary();
@@ -555,6 +556,48 @@ void TestSessionLibrary::importIntoANewLibraryStoresWhatWasDerived()
 }
 
 // ---- channel layouts ----------------------------------------------------------
+
+// A library made when Auslan .tsd channels had no names ("channel N") takes the
+// named takes of today's reader, and its channels then carry the names, also
+// after reopening; a layout with other names is still refused.
+void TestSessionLibrary::unnamedChannelsTakeTheirNames()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
+    QTemporaryDir dir;
+    const QString path = location(dir, QStringLiteral("names.motiondex"));
+    {
+        Library lib(path);
+        QVERIFY2(lib.waitOpened(), qPrintable(lib->failure()));
+        std::vector<Take> unnamed;
+        for (const QString &file : auslanFiles("tctodd1").mid(0, 4)) {
+            Take take = loadTake(file.toStdString(), auslanOptions());
+            QCOMPARE(take.channelNames.at(17), std::string("dominant thumb"));
+            for (std::size_t c = 0; c < take.channelNames.size(); ++c)
+                take.channelNames[c] = "channel " + std::to_string(c + 1);
+            unnamed.push_back(std::move(take));
+        }
+        const auto enrolled = lib.waitImport(lib->enroll(unnamed));
+        QVERIFY(enrolled && enrolled->count(ImportItem::Status::Imported) == 4);
+        QCOMPARE(lib->layout().name(17), QStringLiteral("channel 18"));
+
+        QVERIFY(lib.import(auslanFiles("tctodd2").mid(0, 4)));
+        QVERIFY(lib.waitUpToDate(8));
+        QCOMPARE(lib->layout().name(17), QStringLiteral("dominant thumb"));
+        QCOMPARE(lib->layout().name(0), QStringLiteral("non-dominant x"));
+        for (const TakeInfo &t : lib->takes()->takes())
+            QVERIFY2(t.indexed, qPrintable(t.source + QStringLiteral(": ") + t.reason));
+
+        Take renamed = loadTake(auslanFiles("tctodd3").value(0).toStdString(), auslanOptions());
+        renamed.channelNames[17] = "thumb";
+        const auto refused = lib.waitImport(lib->enroll({renamed}));
+        QVERIFY(refused && refused->count(ImportItem::Status::Refused) == 1);
+    }
+    Library reopened(path);
+    QVERIFY2(reopened.waitOpened(), qPrintable(reopened->failure()));
+    QVERIFY(reopened.waitUpToDate(8));
+    QCOMPARE(reopened->layout().name(17), QStringLiteral("dominant thumb"));
+    QCOMPARE(reopened->summary().unindexed, std::size_t(0));
+}
 
 void TestSessionLibrary::anotherChannelLayoutIsRefused()
 {

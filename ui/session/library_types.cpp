@@ -22,6 +22,34 @@ QString LibraryLayout::name(qsizetype index) const
     return index >= 0 && index < names.size() ? names.at(index) : QStringLiteral("channel %1").arg(index + 1);
 }
 
+namespace {
+
+bool unnamed(const QString &name, qsizetype index)
+{
+    return name == QStringLiteral("channel %1").arg(index + 1);
+}
+
+} // namespace
+
+bool LibraryLayout::accepts(const LibraryLayout &other) const
+{
+    if (count() != other.count())
+        return false;
+    for (qsizetype i = 0; i < names.size(); ++i)
+        if (names[i] != other.names[i] && !unnamed(names[i], i) && !unnamed(other.names[i], i))
+            return false;
+    return true;
+}
+
+LibraryLayout LibraryLayout::namedBy(const LibraryLayout &other) const
+{
+    LibraryLayout named = *this;
+    for (qsizetype i = 0; i < names.size() && i < other.names.size(); ++i)
+        if (unnamed(names[i], i))
+            named.names[i] = other.names[i];
+    return named;
+}
+
 LibraryLayout LibraryLayout::of(const Take &take)
 {
     LibraryLayout layout;

@@ -31,6 +31,12 @@ struct LibraryLayout
     // The name of channel `index` (0-based), "channel N" past the layout's end.
     QString name(qsizetype index) const;
     static LibraryLayout of(const Take &take);
+    // A take of `other` can join a library of this layout: the same number of
+    // channels, each of the same name or unnamed ("channel N") in either, so a
+    // library made before a format's channels had names takes the named takes.
+    bool accepts(const LibraryLayout &other) const;
+    // This layout with its unnamed channels named as `other` names them (accepts(other) holds).
+    LibraryLayout namedBy(const LibraryLayout &other) const;
 };
 
 // What of a query's answer an export writes (LibrarySession::exportQuery).

@@ -261,7 +261,7 @@ void LibraryWorker::readTakes(const QString &path, const std::vector<TakeInfo> &
     if (!m_store->isReadOnly() && !m_layout.isEmpty() && !m_store->meta(QStringLiteral("channel_layout")))
         m_store->setMeta(QStringLiteral("channel_layout"), toJson(m_layout), &error);
     for (auto &[id, entry] : m_entries)
-        if (entry.moments && !(entry.layout == m_layout))
+        if (entry.moments && !m_layout.accepts(entry.layout))
             entry.reason = layoutMismatch(entry.layout);
     emit takeStatusChanged(withStatus(infos));
     scheduleDerivation();
@@ -332,10 +332,15 @@ bool LibraryWorker::requireOpen(quint64 request)
 
 std::optional<std::vector<TakeInfo>> LibraryWorker::storeBatch(const std::vector<Take> &takes, QString *error)
 {
-    // The first takes of an empty library set its channel layout, stored with them.
+    // The first takes of an empty library set its channel layout, stored with
+    // them; named takes name a library's unnamed channels (one made before their
+    // format's channels had names).
     LibraryLayout newLayout;
     if (m_layout.isEmpty() && !takes.empty())
         newLayout = LibraryLayout::of(takes.front());
+    else if (!takes.empty() && m_layout.accepts(LibraryLayout::of(takes.front())))
+        if (const LibraryLayout named = m_layout.namedBy(LibraryLayout::of(takes.front())); !(named == m_layout))
+            newLayout = named;
     auto added = m_store->add(takes, error, newLayout.isEmpty() ? nullptr : &newLayout);
     if (added && !newLayout.isEmpty()) {
         m_layout = newLayout;
@@ -378,7 +383,7 @@ void LibraryWorker::enterTakes(const std::vector<TakeInfo> &infos, const std::ve
         next = std::make_shared<MotionIndex>(*current);
     for (std::size_t i = 0; i < infos.size(); ++i) {
         Entry entry = makeEntry(takes[i], LibraryStore::checksum(takes[i].frames), {});
-        if (!m_layout.isEmpty() && entry.moments && !(entry.layout == m_layout))
+        if (!m_layout.isEmpty() && entry.moments && !m_layout.accepts(entry.layout))
             entry.reason = layoutMismatch(entry.layout);
         if (next && entry.indexable()) {
             // Projected into the current index at once; the next derivation places it for good.
@@ -457,7 +462,7 @@ void LibraryWorker::importFiles(quint64 request, const QStringList &paths, const
             const LibraryLayout layout = LibraryLayout::of(take);
             const LibraryLayout &library = m_layout.isEmpty() && !batch.empty() ? LibraryLayout::of(batch.front())
                                                                                 : m_layout;
-            if (!library.isEmpty() && !(layout == library)) {
+            if (!library.isEmpty() && !library.accepts(layout)) {
                 report.items.append(
                     {files.at(i), ImportItem::Status::Refused, 0,
                      tr("refused: it has %1; the library's takes have %2").arg(layout.describe(), library.describe())});
@@ -495,7 +500,7 @@ void LibraryWorker::addTakes(quint64 request, std::vector<Take> takes)
         const LibraryLayout layout = LibraryLayout::of(take);
         const LibraryLayout &library = m_layout.isEmpty() && !accepted.empty() ? LibraryLayout::of(accepted.front())
                                                                                : m_layout;
-        if (!library.isEmpty() && !(layout == library)) {
+        if (!library.isEmpty() && !library.accepts(layout)) {
             report.items.append(
                 {QString::fromStdString(take.source), ImportItem::Status::Refused, 0,
                  tr("refused: it has %1; the library's takes have %2").arg(layout.describe(), library.describe())});
@@ -566,7 +571,7 @@ void LibraryWorker::restoreTakes(quint64 request, UndoPayload payload)
         return;
     }
     for (const StoredTake &s : *payload) {
-        const QString mismatch = !m_layout.isEmpty() && !(LibraryLayout::of(s.take) == m_layout)
+        const QString mismatch = !m_layout.isEmpty() && !m_layout.accepts(LibraryLayout::of(s.take))
                                      ? layoutMismatch(LibraryLayout::of(s.take))
                                      : QString();
         if (!mismatch.isEmpty()) {
