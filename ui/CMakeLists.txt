@@ -23,6 +23,7 @@ add_library(motiondex-ui STATIC
     practice_panel.cpp
     psi_bar_delegate.cpp
     record_panel.cpp
+    result_table.cpp
     server_library_dialog.cpp
     trace_panel.cpp
     translations.cpp

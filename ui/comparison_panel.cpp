@@ -3,6 +3,8 @@
 
 #include "comparison_panel.h"
 
+#include "result_table.h"
+
 #include "background_writer.h"
 #include "chart_format.h"
 #include "label_combo.h"
@@ -41,13 +43,6 @@ QColor deviationColour(double deviations)
     if (deviations <= 2.0)
         return QColor(0x9a, 0x5b, 0x00);
     return QColor(0xb0, 0x2a, 0x1e);
-}
-
-QTableWidgetItem *cell(const QString &text)
-{
-    auto *item = new QTableWidgetItem(text);
-    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
-    return item;
 }
 
 } // namespace
@@ -131,26 +126,14 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     describeControl(view, tr("Score over time"),
                     tr("Each window's score against the references, and the threshold a match needs (dashed)"));
 
-    m_channels = new QTableWidget(0, 4);
-    m_channels->setObjectName(QStringLiteral("comparisonChannels"));
-    m_channels->setHorizontalHeaderLabels({tr("Channel"), tr("Deviations"), tr("Difference"), tr("Usual spread")});
-    m_channels->verticalHeader()->hide();
-    m_channels->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_channels->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_channels->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_channels->horizontalHeader()->setStretchLastSection(true);
+    m_channels = makeResultTable({tr("Channel"), tr("Deviations"), tr("Difference"), tr("Usual spread")},
+                                 QStringLiteral("comparisonChannels"));
     describeControl(m_channels, tr("Difference profile"),
                     tr("Each channel, most different first: how far its level and range (mean and standard deviation) "
                        "lie from the references', in its own units and in the references' usual spread"));
 
-    m_trend = new QTableWidget(0, 4);
-    m_trend->setObjectName(QStringLiteral("comparisonTrend"));
-    m_trend->setHorizontalHeaderLabels({tr("When"), tr("Windows matched"), tr("Median deviations"), tr("Recording")});
-    m_trend->verticalHeader()->hide();
-    m_trend->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    m_trend->setSelectionBehavior(QAbstractItemView::SelectRows);
-    m_trend->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    m_trend->horizontalHeader()->setStretchLastSection(true);
+    m_trend = makeResultTable({tr("When"), tr("Windows matched"), tr("Median deviations"), tr("Recording")},
+                              QStringLiteral("comparisonTrend"));
     describeControl(m_trend, tr("Trend"),
                     tr("The earlier comparisons with these references, kept in the library, oldest first, and this "
                        "one last: how many windows moved like the references, and the profile's median deviations"));
@@ -359,12 +342,12 @@ void ComparisonPanel::display(const Comparison &c)
     m_channels->setRowCount(int(order.size()));
     for (int r = 0; r < int(order.size()); ++r) {
         const ChannelDifference &d = c.profile[order[std::size_t(r)]];
-        m_channels->setItem(r, 0, cell(c.channelNames.value(int(order[std::size_t(r)]))));
-        QTableWidgetItem *deviations = cell(QString::number(d.deviations, 'f', 2));
+        m_channels->setItem(r, 0, resultCell(c.channelNames.value(int(order[std::size_t(r)]))));
+        QTableWidgetItem *deviations = resultCell(QString::number(d.deviations, 'f', 2));
         deviations->setForeground(deviationColour(d.deviations));
         m_channels->setItem(r, 1, deviations);
-        m_channels->setItem(r, 2, cell(QString::number(d.difference, 'g', 4)));
-        m_channels->setItem(r, 3, cell(QString::number(d.spread, 'g', 4)));
+        m_channels->setItem(r, 2, resultCell(QString::number(d.difference, 'g', 4)));
+        m_channels->setItem(r, 3, resultCell(QString::number(d.spread, 'g', 4)));
     }
 }
 
@@ -379,14 +362,15 @@ void ComparisonPanel::showTrend(const Comparison &c)
     for (int r = 0; r < int(trend.size()); ++r) {
         const ComparisonSummary &s = trend[std::size_t(r)];
         const bool current = r + 1 == int(trend.size());
-        m_trend->setItem(r, 0,
-                         cell(current ? tr("now") : s.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))));
         m_trend->setItem(
-            r, 1, cell(tr("%1 of %2 (%3%)").arg(s.matched).arg(s.windows).arg(100.0 * s.matchedShare(), 0, 'f', 0)));
-        QTableWidgetItem *deviations = cell(QString::number(s.medianDeviations, 'f', 2));
+            r, 0, resultCell(current ? tr("now") : s.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))));
+        m_trend->setItem(
+            r, 1,
+            resultCell(tr("%1 of %2 (%3%)").arg(s.matched).arg(s.windows).arg(100.0 * s.matchedShare(), 0, 'f', 0)));
+        QTableWidgetItem *deviations = resultCell(QString::number(s.medianDeviations, 'f', 2));
         deviations->setForeground(deviationColour(s.medianDeviations));
         m_trend->setItem(r, 2, deviations);
-        QTableWidgetItem *recording = cell(QFileInfo(s.take).fileName());
+        QTableWidgetItem *recording = resultCell(QFileInfo(s.take).fileName());
         recording->setToolTip(s.take);
         m_trend->setItem(r, 3, recording);
     }

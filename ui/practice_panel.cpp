@@ -3,6 +3,8 @@
 
 #include "practice_panel.h"
 
+#include "result_table.h"
+
 #include "session_records.h"
 
 #include "background_writer.h"
@@ -50,25 +52,6 @@ QColor verdictColour(const QString &outcome)
     if (outcome == QLatin1String("wrong"))
         return QColor(0xb0, 0x2a, 0x1e);
     return QColor(0x55, 0x55, 0x55);
-}
-
-QTableWidgetItem *cell(const QString &text)
-{
-    auto *item = new QTableWidgetItem(text);
-    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
-    return item;
-}
-
-QTableWidget *makeTable(const QStringList &headers)
-{
-    auto *table = new QTableWidget(0, int(headers.size()));
-    table->setHorizontalHeaderLabels(headers);
-    table->verticalHeader()->hide();
-    table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table->horizontalHeader()->setStretchLastSection(true);
-    return table;
 }
 
 } // namespace
@@ -133,8 +116,8 @@ PracticePanel::PracticePanel(QWidget *parent)
     m_nearest = new QLabel;
     m_nearest->setWordWrap(true);
     describeControl(m_nearest, tr("Nearest references"), tr("The library takes most similar to the attempt"));
-    m_channels = makeTable({tr("Channel"), tr("Deviations"), tr("Difference"), tr("Usual spread")});
-    m_channels->setObjectName(QStringLiteral("practiceChannels"));
+    m_channels = makeResultTable({tr("Channel"), tr("Deviations"), tr("Difference"), tr("Usual spread")},
+                                 QStringLiteral("practiceChannels"));
     describeControl(m_channels, tr("Channels that differed most"),
                     tr("How far each channel lay from the target's references, in their usual spread (1 = as far as "
                        "a reference usually lies)"));
@@ -146,9 +129,9 @@ PracticePanel::PracticePanel(QWidget *parent)
     lastLayout->addWidget(m_channels, 1);
 
     // The session so far.
-    m_table = makeTable(
-        {tr("#"), tr("Attempt"), tr("Target"), tr("Verdict"), tr("Score"), tr("Threshold"), tr("Most different")});
-    m_table->setObjectName(QStringLiteral("practiceAttempts"));
+    m_table = makeResultTable(
+        {tr("#"), tr("Attempt"), tr("Target"), tr("Verdict"), tr("Score"), tr("Threshold"), tr("Most different")},
+        QStringLiteral("practiceAttempts"));
     describeControl(m_table, tr("Attempts of this session"), tr("Every attempt graded since the session began"));
     m_summary = new QLabel;
     m_summary->setObjectName(QStringLiteral("practiceSummary"));
@@ -344,10 +327,10 @@ void PracticePanel::showAttempt(const PracticeAttempt &a)
     m_channels->setRowCount(shown);
     for (int r = 0; r < shown; ++r) {
         const ChannelDifference &c = a.channels[std::size_t(r)];
-        m_channels->setItem(r, 0, cell(a.channelNames.value(r)));
-        m_channels->setItem(r, 1, cell(QString::number(c.deviations, 'f', 2)));
-        m_channels->setItem(r, 2, cell(QString::number(c.difference, 'g', 4)));
-        m_channels->setItem(r, 3, cell(QString::number(c.spread, 'g', 4)));
+        m_channels->setItem(r, 0, resultCell(a.channelNames.value(r)));
+        m_channels->setItem(r, 1, resultCell(QString::number(c.deviations, 'f', 2)));
+        m_channels->setItem(r, 2, resultCell(QString::number(c.difference, 'g', 4)));
+        m_channels->setItem(r, 3, resultCell(QString::number(c.spread, 'g', 4)));
     }
 }
 
@@ -369,7 +352,7 @@ void PracticePanel::appendRow(const PracticeAttempt &a)
                             a.grade ? QString::number(a.grade->targeted.matchThreshold, 'f', 3) : QString(),
                             a.grade ? off.join(QStringLiteral(", ")) : a.reason};
     for (int c = 0; c < int(cells.size()); ++c) {
-        QTableWidgetItem *item = cell(cells[c]);
+        QTableWidgetItem *item = resultCell(cells[c]);
         if (c == 3)
             item->setForeground(verdictColour(a.outcome()));
         m_table->setItem(row, c, item);

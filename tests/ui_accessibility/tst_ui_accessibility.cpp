@@ -16,6 +16,7 @@
 #include "main_window.h"
 #include "server_library_dialog.h"
 #include "welcome_dialog.h"
+#include "window_options.h"
 
 #include <QAbstractButton>
 #include <QAbstractItemView>
@@ -138,15 +139,6 @@ void collectActions(const QMenu *menu, QList<QAction *> &actions)
     }
 }
 
-MainWindowOptions testOptions(const QString &path)
-{
-    MainWindowOptions options;
-    options.libraryPath = path;
-    options.seedDemoLibrary = false;
-    options.useSettings = false;
-    return options;
-}
-
 } // namespace
 
 class TestUiAccessibility : public QObject
@@ -177,7 +169,7 @@ void TestUiAccessibility::initTestCase()
 void TestUiAccessibility::everyControlIsNamedAndExplained()
 {
     QTemporaryDir dir;
-    MainWindow window(testOptions(dir.filePath(QStringLiteral("a11y.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("a11y.motiondex"))));
     window.show();
     QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 20000);
     window.showUserGuide();
@@ -208,7 +200,7 @@ void TestUiAccessibility::everyControlIsNamedAndExplained()
 void TestUiAccessibility::everyMenuActionIsExplained()
 {
     QTemporaryDir dir;
-    MainWindow window(testOptions(dir.filePath(QStringLiteral("menus.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("menus.motiondex"))));
     QList<QAction *> actions;
     for (QAction *top : window.menuBar()->actions())
         if (top->menu())
@@ -280,7 +272,7 @@ void TestUiAccessibility::channelColoursMeetContrast()
 void TestUiAccessibility::tuningChartsMeetContrast()
 {
     QTemporaryDir dir;
-    MainWindowOptions options = testOptions(dir.filePath(QStringLiteral("charts.motiondex")));
+    MainWindowOptions options = testWindowOptions(dir.filePath(QStringLiteral("charts.motiondex")));
     options.seedDemoLibrary = true;
     MainWindow window(options);
     window.show();
@@ -351,7 +343,7 @@ void TestUiAccessibility::guideIsBuiltInWithItsPictures()
 void TestUiAccessibility::userGuideOpensOnceOnF1()
 {
     QTemporaryDir dir;
-    MainWindow window(testOptions(dir.filePath(QStringLiteral("f1.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("f1.motiondex"))));
     window.show();
     window.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&window));
@@ -373,12 +365,12 @@ void TestUiAccessibility::welcomeOnlyOnFirstStartWithSettings()
     QTemporaryDir dir;
     {
         // Tests, the benchmark and the screenshots run without settings: no welcome.
-        MainWindow window(testOptions(dir.filePath(QStringLiteral("w0.motiondex"))));
+        MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("w0.motiondex"))));
         window.show();
         QTest::qWait(50);
         QVERIFY(!window.welcomeDialog());
     }
-    MainWindowOptions options = testOptions(dir.filePath(QStringLiteral("w1.motiondex")));
+    MainWindowOptions options = testWindowOptions(dir.filePath(QStringLiteral("w1.motiondex")));
     options.useSettings = true;
     {
         MainWindow window(options);

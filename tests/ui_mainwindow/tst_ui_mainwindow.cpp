@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 
 #include "shared_data.h"
+#include "window_options.h"
 
 #include "capture_controller.h"
 #include "demo_library.h"
@@ -64,15 +65,6 @@ QString copySigns(const QTemporaryDir &dir, const QString &session, const QStrin
     return target;
 }
 
-MainWindowOptions optionsFor(const QString &path)
-{
-    MainWindowOptions options;
-    options.libraryPath = path;
-    options.seedDemoLibrary = false;
-    options.useSettings = false;
-    return options;
-}
-
 bool upToDate(MainWindow &window)
 {
     return window.session() && window.session()->summary().state == IndexSummary::State::UpToDate;
@@ -121,7 +113,7 @@ void TestUiMainWindow::importLabelEnrollReplayTune()
         QVERIFY(bad.open(QIODevice::WriteOnly));
         bad.write("not\tnumbers\there\n1\t2\n");
     }
-    MainWindow window(optionsFor(dir.filePath(QStringLiteral("lib.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("lib.motiondex"))));
     window.show();
     QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 10000);
 
@@ -216,7 +208,7 @@ void TestUiMainWindow::switchingLibrariesShowsOnlyTheNewOne()
     const QString signsB = copySigns(dir, QStringLiteral("tctodd2"), kSigns.mid(3, 3), QStringLiteral("b"));
     const QString libraryA = dir.filePath(QStringLiteral("a.motiondex"));
     const QString libraryB = dir.filePath(QStringLiteral("b.motiondex"));
-    MainWindow window(optionsFor(libraryB));
+    MainWindow window(testWindowOptions(libraryB));
     window.show();
     QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 10000);
     QSignalSpy imported(&window, &MainWindow::importDone);
@@ -274,7 +266,7 @@ void TestUiMainWindow::takeOfAnotherLayoutIsRefused()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_01_00.txt"));
     QTemporaryDir dir;
-    MainWindow window(optionsFor(dir.filePath(QStringLiteral("demo.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("demo.motiondex"))));
     window.show();
     QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 10000);
     window.enrollTakes(demoLibraryTakes(), QStringLiteral("demo"));
@@ -308,7 +300,7 @@ void TestUiMainWindow::takeOfAnotherLayoutIsRefused()
 void TestUiMainWindow::shortcutsWorkEveryTime()
 {
     QTemporaryDir dir;
-    MainWindow window(optionsFor(dir.filePath(QStringLiteral("keys.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("keys.motiondex"))));
     window.show();
     window.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&window));
@@ -346,7 +338,7 @@ void TestUiMainWindow::cancelOfAQueuedImport()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd3"));
     QTemporaryDir dir;
-    MainWindow window(optionsFor(dir.filePath(QStringLiteral("cancel.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("cancel.motiondex"))));
     window.show();
     QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 10000);
     QSignalSpy imported(&window, &MainWindow::importDone);
@@ -371,7 +363,7 @@ void TestUiMainWindow::cancelOfAQueuedImport()
 void TestUiMainWindow::deleteIsUndoable()
 {
     QTemporaryDir dir;
-    MainWindow window(optionsFor(dir.filePath(QStringLiteral("undo.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("undo.motiondex"))));
     window.show();
     window.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&window));
@@ -404,7 +396,7 @@ void TestUiMainWindow::filesOnTheCommandLine()
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd1/hello-1.tsd"));
     QTemporaryDir dir;
     const QString library = dir.filePath(QStringLiteral("other.motiondex"));
-    MainWindow window(optionsFor(dir.filePath(QStringLiteral("first.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("first.motiondex"))));
     QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 10000);
     QSignalSpy imported(&window, &MainWindow::importDone);
     // `motiondex other.motiondex hello-1.tsd`: the library opens, the take goes into it.
@@ -418,7 +410,7 @@ void TestUiMainWindow::filesOnTheCommandLine()
 void TestUiMainWindow::emptyLibrarySaysSo()
 {
     QTemporaryDir dir;
-    MainWindow window(optionsFor(dir.filePath(QStringLiteral("empty.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("empty.motiondex"))));
     QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 10000);
     QSignalSpy ranked(&window, &MainWindow::matchesUpdated);
     Take take;
@@ -435,7 +427,7 @@ void TestUiMainWindow::emptyLibrarySaysSo()
 void TestUiMainWindow::trimMarkersDragWithMouse()
 {
     QTemporaryDir dir;
-    MainWindow window(optionsFor(dir.filePath(QStringLiteral("trim.motiondex"))));
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("trim.motiondex"))));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QTRY_VERIFY_WITH_TIMEOUT(window.isLibraryReady(), 10000);
@@ -508,7 +500,7 @@ void TestUiMainWindow::corruptLibraryIsReported()
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write(QByteArray(8192, '\x5a'));
     f.close();
-    MainWindow window(optionsFor(path));
+    MainWindow window(testWindowOptions(path));
     QSignalSpy failed(&window, &MainWindow::libraryFailedToOpen);
     QVERIFY(failed.wait(10000));
     QVERIFY2(failed.at(0).at(0).toString().contains(QStringLiteral("not a MotionDex library")),

@@ -11,6 +11,7 @@
 #include "csv_file.h"
 #include "pdf_text.h"
 #include "shared_data.h"
+#include "window_options.h"
 
 #include "capture_controller.h"
 #include "comparison_panel.h"
@@ -86,15 +87,6 @@ QString labelOf(const QString &sign)
     return QString::fromStdString(labelFor(QStringLiteral("%1-1.tsd").arg(sign).toStdString(), LabelSource::FileName));
 }
 
-MainWindowOptions optionsFor(const QString &path)
-{
-    MainWindowOptions options;
-    options.libraryPath = path;
-    options.seedDemoLibrary = false;
-    options.useSettings = false;
-    return options;
-}
-
 } // namespace
 
 class TestUiWorkflows : public QObject
@@ -142,7 +134,7 @@ bool TestUiWorkflows::openLibrary(MainWindow &window, const QString &)
 void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
-    MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("signs.motiondex"))));
+    MainWindow window(testWindowOptions(m_dir.filePath(QStringLiteral("signs.motiondex"))));
     window.show();
     QVERIFY(openLibrary(window, QStringLiteral("signs")));
     PracticePanel *panel = window.practicePanel();
@@ -291,7 +283,7 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
 void TestUiWorkflows::aRecordingOnThePracticeTabIsAnAttempt()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
-    MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("recorded.motiondex"))));
+    MainWindow window(testWindowOptions(m_dir.filePath(QStringLiteral("recorded.motiondex"))));
     window.show();
     QVERIFY(openLibrary(window, QStringLiteral("recorded")));
     PracticePanel *panel = window.practicePanel();
@@ -319,7 +311,7 @@ void TestUiWorkflows::aRecordingOnThePracticeTabIsAnAttempt()
 void TestUiWorkflows::switchingLibrariesStartsANewSession()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
-    MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("first.motiondex"))));
+    MainWindow window(testWindowOptions(m_dir.filePath(QStringLiteral("first.motiondex"))));
     QVERIFY(openLibrary(window, QStringLiteral("first")));
     PracticePanel *panel = window.practicePanel();
     QVERIFY(panel->setTarget(labelOf(signs().front())));
@@ -341,7 +333,7 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     const auto walk = [](const char *participantAndTake) {
         return sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_%1.txt").arg(QLatin1String(participantAndTake)));
     };
-    MainWindow window(optionsFor(m_dir.filePath(QStringLiteral("gait.motiondex"))));
+    MainWindow window(testWindowOptions(m_dir.filePath(QStringLiteral("gait.motiondex"))));
     window.show();
     QVERIFY(QTest::qWaitFor([&] { return window.session() && window.session()->isReady(); }, kWaitMs));
     QStringList files;
