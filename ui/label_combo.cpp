@@ -36,12 +36,18 @@ bool LabelCombo::select(const QString &label)
     return i >= 0;
 }
 
+void LabelCombo::setPrefix(const QString &prefix)
+{
+    m_prefix = prefix.trimmed();
+    refresh();
+}
+
 void LabelCombo::refresh()
 {
     QStringList labels;
     if (m_session)
         for (const TakeInfo &t : m_session->takes()->takes())
-            if (!t.label.isEmpty() && !labels.contains(t.label))
+            if (!t.label.isEmpty() && t.label.startsWith(m_prefix, Qt::CaseInsensitive) && !labels.contains(t.label))
                 labels << t.label;
     labels.sort(Qt::CaseInsensitive);
     QStringList shown;

@@ -21,8 +21,11 @@ public:
     explicit LabelCombo(QWidget *parent = nullptr);
 
     void setSession(LibrarySession *session);
-    // Selects `label` when the library has it; false otherwise.
+    // Selects `label` when the library has it (and the prefix lets it through); false otherwise.
     bool select(const QString &label);
+    // Only labels that begin with `prefix` (case-insensitive; empty: all): a
+    // teacher's lesson, when its signs are labelled "lesson3_…".
+    void setPrefix(const QString &prefix);
 
 signals:
     void labelsChanged(int count);
@@ -31,6 +34,7 @@ private:
     void refresh();
 
     LibrarySession *m_session = nullptr;
+    QString m_prefix;
 };
 
 } // namespace motiondex

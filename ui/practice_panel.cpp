@@ -68,7 +68,15 @@ PracticePanel::PracticePanel(QWidget *parent)
                     tr("The sign the student is asked to perform: each attempt is graded against its references"));
     // Mnemonics: none of the tabs' (L, R, P, M, T, U) or the menus' (F, E, C, I, V, H).
     m_random = new QPushButton(tr("Ran&dom target"));
+    m_random->setObjectName(QStringLiteral("practiceRandom"));
     describeControl(m_random, tr("Random target"), tr("Picks another sign of the library at random (a quiz)"));
+    m_lesson = new QLineEdit;
+    m_lesson->setObjectName(QStringLiteral("practiceLesson"));
+    m_lesson->setPlaceholderText(tr("all signs"));
+    m_lesson->setClearButtonEnabled(true);
+    describeControl(m_lesson, tr("Lesson"),
+                    tr("Only the signs whose label begins with this (a lesson's signs, labelled \"lesson3_…\"): the "
+                       "targets and the random quiz keep to them"));
     m_performer = new QLineEdit;
     m_performer->setObjectName(QStringLiteral("practicePerformer"));
     m_performer->setPlaceholderText(tr("student's name"));
@@ -78,6 +86,10 @@ PracticePanel::PracticePanel(QWidget *parent)
     targetLabel->setBuddy(m_target);
     auto *performerLabel = new QLabel(tr("Performer:"));
     performerLabel->setBuddy(m_performer);
+    auto *lessonLabel = new QLabel(tr("Lesson, &by label prefix:"));
+    lessonLabel->setBuddy(m_lesson);
+    targetRow->addWidget(lessonLabel);
+    targetRow->addWidget(m_lesson);
     targetRow->addWidget(targetLabel);
     targetRow->addWidget(m_target, 1);
     targetRow->addWidget(m_random);
@@ -169,6 +181,7 @@ PracticePanel::PracticePanel(QWidget *parent)
     layout->addLayout(panes, 1);
 
     connect(m_random, &QPushButton::clicked, this, &PracticePanel::chooseRandomTarget);
+    connect(m_lesson, &QLineEdit::textChanged, m_target, &LabelCombo::setPrefix);
     connect(m_target, &LabelCombo::labelsChanged, this, [this](int count) {
         m_random->setEnabled(count > 1);
         m_gradeFile->setEnabled(count > 0);

@@ -81,6 +81,7 @@ private:
     quint64 m_keepRequest = 0; // the latest save of it
     LabelCombo *m_target = nullptr;
     QPushButton *m_random = nullptr;
+    QLineEdit *m_lesson = nullptr;
     QLineEdit *m_performer = nullptr;
     QCheckBox *m_gradeRecordings = nullptr;
     QPushButton *m_gradeFile = nullptr;

@@ -29,6 +29,7 @@
 #include <QJsonArray>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTabWidget>
@@ -151,6 +152,27 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     auto *performer = panel->findChild<QLineEdit *>(QStringLiteral("practicePerformer"));
     QVERIFY(performer);
     performer->setText(QStringLiteral("Kim"));
+
+    // A lesson: only the signs whose label begins with its prefix, for the list and the quiz.
+    QStringList labels;
+    for (const QString &sign : signs())
+        labels << labelOf(sign);
+    const QString prefix = labels.at(3).left(1).toUpper(); // the labels are lower case: the prefix ignores case
+    const auto inLesson = int(std::count_if(
+        labels.begin(), labels.end(), [&](const QString &l) { return l.startsWith(prefix, Qt::CaseInsensitive); }));
+    QVERIFY(inLesson >= 2 && inLesson < 20);
+    auto *lesson = panel->findChild<QLineEdit *>(QStringLiteral("practiceLesson"));
+    QVERIFY(lesson);
+    lesson->setText(prefix);
+    QCOMPARE(combo->count(), inLesson);
+    for (int quiz = 0; quiz < 10; ++quiz) {
+        const QString before = panel->target();
+        panel->findChild<QPushButton *>(QStringLiteral("practiceRandom"))->click();
+        QVERIFY2(panel->target().startsWith(prefix, Qt::CaseInsensitive), qPrintable(panel->target()));
+        QVERIFY(panel->target() != before);
+    }
+    lesson->clear();
+    QCOMPARE(combo->count(), 20);
 
     // The student performs each sign three times (session 6), asked for that sign.
     int asked = 0;
