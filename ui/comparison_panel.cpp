@@ -356,8 +356,7 @@ void ComparisonPanel::showTrend(const Comparison &c)
     m_trend->setRowCount(0);
     if (!c.error.isEmpty())
         return;
-    std::vector<ComparisonSummary> trend = c.history;
-    trend.push_back(c.summary(QDateTime::currentDateTimeUtc()));
+    const std::vector<ComparisonSummary> trend = c.trend(QDateTime::currentDateTimeUtc());
     m_trend->setRowCount(int(trend.size()));
     for (int r = 0; r < int(trend.size()); ++r) {
         const ComparisonSummary &s = trend[std::size_t(r)];

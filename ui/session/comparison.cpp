@@ -57,6 +57,13 @@ ComparisonSummary Comparison::summary(const QDateTime &when) const
     return s;
 }
 
+std::vector<ComparisonSummary> Comparison::trend(const QDateTime &now) const
+{
+    std::vector<ComparisonSummary> all = history;
+    all.push_back(summary(now));
+    return all;
+}
+
 Comparison compareWithReferences(const MotionIndex &index, const Take &take, const QString &name,
                                  const QString &referenceLabel, const std::vector<Eigen::MatrixXd> &references,
                                  int window, int hop, const WindowCalibration *windows, const LibraryLayout &layout)
@@ -197,8 +204,7 @@ report::ComparisonReport comparisonReport(const Comparison &c, const QString &li
         r.channels.push_back(
             {c.channelNames.value(int(i)), c.profile[i].difference, c.profile[i].spread, c.profile[i].deviations});
     if (!c.history.empty()) {
-        std::vector<ComparisonSummary> trend = c.history;
-        trend.push_back(c.summary(r.when.toUTC()));
+        const std::vector<ComparisonSummary> trend = c.trend(r.when.toUTC());
         for (std::size_t i = 0; i < trend.size(); ++i)
             r.trend.push_back({trend[i].when, trend[i].take, trend[i].windows, trend[i].matched,
                                trend[i].medianDeviations, i + 1 == trend.size()});

@@ -88,6 +88,8 @@ struct Comparison
 
     int count(VerdictKind kind) const;
     ComparisonSummary summary(const QDateTime &when) const;
+    // The earlier comparisons, then this one as of `now`: what the tab and the report show.
+    std::vector<ComparisonSummary> trend(const QDateTime &now) const;
 };
 
 // `window` 0: the whole recording, judged by the library's own thresholds;
