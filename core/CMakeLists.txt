@@ -34,6 +34,7 @@ add_library(motiondex-core STATIC
     input_normalisation.cpp
     interval_tree.cpp
     library_derivation.cpp
+    motion_figure.cpp
     motion_index.cpp
     motion_signature.cpp
     practice.cpp

@@ -20,6 +20,10 @@ struct Take
     std::string label;                     // class of the motion ("hello", "walk", ...)
     std::string performer;                 // performer or subject
     std::string source;                    // file path or device name it came from
+    // A skeletal take read as joint positions ("<joint>.x/.y/.z" triples): the
+    // parent of each joint (its triple's index), -1 for none, so a view can
+    // draw the bones. Empty for every other take; not stored in a library.
+    std::vector<int> jointParents;
 
     Eigen::Index frameCount() const { return frames.rows(); }
     Eigen::Index attributeCount() const { return frames.cols(); }

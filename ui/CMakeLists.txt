@@ -20,6 +20,8 @@ add_library(motiondex-ui STATIC
     live_plot.cpp
     main_window.cpp
     message_log.cpp
+    motion_player.cpp
+    motion_view.cpp
     practice_panel.cpp
     psi_bar_delegate.cpp
     record_panel.cpp

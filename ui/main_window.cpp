@@ -13,6 +13,7 @@
 #include "library_panel.h"
 #include "library_session.h"
 #include "message_log.h"
+#include "motion_player.h"
 #include "practice_panel.h"
 #include "record_panel.h"
 #include "server_library_dialog.h"
@@ -86,7 +87,8 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     m_undo = new QUndoGroup(this);
     createActions();
 
-    m_library = new LibraryPanel({m_importFiles, m_importFolder, m_export, m_relabel, m_delete, m_match, m_replay});
+    m_library = new LibraryPanel(
+        {m_importFiles, m_importFolder, m_export, m_relabel, m_delete, m_match, m_replay, m_view3d});
     m_record = new RecordPanel(m_capture, m_startSource, m_recordAction);
     m_trace = new TracePanel;
     m_practice = new PracticePanel;
@@ -340,6 +342,10 @@ void MainWindow::createActions()
             replayTake(id);
     });
 
+    m_view3d = makeAction(QStringLiteral("view3dAction"), tr("View in 3-D"), QKeySequence(Qt::CTRL | Qt::Key_3),
+                          tr("Play the selected takes in 3-D, side by side and in step"));
+    connect(m_view3d, &QAction::triggered, this, [this] { viewTakes(m_library->selectedIds()); });
+
     m_rebuild = makeAction(QStringLiteral("rebuildAction"), tr("&Rebuild"),
                            QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_B),
                            tr("Derive the index again from every take"));
@@ -430,6 +436,7 @@ void MainWindow::createMenus()
     index->addAction(m_sweep);
 
     QMenu *view = menuBar()->addMenu(tr("&View"));
+    view->addAction(m_view3d);
     view->addAction(m_messagesAction);
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
@@ -497,6 +504,7 @@ void MainWindow::updateActions()
     const bool hasTake = ready && m_library->currentTakeId() != 0;
     m_match->setEnabled(hasTake);
     m_replay->setEnabled(hasTake);
+    m_view3d->setEnabled(hasTake);
     m_rebuild->setEnabled(ready);
     m_sweep->setEnabled(ready);
 }
@@ -582,6 +590,10 @@ void MainWindow::bindSession(LibrarySession *s)
         if (!m_fetches.contains(request))
             return;
         const Fetch purpose = m_fetches.take(request);
+        if (purpose == Fetch::View) {
+            showFetchedForView(request, take);
+            return;
+        }
         showTab(RecordTab);
         if (purpose == Fetch::Match)
             m_record->matchFrames(take.frames, tr("take \"%1\"").arg(QString::fromStdString(take.label)));
@@ -932,6 +944,41 @@ void MainWindow::matchTake(qint64 id)
 {
     if (session())
         m_fetches.insert(session()->fetchTake(id), Fetch::Match);
+}
+
+void MainWindow::viewTakes(QList<qint64> ids)
+{
+    constexpr int kMostSideBySide = 4;
+    if (!session() || ids.isEmpty())
+        return;
+    if (ids.size() > kMostSideBySide) {
+        say(tr("%1 takes are selected; the first %2 are shown side by side.").arg(ids.size()).arg(kMostSideBySide),
+            Notification::Severity::Info);
+        ids = ids.mid(0, kMostSideBySide);
+    }
+    m_viewRequests.clear();
+    m_viewTakes.assign(std::size_t(ids.size()), Take{});
+    for (const qint64 id : ids) {
+        m_viewRequests.push_back(session()->fetchTake(id));
+        m_fetches.insert(m_viewRequests.back(), Fetch::View);
+    }
+}
+
+void MainWindow::showFetchedForView(quint64 request, const Take &take)
+{
+    // Each take fills its place (an answer to an earlier selection has none); the last opens the player.
+    const auto at = std::find(m_viewRequests.begin(), m_viewRequests.end(), request);
+    if (at == m_viewRequests.end())
+        return;
+    m_viewTakes[std::size_t(at - m_viewRequests.begin())] = take;
+    *at = 0;
+    if (std::any_of(m_viewRequests.begin(), m_viewRequests.end(), [](quint64 r) { return r != 0; }))
+        return;
+    if (!m_player)
+        m_player = new MotionPlayer(this);
+    m_player->showTakes(m_viewTakes);
+    m_player->show();
+    m_player->raise();
 }
 
 void MainWindow::replayTake(qint64 id)

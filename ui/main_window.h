@@ -22,6 +22,8 @@ class QUndoStack;
 
 namespace motiondex {
 
+class MotionPlayer;
+
 class CaptureController;
 class HelpBrowser;
 class LibraryPanel;
@@ -73,6 +75,9 @@ public:
     void setRecording(bool on);
     void matchTake(qint64 id);
     void replayTake(qint64 id);
+    // Opens the 3-D player on up to four library takes (the first selected first).
+    void viewTakes(QList<qint64> ids);
+    MotionPlayer *motionPlayer() const { return m_player; }
     void showTab(Tab tab);
     void runSweep();
     void editImportOptions();
@@ -114,7 +119,8 @@ protected:
     void dropEvent(QDropEvent *event) override;
 
 private:
-    enum class Fetch { Match, Replay };
+    void showFetchedForView(quint64 request, const Take &take);
+    enum class Fetch { Match, Replay, View };
 
     QAction *makeAction(const QString &name, const QString &text, const QKeySequence &shortcut, const QString &tip);
     void createActions();
@@ -178,6 +184,10 @@ private:
     QAction *m_recordAction = nullptr;
     QAction *m_match = nullptr;
     QAction *m_replay = nullptr;
+    QAction *m_view3d = nullptr;
+    MotionPlayer *m_player = nullptr;    // made on first use
+    std::vector<Take> m_viewTakes;       // fetched for the player, in selection order
+    std::vector<quint64> m_viewRequests; // their fetches; 0 once answered
     QAction *m_rebuild = nullptr;
     QAction *m_sweep = nullptr;
     QAction *m_messagesAction = nullptr;

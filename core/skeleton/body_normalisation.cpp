@@ -152,9 +152,17 @@ Take takeFromSkeleton(const Skeleton &skeleton, const Eigen::MatrixXd &channels,
         }
         if (channels.rows() > 0)
             take.frames = normaliseBody(motion, options, fileName);
+        std::vector<int> keptIndex(joints.size(), -1);
+        for (std::size_t k = 0; k < kept.size(); ++k)
+            keptIndex[std::size_t(kept[k])] = int(k);
         for (int j : kept) {
             for (const char *axis : {".x", ".y", ".z"})
                 take.channelNames.push_back(joints[std::size_t(j)].name + axis);
+            // The nearest kept ancestor (joints above the body are left out).
+            int parent = joints[std::size_t(j)].parent;
+            while (parent >= 0 && keptIndex[std::size_t(parent)] < 0)
+                parent = joints[std::size_t(parent)].parent;
+            take.jointParents.push_back(parent >= 0 ? keptIndex[std::size_t(parent)] : -1);
         }
     }
 

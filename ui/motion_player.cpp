@@ -1,0 +1,188 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#include "motion_player.h"
+
+#include "input_error.h"
+#include "motion_figure.h"
+#include "motion_view.h"
+#include "take_loader.h"
+#include "widget_help.h"
+
+#include <QComboBox>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QShortcut>
+#include <QSlider>
+#include <QtConcurrent>
+#include <QVBoxLayout>
+
+#include <filesystem>
+
+namespace motiondex {
+
+namespace {
+
+struct LoadedFigure
+{
+    MotionFigure figure;
+    QString title;
+    QString error;
+};
+
+// On a pool thread: the file read again where it still exists, else the stored frames.
+LoadedFigure loadFigure(const Take &take)
+{
+    LoadedFigure loaded;
+    const QString file = QFileInfo(QString::fromStdString(take.source)).fileName();
+    loaded.title = take.label.empty() ? file : QStringLiteral("%1 · %2").arg(QString::fromStdString(take.label), file);
+    try {
+        std::error_code ignored;
+        if (!take.source.empty() && std::filesystem::is_regular_file(take.source, ignored)) {
+            LoadOptions options;
+            options.read = figureReadOptions();
+            loaded.figure = figureOf(loadTake(take.source, options));
+        } else {
+            loaded.figure = figureOf(take);
+        }
+    } catch (const std::exception &e) {
+        loaded.error = QStringLiteral("%1: %2").arg(QString::fromStdString(take.source), QString::fromUtf8(e.what()));
+    }
+    return loaded;
+}
+
+constexpr int kSliderSteps = 1000; // per second
+
+} // namespace
+
+MotionPlayer::MotionPlayer(QWidget *parent)
+    : QDialog(parent)
+{
+    setObjectName(QStringLiteral("motionPlayer"));
+    setWindowTitle(tr("View in 3-D"));
+    m_viewRow = new QHBoxLayout;
+    m_play = new QPushButton(tr("&Play"));
+    m_play->setObjectName(QStringLiteral("motionPlay"));
+    describeControl(m_play, tr("Play or pause"), tr("Plays every take on one clock (Space)"));
+    m_slider = new QSlider(Qt::Horizontal);
+    m_slider->setObjectName(QStringLiteral("motionPosition"));
+    describeControl(m_slider, tr("Position"), tr("Where in the takes the views are; drag to seek"));
+    m_speed = new QComboBox;
+    m_speed->setObjectName(QStringLiteral("motionSpeed"));
+    for (const double speed : {0.25, 0.5, 1.0, 2.0})
+        m_speed->addItem(tr("%1×").arg(speed), speed);
+    m_speed->setCurrentIndex(2);
+    describeControl(m_speed, tr("Speed"), tr("How fast the takes play against their frame rate"));
+    m_time = new QLabel;
+    auto *transport = new QHBoxLayout;
+    transport->addWidget(m_play);
+    transport->addWidget(m_slider, 1);
+    transport->addWidget(m_time);
+    transport->addWidget(m_speed);
+    auto *layout = new QVBoxLayout(this);
+    layout->addLayout(m_viewRow, 1);
+    layout->addLayout(transport);
+    resize(900, 560);
+
+    m_clock.setInterval(15); // a frame every 15 ms at most: smooth at 60 Hz
+    connect(&m_clock, &QTimer::timeout, this, &MotionPlayer::tick);
+    connect(m_play, &QPushButton::clicked, this, [this] { isPlaying() ? pause() : play(); });
+    connect(new QShortcut(Qt::Key_Space, this), &QShortcut::activated, m_play, &QPushButton::click);
+    connect(m_slider, &QSlider::sliderMoved, this, [this](int value) { seek(double(value) / kSliderSteps); });
+    connect(m_speed, &QComboBox::currentIndexChanged, this, [this] {
+        if (isPlaying())
+            play(); // the clock restarts from here at the new speed
+    });
+    showPosition();
+}
+
+void MotionPlayer::showTakes(const std::vector<Take> &takes)
+{
+    pause();
+    for (MotionView *view : m_views)
+        view->deleteLater();
+    m_views.clear();
+    m_loading = 0;
+    for (const Take &take : takes) {
+        auto *view = new MotionView;
+        view->setMessage(tr("Reading %1…").arg(QFileInfo(QString::fromStdString(take.source)).fileName()));
+        m_viewRow->addWidget(view, 1);
+        m_views.push_back(view);
+        ++m_loading;
+        auto *watcher = new QFutureWatcher<LoadedFigure>(this);
+        connect(watcher, &QFutureWatcher<LoadedFigure>::finished, this, [this, watcher, view] {
+            watcher->deleteLater();
+            LoadedFigure loaded = watcher->result();
+            if (std::find(m_views.begin(), m_views.end(), view) == m_views.end())
+                return; // replaced by newer takes meanwhile
+            if (loaded.error.isEmpty())
+                view->setFigure(std::move(loaded.figure), loaded.title);
+            else
+                view->setMessage(tr("Cannot be shown in 3-D: %1").arg(loaded.error));
+            if (--m_loading == 0) {
+                seek(0.0);
+                emit figuresLoaded();
+            }
+        });
+        watcher->setFuture(QtConcurrent::run(loadFigure, take));
+    }
+}
+
+double MotionPlayer::duration() const
+{
+    double longest = 0.0;
+    for (const MotionView *view : m_views)
+        longest = std::max(longest, view->duration());
+    return longest;
+}
+
+void MotionPlayer::play()
+{
+    if (m_seconds >= duration())
+        m_seconds = 0.0; // from the start again
+    m_playedFrom = m_seconds;
+    m_elapsed.start();
+    m_clock.start();
+    m_play->setText(tr("&Pause"));
+}
+
+void MotionPlayer::pause()
+{
+    m_clock.stop();
+    m_play->setText(tr("&Play"));
+}
+
+void MotionPlayer::seek(double seconds)
+{
+    m_seconds = std::clamp(seconds, 0.0, duration());
+    if (isPlaying()) {
+        m_playedFrom = m_seconds;
+        m_elapsed.restart();
+    }
+    showPosition();
+}
+
+void MotionPlayer::tick()
+{
+    // The time comes from the clock, not from counting ticks: a late tick skips frames instead of slowing the take.
+    const double speed = m_speed->currentData().toDouble();
+    m_seconds = std::min(m_playedFrom + speed * double(m_elapsed.elapsed()) / 1000.0, duration());
+    showPosition();
+    if (m_seconds >= duration())
+        pause();
+}
+
+void MotionPlayer::showPosition()
+{
+    for (MotionView *view : m_views)
+        view->setTime(m_seconds);
+    const QSignalBlocker quiet(m_slider);
+    m_slider->setRange(0, int(std::lround(duration() * kSliderSteps)));
+    m_slider->setValue(int(std::lround(m_seconds * kSliderSteps)));
+    m_time->setText(tr("%1 / %2 s").arg(m_seconds, 0, 'f', 2).arg(duration(), 0, 'f', 2));
+}
+
+} // namespace motiondex

@@ -1,0 +1,68 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#pragma once
+
+#include "take.h"
+
+#include <QDialog>
+#include <QElapsedTimer>
+#include <QTimer>
+
+#include <vector>
+
+class QComboBox;
+class QHBoxLayout;
+class QLabel;
+class QPushButton;
+class QSlider;
+
+namespace motiondex {
+
+class MotionView;
+
+// Plays takes in 3-D, side by side and in step (one clock for all: a query and
+// the take it matched, two attempts at one sign): play and pause (Space), seek,
+// speed. The figures are read off the GUI thread.
+class MotionPlayer : public QDialog
+{
+    Q_OBJECT
+
+public:
+    explicit MotionPlayer(QWidget *parent = nullptr);
+
+    // One view per take. A take whose source file still exists is read again
+    // from it, in place and with its bones (a library stores normalised
+    // positions); otherwise its stored frames are drawn.
+    void showTakes(const std::vector<Take> &takes);
+    const std::vector<MotionView *> &views() const { return m_views; }
+    bool isLoading() const { return m_loading > 0; }
+
+    void play();
+    void pause();
+    bool isPlaying() const { return m_clock.isActive(); }
+    void seek(double seconds);
+    double position() const { return m_seconds; }
+    double duration() const; // of the longest take
+
+signals:
+    void figuresLoaded();
+
+private:
+    void tick();
+    void showPosition();
+
+    QHBoxLayout *m_viewRow = nullptr;
+    std::vector<MotionView *> m_views;
+    QPushButton *m_play = nullptr;
+    QSlider *m_slider = nullptr;
+    QComboBox *m_speed = nullptr;
+    QLabel *m_time = nullptr;
+    QTimer m_clock;
+    QElapsedTimer m_elapsed;
+    double m_playedFrom = 0.0; // the position when play() started
+    double m_seconds = 0.0;
+    int m_loading = 0;
+};
+
+} // namespace motiondex
