@@ -106,6 +106,7 @@ void MotionPlayer::showTakes(const std::vector<Take> &takes)
         view->deleteLater();
     m_views.clear();
     m_loading = 0;
+    const int generation = ++m_generation;
     for (const Take &take : takes) {
         auto *view = new MotionView;
         view->setMessage(tr("Reading %1…").arg(QFileInfo(QString::fromStdString(take.source)).fileName()));
@@ -113,11 +114,11 @@ void MotionPlayer::showTakes(const std::vector<Take> &takes)
         m_views.push_back(view);
         ++m_loading;
         auto *watcher = new QFutureWatcher<LoadedFigure>(this);
-        connect(watcher, &QFutureWatcher<LoadedFigure>::finished, this, [this, watcher, view] {
+        connect(watcher, &QFutureWatcher<LoadedFigure>::finished, this, [this, watcher, view, generation] {
             watcher->deleteLater();
+            if (generation != m_generation)
+                return; // replaced by newer takes meanwhile (the view is gone)
             LoadedFigure loaded = watcher->result();
-            if (std::find(m_views.begin(), m_views.end(), view) == m_views.end())
-                return; // replaced by newer takes meanwhile
             if (loaded.error.isEmpty())
                 view->setFigure(std::move(loaded.figure), loaded.title);
             else

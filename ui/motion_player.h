@@ -63,6 +63,7 @@ private:
     double m_playedFrom = 0.0; // the position when play() started
     double m_seconds = 0.0;
     int m_loading = 0;
+    int m_generation = 0; // of the takes shown; an older read's answer is dropped
 };
 
 } // namespace motiondex

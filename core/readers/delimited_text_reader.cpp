@@ -35,10 +35,6 @@ constexpr std::array<std::string_view, 22> kAuslanChannels{
     "dominant pitch",      "dominant yaw",       "dominant thumb",    "dominant fore",       "dominant middle",
     "dominant ring",       "dominant little"};
 
-} // namespace
-
-namespace {
-
 // Columns that label a frame rather than measure it (HuGaDB's "act").
 constexpr std::array labelColumnNames{"act", "activity", "label", "class"};
 

@@ -140,6 +140,7 @@ void TestUiMotionView::playerPlaysTakesInStep()
     const Eigen::Index frames[2] = {first.frames.rows(), second.frames.rows()};
     MotionPlayer player;
     QSignalSpy loaded(&player, &MotionPlayer::figuresLoaded);
+    player.showTakes({second}); // replaced before it is read: its answer must not land in the new views
     player.showTakes({first, second});
     QCOMPARE(int(player.views().size()), 2);
     QVERIFY(player.isLoading());
@@ -148,6 +149,8 @@ void TestUiMotionView::playerPlaysTakesInStep()
         QCOMPARE(player.views()[std::size_t(i)]->figure().frameCount(), frames[i]);
         QVERIFY(player.views()[std::size_t(i)]->figure().parents[1] >= 0);
     }
+    QTest::qWait(200);
+    QCOMPARE(loaded.count(), 1);
     const double rate = player.views().front()->figure().frameRate;
     QCOMPARE(rate, 30.0);
     QCOMPARE(player.duration(), double(std::max(frames[0], frames[1]) - 1) / rate);
