@@ -11,16 +11,17 @@
 
 #include <QComboBox>
 #include <QFileInfo>
-#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QShortcut>
 #include <QSlider>
-#include <QtConcurrent>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <atomic>
 #include <filesystem>
+#include <thread>
 
 namespace motiondex {
 
@@ -33,7 +34,7 @@ struct LoadedFigure
     QString error;
 };
 
-// On a pool thread: the file read again where it still exists, else the stored frames.
+// On the read's thread: the file read again where it still exists, else the stored frames.
 LoadedFigure loadFigure(const Take &take)
 {
     LoadedFigure loaded;
@@ -57,6 +58,19 @@ LoadedFigure loadFigure(const Take &take)
 constexpr int kSliderSteps = 1000; // per second
 
 } // namespace
+
+// One take's figure being read. Each read has a thread of its own rather than a
+// pool's: the thread's start and join order the take handed to it and the figure
+// handed back, so nothing passes through a lock ThreadSanitizer cannot see (a
+// reused pool thread receives its task through Qt's futex-based queue).
+struct FigureRead
+{
+    int generation = 0;
+    MotionView *view = nullptr;
+    LoadedFigure loaded; // written by the thread before done
+    std::atomic<bool> done{false};
+    std::thread thread;
+};
 
 MotionPlayer::MotionPlayer(QWidget *parent)
     : QDialog(parent)
@@ -89,6 +103,8 @@ MotionPlayer::MotionPlayer(QWidget *parent)
 
     m_clock.setInterval(15); // a frame every 15 ms at most: smooth at 60 Hz
     connect(&m_clock, &QTimer::timeout, this, &MotionPlayer::tick);
+    m_readPoll.setInterval(10); // a read's figure appears within 10 ms of its end
+    connect(&m_readPoll, &QTimer::timeout, this, &MotionPlayer::collectReads);
     connect(m_play, &QPushButton::clicked, this, [this] { isPlaying() ? pause() : play(); });
     connect(new QShortcut(Qt::Key_Space, this), &QShortcut::activated, m_play, &QPushButton::click);
     connect(m_slider, &QSlider::sliderMoved, this, [this](int value) { seek(double(value) / kSliderSteps); });
@@ -99,36 +115,68 @@ MotionPlayer::MotionPlayer(QWidget *parent)
     showPosition();
 }
 
+MotionPlayer::~MotionPlayer()
+{
+    for (const auto &read : m_reads)
+        read->thread.join(); // a read is one file: it ends soon
+}
+
 void MotionPlayer::showTakes(const std::vector<Take> &takes)
 {
     pause();
     for (MotionView *view : m_views)
         view->deleteLater();
     m_views.clear();
-    m_loading = 0;
-    const int generation = ++m_generation;
+    const int generation = ++m_generation; // the reads still running for the old views are dropped when they end
     for (const Take &take : takes) {
         auto *view = new MotionView;
         view->setMessage(tr("Reading %1…").arg(QFileInfo(QString::fromStdString(take.source)).fileName()));
         m_viewRow->addWidget(view, 1);
         m_views.push_back(view);
-        ++m_loading;
-        auto *watcher = new QFutureWatcher<LoadedFigure>(this);
-        connect(watcher, &QFutureWatcher<LoadedFigure>::finished, this, [this, watcher, view, generation] {
-            watcher->deleteLater();
-            if (generation != m_generation)
-                return; // replaced by newer takes meanwhile (the view is gone)
-            LoadedFigure loaded = watcher->result();
-            if (loaded.error.isEmpty())
-                view->setFigure(std::move(loaded.figure), loaded.title);
-            else
-                view->setMessage(tr("Cannot be shown in 3-D: %1").arg(loaded.error));
-            if (--m_loading == 0) {
-                seek(0.0);
-                emit figuresLoaded();
-            }
+        auto read = std::make_unique<FigureRead>();
+        read->generation = generation;
+        read->view = view;
+        FigureRead *state = read.get();
+        read->thread = std::thread([state, take] {
+            state->loaded = loadFigure(take);
+            state->done.store(true, std::memory_order_release);
         });
-        watcher->setFuture(QtConcurrent::run(loadFigure, take));
+        m_reads.push_back(std::move(read));
+    }
+    if (!m_reads.empty())
+        m_readPoll.start();
+}
+
+bool MotionPlayer::isLoading() const
+{
+    return std::any_of(m_reads.begin(), m_reads.end(),
+                       [this](const auto &read) { return read->generation == m_generation; });
+}
+
+void MotionPlayer::collectReads()
+{
+    bool shown = false;
+    for (auto it = m_reads.begin(); it != m_reads.end();) {
+        FigureRead &read = **it;
+        if (!read.done.load(std::memory_order_acquire)) {
+            ++it;
+            continue;
+        }
+        read.thread.join(); // already at its end
+        if (read.generation == m_generation) {
+            if (read.loaded.error.isEmpty())
+                read.view->setFigure(std::move(read.loaded.figure), read.loaded.title);
+            else
+                read.view->setMessage(tr("Cannot be shown in 3-D: %1").arg(read.loaded.error));
+            shown = true;
+        }
+        it = m_reads.erase(it);
+    }
+    if (m_reads.empty())
+        m_readPoll.stop();
+    if (shown && !isLoading()) {
+        seek(0.0);
+        emit figuresLoaded();
     }
 }
 

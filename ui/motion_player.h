@@ -9,6 +9,7 @@
 #include <QElapsedTimer>
 #include <QTimer>
 
+#include <memory>
 #include <vector>
 
 class QComboBox;
@@ -20,6 +21,7 @@ class QSlider;
 namespace motiondex {
 
 class MotionView;
+struct FigureRead;
 
 // Plays takes in 3-D, side by side and in step (one clock for all: a query and
 // the take it matched, two attempts at one sign): play and pause (Space), seek,
@@ -30,13 +32,14 @@ class MotionPlayer : public QDialog
 
 public:
     explicit MotionPlayer(QWidget *parent = nullptr);
+    ~MotionPlayer() override; // waits for reads still running
 
     // One view per take. A take whose source file still exists is read again
     // from it, in place and with its bones (a library stores normalised
     // positions); otherwise its stored frames are drawn.
     void showTakes(const std::vector<Take> &takes);
     const std::vector<MotionView *> &views() const { return m_views; }
-    bool isLoading() const { return m_loading > 0; }
+    bool isLoading() const;
 
     void play();
     void pause();
@@ -51,6 +54,7 @@ signals:
 private:
     void tick();
     void showPosition();
+    void collectReads();
 
     QHBoxLayout *m_viewRow = nullptr;
     std::vector<MotionView *> m_views;
@@ -59,10 +63,11 @@ private:
     QComboBox *m_speed = nullptr;
     QLabel *m_time = nullptr;
     QTimer m_clock;
+    QTimer m_readPoll;                                // collects the reads that have finished
+    std::vector<std::unique_ptr<FigureRead>> m_reads; // running, or finished and not yet collected
     QElapsedTimer m_elapsed;
     double m_playedFrom = 0.0; // the position when play() started
     double m_seconds = 0.0;
-    int m_loading = 0;
     int m_generation = 0; // of the takes shown; an older read's answer is dropped
 };
 
