@@ -207,6 +207,33 @@ void LivePlot::updateTrimMarkers()
     m_trimEnd->replace(QList<QPointF>{{b, m_minY}, {b, m_maxY}});
 }
 
+void LivePlot::setCursorSeconds(double seconds)
+{
+    if (!m_cursor) {
+        m_cursor = new QLineSeries;
+        QPen pen(QColor(200, 30, 30));
+        pen.setWidth(2);
+        m_cursor->setPen(pen);
+        m_chart->addSeries(m_cursor);
+        m_cursor->attachAxis(m_x);
+        m_cursor->attachAxis(m_y);
+    }
+    m_cursorSeconds = seconds;
+    updateCursor();
+}
+
+void LivePlot::updateCursor()
+{
+    if (m_cursor)
+        m_cursor->replace(QList<QPointF>{{m_cursorSeconds, m_minY}, {m_cursorSeconds, m_maxY}});
+}
+
+QPoint LivePlot::positionOfSeconds(double seconds) const
+{
+    const QPointF inChart = m_chart->mapToPosition(QPointF(seconds, (m_minY + m_maxY) / 2));
+    return m_view->mapFromScene(m_chart->mapToScene(inChart));
+}
+
 QWidget *LivePlot::plotViewport() const
 {
     return m_view->viewport();
@@ -263,11 +290,20 @@ bool LivePlot::eventFilter(QObject *watched, QEvent *event)
         m_dragging = markerNear(mouse->position().toPoint());
         if (m_dragging >= 0)
             return true;
+        if (m_cursor) {
+            m_placingCursor = true;
+            emit cursorPlaced(frameAt(mouse->position().toPoint()) / m_rate);
+            return true;
+        }
         break;
     }
     case QEvent::MouseMove: {
         auto *mouse = static_cast<QMouseEvent *>(event);
         const QPoint pos = mouse->position().toPoint();
+        if (m_placingCursor) {
+            emit cursorPlaced(frameAt(pos) / m_rate);
+            return true;
+        }
         if (m_dragging < 0) {
             m_view->viewport()->setCursor(markerNear(pos) >= 0 ? Qt::SizeHorCursor : Qt::ArrowCursor);
             break;
@@ -283,6 +319,7 @@ bool LivePlot::eventFilter(QObject *watched, QEvent *event)
         return true;
     }
     case QEvent::MouseButtonRelease:
+        m_placingCursor = false;
         if (m_dragging >= 0 && static_cast<QMouseEvent *>(event)->button() == Qt::LeftButton) {
             m_dragging = -1;
             return true;
@@ -380,8 +417,10 @@ void LivePlot::redraw()
     const double start = m_review ? 0.0 : end - m_windowSeconds;
     setNiceTicks(m_x, end - start);
     m_x->setRange(start, end);
-    if (m_review)
+    if (m_review) {
         updateTrimMarkers(); // they span the new y range
+        updateCursor();
+    }
 }
 
 } // namespace motiondex

@@ -44,6 +44,12 @@ public:
     // Review mode: the whole take, with the trim range [first, last] marked.
     void showTake(const Eigen::MatrixXd &frames, double rate);
     void setTrim(int firstFrame, int lastFrame);
+    // Review mode: a solid line at the moment a player shows; pressing or
+    // dragging in the plot (away from a trim marker) asks for that moment.
+    void setCursorSeconds(double seconds);
+    double cursorSeconds() const { return m_cursorSeconds; }
+    // Where the plot shows `seconds`, in viewport coordinates, halfway up (for tests).
+    QPoint positionOfSeconds(double seconds) const;
     void setTitle(const QString &title);
     // Names the chart and its channel list for screen readers and What's This ("live", "recorded take").
     void describe(const QString &what, const QString &whatsThis);
@@ -66,6 +72,8 @@ public:
 signals:
     // The user dragged a trim marker; the range is [firstFrame, lastFrame].
     void trimDragged(int firstFrame, int lastFrame);
+    // The user pressed or dragged in a plot with a cursor.
+    void cursorPlaced(double seconds);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -74,6 +82,7 @@ private:
     void redraw();
     void onItemChanged(QListWidgetItem *item);
     void updateTrimMarkers();
+    void updateCursor();
     int markerNear(const QPoint &viewportPos) const; // -1, 0 or 1
     int frameAt(const QPoint &viewportPos) const;
 
@@ -98,6 +107,9 @@ private:
     int m_trimFirst = -1;
     int m_trimLast = -1;
     int m_dragging = -1; // the marker being dragged
+    QLineSeries *m_cursor = nullptr;
+    double m_cursorSeconds = -1.0;
+    bool m_placingCursor = false; // the mouse is down in a plot with a cursor
 };
 
 } // namespace motiondex

@@ -132,6 +132,8 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     connect(m_record, &RecordPanel::enrollRequested, this, [this](const Take &take) {
         enrollTakes({take}, tr("Enroll \"%1\"").arg(QString::fromStdString(take.label)));
     });
+    connect(m_record, &RecordPanel::viewWithQueryRequested, this,
+            [this](const Take &query, qint64 matchId) { viewTakes({matchId}, query); });
     connect(m_tuning, &TuningPanel::applyRequested, this, [this](const IndexParams &params) {
         if (session()) {
             session()->applyParams(params);
@@ -596,7 +598,7 @@ void MainWindow::bindSession(LibrarySession *s)
         }
         showTab(RecordTab);
         if (purpose == Fetch::Match)
-            m_record->matchFrames(take.frames, tr("take \"%1\"").arg(QString::fromStdString(take.label)));
+            m_record->matchTake(take, tr("take \"%1\"").arg(QString::fromStdString(take.label)));
         else
             startReplay(take, false);
     });
@@ -946,7 +948,7 @@ void MainWindow::matchTake(qint64 id)
         m_fetches.insert(session()->fetchTake(id), Fetch::Match);
 }
 
-void MainWindow::viewTakes(QList<qint64> ids)
+void MainWindow::viewTakes(QList<qint64> ids, const std::optional<Take> &shownFirst)
 {
     constexpr int kMostSideBySide = 4;
     if (!session() || ids.isEmpty())
@@ -957,8 +959,13 @@ void MainWindow::viewTakes(QList<qint64> ids)
         ids = ids.mid(0, kMostSideBySide);
     }
     m_viewRequests.clear();
-    m_viewTakes.assign(std::size_t(ids.size()), Take{});
+    m_viewTakes.clear();
+    if (shownFirst) {
+        m_viewTakes.push_back(*shownFirst);
+        m_viewRequests.push_back(0); // already here
+    }
     for (const qint64 id : ids) {
+        m_viewTakes.emplace_back();
         m_viewRequests.push_back(session()->fetchTake(id));
         m_fetches.insert(m_viewRequests.back(), Fetch::View);
     }

@@ -11,6 +11,8 @@
 #include <QPointer>
 #include <QThreadPool>
 
+#include <optional>
+
 class QAction;
 class QLabel;
 class QListView;
@@ -75,8 +77,9 @@ public:
     void setRecording(bool on);
     void matchTake(qint64 id);
     void replayTake(qint64 id);
-    // Opens the 3-D player on up to four library takes (the first selected first).
-    void viewTakes(QList<qint64> ids);
+    // Opens the 3-D player on up to four library takes (the first selected first),
+    // after `shownFirst` when given (a query beside the library take it matched).
+    void viewTakes(QList<qint64> ids, const std::optional<Take> &shownFirst = std::nullopt);
     MotionPlayer *motionPlayer() const { return m_player; }
     void showTab(Tab tab);
     void runSweep();
@@ -186,7 +189,7 @@ private:
     QAction *m_replay = nullptr;
     QAction *m_view3d = nullptr;
     MotionPlayer *m_player = nullptr;    // made on first use
-    std::vector<Take> m_viewTakes;       // fetched for the player, in selection order
+    std::vector<Take> m_viewTakes;       // for the player, in the order shown
     std::vector<quint64> m_viewRequests; // their fetches; 0 once answered
     QAction *m_rebuild = nullptr;
     QAction *m_sweep = nullptr;

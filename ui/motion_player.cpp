@@ -4,6 +4,7 @@
 #include "motion_player.h"
 
 #include "input_error.h"
+#include "live_plot.h"
 #include "motion_figure.h"
 #include "motion_view.h"
 #include "take_loader.h"
@@ -34,12 +35,21 @@ struct LoadedFigure
     QString error;
 };
 
+// "hello · hello-1.tsd": what the views and the channel choice call a take.
+QString titleOf(const Take &take)
+{
+    const QString file = QFileInfo(QString::fromStdString(take.source)).fileName();
+    if (take.label.empty())
+        return file;
+    return file.isEmpty() ? QString::fromStdString(take.label)
+                          : QStringLiteral("%1 · %2").arg(QString::fromStdString(take.label), file);
+}
+
 // On the read's thread: the file read again where it still exists, else the stored frames.
 LoadedFigure loadFigure(const Take &take)
 {
     LoadedFigure loaded;
-    const QString file = QFileInfo(QString::fromStdString(take.source)).fileName();
-    loaded.title = take.label.empty() ? file : QStringLiteral("%1 · %2").arg(QString::fromStdString(take.label), file);
+    loaded.title = titleOf(take);
     try {
         std::error_code ignored;
         if (!take.source.empty() && std::filesystem::is_regular_file(take.source, ignored)) {
@@ -96,10 +106,26 @@ MotionPlayer::MotionPlayer(QWidget *parent)
     transport->addWidget(m_slider, 1);
     transport->addWidget(m_time);
     transport->addWidget(m_speed);
+    m_plot = new LivePlot;
+    m_plot->setObjectName(QStringLiteral("motionChannels"));
+    m_plot->describe(tr("take in 3-D"), tr("<p>The channels of the take chosen beside <i>Channels of</i>, as the "
+                                           "library stores them; the red line is the moment the views show. Press "
+                                           "or drag in the plot to move there.</p>"));
+    m_plot->setMinimumHeight(160);
+    m_plotTake = new QComboBox;
+    m_plotTake->setObjectName(QStringLiteral("motionPlotTake"));
+    describeControl(m_plotTake, tr("Channels of"), tr("Which take's channels the plot shows"));
+    auto *plotRow = new QHBoxLayout;
+    plotRow->addWidget(new QLabel(tr("Channels of")));
+    plotRow->addWidget(m_plotTake, 1);
     auto *layout = new QVBoxLayout(this);
-    layout->addLayout(m_viewRow, 1);
+    layout->addLayout(m_viewRow, 3);
     layout->addLayout(transport);
-    resize(900, 560);
+    layout->addLayout(plotRow);
+    layout->addWidget(m_plot, 1);
+    resize(900, 720);
+    connect(m_plotTake, &QComboBox::currentIndexChanged, this, &MotionPlayer::plotChannelsOf);
+    connect(m_plot, &LivePlot::cursorPlaced, this, &MotionPlayer::seek);
 
     m_clock.setInterval(15); // a frame every 15 ms at most: smooth at 60 Hz
     connect(&m_clock, &QTimer::timeout, this, &MotionPlayer::tick);
@@ -127,6 +153,14 @@ void MotionPlayer::showTakes(const std::vector<Take> &takes)
     for (MotionView *view : m_views)
         view->deleteLater();
     m_views.clear();
+    m_takes = takes;
+    {
+        const QSignalBlocker quiet(m_plotTake);
+        m_plotTake->clear();
+        for (const Take &take : takes)
+            m_plotTake->addItem(titleOf(take));
+    }
+    plotChannelsOf(0);
     const int generation = ++m_generation; // the reads still running for the old views are dropped when they end
     for (const Take &take : takes) {
         auto *view = new MotionView;
@@ -180,6 +214,21 @@ void MotionPlayer::collectReads()
     }
 }
 
+void MotionPlayer::plotChannelsOf(int take)
+{
+    if (take < 0 || take >= int(m_takes.size())) {
+        m_plot->setChannels({}, 0.0);
+        return;
+    }
+    const Take &shown = m_takes[std::size_t(take)];
+    QStringList names;
+    for (const std::string &name : shown.channelNames)
+        names << QString::fromStdString(name);
+    m_plot->setChannels(names, shown.frameRate);
+    m_plot->showTake(shown.frames, shown.frameRate);
+    m_plot->setCursorSeconds(m_seconds);
+}
+
 double MotionPlayer::duration() const
 {
     double longest = 0.0;
@@ -228,6 +277,7 @@ void MotionPlayer::showPosition()
 {
     for (MotionView *view : m_views)
         view->setTime(m_seconds);
+    m_plot->setCursorSeconds(m_seconds);
     const QSignalBlocker quiet(m_slider);
     m_slider->setRange(0, int(std::lround(duration() * kSliderSteps)));
     m_slider->setValue(int(std::lround(m_seconds * kSliderSteps)));

@@ -20,6 +20,7 @@ class QSlider;
 
 namespace motiondex {
 
+class LivePlot;
 class MotionView;
 struct FigureRead;
 
@@ -39,6 +40,9 @@ public:
     // positions); otherwise its stored frames are drawn.
     void showTakes(const std::vector<Take> &takes);
     const std::vector<MotionView *> &views() const { return m_views; }
+    // The channels of one of the takes (chosen under the views), with a cursor at the position.
+    LivePlot *channelPlot() const { return m_plot; }
+    void plotChannelsOf(int take);
     bool isLoading() const;
 
     void play();
@@ -58,6 +62,9 @@ private:
 
     QHBoxLayout *m_viewRow = nullptr;
     std::vector<MotionView *> m_views;
+    std::vector<Take> m_takes; // as given: their stored channels are plotted
+    LivePlot *m_plot = nullptr;
+    QComboBox *m_plotTake = nullptr;
     QPushButton *m_play = nullptr;
     QSlider *m_slider = nullptr;
     QComboBox *m_speed = nullptr;

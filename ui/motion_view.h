@@ -24,6 +24,7 @@ public:
 
     void setFigure(MotionFigure figure, const QString &title);
     const MotionFigure &figure() const { return m_figure; }
+    const QString &title() const { return m_title; }
     // Seconds from the take's start; past its end the last frame stays.
     void setTime(double seconds);
     Eigen::Index frame() const { return m_frame; }

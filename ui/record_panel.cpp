@@ -120,8 +120,12 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
             m_livePlot->appendFrame(f.values.data(), int(f.values.size()));
     });
     connect(capture, &CaptureController::windowReady, this, [this](const Eigen::MatrixXd &window, qint64 newestNs) {
-        if (m_session)
-            m_session->query(window, queryOptions(), newestNs);
+        Take live;
+        live.frames = window;
+        for (const QString &name : m_capture->channelNames())
+            live.channelNames.push_back(name.toStdString());
+        live.frameRate = m_capture->rate();
+        sendQuery(std::move(live), tr("the live window"), newestNs);
     });
     connect(capture, &CaptureController::windowTooShort, this, [this](int frames, int needed) {
         showStatus(tr("Window shorter than %1 frames (%2 so far): no ranking yet.").arg(needed).arg(frames));
@@ -199,6 +203,15 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     matchForm->addRow(tr("Expected"), m_target);
     matchForm->addRow(m_verdict);
     matchForm->addRow(m_matchView);
+    m_viewMatch = new QPushButton(tr("View with the query in 3-D"));
+    m_viewMatch->setObjectName(QStringLiteral("viewMatchWithQuery"));
+    m_viewMatch->setEnabled(false);
+    describeControl(m_viewMatch, tr("View the match with the query"),
+                    tr("Plays the chosen match (the best one when none is chosen) beside the query, in step; "
+                       "double-clicking a match does the same"));
+    connect(m_viewMatch, &QPushButton::clicked, this, &RecordPanel::viewSelectedMatch);
+    connect(m_matchView, &QTableView::doubleClicked, this, &RecordPanel::viewSelectedMatch);
+    matchForm->addRow(m_viewMatch);
     matchForm->addRow(m_matchStatus);
     matchBox->setMinimumWidth(340);
 
@@ -263,7 +276,10 @@ RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QActi
     connect(matchReview, &QPushButton::clicked, this, [this] {
         if (m_hasReview) {
             const int a = m_trimStart->value(), b = m_trimEnd->value();
-            matchFrames(m_review.frames.middleRows(a, std::max(1, b - a + 1)), tr("the recording"));
+            Take trimmed = m_review;
+            trimmed.frames = m_review.frames.middleRows(a, std::max(1, b - a + 1)).eval();
+            trimmed.source.clear(); // the player draws the trimmed frames, not the whole file again
+            matchTake(trimmed, tr("the recording"));
         }
     });
     m_reviewStatus = new QLabel(tr("Record a take to review it here."));
@@ -346,6 +362,8 @@ void RecordPanel::setSession(LibrarySession *session)
                 m_windowFrames->setValue(std::max(typical, CaptureController::kMinimumWindow));
         });
     }
+    m_sentQuery = m_shownQuery = Take{}; // another library's matches are not this query's
+    m_viewMatch->setEnabled(false);
     m_verdict->setText(tr("No query yet."));
     m_matchStatus->setText(tr("Start a source or choose Match on a take."));
     updateLabels();
@@ -365,12 +383,29 @@ void RecordPanel::updateLabels()
     m_target->setCurrentIndex(std::max(0, index));
 }
 
-void RecordPanel::matchFrames(const Eigen::MatrixXd &frames, const QString &what)
+void RecordPanel::matchTake(const Take &query, const QString &what)
+{
+    if (m_session)
+        showStatus(tr("Matching %1…").arg(what));
+    sendQuery(query, what, 0);
+}
+
+void RecordPanel::sendQuery(Take query, const QString &what, qint64 newestSampleNs)
 {
     if (!m_session)
         return;
-    showStatus(tr("Matching %1…").arg(what));
-    m_session->query(frames, queryOptions());
+    m_session->query(query.frames, queryOptions(), newestSampleNs);
+    query.label = tr("query (%1)").arg(what).toStdString();
+    m_sentQuery = std::move(query);
+}
+
+void RecordPanel::viewSelectedMatch()
+{
+    const QModelIndex current = m_matchView->currentIndex();
+    const int row = current.isValid() ? current.row() : 0; // the best match when none is chosen
+    const auto &matches = m_session ? m_session->matches()->matches() : std::vector<Match>{};
+    if (row < int(matches.size()) && m_shownQuery.frames.rows() > 0)
+        emit viewWithQueryRequested(m_shownQuery, matches[std::size_t(row)].id);
 }
 
 void RecordPanel::showStatus(const QString &text)
@@ -387,10 +422,15 @@ void RecordPanel::onQueryFinished(const QueryOutcome &outcome)
 {
     const QString time = QTime::currentTime().toString(QStringLiteral("HH:mm:ss.zzz"));
     if (!outcome.hasResult()) {
+        m_viewMatch->setEnabled(false);
         m_verdict->setText(tr("<b>No ranking</b>"));
         showStatus(outcome.error);
         return;
     }
+    // Live queries may be coalesced, so this is the newest query sent: for a live
+    // source a window a few frames newer than the one ranked.
+    m_shownQuery = m_sentQuery;
+    m_viewMatch->setEnabled(!outcome.result.matches.empty());
     m_verdict->setText(describeVerdict(outcome.result.verdict));
     const SearchStats &s = outcome.result.search;
     showStatus(tr("Updated %1 · %2 of %3 takes Ψ-scored (%4 search) · query %5")

@@ -11,6 +11,7 @@ class QAction;
 class QComboBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QSpinBox;
 class QTableView;
 class QTimer;
@@ -37,8 +38,11 @@ public:
     void setSession(LibrarySession *session);
     QString selectedSourceKey() const;
     QueryOptions queryOptions() const;
-    // Matches a take's frames once (a library take, the review), as live matching does.
-    void matchFrames(const Eigen::MatrixXd &frames, const QString &what);
+    // Matches a take once (a library take, the review), as live matching does.
+    void matchTake(const Take &query, const QString &what);
+    // The query the match list answers, as a take (a live window or the trimmed
+    // review has no file: the player draws its frames); empty before the first.
+    const Take &shownQuery() const { return m_shownQuery; }
     void enrollReview();
     bool hasReview() const { return m_hasReview; }
     LivePlot *reviewPlot() const { return m_reviewPlot; }
@@ -46,6 +50,8 @@ public:
 signals:
     // The trimmed, labelled recording, for the window to enroll (undoably).
     void enrollRequested(const motiondex::Take &take);
+    // "View with the query in 3-D" on a match: the query and that library take, side by side.
+    void viewWithQueryRequested(const motiondex::Take &query, qint64 matchId);
 
 private:
     void rebuildSources();
@@ -54,6 +60,8 @@ private:
     void updateLabels();
     void updateReviewTrim();
     void showStatus(const QString &text);
+    void sendQuery(Take query, const QString &what, qint64 newestSampleNs);
+    void viewSelectedMatch();
 
     CaptureController *m_capture = nullptr;
     LibrarySession *m_session = nullptr;
@@ -80,6 +88,9 @@ private:
     QLabel *m_reviewStatus = nullptr;
     Take m_review;
     bool m_hasReview = false;
+    Take m_sentQuery;  // the newest query sent
+    Take m_shownQuery; // the query of the matches shown
+    QPushButton *m_viewMatch = nullptr;
 };
 
 // "match "hello"": the verdict in words, with its score and threshold (rich text).

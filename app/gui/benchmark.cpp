@@ -5,7 +5,10 @@
 
 #include "library_session.h"
 #include "main_window.h"
+#include "motion_player.h"
+#include "motion_view.h"
 #include "synthetic_motion.h"
+#include "take_loader.h"
 
 #include <QApplication>
 #include <QDir>
@@ -107,7 +110,8 @@ bool waitFor(const std::function<bool()> &done, int timeoutMs)
 
 } // namespace
 
-int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile, int takeCount)
+int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile, int takeCount,
+                 const QString &playFile)
 {
     QTemporaryDir dir;
     MainWindowOptions options;
@@ -190,13 +194,13 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
 
     struct Row
     {
-        const char *name;
+        std::string name;
         double value;
         const char *unit;
         const char *goal;
         bool ok;
     };
-    const Row rows[] = {
+    std::vector<Row> rows = {
         {"start-up to usable window", startupMs, "ms", "< 1000", startupMs < 1000},
         {"bulk enroll (store+index) wall time", enrollMs, "ms", "-", true},
         {"longest GUI gap during bulk enroll", enrollGap, "ms", "< 16", enrollGap < 16},
@@ -209,6 +213,53 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
         {"last sample -> ranking, worst", worstLatency, "ms", "< 50", worstLatency < 50},
         {"longest GUI gap while streaming", streamGap, "ms", "< 16", streamGap < 16},
     };
+
+    // The 3-D view playing a take at 1x, its channel plot's cursor moving with it.
+    if (!playFile.isEmpty()) {
+        auto read = QtConcurrent::run([file = playFile.toStdString()] { return loadTake(file); });
+        waitFor([&] { return read.isFinished(); }, 60000);
+        Take take;
+        try {
+            take = read.takeResult();
+        } catch (const std::exception &e) {
+            std::fprintf(stderr, "--play %s: %s\n", qPrintable(playFile), e.what());
+            return 1;
+        }
+        MotionPlayer player(&window);
+        player.showTakes({take});
+        player.show();
+        waitFor([&] { return !player.isLoading(); }, 60000);
+        const MotionFigure &figure = player.views().front()->figure();
+        if (figure.frameCount() < 2) {
+            std::fprintf(stderr, "--play %s: no figure to play\n", qPrintable(playFile));
+            return 1;
+        }
+        quint64 updates = 0;
+        Eigen::Index lastFrame = -1;
+        QTimer frameWatch; // counts the frames the view moved to, as a viewer sees them
+        QObject::connect(&frameWatch, &QTimer::timeout, &player, [&] {
+            const Eigen::Index now = player.views().front()->frame();
+            updates += now != lastFrame ? 1 : 0;
+            lastFrame = now;
+        });
+        gaps.start("3-D playback");
+        t.restart();
+        player.play();
+        frameWatch.start(1);
+        waitFor([&] { return !player.isPlaying(); }, int(1000 * player.duration()) + 10000);
+        frameWatch.stop();
+        const double playGap = gaps.stop();
+        const double wallSeconds = t.nsecsElapsed() / 1e9;
+        const double speed = player.duration() / wallSeconds;
+        const double shownPerSecond = updates / wallSeconds;
+        const double wanted = std::min(figure.frameRate, 60.0); // a screen shows at most ~60 a second
+        const std::string what =
+            QStringLiteral("%1 points, %2 Hz").arg(figure.pointCount()).arg(figure.frameRate).toStdString();
+        rows.push_back({"3-D playback speed (" + what + ")", speed, "x", "0.95-1.05", std::abs(speed - 1.0) <= 0.05});
+        rows.push_back({"3-D frames shown per second", shownPerSecond, "/s", ">= 0.9 min(rate,60)",
+                        shownPerSecond >= 0.9 * wanted});
+        rows.push_back({"longest GUI gap during 3-D playback", playGap, "ms", "< 16", playGap < 16});
+    }
     std::printf("MotionDex GUI benchmark: %zu takes, %d channels, stream %.0f Hz\n", indexed(), synth.attributes,
                 synth.frameRate);
     std::printf("%-40s %12s %-4s %-8s %s\n", "measure", "value", "", "goal", "");
@@ -216,8 +267,8 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
     object[QStringLiteral("takes")] = qint64(indexed());
     bool allOk = true;
     for (const Row &r : rows) {
-        std::printf("%-40s %12.2f %-4s %-8s %s\n", r.name, r.value, r.unit, r.goal, r.ok ? "ok" : "MISSED");
-        object[QString::fromLatin1(r.name)] = r.value;
+        std::printf("%-40s %12.2f %-4s %-8s %s\n", r.name.c_str(), r.value, r.unit, r.goal, r.ok ? "ok" : "MISSED");
+        object[QString::fromStdString(r.name)] = r.value;
         allOk = allOk && r.ok;
     }
     object[QStringLiteral("allGoalsMet")] = allOk;

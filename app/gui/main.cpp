@@ -39,6 +39,9 @@ void describeOptions(QCommandLineParser &parser)
         {QStringLiteral("json"), QStringLiteral("Write the benchmark figures to file."), QStringLiteral("file")});
     parser.addOption({QStringLiteral("takes"), QStringLiteral("Benchmark library size (default 10000)."),
                       QStringLiteral("n"), QStringLiteral("10000")});
+    parser.addOption({QStringLiteral("play"),
+                      QStringLiteral("Benchmark also the 3-D view playing this take file (BVH, ASF/AMC, C3D, .tsd)."),
+                      QStringLiteral("file")});
 }
 
 void identify()
@@ -75,7 +78,8 @@ int main(int argc, char **argv)
 
     if (parser.isSet(QStringLiteral("benchmark"))) {
         const int status = runBenchmark(startup, parser.value(QStringLiteral("json")),
-                                        parser.value(QStringLiteral("takes")).toInt());
+                                        parser.value(QStringLiteral("takes")).toInt(),
+                                        parser.value(QStringLiteral("play")));
         LibrarySession::waitForClosedSessions();
         return status;
     }

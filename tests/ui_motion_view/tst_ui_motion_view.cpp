@@ -5,13 +5,24 @@
 // ASF/AMC) with its bones, C3D markers, an Auslan glove take as two hands; and
 // the player, which plays several takes on one clock.
 #include "shared_data.h"
+#include "window_options.h"
+
+#include "library_session.h"
+#include "live_plot.h"
+#include "main_window.h"
+#include "match_model.h"
+#include "take_table_model.h"
 
 #include "motion_figure.h"
 #include "motion_player.h"
 #include "motion_view.h"
 #include "take_loader.h"
 
+#include <QComboBox>
+#include <QPushButton>
 #include <QSignalSpy>
+#include <QTableView>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
@@ -27,11 +38,16 @@ const char *const kBvh2 =
     "bandai-namco-ds2/dataset/Bandai-Namco-Research-Motiondataset-2/data/"
     "dataset-2_raise-up-both-hands_active_002.bvh";
 
-Take readForView(const QString &relative)
+Take readFileForView(const QString &path)
 {
     LoadOptions options;
     options.read = figureReadOptions();
-    return loadTake(sharedDataPath(relative).toStdString(), options);
+    return loadTake(path.toStdString(), options);
+}
+
+Take readForView(const QString &relative)
+{
+    return readFileForView(sharedDataPath(relative));
 }
 
 } // namespace
@@ -46,6 +62,7 @@ private slots:
     void gloveIsTwoHands();
     void otherTakesAreRefused();
     void playerPlaysTakesInStep();
+    void matchIsPlayedBesideItsQuery();
 };
 
 void TestUiMotionView::eachFormatGivesItsFigure_data()
@@ -158,8 +175,25 @@ void TestUiMotionView::playerPlaysTakesInStep()
     player.seek(1.0);
     for (MotionView *view : player.views())
         QCOMPARE(view->frame(), Eigen::Index(30));
+    LivePlot *plot = player.channelPlot();
+    QCOMPARE(plot->cursorSeconds(), 1.0); // the channel plot's cursor is at the views' moment
+    QCOMPARE(plot->visibleChannelCount(), int(first.channelNames.size()));
     player.show();
     QVERIFY(QTest::qWaitForWindowExposed(&player));
+    // Pressing in the plot moves the views there (to the frame under the mouse).
+    const double pressed = 0.6 * double(frames[0] - 1) / rate;
+    QTest::mouseClick(plot->plotViewport(), Qt::LeftButton, {}, plot->positionOfSeconds(pressed));
+    QVERIFY2(std::abs(player.position() - pressed) < 2.0 / rate,
+             qPrintable(QStringLiteral("%1 for %2").arg(player.position()).arg(pressed)));
+    QCOMPARE(plot->cursorSeconds(), player.position());
+    for (MotionView *view : player.views())
+        QCOMPARE(view->frame(), Eigen::Index(std::lround(player.position() * rate)));
+    auto *plotTake = player.findChild<QComboBox *>(QStringLiteral("motionPlotTake"));
+    QVERIFY(plotTake);
+    QCOMPARE(plotTake->count(), 2);
+    plotTake->setCurrentIndex(1);
+    QCOMPARE(plot->visibleChannelCount(), int(second.channelNames.size()));
+    player.seek(1.0);
     const QImage picture = player.views().front()->grab().toImage();
     QVERIFY(!picture.isNull());
 
@@ -176,6 +210,70 @@ void TestUiMotionView::playerPlaysTakesInStep()
     player.play();
     QTRY_VERIFY_WITH_TIMEOUT(!player.isPlaying(), 5000); // stops at the end
     QCOMPARE(player.position(), player.duration());
+}
+
+// The Record tab's match list: a take is matched against the library, the
+// second match is chosen, and "View with the query in 3-D" plays the query
+// and that match side by side, each read again from its own file.
+void TestUiMotionView::matchIsPlayedBesideItsQuery()
+{
+    constexpr int kWaitMs = 60000;
+    QStringList files;
+    for (int take = 1; take <= 4; ++take)
+        files << sharedDataPath(QString::fromLatin1(kBvh).replace(
+            QLatin1String("_001"), QStringLiteral("_%1").arg(take, 3, 10, QLatin1Char('0'))));
+    MOTIONDEX_REQUIRE_SHARED_DATA(QString::fromLatin1(kBvh2));
+    QTemporaryDir dir;
+    MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("moves.motiondex"))));
+    window.show();
+    QVERIFY(QTest::qWaitFor([&] { return window.session() && window.session()->isReady(); }, kWaitMs));
+    window.session()->importPaths(files);
+    QVERIFY(QTest::qWaitFor(
+        [&] {
+            const IndexSummary &s = window.session()->summary();
+            return s.state == IndexSummary::State::UpToDate && s.stats.takes == std::size_t(files.size());
+        },
+        kWaitMs));
+    TakeTableModel *takes = window.session()->takes();
+    QTRY_COMPARE_WITH_TIMEOUT(takes->rowCount(), 4, kWaitMs);
+    const TakeInfo query = takes->at(0);
+
+    auto *view = window.findChild<QPushButton *>(QStringLiteral("viewMatchWithQuery"));
+    QVERIFY(view);
+    QVERIFY(!view->isEnabled()); // nothing matched yet
+    QSignalSpy matched(&window, &MainWindow::matchesUpdated);
+    window.matchTake(query.id);
+    QVERIFY(matched.wait(kWaitMs));
+    const std::vector<Match> matches = window.session()->matches()->matches();
+    QVERIFY(matches.size() >= 2);
+    QCOMPARE(matches.front().id, query.id); // a library take is its own best match
+    QTRY_VERIFY(view->isEnabled());
+    auto *table = window.findChild<QTableView *>(QStringLiteral("matchTable"));
+    table->setCurrentIndex(table->model()->index(1, MatchModel::Label));
+    QTest::mouseClick(view, Qt::LeftButton);
+
+    QTRY_VERIFY_WITH_TIMEOUT(window.motionPlayer() && window.motionPlayer()->views().size() == 2, kWaitMs);
+    MotionPlayer *player = window.motionPlayer();
+    QTRY_VERIFY_WITH_TIMEOUT(!player->isLoading(), kWaitMs);
+    const QString matchFile = [&] {
+        for (const TakeInfo &t : takes->takes())
+            if (t.id == matches[1].id)
+                return t.source;
+        return QString();
+    }();
+    const QString sources[2] = {query.source, matchFile};
+    for (int i = 0; i < 2; ++i) {
+        MotionView *shown = player->views()[std::size_t(i)];
+        const Take file = readFileForView(sources[i]);
+        QCOMPARE(shown->figure().frameCount(), file.frames.rows()); // the file's frames, with bones
+        QVERIFY(shown->figure().parents[1] >= 0);
+        QVERIFY2(shown->title().contains(QFileInfo(sources[i]).fileName()), qPrintable(shown->title()));
+    }
+    QVERIFY2(player->views().front()->title().startsWith(QLatin1String("query")),
+             qPrintable(player->views().front()->title()));
+    player->seek(1.0); // one clock: both at the frame of the same moment
+    for (MotionView *shown : player->views())
+        QCOMPARE(shown->frame(), Eigen::Index(std::lround(1.0 * shown->figure().frameRate)));
 }
 
 QTEST_MAIN(TestUiMotionView)
