@@ -55,7 +55,8 @@ echo "== bench: motiondex-cli bench" >&2
 "$cli" bench --json "$out/bench.json" --formats-json "$out/formats.json" >"$out/bench.txt"
 
 echo "== GUI benchmark: motiondex --benchmark" >&2
-QT_QPA_PLATFORM=offscreen "$build/app/gui/motiondex" --benchmark --json "$out/gui-bench.json" >"$out/gui-bench.txt" 2>&1
+QT_QPA_PLATFORM=offscreen "$build/app/gui/motiondex" --benchmark --json "$out/gui-bench.json" \
+    --play "$data/hdm05/1/HDM_bd_depositFloorR_001_120.amc" >"$out/gui-bench.txt" 2>&1
 echo "== devices benchmark" >&2
 "$build/devices/motiondex-devices-bench" --json "$out/devices-bench.json" >"$out/devices-bench.txt"
 

@@ -68,12 +68,16 @@ public:
         if (qEnvironmentVariableIsSet("MOTIONDEX_BENCH_TRACE"))
             std::fprintf(stderr, "-- %s\n", phase);
         m_maxGapMs = 0;
-        m_last = 0;
         m_clock.start();
+        m_last = 1; // the phase's start counts as a tick: work done before the first tick is a gap too
+        m_lastCpu = threadCpuNs();
         m_timer.start();
     }
     double stop()
     {
+        // So is the work after the last tick: a phase whose work runs before the
+        // loop gets back to its timer would otherwise measure nothing.
+        m_maxGapMs = std::max(m_maxGapMs, (m_clock.nsecsElapsed() - m_last) / 1e6);
         m_timer.stop();
         return m_maxGapMs;
     }
@@ -149,17 +153,24 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
     const double enrollMs = t.nsecsElapsed() / 1e6;
 
     // Single enrolls into the big index (the recording workflow).
+    std::vector<Take> singles; // made before the phase: making them is not what is measured
+    for (int i = 0; i < 20; ++i)
+        singles.push_back(makeSyntheticGesture(i % synth.classes, 500 + i, synth));
     t.restart();
     gaps.start("single enrolls");
     const std::size_t before = indexed();
-    for (int i = 0; i < 20; ++i)
-        window.enrollTakes({makeSyntheticGesture(i % synth.classes, 500 + i, synth)}, QStringLiteral("benchmark"));
-    waitFor([&] { return indexed() >= before + 20; }, 120000);
+    // One after another, as recordings are enrolled: each is in the index before the next.
+    for (std::size_t i = 0; i < singles.size(); ++i) {
+        window.enrollTakes({std::move(singles[i])}, QStringLiteral("benchmark"));
+        waitFor([&] { return indexed() >= before + i + 1; }, 120000);
+    }
     const double singleGap = gaps.stop();
     const double singleMs = t.nsecsElapsed() / 1e6 / 20;
 
-    // Re-parameterise: a full rebuild in the worker.
-    waitFor(upToDate, 600000);
+    // Re-parameterise: a full rebuild in the worker. Twenty takes into a large
+    // library stay in the overlay (Pending: the library re-derives after 10%
+    // new takes), so this waits for no derivation to run, not for UpToDate.
+    waitFor([session] { return session->summary().state != IndexSummary::State::Rebuilding; }, 600000);
     IndexParams params = session->params();
     params.epsilon = params.epsilon * 0.8;
     const quint64 generation = session->summary().generation;
