@@ -35,12 +35,14 @@ add_library(motiondex-core STATIC
     interval_tree.cpp
     library_derivation.cpp
     motion_figure.cpp
+    motion_segmenter.cpp
     motion_index.cpp
     motion_signature.cpp
     practice.cpp
     small_side_svd.cpp
     psi_similarity.cpp
     recall_tuning.cpp
+    segmentation_study.cpp
     synthetic_motion.cpp
     take_loader.cpp
     take_moments.cpp

@@ -12,6 +12,7 @@ add_executable(motiondex-cli
     library_command.cpp
     open_library.cpp
     practice_command.cpp
+    segment_command.cpp
     query_command.cpp
     store_bench.cpp
 )

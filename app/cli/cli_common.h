@@ -69,6 +69,7 @@ int runInfo(const QStringList &arguments);
 int runLibrary(const QStringList &arguments);
 int runPractice(const QStringList &arguments);
 int runCompare(const QStringList &arguments);
+int runSegment(const QStringList &arguments);
 
 QTextStream &out();
 QTextStream &err();

@@ -30,7 +30,9 @@ static void printUsage(QTextStream &stream)
               "  practice LIBRARY ATTEMPT... --csv OUT   grade each attempt against its target sign (match, wrong, "
               "no-match) and name the channels that differed most\n"
               "  compare LIBRARY TAKE --reference-label L --csv OUT   a recording against one label's reference "
-              "takes: the verdict of each window and a per-channel profile\n\n"
+              "takes: the verdict of each window and a per-channel profile\n"
+              "  segment FILE...   join takes into one stream with pauses and score how attempts are cut from it "
+              "by motion\n\n"
               "'motiondex-cli <command> --help' describes a command's options; 'motiondex-cli --version' "
               "prints the version.\n";
 }
@@ -104,6 +106,8 @@ int main(int argc, char *argv[])
         return run(runPractice);
     if (command == "compare")
         return run(runCompare);
+    if (command == "segment")
+        return run(runSegment);
     err() << "error: unknown command '" << command << "'\n\n";
     printUsage(err());
     return 2;
