@@ -77,6 +77,13 @@ std::optional<Eigen::MatrixXd> MotionSegmenter::push(const double *values)
     return std::nullopt;
 }
 
+std::optional<Eigen::MatrixXd> MotionSegmenter::flush()
+{
+    if (!m_inAttempt)
+        return std::nullopt;
+    return finish(m_frames.size(), m_frame - m_below - m_motionStart + 1);
+}
+
 std::optional<Eigen::MatrixXd> MotionSegmenter::finish(std::size_t keep, long long moving)
 {
     m_inAttempt = false;

@@ -39,6 +39,8 @@ public:
 
     // Feeds the next frame (`channels` values); returns an attempt when this frame ended one.
     std::optional<Eigen::MatrixXd> push(const double *values);
+    // The stream ends: the attempt under way, if it is long enough.
+    std::optional<Eigen::MatrixXd> flush();
     // The stream's frame index (from 0) where the last attempt returned began.
     long long lastStart() const { return m_lastStart; }
     bool inAttempt() const { return m_inAttempt; }

@@ -119,6 +119,7 @@ void CaptureController::adopt(std::unique_ptr<MotionSource> source, const QStrin
     m_channels = m_source->channelNames();
     m_rate = m_source->nominalRate() > 0 ? m_source->nominalRate() : 100.0;
     m_window.clear();
+    restartSegmenter();
     connect(m_source.get(), &MotionSource::framesAvailable, this, &CaptureController::onFramesAvailable);
     connect(m_source.get(), &MotionSource::stateChanged, this, &CaptureController::onSourceState);
     connect(m_source.get(), &MotionSource::errorOccurred, this, [this](const QString &m) { emit message(m); });
@@ -136,6 +137,7 @@ void CaptureController::stop()
     if (m_recording)
         setRecording(false);
     m_source.reset();
+    restartSegmenter();
     emit stateChanged(false, tr("Source stopped."));
 }
 
@@ -162,6 +164,13 @@ void CaptureController::onSourceState()
         onFramesAvailable();
         setRecording(false);
     }
+    // And an attempt under way when the stream ends is an attempt (a replayed session's last sign).
+    if (!running && m_segmenter && m_segmenter->inAttempt()) {
+        onFramesAvailable();
+        if (const auto attempt = m_segmenter->flush())
+            emit recordingFinished(takeOf(*attempt, tr("attempt %1 cut by motion").arg(++m_attemptsCut)));
+        emit motionChanged(false);
+    }
 }
 
 void CaptureController::setWindowFrames(int frames)
@@ -180,6 +189,14 @@ void CaptureController::onFramesAvailable()
         m_window.push_back(f.values);
         if (m_recording)
             m_recorded.push_back(f.values);
+        if (m_segmenter && int(f.values.size()) == int(m_channels.size())) {
+            const bool wasMoving = m_segmenter->inAttempt();
+            const auto attempt = m_segmenter->push(f.values.data());
+            if (attempt)
+                emit recordingFinished(takeOf(*attempt, tr("attempt %1 cut by motion").arg(++m_attemptsCut)));
+            if (m_segmenter->inAttempt() != wasMoving)
+                emit motionChanged(m_segmenter->inAttempt());
+        }
     }
     while (int(m_window.size()) > m_windowFrames)
         m_window.pop_front();
@@ -223,19 +240,47 @@ void CaptureController::finishRecording()
         emit message(tr("Nothing was recorded."));
         return;
     }
-    Take take;
     const Eigen::Index cols = Eigen::Index(m_recorded.front().size());
-    take.frames.resize(Eigen::Index(m_recorded.size()), cols);
+    Eigen::MatrixXd frames(Eigen::Index(m_recorded.size()), cols);
     for (std::size_t r = 0; r < m_recorded.size(); ++r)
         for (Eigen::Index c = 0; c < cols; ++c)
-            take.frames(Eigen::Index(r), c) = c < Eigen::Index(m_recorded[r].size()) ? m_recorded[r][std::size_t(c)]
-                                                                                     : 0.0;
+            frames(Eigen::Index(r), c) = c < Eigen::Index(m_recorded[r].size()) ? m_recorded[r][std::size_t(c)] : 0.0;
+    m_recorded.clear();
+    emit recordingFinished(takeOf(frames, QString()));
+}
+
+Take CaptureController::takeOf(const Eigen::MatrixXd &frames, const QString &how) const
+{
+    Take take;
+    take.frames = frames;
     for (const QString &n : m_channels)
         take.channelNames.push_back(n.toStdString());
     take.frameRate = m_rate;
     take.source = m_source ? m_source->name().toStdString() : std::string("recording");
-    m_recorded.clear();
-    emit recordingFinished(take);
+    if (!how.isEmpty())
+        take.source += " (" + how.toStdString() + ")";
+    return take;
+}
+
+void CaptureController::setCuttingByMotion(bool on, const Eigen::VectorXd &weights)
+{
+    if (on == m_cutByMotion && weights.size() == m_motionWeights.size() && weights == m_motionWeights)
+        return;
+    m_cutByMotion = on;
+    m_motionWeights = weights;
+    restartSegmenter();
+}
+
+void CaptureController::restartSegmenter()
+{
+    const bool wasMoving = m_segmenter && m_segmenter->inAttempt();
+    m_segmenter.reset();
+    if (m_cutByMotion && m_source && !m_channels.isEmpty()) {
+        const bool fits = m_motionWeights.size() == m_channels.size();
+        m_segmenter.emplace(int(m_channels.size()), m_rate, fits ? m_motionWeights : Eigen::VectorXd());
+    }
+    if (wasMoving)
+        emit motionChanged(false); // an attempt under way is dropped
 }
 
 } // namespace motiondex

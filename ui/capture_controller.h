@@ -5,6 +5,7 @@
 
 #include "hid_device_info.h"
 #include "library_types.h" // declares Take as a metatype, for the signals
+#include "motion_segmenter.h"
 #include "motion_source.h"
 #include "take.h"
 #include "timed_frame.h"
@@ -15,6 +16,7 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 
 namespace motiondex {
 
@@ -55,6 +57,12 @@ public:
 
     void setRecording(bool on);
     bool isRecording() const { return m_recording; }
+    // Cutting attempts by motion: while on, every attempt the segmenter finds in
+    // the running source ends as a recording does (recordingFinished). `weights`
+    // weigh each channel's change (the library's centred scale); empty, or of
+    // another channel count, counts every channel alike.
+    void setCuttingByMotion(bool on, const Eigen::VectorXd &weights = {});
+    bool isCuttingByMotion() const { return m_cutByMotion; }
     int windowFrames() const { return m_windowFrames; }
     void setWindowFrames(int frames);
     // Live windows shorter than this are not queried (their SVD says little).
@@ -71,6 +79,8 @@ signals:
     void windowTooShort(int frames, int needed);
     void recordingChanged(bool on);
     void recordingFinished(const motiondex::Take &take);
+    // Cutting by motion: an attempt began (true) or ended or was dropped (false).
+    void motionChanged(bool moving);
     void message(const QString &text);
 
 private:
@@ -78,6 +88,8 @@ private:
     void onFramesAvailable();
     void onSourceState();
     void finishRecording();
+    void restartSegmenter();
+    Take takeOf(const Eigen::MatrixXd &frames, const QString &how) const;
     void rebuildSources(const QList<HidDeviceInfo> &devices);
 
     QList<SourceItem> m_sources;
@@ -90,6 +102,10 @@ private:
     std::deque<std::vector<double>> m_window;
     std::vector<std::vector<double>> m_recorded;
     bool m_recording = false;
+    bool m_cutByMotion = false;
+    Eigen::VectorXd m_motionWeights;
+    std::optional<MotionSegmenter> m_segmenter; // while cutting by motion with a source
+    int m_attemptsCut = 0;
     bool m_starting = false;
     QThreadPool m_synthesis; // demo takes are made here, never on the GUI thread
     QFutureWatcher<Take> m_demo;

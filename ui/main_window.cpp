@@ -167,6 +167,9 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
         say(ok ? tr("Written.") : message, ok ? Notification::Severity::Info : Notification::Severity::Error);
     };
     connect(m_practice, &PracticePanel::exportFinished, this, reportWritten);
+    connect(m_practice, &PracticePanel::cutByMotionToggled, this, &MainWindow::updateCuttingByMotion);
+    connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::updateCuttingByMotion);
+    connect(m_capture, &CaptureController::motionChanged, m_practice, &PracticePanel::showMotion);
     connect(m_comparison, &ComparisonPanel::exportFinished, this, reportWritten);
     connect(m_capture, &CaptureController::message, this,
             [this](const QString &text) { say(text, Notification::Severity::Warning); });
@@ -571,6 +574,7 @@ void MainWindow::bindSession(LibrarySession *s)
     connect(s, &LibrarySession::indexChanged, this, [this](const IndexSummary &summary) {
         m_indexStatus->setText(summary.error.isEmpty() ? summary.stateText() : tr("index rebuild failed"));
         m_indexStatus->setToolTip(summary.error);
+        updateCuttingByMotion(); // the library's channel scale may have changed
         emit indexUpdated();
     });
     connect(s, &LibrarySession::notify, this, &MainWindow::notify);
@@ -940,6 +944,17 @@ void MainWindow::setRecording(bool on)
     if (on && !m_capture->source() && !m_capture->isStarting())
         toggleSource(); // recording starts the chosen source first
     m_capture->setRecording(on);
+}
+
+void MainWindow::updateCuttingByMotion()
+{
+    const bool on = m_tabs->currentWidget() == m_practice && m_practice->cutsByMotion();
+    Eigen::VectorXd weights; // the library's centred scale: speeds in its channel spreads
+    if (const auto index = session() ? session()->snapshot() : nullptr)
+        weights = index->normalisation().scale();
+    m_capture->setCuttingByMotion(on, weights);
+    if (on)
+        m_practice->showMotion(false);
 }
 
 void MainWindow::matchTake(qint64 id)

@@ -135,6 +135,8 @@ private:
     void onImportFinished(quint64 request, const ImportReport &report);
     void updateActions();
     void updateSourceAction();
+    // Attempts are cut by motion while the Practice tab is shown and asks for it.
+    void updateCuttingByMotion();
     void notify(const Notification &notification);
     void say(const QString &text, Notification::Severity severity = Notification::Severity::Info);
     void chooseLibrary(bool create);

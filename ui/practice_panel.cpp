@@ -105,8 +105,28 @@ PracticePanel::PracticePanel(QWidget *parent)
     m_gradeFile = new QPushButton(tr("Grade attempt file&s…"));
     describeControl(m_gradeFile, tr("Grade attempt files"),
                     tr("Grades take files (a replayed session, a student's recordings) against the target"));
+    m_cutByMotion = new QCheckBox(tr("Cut attempts from the live source by &motion"));
+    m_cutByMotion->setObjectName(QStringLiteral("practiceCutByMotion"));
+    describeControl(m_cutByMotion, tr("Cut attempts by motion"),
+                    tr("While this tab is shown, each movement of the live source between pauses is an attempt "
+                       "and is graded, without pressing Record"),
+                    tr("<p><b>Cut attempts by motion</b>: an attempt starts when the source moves faster than six "
+                       "of the library's channel spreads a second for 50 ms, and ends after a quarter of a second "
+                       "below half that. The speeds were chosen on Auslan sessions 1–5; on session 6, performed "
+                       "sign after sign with pauses, all 285 signs were found and nothing else "
+                       "(docs/results.md).</p>"));
+    connect(m_cutByMotion, &QCheckBox::toggled, this, [this](bool on) {
+        if (!on)
+            m_motion->clear();
+        emit cutByMotionToggled(on);
+    });
+    connect(m_gradeRecordings, &QCheckBox::toggled, m_cutByMotion, &QCheckBox::setEnabled);
+    m_motion = new QLabel;
+    m_motion->setObjectName(QStringLiteral("practiceMotion"));
     auto *attemptRow = new QHBoxLayout;
     attemptRow->addWidget(m_gradeRecordings);
+    attemptRow->addWidget(m_cutByMotion);
+    attemptRow->addWidget(m_motion);
     attemptRow->addStretch(1);
     attemptRow->addWidget(m_gradeFile);
 
@@ -244,6 +264,16 @@ bool PracticePanel::setTarget(const QString &label)
 bool PracticePanel::gradesRecordings() const
 {
     return m_gradeRecordings->isChecked() && m_session && !target().isEmpty();
+}
+
+bool PracticePanel::cutsByMotion() const
+{
+    return gradesRecordings() && m_cutByMotion->isChecked();
+}
+
+void PracticePanel::showMotion(bool moving)
+{
+    m_motion->setText(moving ? tr("<b>attempt under way…</b>") : tr("waiting for motion"));
 }
 
 void PracticePanel::chooseRandomTarget()

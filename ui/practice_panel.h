@@ -48,6 +48,10 @@ public:
     const std::vector<PracticeAttempt> &attempts() const { return m_attempts; }
     // Whether a recording just made is graded (the teacher's glove flow).
     bool gradesRecordings() const;
+    // Whether attempts are cut from the live source by motion while the tab is shown.
+    bool cutsByMotion() const;
+    // The live source's motion, while attempts are cut by it.
+    void showMotion(bool moving);
 
     // Each file graded against the current target, in order.
     void gradeFiles(const QStringList &files, const LoadOptions &options);
@@ -65,6 +69,7 @@ signals:
     // An attempt's answer arrived (and is in attempts()).
     void attemptGraded(const motiondex::PracticeAttempt &attempt);
     void exportFinished(bool ok, const QString &message);
+    void cutByMotionToggled(bool on);
 
 private:
     void onGraded(quint64 request, const PracticeAttempt &attempt);
@@ -84,6 +89,8 @@ private:
     QLineEdit *m_lesson = nullptr;
     QLineEdit *m_performer = nullptr;
     QCheckBox *m_gradeRecordings = nullptr;
+    QCheckBox *m_cutByMotion = nullptr;
+    QLabel *m_motion = nullptr;
     QPushButton *m_gradeFile = nullptr;
     QLabel *m_verdict = nullptr;
     QLabel *m_details = nullptr;

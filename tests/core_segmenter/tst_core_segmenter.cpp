@@ -47,6 +47,7 @@ class TestCoreSegmenter : public QObject
 private slots:
     void oneMovementIsOneAttempt();
     void shortAndLongMovements();
+    void endOfStreamEndsTheAttempt();
     void badArgumentsAreRefused();
     void heldOutSessionIsCutIntoItsSigns();
 };
@@ -97,6 +98,23 @@ void TestCoreSegmenter::shortAndLongMovements()
     onlyFirst.col(2).setZero();
     QCOMPARE(int(segmentStream(onlyFirst, kRate, Eigen::Vector3d(0, 3, 3), {}).size()), 0);
     QCOMPARE(int(segmentStream(onlyFirst, kRate, Eigen::Vector3d(3, 3, 3), {}).size()), 1);
+}
+
+void TestCoreSegmenter::endOfStreamEndsTheAttempt()
+{
+    // The stream stops while the hand still moves: flush() gives the attempt so far.
+    const Eigen::MatrixXd stream = movementAt(0.5, 2.0, 1.5);
+    MotionSegmenter segmenter(3, kRate, Eigen::Vector3d(3, 3, 3));
+    for (Eigen::Index r = 0; r < stream.rows(); ++r) {
+        const Eigen::RowVectorXd row = stream.row(r);
+        QVERIFY(!segmenter.push(row.data()));
+    }
+    QVERIFY(segmenter.inAttempt());
+    const auto attempt = segmenter.flush();
+    QVERIFY(attempt);
+    QCOMPARE(segmenter.lastStart() + attempt->rows(), stream.rows()); // to the last frame
+    QVERIFY(!segmenter.inAttempt());
+    QVERIFY(!segmenter.flush());
 }
 
 void TestCoreSegmenter::badArgumentsAreRefused()

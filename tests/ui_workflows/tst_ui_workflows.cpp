@@ -19,10 +19,12 @@
 #include "library_store.h"
 #include "main_window.h"
 #include "practice_panel.h"
+#include "segmentation_study.h"
 #include "session_records.h"
 #include "take_loader.h"
 #include "take_table_model.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
@@ -99,6 +101,7 @@ private Q_SLOTS:
     void cleanup() { LibrarySession::waitForClosedSessions(); }
     void heldOutAttemptsAreGradedAndReported();
     void aRecordingOnThePracticeTabIsAnAttempt();
+    void attemptsAreCutFromTheLiveSourceByMotion();
     void switchingLibrariesStartsANewSession();
     void aNewWalkIsComparedWithThePatientsReferences();
 
@@ -328,6 +331,60 @@ void TestUiWorkflows::aRecordingOnThePracticeTabIsAnAttempt()
     QTRY_COMPARE(tabs->currentIndex(), int(MainWindow::RecordTab));
     QTest::qWait(200);
     QCOMPARE(int(panel->attempts().size()), 1);
+}
+
+// The teacher's glove flow without Record: a student performs three attempts
+// at a sign with pauses between them (session 6's, replayed as one live
+// stream at its rate), and each movement is cut from the stream and graded.
+void TestUiWorkflows::attemptsAreCutFromTheLiveSourceByMotion()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    MainWindow window(testWindowOptions(m_dir.filePath(QStringLiteral("cut.motiondex"))));
+    window.show();
+    QVERIFY(openLibrary(window, QStringLiteral("cut")));
+    PracticePanel *panel = window.practicePanel();
+    const QString sign = signs().at(5);
+    QVERIFY(panel->setTarget(labelOf(sign)));
+    std::vector<Take> performed;
+    for (int take = 1; take <= 3; ++take)
+        performed.push_back(loadTake(attemptFile(QStringLiteral("tctodd6"), sign, take).toStdString(), LoadOptions{}));
+    const JoinedStream joined = joinWithPauses(performed, 100.0, 1.0);
+    Take stream = performed.front();
+    stream.frames = joined.frames;
+    stream.label.clear();
+    stream.source = "student stream";
+
+    auto *cut = panel->findChild<QCheckBox *>(QStringLiteral("practiceCutByMotion"));
+    QVERIFY(cut);
+    window.showTab(MainWindow::PracticeTab);
+    cut->setChecked(true);
+    QVERIFY(window.capture()->isCuttingByMotion());
+    std::vector<Eigen::Index> cutFrames;
+    connect(window.capture(), &CaptureController::recordingFinished, this,
+            [&](const Take &take) { cutFrames.push_back(take.frames.rows()); });
+    QSignalSpy motion(window.capture(), &CaptureController::motionChanged);
+    window.startReplay(stream, false);
+    QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), 3, kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.capture()->isRunning(), kWaitMs); // the replay ends
+    QTest::qWait(300);
+    QCOMPARE(int(panel->attempts().size()), 3); // and nothing else was cut
+    QCOMPARE(motion.count(), 6);                // three starts, three ends
+    for (std::size_t i = 0; i < 3; ++i) {
+        const PracticeAttempt &a = panel->attempts()[i];
+        QVERIFY2(a.grade, qPrintable(a.reason));
+        QCOMPARE(a.target, labelOf(sign));
+        qInfo("attempt %zu: %lld frames cut for a take of %lld: %s", i + 1, (long long)cutFrames[i],
+              (long long)performed[i].frames.rows(), qPrintable(a.outcome()));
+        // The cut holds the sign: about its length, with the tail of quiet after it.
+        QVERIFY(std::abs(cutFrames[i] - performed[i].frames.rows()) <= 40);
+    }
+    // Away from the Practice tab (or with the box cleared) nothing is cut.
+    window.showTab(MainWindow::RecordTab);
+    QVERIFY(!window.capture()->isCuttingByMotion());
+    window.showTab(MainWindow::PracticeTab);
+    QVERIFY(window.capture()->isCuttingByMotion());
+    cut->setChecked(false);
+    QVERIFY(!window.capture()->isCuttingByMotion());
 }
 
 void TestUiWorkflows::switchingLibrariesStartsANewSession()
