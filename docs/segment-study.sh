@@ -28,7 +28,7 @@ trap 'rm -rf "$work"' EXIT
     done
     echo "== tuning: lead and tail, session 5 against a library of sessions 1-4"
     "$cli" library create "$work/s14.motiondex" >/dev/null
-    "$cli" library import "$work/s14.motiondex" "$data"/tctodd[1-4] >/dev/null
+    "$cli" library import "$work/s14.motiondex" "$data"/tctodd[1-4] --alias her=his_hers >/dev/null
     for lead_tail in "0 0" "0.1 0" "0.2 0" "0.3 0" "0 0.25" "0.05 0.25" "0.1 0.25" "0.2 0.25" "0.3 0.25"; do
         set -- $lead_tail
         echo "-- lead $1 s, tail $2 s"
@@ -42,6 +42,6 @@ trap 'rm -rf "$work"' EXIT
 } >"$out/segment-tuning.txt"
 
 "$cli" library create "$work/s15.motiondex" >/dev/null
-"$cli" library import "$work/s15.motiondex" "$data"/tctodd[1-5] >/dev/null
+"$cli" library import "$work/s15.motiondex" "$data"/tctodd[1-5] --alias her=his_hers >/dev/null
 "$cli" segment "$data"/tctodd6/*.tsd --library "$work/s15.motiondex" --json "$out/segment-auslan6.json" \
     | tee "$out/segment-auslan6.txt"

@@ -16,6 +16,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
@@ -61,6 +64,7 @@ private slots:
     void unreadableAttemptIsAnErrorRow();
     void sessionReportIsPrinted();
     void usageErrors();
+    void streamIsCutIntoAttempts();
 
 private:
     QString path(const QString &name) const { return m_dir.filePath(name); }
@@ -336,6 +340,47 @@ void TestCliPractice::usageErrors()
     QCOMPARE(absent.code, 1);
     QVERIFY2(absent.err.contains(QLatin1String("there is no library")), qPrintable(absent.err));
     QVERIFY(!QFileInfo::exists(path(QStringLiteral("absent.motiondex"))));
+}
+
+// motiondex-cli segment: session 6 performed sign after sign with pauses (held
+// out: the segmenter's speeds were chosen on sessions 1-5), cut in the
+// library's channel scale, and each cut graded beside its whole file.
+// Measured: 285 of 285 found, none spurious; cut 177 match, whole files 197
+// (docs/results.md, "Cutting attempts from a stream").
+void TestCliPractice::streamIsCutIntoAttempts()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    const QString json = path(QStringLiteral("segment.json"));
+    const Run run = command(QStringList{QStringLiteral("segment")} + m_session6
+                            + QStringList{QStringLiteral("--library"), m_library, QStringLiteral("--json"), json});
+    QVERIFY2(run.code == 0, qPrintable(run.text()));
+    QFile file(json);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonObject result = QJsonDocument::fromJson(file.readAll()).object();
+    const QJsonObject cut = result.value("runs").toArray().at(0).toObject();
+    QCOMPARE(cut.value("attempts").toInt(), 285);
+    QVERIFY2(cut.value("matched").toInt() >= 280, qPrintable(run.out));
+    QVERIFY2(cut.value("spurious").toInt() <= 5, qPrintable(run.out));
+    const auto total = [](const QJsonObject &o) {
+        return o.value("match").toInt() + o.value("wrong").toInt() + o.value("no_match").toInt();
+    };
+    const QJsonObject graded = result.value("graded_cut").toObject(), whole = result.value("graded_whole").toObject();
+    QCOMPARE(total(graded) + result.value("graded_cut_not_found").toInt(), 285);
+    QCOMPARE(total(whole), 285);
+    QCOMPARE(graded.value("wrong").toInt(), 0);
+    // Cutting loses some matches (a cut is not the file's exact bounds), but not many.
+    QVERIFY2(graded.value("match").toInt() >= 0.8 * whole.value("match").toInt(), qPrintable(run.out));
+
+    // Bad input: no file, a speed that is not positive, a take of another layout (named).
+    QCOMPARE(command({QStringLiteral("segment")}).code, 2);
+    QCOMPARE(
+        command({QStringLiteral("segment"), m_session6.front(), QStringLiteral("--onset"), QStringLiteral("-1")}).code,
+        2);
+    const QString walk = sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_01_00.txt"));
+    const Run mixed = command({QStringLiteral("segment"), m_session6.front(), walk});
+    QCOMPARE(mixed.code, 1);
+    QVERIFY2(mixed.err.contains(QFileInfo(walk).fileName()) && mixed.err.contains(QLatin1String("38 channels")),
+             qPrintable(mixed.err));
 }
 
 QTEST_GUILESS_MAIN(TestCliPractice)
