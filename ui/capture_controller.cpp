@@ -99,6 +99,7 @@ void CaptureController::startFile(const QString &file, const ReadOptions &option
     connect(raw, &ReplaySource::loaded, this, [this, raw] {
         m_channels = raw->channelNames();
         m_rate = raw->nominalRate() > 0 ? raw->nominalRate() : 100.0;
+        restartSegmenter(); // for these channels, now that they are known
         emit sourceStarted(m_channels, m_rate, m_title);
     });
     adopt(std::move(replay), tr("replay of %1").arg(QFileInfo(file).fileName()));

@@ -37,6 +37,7 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTextStream>
 
 #include <algorithm>
 #include <map>
@@ -378,6 +379,24 @@ void TestUiWorkflows::attemptsAreCutFromTheLiveSourceByMotion()
         // The cut holds the sign: about its length, with the tail of quiet after it.
         QVERIFY(std::abs(cutFrames[i] - performed[i].frames.rows()) <= 40);
     }
+    // The same stream replayed from a file (whose channels are known only once it is read).
+    const QString file = m_dir.filePath(QStringLiteral("student-stream.tsd"));
+    {
+        QFile out(file);
+        QVERIFY(out.open(QIODevice::WriteOnly | QIODevice::Text));
+        QTextStream text(&out);
+        for (Eigen::Index r = 0; r < stream.frames.rows(); ++r)
+            for (Eigen::Index c = 0; c < stream.frames.cols(); ++c)
+                text << QString::number(stream.frames(r, c), 'f', 6) << (c + 1 < stream.frames.cols() ? '\t' : '\n');
+    }
+    window.capture()->startFile(file, ReadOptions{});
+    QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), 6, kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.capture()->isRunning(), kWaitMs);
+    QTest::qWait(300);
+    QCOMPARE(int(panel->attempts().size()), 6);
+    for (std::size_t i = 0; i < 3; ++i) // what the file gives is what the take gave
+        QCOMPARE(panel->attempts()[3 + i].outcome(), panel->attempts()[i].outcome());
+
     // Away from the Practice tab (or with the box cleared) nothing is cut.
     window.showTab(MainWindow::RecordTab);
     QVERIFY(!window.capture()->isCuttingByMotion());
