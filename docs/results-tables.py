@@ -135,11 +135,12 @@ if "gui-bench" in rows:
                "longest GUI gap during rebuild": "< 16 ms", "longest GUI gap while streaming": "< 16 ms",
                "ranking updates per second": "≥ 20", "last sample -> ranking, worst": "< 50 ms",
                "start-up to usable window": "< 1,000 ms", "longest GUI gap during 3-D playback": "< 16 ms",
-               "3-D frames shown per second": "≥ 0.9 × min(rate, 60)"}
+               "3-D frames shown per second": "≥ 0.9 × min(rate, 60)",
+               "practice attempts cut by motion (of 3)": "3", "attempt cut -> verdict shown, worst": "< 100 ms"}
     for key, value in g.items():
         if key in ("takes", "allGoalsMet"):
             continue
         if key.startswith("3-D playback speed"):
             targets[key] = "1 ± 0.05"
-        unit = "" if "per second" in key else "×" if "speed" in key else " ms"
+        unit = "" if "per second" in key or "(of" in key else "×" if "speed" in key else " ms"
         print(f"| {key} | {value:.1f}{unit} | {targets.get(key, '')} |")

@@ -3,14 +3,18 @@
 
 #include "benchmark.h"
 
+#include "capture_controller.h"
 #include "library_session.h"
 #include "main_window.h"
 #include "motion_player.h"
 #include "motion_view.h"
+#include "practice_panel.h"
+#include "segmentation_study.h"
 #include "synthetic_motion.h"
 #include "take_loader.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QEventLoop>
 #include <QFile>
@@ -21,6 +25,7 @@
 #include <QTextStream>
 #include <QTimer>
 
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <functional>
@@ -224,6 +229,53 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
         {"last sample -> ranking, worst", worstLatency, "ms", "< 50", worstLatency < 50},
         {"longest GUI gap while streaming", streamGap, "ms", "< 16", streamGap < 16},
     };
+
+    // Practice: three attempts at one gesture with pauses, replayed live on the
+    // Practice tab and cut by motion; from the cut (the attempt's end as the
+    // segmenter knows it: 0.25 s of stillness after the motion) to the verdict shown.
+    {
+        window.showTab(MainWindow::PracticeTab);
+        PracticePanel *practice = window.practicePanel();
+        practice->setTarget(QString::fromStdString(syntheticGestureName(3)));
+        practice->findChild<QCheckBox *>(QStringLiteral("practiceCutByMotion"))->setChecked(true);
+        std::vector<Take> performed;
+        for (int i = 0; i < 3; ++i) {
+            // From rest and back to it, as a performed sign is: the gesture's
+            // course about its first frame, faded in and out by a raised cosine.
+            Take gesture = makeSyntheticGesture(3, 950 + i, synth);
+            const Eigen::RowVectorXd rest = gesture.frames.row(0);
+            const Eigen::Index n = gesture.frames.rows();
+            for (Eigen::Index r = 0; r < n; ++r) {
+                const double fade = 0.5 - 0.5 * std::cos(2 * 3.141592653589793 * double(r) / double(n - 1));
+                gesture.frames.row(r) = rest + fade * (gesture.frames.row(r) - rest);
+            }
+            performed.push_back(std::move(gesture));
+        }
+        Take joined = performed.front();
+        joined.frames = joinWithPauses(performed, synth.frameRate, 1.0).frames;
+        std::vector<qint64> cutAt;
+        std::vector<double> latencies;
+        QElapsedTimer clock;
+        clock.start();
+        const auto cut = QObject::connect(window.capture(), &CaptureController::recordingFinished, &window,
+                                          [&](const Take &) { cutAt.push_back(clock.nsecsElapsed()); });
+        const auto shown = QObject::connect(practice, &PracticePanel::attemptGraded, &window, [&] {
+            const std::size_t n = latencies.size();
+            if (n < cutAt.size())
+                latencies.push_back((clock.nsecsElapsed() - cutAt[n]) / 1e6);
+        });
+        const std::size_t before = practice->attempts().size();
+        window.startReplay(joined, false);
+        waitFor([&] { return !window.capture()->isRunning() && practice->attempts().size() >= before + cutAt.size(); },
+                60000);
+        QObject::disconnect(cut);
+        QObject::disconnect(shown);
+        const double worst = latencies.empty() ? 0.0 : *std::max_element(latencies.begin(), latencies.end());
+        rows.push_back({"practice attempts cut by motion (of 3)", double(cutAt.size()), "", "3", cutAt.size() == 3});
+        rows.push_back(
+            {"attempt cut -> verdict shown, worst", worst, "ms", "< 100", !latencies.empty() && worst < 100});
+        window.showTab(MainWindow::RecordTab);
+    }
 
     // The 3-D view playing a take at 1x, its channel plot's cursor moving with it.
     if (!playFile.isEmpty()) {
