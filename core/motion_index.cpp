@@ -4,7 +4,6 @@
 #include "motion_index.h"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -883,10 +882,11 @@ std::vector<Match> MotionIndex::rankSlots(const PsiProfile &query, const std::ve
     return matches;
 }
 
-// The bound (3) of every take: for the built takes per bounded vector one
-// matrix-vector product gives the dot products gᵢ·fᵢ, the rest is element-wise;
-// the few overlay takes follow one by one.
-Eigen::ArrayXd MotionIndex::allBounds(const BoundQuery &q) const
+// A first bound of every take: for the built takes the bound (3) with the
+// first vector alone (one matrix-vector product gives the dot products g₁·f₁,
+// the rest is element-wise), which is at least (3) with all bounded vectors;
+// the few overlay takes get the whole bound (3) one by one.
+Eigen::ArrayXd MotionIndex::firstBounds(const BoundQuery &q) const
 {
     const Core &core = *m_core;
     const Eigen::Index built = Eigen::Index(core.size());
@@ -895,77 +895,143 @@ Eigen::ArrayXd MotionIndex::allBounds(const BoundQuery &q) const
     auto head = bounds.head(built);
     head = Eigen::Map<const Eigen::ArrayXd>(core.weightSum.data(), built) + q.weightSum;
     Eigen::ArrayXd dots(built);
-    for (int i = 0; i < core.bm; ++i) {
-        const Eigen::Map<const Eigen::VectorXd> g(q.point.data() + std::size_t(i) * std::size_t(core.br), core.br);
-        dots.matrix().noalias() = points.middleRows(Eigen::Index(i) * core.br, core.br).transpose() * g;
-        // dᵢ² under the nearer sign, then (aᵢ + bᵢ)·min(1, dᵢ²/2).
-        head -=
-            (q.weights[std::size_t(i)] + core.boundWeights.col(i).array())
-            * (0.5 * (q.norms[std::size_t(i)] + core.boundNorms.col(i).array() - 2.0 * dots.abs()).max(0.0)).min(1.0);
-    }
+    const Eigen::Map<const Eigen::VectorXd> g(q.point.data(), core.br);
+    dots.matrix().noalias() = points.topRows(core.br).transpose() * g;
+    // d₁² under the nearer sign, then (a₁ + b₁)·min(1, d₁²/2).
+    head -= (q.weights[0] + core.boundWeights.col(0).array())
+            * (0.5 * (q.norms[0] + core.boundNorms.col(0).array() - 2.0 * dots.abs()).max(0.0)).min(1.0);
     head *= 0.5;
     for (Eigen::Index slot = built; slot < bounds.size(); ++slot)
         bounds(slot) = takeBound(q, Slot(slot));
     return bounds;
 }
 
+// The bound (3) of a built take with every bounded vector, from its first
+// bound: each further vector only lowers it, so it stops once it is below
+// `enough` (the search's τ: the take is out). Overlay takes have it already.
+double MotionIndex::refinedBound(const BoundQuery &q, Slot slot, double first, double enough) const
+{
+    const Core &core = *m_core;
+    if (slot >= core.size() || core.bm < 2)
+        return first;
+    const double *p = boundPoint(slot);
+    double loss = 0.0;
+    for (int i = 1; i < core.bm; ++i) {
+        const double *f = p + std::size_t(i) * std::size_t(core.br);
+        const double *g = q.point.data() + std::size_t(i) * std::size_t(core.br);
+        double dot = 0.0;
+        for (int j = 0; j < core.br; ++j)
+            dot += g[j] * f[j];
+        const double nearer = std::max(0.0, q.norms[std::size_t(i)] + core.boundNorms(Eigen::Index(slot), i)
+                                                - 2.0 * std::abs(dot));
+        loss += (q.weights[std::size_t(i)] + core.boundWeights(Eigen::Index(slot), i)) * std::min(1.0, 0.5 * nearer);
+        if (first - 0.5 * loss < enough)
+            break;
+    }
+    return first - 0.5 * loss;
+}
+
 namespace {
 
-// A bound that about `wanted` of `bounds` reach, from a histogram of them: two
-// tight passes instead of a heap, whose sift-downs were most of a search's time
-// on a library of a few thousand takes. Bounds below it are never needed unless
-// the walk over the ones above it does not settle the answer.
-double approximateQuantileFromTop(const Eigen::ArrayXd &bounds, std::size_t wanted)
+// The takes in decreasing order of their first bound, coarsely: a counting
+// sort into equal bins between the lowest and the highest bound (two tight
+// passes; a full sort or a heap of a large library cost more than the rest of
+// the search). A take in a lower bin has a lower bound than every take in a
+// higher one; `highest` is each bin's highest bound.
+struct BoundBins
 {
-    if (bounds.size() == 0 || std::size_t(bounds.size()) <= wanted)
-        return -std::numeric_limits<double>::infinity();
-    const double lo = bounds.minCoeff(), hi = bounds.maxCoeff();
-    if (!(hi > lo)) // all equal (or not finite): take them all
-        return -std::numeric_limits<double>::infinity();
-    constexpr int bins = 512;
-    std::array<std::uint32_t, bins> counts{};
-    const double scale = bins / (hi - lo);
-    for (const double b : bounds) {
-        const double x = (b - lo) * scale; // a NaN counts in the lowest bin
-        ++counts[x > 0 ? std::size_t(std::min(x, bins - 1.0)) : 0];
+    std::vector<std::uint32_t> start; // bins + 1 offsets into slots, lowest bin first
+    std::vector<double> highest;
+    std::vector<MotionIndex::Slot> slots;
+
+    explicit BoundBins(const Eigen::ArrayXd &bounds)
+    {
+        constexpr int bins = 512;
+        const Eigen::Index n = bounds.size();
+        const double lo = n ? bounds.minCoeff() : 0.0, hi = n ? bounds.maxCoeff() : 0.0;
+        const double scale = hi > lo ? bins / (hi - lo) : 0.0; // all equal (or not finite): one bin
+        auto binOf = [&](double b) {
+            const double x = (b - lo) * scale; // a NaN counts in the lowest bin
+            return x > 0 ? std::size_t(std::min(x, bins - 1.0)) : 0;
+        };
+        start.assign(bins + 1, 0);
+        highest.assign(bins, -std::numeric_limits<double>::infinity());
+        for (const double b : bounds) {
+            const std::size_t bin = binOf(b);
+            ++start[bin + 1];
+            highest[bin] = std::max(highest[bin], b);
+        }
+        for (int bin = 0; bin < bins; ++bin)
+            start[std::size_t(bin) + 1] += start[std::size_t(bin)];
+        std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+        slots.resize(std::size_t(n));
+        for (Eigen::Index slot = 0; slot < n; ++slot)
+            slots[next[binOf(bounds(slot))]++] = MotionIndex::Slot(slot);
     }
-    std::size_t seen = 0;
-    for (int bin = bins - 1; bin > 0; --bin) {
-        seen += counts[std::size_t(bin)];
-        if (seen >= wanted)
-            return lo + bin / scale;
-    }
-    return -std::numeric_limits<double>::infinity();
-}
+    int count() const { return int(highest.size()); }
+};
 
 } // namespace
 
-// Ψ in decreasing order of bound into `best` (a TopK or a BestTwoLabels),
-// until no take left can change what it keeps: every take not scored has a
-// bound below its threshold.
+// Ψ into `best` (a TopK or a BestTwoLabels) until no take left can change what
+// it keeps: every take not scored has a bound below its threshold τ
+// (docs/exact-search.md, sections 3 and 4).
 template<class Collector>
 void MotionIndex::boundOrderedWalk(const PsiProfile &query, const QueryOptions &options, SearchStats &stats,
                                    Collector &best) const
 {
-    // The bound (3) of every take, then Ψ in decreasing order of bound until the
-    // next bound is below the k-th best Ψ (docs/exact-search.md, section 3).
-    const Eigen::ArrayXd bounds = allBounds(boundQuery(query));
-    const Slot total = Slot(bounds.size());
+    // The first bound of every take, then bin by bin from the highest: a take's
+    // bound is refined with its other bounded vectors unless its first bound
+    // already rules it out, and the takes that survive are Ψ-scored in
+    // decreasing order of refined bound. Once a bin's highest first bound is
+    // below τ, so is every take left.
+    const BoundQuery q = boundQuery(query);
+    const Eigen::ArrayXd bounds = firstBounds(q);
+    const BoundBins bins(bounds);
     stats.considered = m_alive;
+    stats.refined = 0;
     stats.stoppedByBound = false;
+    // Below τ now is below it for good: τ only grows.
+    auto belowThreshold = [&](double bound) { return best.full() && bound < best.threshold() - kBoundSlack; };
+    auto noteBounded = [&](double bound) {
+        stats.stopBound = stats.stoppedByBound ? std::max(stats.stopBound, bound) : bound;
+        stats.stoppedByBound = true;
+    };
     // Highest bound first (ties: the smaller slot, so the order is reproducible).
     auto higher = [](const std::pair<double, Slot> &a, const std::pair<double, Slot> &b) {
         return a.first > b.first || (a.first == b.first && a.second < b.second);
     };
-    // Scores `ordered`; returns false once the next bound is below τ (then no
-    // take left anywhere can enter: every later bound is lower still).
-    auto walk = [&](std::vector<std::pair<double, Slot>> &ordered) {
-        std::sort(ordered.begin(), ordered.end(), higher);
-        for (const auto &[bound, slot] : ordered) {
-            if (best.full() && bound < best.threshold() - kBoundSlack) {
-                stats.stoppedByBound = true;
-                stats.stopBound = std::max(stats.stopBound, bound);
-                return false;
+    std::vector<std::pair<double, Slot>> candidates;
+    for (int bin = bins.count() - 1; bin >= 0; --bin) {
+        const std::uint32_t first = bins.start[std::size_t(bin)], last = bins.start[std::size_t(bin) + 1];
+        if (first == last)
+            continue;
+        if (belowThreshold(bins.highest[std::size_t(bin)])) {
+            noteBounded(bins.highest[std::size_t(bin)]);
+            break;
+        }
+        candidates.clear();
+        for (std::uint32_t i = first; i < last; ++i) {
+            const Slot slot = bins.slots[i];
+            if (belowThreshold(bounds(slot))) {
+                noteBounded(bounds(slot));
+                continue;
+            }
+            if (!visible(slot, options) || best.skips(bounds(slot), labelIdOf(slot)))
+                continue;
+            ++stats.refined;
+            const double tau = best.full() ? best.threshold() - kBoundSlack : -std::numeric_limits<double>::infinity();
+            const double bound = refinedBound(q, slot, bounds(slot), tau);
+            if (belowThreshold(bound))
+                noteBounded(bound);
+            else
+                candidates.emplace_back(bound, slot);
+        }
+        std::sort(candidates.begin(), candidates.end(), higher);
+        for (const auto &[bound, slot] : candidates) {
+            if (belowThreshold(bound)) {
+                noteBounded(bound);
+                continue;
             }
             const int label = labelIdOf(slot);
             if (best.skips(bound, label))
@@ -973,34 +1039,6 @@ void MotionIndex::boundOrderedWalk(const PsiProfile &query, const QueryOptions &
             ++stats.psiEvaluated;
             best.offer(psi(query, slot), idOf(slot), slot, label);
         }
-        return true;
-    };
-
-    // 1. The visible takes whose bound reaches a level about 4k + 32 of them
-    //    reach, Ψ-scored in bound order: they set the k-th best Ψ, τ.
-    const double level = approximateQuantileFromTop(bounds, best.capacity() * 4 + 32);
-    std::vector<std::pair<double, Slot>> ordered;
-    for (Slot slot = 0; slot < total; ++slot)
-        if (bounds(slot) >= level && visible(slot, options))
-            ordered.emplace_back(bounds(slot), slot);
-    if (walk(ordered)) {
-        // 2. Every other visible take whose bound reaches τ, in bound order.
-        //    Each is below every take of step 1, so the order is still
-        //    decreasing; τ only grows, so a take below it now never enters.
-        const double tau = best.full() ? best.threshold() - kBoundSlack : -std::numeric_limits<double>::infinity();
-        ordered.clear();
-        for (Slot slot = 0; slot < total; ++slot) {
-            const double bound = bounds(slot);
-            if (bound >= level)
-                continue;
-            if (bound < tau) {
-                stats.stoppedByBound = true;
-                stats.stopBound = std::max(stats.stopBound, bound);
-            } else if (visible(slot, options) && !best.skips(bound, labelIdOf(slot))) {
-                ordered.emplace_back(bound, slot);
-            }
-        }
-        walk(ordered);
     }
     stats.bounded = stats.considered - stats.psiEvaluated;
 }

@@ -43,12 +43,14 @@ struct IndexParams
     Normalisation normalisation = Normalisation::Centred;
     SearchMode search = SearchMode::Exact; // how queries search unless they say otherwise
     // The exact search bounds |uᵢ·vᵢ| of the first `boundVectors` singular
-    // vectors through their projections on `boundComponents` components of
-    // the library's own SVD of those vectors (docs/exact-search.md); the other
-    // terms of Ψ are bounded by their weights. Measured on the Auslan tuning
-    // split (docs/exact-search.md): one vector on 16 components took the least
-    // time; two vectors Ψ-score fewer takes but every bound costs twice as much.
-    int boundVectors = 1;
+    // vectors (at most k) through their projections on `boundComponents`
+    // components of the library's own SVD of those vectors
+    // (docs/exact-search.md); the other terms of Ψ are bounded by their
+    // weights. Every take gets the first vector's bound; only those it does
+    // not rule out are refined with the others, so bounding all six of Ψ's
+    // vectors costs little more than one and Ψ-scores far fewer takes. Chosen
+    // on the Auslan and HuGaDB tuning splits (docs/exact-search.md).
+    int boundVectors = 6;
     int boundComponents = 16;
     VerdictParams verdict;
     // The paper's tree replicates a take into up to 3ʳ leaves. The index
@@ -86,6 +88,7 @@ struct SearchStats
     SearchMode mode = SearchMode::Exact;
     std::size_t libraryTakes = 0; // live takes in the index
     std::size_t considered = 0;   // exact: takes whose bound was computed (every live take)
+    std::size_t refined = 0;      // exact: of those, takes whose bound was refined with every bounded vector
     std::size_t bounded = 0;      // exact: of those, never Ψ-scored: their bound was below the k-th best
     std::size_t psiEvaluated = 0; // takes Ψ-scored
     bool stoppedByBound = false;  // exact: the highest bound left fell below the k-th best Ψ
@@ -280,7 +283,8 @@ private:
     const double *boundPoint(Slot slot) const;
     double takeBound(const BoundQuery &q, Slot slot, double *distance = nullptr) const;
     double boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance = nullptr) const;
-    Eigen::ArrayXd allBounds(const BoundQuery &q) const;
+    Eigen::ArrayXd firstBounds(const BoundQuery &q) const;
+    double refinedBound(const BoundQuery &q, Slot slot, double first, double enough) const;
     std::vector<double> boundPointOf(const PsiProfile &profile) const;
     std::vector<Slot> slotsOfLabel(int labelId) const;
     std::vector<Match> rankSlots(const PsiProfile &query, const std::vector<Slot> &slots, const QueryOptions &options,

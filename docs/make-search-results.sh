@@ -58,6 +58,19 @@ for search in exact tree scan; do
     run "search-bandai-$search" "${bandai[@]}" --subset '_(run|walk)' --search $search
 done
 
+# 4. How many singular vectors the exact search bounds (speed only: every depth returns the
+#    full scan's top-k), on the tuning splits; the default (6) was chosen from these.
+for m in 1 2 3 6; do
+    run "bound-tune-auslan-m$m" "${auslan[@]}" --subset 'tctodd[1-5]/' --holdout tctodd5 --bound-vectors $m
+    run "bound-tune-hugadb-m$m" "${hugadb[@]}" --subset 'walking_0[1-7]_' --bound-vectors $m
+done
+# The same tuning participants cut every 8 frames (12,841 windows): a library large enough
+# that the search, not the query's signature, is most of a query's time.
+for m in 1 3 6; do
+    run "bound-tune-hugadb-hop8-m$m" "$data/hugadb" --window 128 --hop 8 --holdout-match '_00\.txt$' \
+        --subset 'walking_0[1-7]_' --bound-vectors $m
+done
+
 python3 "$root/docs/search-tables.py" "$out" >"$out/tables.md"
 echo "wrote $out/tables.md" >&2
 

@@ -113,9 +113,10 @@ void TracePanel::refresh()
     switch (s.mode) {
     case SearchMode::Exact:
         m_search->setText(
-            tr("Exact search: the bound of each of the %1 takes, then Ψ in decreasing order of bound: "
-               "%2 takes Ψ-scored (%3%). %4")
+            tr("Exact search: a first bound of each of the %1 takes, refined with the other singular vectors "
+               "for %2 of them, then Ψ in decreasing order of bound: %3 takes Ψ-scored (%4%). %5")
                 .arg(s.considered)
+                .arg(s.refined)
                 .arg(s.psiEvaluated)
                 .arg(100.0 * double(s.psiEvaluated) / double(std::max<std::size_t>(1, s.libraryTakes)), 0, 'f', 1)
                 .arg(s.stoppedByBound

@@ -191,6 +191,7 @@ struct ModeRow
     double topkEqualFullScan = 0.0;
     double top1LabelAccuracy = 0.0;
     double meanConsidered = 0.0; // exact: takes whose bound was computed
+    double meanRefined = 0.0;    // exact: takes whose bound was refined with every bounded vector
 };
 
 QueryOptions optionsFor(const MotionIndex &index, const BenchQuery &query, SearchMode mode, int topK)
@@ -258,6 +259,7 @@ std::vector<ModeRow> measureModes(const BenchLibrary &library, const std::vector
             row.topkEqualFullScan += equal ? 1.0 : 0.0;
             row.psiEvaluatedFraction += double(r.search.psiEvaluated) / double(std::max<std::size_t>(1, library.takes));
             row.meanConsidered += double(r.search.considered);
+            row.meanRefined += double(r.search.refined);
             row.top1LabelAccuracy += !r.matches.empty() && r.matches.front().label == library.queries[i].label ? 1.0
                                                                                                                : 0.0;
         }
@@ -265,6 +267,7 @@ std::vector<ModeRow> measureModes(const BenchLibrary &library, const std::vector
         row.topkEqualFullScan /= n;
         row.psiEvaluatedFraction /= n;
         row.meanConsidered /= n;
+        row.meanRefined /= n;
         row.top1LabelAccuracy /= n;
         row.queryUs = mode == SearchMode::Scan ? scanUs : timeQueries(library, mode, topK);
         row.fullScanQueryUs = scanUs;
@@ -321,6 +324,7 @@ QJsonObject toJson(const BenchLibrary &library, const ModeRow &row, const IndexP
     o["topk_equal_full_scan"] = row.topkEqualFullScan;
     o["top1_label_accuracy"] = row.top1LabelAccuracy;
     o["mean_bounds_computed"] = row.meanConsidered;
+    o["mean_bounds_refined"] = row.meanRefined;
     o["tree_search_ns"] = searchNs;
     o["signatures_s"] = library.signaturesS;
     o["build_s"] = library.buildS;

@@ -223,6 +223,11 @@ QString statsProblem(const QueryResult &r, std::size_t visible)
             .arg(s.psiEvaluated);
     if (s.considered != s.libraryTakes)
         return QStringLiteral("bounds of %1 of the %2 takes").arg(s.considered).arg(s.libraryTakes);
+    if (s.refined > s.considered || s.psiEvaluated > s.refined)
+        return QStringLiteral("%1 bounds refined of %2, %3 Ψ-scored")
+            .arg(s.refined)
+            .arg(s.considered)
+            .arg(s.psiEvaluated);
     if (s.psiEvaluated > visible)
         return QStringLiteral("Ψ-scored %1 of %2 visible takes").arg(s.psiEvaluated).arg(visible);
     if (r.candidateCount != s.psiEvaluated)
@@ -314,6 +319,7 @@ private slots:
     // The exact search against a full scan.
     void exactEqualsScanOnAuslan_data();
     void exactEqualsScanOnAuslan();
+    void exactEqualsScanOnHuGaDBWindows_data();
     void exactEqualsScanOnHuGaDBWindows();
     void exactEqualsScanOnBandaiNamco_data();
     void exactEqualsScanOnBandaiNamco();
@@ -391,15 +397,26 @@ void tst_CoreSearch::exactEqualsScanOnAuslan()
     QVERIFY2(scored < 1.0, "the bound never pruned anything");
 }
 
+// Each depth of the bound: one vector (the first bounds alone), two, and every
+// Ψ vector (the first bound refined with five more).
+void tst_CoreSearch::exactEqualsScanOnHuGaDBWindows_data()
+{
+    QTest::addColumn<int>("boundVectors");
+    for (int m : {1, 2, 6})
+        QTest::addRow("bound vectors %d", m) << m;
+}
+
 void tst_CoreSearch::exactEqualsScanOnHuGaDBWindows()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("hugadb");
+    QFETCH(int, boundVectors);
     const TakeSet &set = hugadbWindows();
     QVERIFY2(set.takes.size() > 3000, qPrintable(QString::number(set.takes.size())));
     std::vector<std::size_t> members(set.takes.size());
     std::iota(members.begin(), members.end(), std::size_t(0));
     IndexParams params;                        // centred, exact
     params.verdict.maxCalibrationQueries = 50; // the verdict is not under test here; keep the build short
+    params.boundVectors = boundVectors;
     const MotionIndex index = deriveFrom(set, members, params).index;
     QCOMPARE(index.size(), set.takes.size());
     // Every 17th window queries the others, its own recording left out (its
@@ -423,6 +440,7 @@ void tst_CoreSearch::exactEqualsScanOnHuGaDBWindows()
     }
     qInfo("%zu windows, %zu queries; exact top-10 Ψ-scored %.1f%% of the visible takes", set.takes.size(), queries,
           100 * scored / double(queries));
+    QVERIFY2(scored < 0.5 * double(queries), "the bound pruned less than half of the library");
 }
 
 void tst_CoreSearch::exactEqualsScanOnBandaiNamco_data()

@@ -49,6 +49,7 @@ QJsonObject queryResultJson(const QueryResult &result, const TakeSource &sourceO
                        {"search", QJsonObject{{"mode", searchModeName(st.mode)},
                                               {"library_takes", qint64(st.libraryTakes)},
                                               {"bounds_computed", qint64(st.considered)},
+                                              {"bounds_refined", qint64(st.refined)},
                                               {"bounded", qint64(st.bounded)},
                                               {"psi_evaluated", qint64(st.psiEvaluated)},
                                               {"stopped_by_bound", st.stoppedByBound},
