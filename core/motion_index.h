@@ -88,7 +88,7 @@ struct SearchStats
     SearchMode mode = SearchMode::Exact;
     std::size_t libraryTakes = 0; // live takes in the index
     std::size_t considered = 0;   // exact: takes whose bound was computed (every live take)
-    std::size_t refined = 0;      // exact: of those, takes whose bound was refined with every bounded vector
+    std::size_t refined = 0;      // exact: of those, takes whose bound was refined with the later bounded vectors
     std::size_t bounded = 0;      // exact: of those, never Ψ-scored: their bound was below the k-th best
     std::size_t psiEvaluated = 0; // takes Ψ-scored
     bool stoppedByBound = false;  // exact: the highest bound left fell below the k-th best Ψ

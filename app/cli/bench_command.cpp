@@ -191,7 +191,7 @@ struct ModeRow
     double topkEqualFullScan = 0.0;
     double top1LabelAccuracy = 0.0;
     double meanConsidered = 0.0; // exact: takes whose bound was computed
-    double meanRefined = 0.0;    // exact: takes whose bound was refined with every bounded vector
+    double meanRefined = 0.0;    // exact: takes whose bound was refined with the later bounded vectors
 };
 
 QueryOptions optionsFor(const MotionIndex &index, const BenchQuery &query, SearchMode mode, int topK)

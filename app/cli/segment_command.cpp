@@ -137,8 +137,12 @@ int runSegment(const QStringList &arguments)
                  .arg("recall", 7)
                  .arg("mean IoU", 9);
     QJsonArray rows;
+    std::vector<std::pair<long long, long long>> segments; // of the first setting: the one graded below
     for (const SegmenterOptions &o : settings) {
-        const SegmentationScore s = scoreSegments(stream.attempts, segmentStream(stream.frames, rate, weights, o));
+        auto cuts = segmentStream(stream.frames, rate, weights, o);
+        const SegmentationScore s = scoreSegments(stream.attempts, cuts);
+        if (&o == &settings.front())
+            segments = std::move(cuts);
         out() << QStringLiteral("%1 %2 %3 %4 %5 %6 %7 %8\n")
                      .arg(o.onsetSpeed, 7, 'f', 2)
                      .arg(o.offsetSpeed, 7, 'f', 2)
@@ -153,7 +157,6 @@ int runSegment(const QStringList &arguments)
     QJsonObject result{{"takes", qint64(takes.size())}, {"gap_seconds", *gap}, {"rate", rate}, {"runs", rows}};
     if (index) {
         // Each attempt graded as the Practice tab grades it: cut from the stream, and as its whole file.
-        const auto segments = segmentStream(stream.frames, rate, weights, settings.front());
         int cut[3] = {}, whole[3] = {}, missed = 0;
         for (std::size_t a = 0; a < takes.size(); ++a) {
             const auto [first, last] = stream.attempts[a];
