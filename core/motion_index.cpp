@@ -22,6 +22,13 @@ namespace {
 // ulps; a take is skipped only when its bound is below the k-th best by more.
 constexpr double kBoundSlack = 1e-9;
 
+// dᵢ² = ‖gᵢ‖² + ‖fᵢ‖² − 2|gᵢ·fᵢ|, the squared distance of two projections
+// under the nearer sign; rounding can make it a hair negative, hence the clamp.
+double nearerSquaredDistance(double queryNorm, double takeNorm, double dot)
+{
+    return std::max(0.0, queryNorm + takeNorm - 2.0 * std::abs(dot));
+}
+
 double millisecondsSince(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -802,8 +809,7 @@ double MotionIndex::takeBound(const BoundQuery &q, Slot slot, double *distance) 
     return boundFromDots(q, slot, dots, distance);
 }
 
-// dᵢ² = ‖gᵢ‖² + ‖fᵢ‖² − 2|gᵢ·fᵢ| is the squared distance under the nearer sign;
-// rounding can make it a hair negative, hence the clamp.
+// The bound (3) from the dot products gᵢ·fᵢ of the bounded vectors.
 double MotionIndex::boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance) const
 {
     const Core &core = *m_core;
@@ -816,7 +822,7 @@ double MotionIndex::boundFromDots(const BoundQuery &q, Slot slot, const double *
     for (int i = 0; i < core.bm; ++i) {
         const double norm = inCore ? core.boundNorms(Eigen::Index(local), i)
                                    : m_extra->boundNorms[local * std::size_t(core.bm) + std::size_t(i)];
-        const double nearer = std::max(0.0, q.norms[std::size_t(i)] + norm - 2.0 * std::abs(dots[i]));
+        const double nearer = nearerSquaredDistance(q.norms[std::size_t(i)], norm, dots[i]);
         squared += nearer;
         loss += (q.weights[std::size_t(i)] + weights[i]) * std::min(1.0, 0.5 * nearer);
     }
@@ -922,8 +928,8 @@ double MotionIndex::refinedBound(const BoundQuery &q, Slot slot, double first, d
         double dot = 0.0;
         for (int j = 0; j < core.br; ++j)
             dot += g[j] * f[j];
-        const double nearer = std::max(0.0, q.norms[std::size_t(i)] + core.boundNorms(Eigen::Index(slot), i)
-                                                - 2.0 * std::abs(dot));
+        const double nearer = nearerSquaredDistance(q.norms[std::size_t(i)], core.boundNorms(Eigen::Index(slot), i),
+                                                    dot);
         loss += (q.weights[std::size_t(i)] + core.boundWeights(Eigen::Index(slot), i)) * std::min(1.0, 0.5 * nearer);
         if (first - 0.5 * loss < enough)
             break;
@@ -991,8 +997,12 @@ void MotionIndex::boundOrderedWalk(const PsiProfile &query, const QueryOptions &
     stats.considered = m_alive;
     stats.refined = 0;
     stats.stoppedByBound = false;
-    // Below τ now is below it for good: τ only grows.
-    auto belowThreshold = [&](double bound) { return best.full() && bound < best.threshold() - kBoundSlack; };
+    // τ less the rounding slack (−∞ while the collector has room); below it now
+    // is below it for good: τ only grows.
+    auto floor = [&] {
+        return best.full() ? best.threshold() - kBoundSlack : -std::numeric_limits<double>::infinity();
+    };
+    auto belowThreshold = [&](double bound) { return bound < floor(); };
     auto noteBounded = [&](double bound) {
         stats.stopBound = stats.stoppedByBound ? std::max(stats.stopBound, bound) : bound;
         stats.stoppedByBound = true;
@@ -1020,8 +1030,7 @@ void MotionIndex::boundOrderedWalk(const PsiProfile &query, const QueryOptions &
             if (!visible(slot, options) || best.skips(bounds(slot), labelIdOf(slot)))
                 continue;
             ++stats.refined;
-            const double tau = best.full() ? best.threshold() - kBoundSlack : -std::numeric_limits<double>::infinity();
-            const double bound = refinedBound(q, slot, bounds(slot), tau);
+            const double bound = refinedBound(q, slot, bounds(slot), floor());
             if (belowThreshold(bound))
                 noteBounded(bound);
             else

@@ -29,6 +29,7 @@
 #include <cstdio>
 #include <ctime>
 #include <functional>
+#include <numbers>
 
 namespace motiondex {
 
@@ -246,7 +247,7 @@ int runBenchmark(const QElapsedTimer &sinceProcessStart, const QString &jsonFile
             const Eigen::RowVectorXd rest = gesture.frames.row(0);
             const Eigen::Index n = gesture.frames.rows();
             for (Eigen::Index r = 0; r < n; ++r) {
-                const double fade = 0.5 - 0.5 * std::cos(2 * 3.141592653589793 * double(r) / double(n - 1));
+                const double fade = 0.5 - 0.5 * std::cos(2 * std::numbers::pi * double(r) / double(n - 1));
                 gesture.frames.row(r) = rest + fade * (gesture.frames.row(r) - rest);
             }
             performed.push_back(std::move(gesture));
