@@ -3,6 +3,8 @@
 
 #include "motion_index.h"
 
+#include "parallel_for.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <random>
 #include <stdexcept>
 #include <unordered_set>
+#include <utility>
 
 namespace motiondex {
 
@@ -22,11 +25,19 @@ namespace {
 // ulps; a take is skipped only when its bound is below the k-th best by more.
 constexpr double kBoundSlack = 1e-9;
 
+// The takes' projections are stored in single precision (half the memory, and
+// half the bytes every query reads). A stored projection is within 2⁻²⁴ of the
+// exact one, and the first bounds' dot products are summed in single
+// precision; together they can make a computed dᵢ² exceed the true one by at
+// most 2.4·10⁻⁶ (docs/exact-search.md, section 5), so every dᵢ² is lowered by
+// this before it bounds anything: the bound stays an upper bound of Ψ.
+constexpr double kProjectionSlack = 1e-5;
+
 // dᵢ² = ‖gᵢ‖² + ‖fᵢ‖² − 2|gᵢ·fᵢ|, the squared distance of two projections
-// under the nearer sign; rounding can make it a hair negative, hence the clamp.
+// under the nearer sign, less the projections' rounding slack; never negative.
 double nearerSquaredDistance(double queryNorm, double takeNorm, double dot)
 {
-    return std::max(0.0, queryNorm + takeNorm - 2.0 * std::abs(dot));
+    return std::max(0.0, queryNorm + takeNorm - 2.0 * std::abs(dot) - kProjectionSlack);
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start)
@@ -108,10 +119,12 @@ private:
     std::priority_queue<Entry, std::vector<Entry>, Worse> m_heap;
 };
 
-// The best take of the best label and the best take of any other label: what
-// the verdict scores. Full once two labels are seen; a take below the second
-// can then change neither.
-class BestTwoLabels
+// The best take of each of the n best labels, best first. With n = 2 it is
+// what the verdict scores (the best match and the best of any other label);
+// the calibration keeps three, so that the same pass also answers "and with
+// the take's own label left out?". Full once n labels are seen; a take below
+// the n-th can then change none of them.
+class BestLabels
 {
 public:
     struct Entry
@@ -122,35 +135,64 @@ public:
         int label;
     };
 
-    std::size_t capacity() const { return 2; }
-    bool full() const { return second.has_value(); }
-    // A take of the best label whose bound is below that label's best cannot
-    // change either entry, whatever comes later.
+    explicit BestLabels(std::size_t n)
+        : m_n(n)
+    {}
+
+    std::size_t capacity() const { return m_n; }
+    bool full() const { return m_entries.size() >= m_n; }
+    // A take of a kept label whose bound is below that label's best cannot
+    // change any entry, whatever comes later.
     bool skips(double bound, int label) const
     {
-        return first && label == first->label && bound < first->psi - kBoundSlack;
+        const Entry *kept = find(label);
+        return kept && bound < kept->psi - kBoundSlack;
     }
-    double threshold() const { return full() ? second->psi : -std::numeric_limits<double>::infinity(); }
+    double threshold() const { return full() ? m_entries.back().psi : -std::numeric_limits<double>::infinity(); }
     void offer(double psi, std::int64_t id, MotionIndex::Slot slot, int label)
     {
         const Entry e{psi, id, slot, label};
-        if (!first) {
-            first = e;
-        } else if (label == first->label) {
-            if (better(e, *first))
-                first = e;
-        } else if (better(e, *first)) {
-            second = first;
-            first = e;
-        } else if (!second || better(e, *second)) {
-            second = e;
+        if (Entry *kept = find(label)) {
+            if (!better(e, *kept))
+                return;
+            *kept = e;
+        } else if (!full()) {
+            m_entries.push_back(e);
+        } else if (better(e, m_entries.back())) {
+            m_entries.back() = e;
+        } else {
+            return;
         }
+        std::sort(m_entries.begin(), m_entries.end(), better);
     }
-
-    std::optional<Entry> first, second;
+    // What the verdict needs from the best labels other than `excluded` (-1: none).
+    VerdictEvidence evidence(const MotionIndex &index, int excluded = -1) const
+    {
+        VerdictEvidence e;
+        std::vector<const Entry *> kept;
+        for (const Entry &entry : m_entries)
+            if (entry.label != excluded)
+                kept.push_back(&entry);
+        if (kept.empty())
+            return e;
+        e.found = true;
+        e.label = index.labelOf(kept[0]->slot);
+        e.psi = kept[0]->psi;
+        e.otherPsi = kept.size() > 1 ? kept[1]->psi : 0.0;
+        return e;
+    }
 
 private:
     static bool better(const Entry &a, const Entry &b) { return a.psi > b.psi || (a.psi == b.psi && a.id < b.id); }
+    const Entry *find(int label) const
+    {
+        const auto it = std::find_if(m_entries.begin(), m_entries.end(),
+                                     [&](const Entry &e) { return e.label == label; });
+        return it == m_entries.end() ? nullptr : &*it;
+    }
+    Entry *find(int label) { return const_cast<Entry *>(std::as_const(*this).find(label)); }
+    std::size_t m_n;
+    std::vector<Entry> m_entries; // at most n, best first, one per label
 };
 
 } // namespace
@@ -212,7 +254,7 @@ struct MotionIndex::Core
     std::vector<FeatureSpace> boundSpaces;
     int bm = 0;
     int br = 0;
-    std::vector<double> boundPoints; // bm·br per slot
+    std::vector<float> boundPoints; // bm·br per slot (single precision: kProjectionSlack)
     // Per bounded vector i, one value per slot (column i): ‖fᵢ‖² and bᵢ, so
     // that the bounds of all built takes are a few vector operations.
     Eigen::MatrixXd boundNorms;
@@ -260,7 +302,7 @@ struct MotionIndex::Extra
     std::vector<double> psiVectors;
     std::vector<double> psiWeights;
     std::vector<double> weightSum;
-    std::vector<double> boundPoints; // bm·br per tail slot, as the core's
+    std::vector<float> boundPoints;  // bm·br per tail slot, as the core's
     std::vector<double> boundNorms;  // bm per tail slot
     std::vector<std::string> labels; // label ids from the core's count on
     std::vector<std::string> groups;
@@ -269,11 +311,20 @@ struct MotionIndex::Extra
 
 namespace {
 
-// ‖fᵢ‖² of each block of `components` values of a bound point.
-void appendNorms(const std::vector<double> &point, int components, std::vector<double> &norms)
+// ‖fᵢ‖² of each block of `components` values of a bound point (in double
+// precision: a stored point's norms are exactly its own).
+template<typename Value> void appendNorms(const std::vector<Value> &point, int components, std::vector<double> &norms)
 {
+    using Vector = Eigen::Matrix<Value, Eigen::Dynamic, 1>;
     for (std::size_t offset = 0; offset + std::size_t(components) <= point.size(); offset += std::size_t(components))
-        norms.push_back(Eigen::Map<const Eigen::VectorXd>(point.data() + offset, components).squaredNorm());
+        norms.push_back(
+            Eigen::Map<const Vector>(point.data() + offset, components).template cast<double>().squaredNorm());
+}
+
+// A take's bound point as the index stores it.
+std::vector<float> storedPoint(const std::vector<double> &point)
+{
+    return {point.begin(), point.end()};
 }
 
 const IndexParams &defaultParams()
@@ -438,7 +489,7 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     for (std::size_t t = 0; t < count; ++t) {
         PsiProfile view;
         view.vectors = Eigen::Map<const Eigen::MatrixXd>(core->psiVectors.data() + t * stride, n, core->k);
-        const std::vector<double> point = index.boundPointOf(view);
+        const std::vector<float> point = storedPoint(index.boundPointOf(view));
         std::copy(point.begin(), point.end(), core->boundPoints.begin() + std::ptrdiff_t(t * dims));
         std::vector<double> norms;
         appendNorms(point, core->br, norms);
@@ -552,7 +603,7 @@ void MotionIndex::insert(IndexedTake take)
                             take.profile.vectors.data() + std::size_t(core.attributes) * k);
     extra.psiWeights.insert(extra.psiWeights.end(), take.profile.weights.data(), take.profile.weights.data() + k);
     extra.weightSum.push_back(take.profile.weights.head(Eigen::Index(k)).sum());
-    const std::vector<double> point = boundPointOf(take.profile);
+    const std::vector<float> point = storedPoint(boundPointOf(take.profile));
     extra.boundPoints.insert(extra.boundPoints.end(), point.begin(), point.end());
     appendNorms(point, m_core->br, extra.boundNorms);
     extra.slotById[take.id] = slot;
@@ -788,7 +839,7 @@ MotionIndex::BoundQuery MotionIndex::boundQuery(const PsiProfile &query) const
     return q;
 }
 
-const double *MotionIndex::boundPoint(Slot slot) const
+const float *MotionIndex::boundPoint(Slot slot) const
 {
     const std::size_t dims = std::size_t(m_core->bm) * std::size_t(m_core->br);
     return slot < m_core->size() ? m_core->boundPoints.data() + std::size_t(slot) * dims
@@ -799,12 +850,12 @@ const double *MotionIndex::boundPoint(Slot slot) const
 // projections under the nearer sign (docs/exact-search.md, (3)).
 double MotionIndex::takeBound(const BoundQuery &q, Slot slot, double *distance) const
 {
-    const double *p = boundPoint(slot);
+    const float *p = boundPoint(slot);
     double dots[8]; // boundVectors ≤ 8 (checked by IndexParams)
     for (int i = 0; i < m_core->bm; ++i) {
         const std::size_t offset = std::size_t(i) * std::size_t(m_core->br);
         dots[i] = Eigen::Map<const Eigen::VectorXd>(q.point.data() + offset, m_core->br)
-                      .dot(Eigen::Map<const Eigen::VectorXd>(p + offset, m_core->br));
+                      .dot(Eigen::Map<const Eigen::VectorXf>(p + offset, m_core->br).cast<double>());
     }
     return boundFromDots(q, slot, dots, distance);
 }
@@ -896,16 +947,22 @@ Eigen::ArrayXd MotionIndex::firstBounds(const BoundQuery &q) const
 {
     const Core &core = *m_core;
     const Eigen::Index built = Eigen::Index(core.size());
-    const Eigen::Map<const Eigen::MatrixXd> points(core.boundPoints.data(), Eigen::Index(core.bm) * core.br, built);
+    const Eigen::Map<const Eigen::MatrixXf> points(core.boundPoints.data(), Eigen::Index(core.bm) * core.br, built);
     Eigen::ArrayXd bounds(static_cast<Eigen::Index>(slotCount()));
     auto head = bounds.head(built);
     head = Eigen::Map<const Eigen::ArrayXd>(core.weightSum.data(), built) + q.weightSum;
-    Eigen::ArrayXd dots(built);
-    const Eigen::Map<const Eigen::VectorXd> g(q.point.data(), core.br);
-    dots.matrix().noalias() = points.topRows(core.br).transpose() * g;
-    // d₁² under the nearer sign, then (a₁ + b₁)·min(1, d₁²/2).
-    head -= (q.weights[0] + core.boundWeights.col(0).array())
-            * (0.5 * (q.norms[0] + core.boundNorms.col(0).array() - 2.0 * dots.abs()).max(0.0)).min(1.0);
+    // The dot products in single precision, as the points are stored: the
+    // pass reads half the bytes (kProjectionSlack covers the rounding).
+    Eigen::VectorXf dots(built);
+    const Eigen::VectorXf g = Eigen::Map<const Eigen::VectorXd>(q.point.data(), core.br).cast<float>();
+    dots.noalias() = points.topRows(core.br).transpose() * g;
+    // d₁² under the nearer sign, less the slack, then (a₁ + b₁)·min(1, d₁²/2).
+    head -=
+        (q.weights[0] + core.boundWeights.col(0).array())
+        * (0.5
+           * (q.norms[0] + core.boundNorms.col(0).array() - 2.0 * dots.cast<double>().array().abs() - kProjectionSlack)
+                 .max(0.0))
+              .min(1.0);
     head *= 0.5;
     for (Eigen::Index slot = built; slot < bounds.size(); ++slot)
         bounds(slot) = takeBound(q, Slot(slot));
@@ -920,10 +977,10 @@ double MotionIndex::refinedBound(const BoundQuery &q, Slot slot, double first, d
     const Core &core = *m_core;
     if (slot >= core.size() || core.bm < 2)
         return first;
-    const double *p = boundPoint(slot);
+    const float *p = boundPoint(slot);
     double loss = 0.0;
     for (int i = 1; i < core.bm; ++i) {
-        const double *f = p + std::size_t(i) * std::size_t(core.br);
+        const float *f = p + std::size_t(i) * std::size_t(core.br);
         const double *g = q.point.data() + std::size_t(i) * std::size_t(core.br);
         double dot = 0.0;
         for (int j = 0; j < core.br; ++j)
@@ -1068,17 +1125,10 @@ std::vector<Match> MotionIndex::exactSearch(const PsiProfile &query, const Query
 
 VerdictEvidence MotionIndex::bestTwoLabels(const PsiProfile &query, const QueryOptions &options) const
 {
-    BestTwoLabels best;
+    BestLabels best(2);
     SearchStats ignored;
     boundOrderedWalk(query, options, ignored, best);
-    VerdictEvidence e;
-    if (!best.first)
-        return e;
-    e.found = true;
-    e.label = labelOf(best.first->slot);
-    e.psi = best.first->psi;
-    e.otherPsi = best.second ? best.second->psi : 0.0;
-    return e;
+    return best.evidence(*this);
 }
 
 std::vector<MotionIndex::Slot> MotionIndex::candidateSlots(const Eigen::VectorXd &feature) const
@@ -1208,18 +1258,23 @@ void MotionIndex::calibrate()
         queries.resize(cap);
         std::sort(queries.begin(), queries.end());
     }
-    const std::size_t stride = std::size_t(core.attributes) * std::size_t(core.k);
-    std::vector<VerdictSample> samples;
-    samples.reserve(queries.size());
-    for (Slot q : queries) {
-        PsiProfile profile;
-        profile.vectors = Eigen::Map<const Eigen::MatrixXd>(core.psiVectors.data() + std::size_t(q) * stride,
-                                                            core.attributes, core.k);
-        profile.weights = Eigen::Map<const Eigen::VectorXd>(
-            core.psiWeights.data() + std::size_t(q) * std::size_t(core.k), core.k);
-        QueryOptions options;
-        options.topK = 1;
-        options.excludeId = core.ids[q];
+    // Every sample asks two questions of the rest of the library: its best two
+    // labels, and the best two once its own label is left out too (what the
+    // library says of an unknown motion). The best three labels answer both,
+    // whether or not the take's own label is among them.
+    //
+    // A sample's best labels are rarely far above the rest, so the exact
+    // search's bound prunes little for them (at 100,000 synthetic takes a walk
+    // cost six full scans). Instead every sample is scored against every take,
+    // a batch of samples at a time, as one matrix product per singular vector:
+    // compute-bound where a scan per sample is memory-bound. That Ψ is in
+    // single precision, so it is used as a bound (with the slack below), and
+    // only takes it does not rule out are scored with psi(): the calibration
+    // is what searches would find.
+    std::vector<QueryOptions> options(queries.size());
+    for (std::size_t i = 0; i < queries.size(); ++i) {
+        const Slot q = queries[i];
+        options[i].excludeId = core.ids[q];
         // The take's group is left out with it, unless that leaves its label
         // without any reference: then only the take itself (a label recorded in
         // one session is still calibrated, if more optimistically).
@@ -1227,15 +1282,88 @@ void MotionIndex::calibrate()
         const auto &sameLabel = core.slotsByLabel[std::size_t(core.labelIds[q])];
         if (group >= 0
             && std::any_of(sameLabel.begin(), sameLabel.end(), [&](Slot s) { return core.groupIds[s] != group; }))
-            options.excludeGroup = group;
-        VerdictSample sample;
-        sample.trueLabel = core.labels[std::size_t(core.labelIds[q])];
-        sample.evidence = bestTwoLabels(profile, options);
-        QueryOptions unknown = options;
-        unknown.excludeLabels.push_back(core.labelIds[q]);
-        sample.unknown = bestTwoLabels(profile, unknown);
-        samples.push_back(std::move(sample));
+            options[i].excludeGroup = group;
     }
+    std::vector<VerdictSample> samples(queries.size());
+    constexpr std::size_t kBatch = 64;    // samples per product: enough columns to be compute-bound
+    constexpr Eigen::Index kBlock = 2048; // takes per product: its result stays in cache
+    const std::size_t batches = (queries.size() + kBatch - 1) / kBatch;
+    // Each batch writes its own samples, so the order, and the fit, is the
+    // same on any number of threads.
+    parallelFor(
+        batches,
+        [&](std::size_t batch) {
+            const std::size_t first = batch * kBatch;
+            const auto width = Eigen::Index(std::min(kBatch, queries.size() - first));
+            const Eigen::Index n = core.attributes;
+            const std::size_t stride = std::size_t(n) * std::size_t(core.k);
+            // All in single precision (twice the numbers per instruction).
+            // Rounding both unit vectors to single moves their dot product by
+            // at most 2·2⁻²⁴ and summing n products by n·2⁻²⁴; Ψ's weights sum
+            // to at most 2, and rounding them and summing the k weighted terms
+            // adds at most (k + 1)·2⁻²⁴. So this Ψ is within (n + k + 3)·2⁻²⁴
+            // of psi()'s; twice that is the slack of its bound.
+            const double slack = 2.0 * double(n + core.k + 3) * std::ldexp(1.0, -24);
+            std::vector<Eigen::MatrixXf> vectors(std::size_t(core.k), Eigen::MatrixXf(n, width));
+            Eigen::MatrixXf weights(core.k, width);
+            std::vector<PsiProfile> profiles{std::size_t(width)};
+            for (Eigen::Index b = 0; b < width; ++b) {
+                const std::size_t q = queries[first + std::size_t(b)];
+                PsiProfile &profile = profiles[std::size_t(b)];
+                profile.vectors = Eigen::Map<const Eigen::MatrixXd>(core.psiVectors.data() + q * stride, n, core.k);
+                profile.weights = Eigen::Map<const Eigen::VectorXd>(core.psiWeights.data() + q * std::size_t(core.k),
+                                                                    core.k);
+                for (int i = 0; i < core.k; ++i)
+                    vectors[std::size_t(i)].col(b) = profile.vectors.col(i).cast<float>();
+                weights.col(b) = profile.weights.cast<float>();
+            }
+            std::vector<BestLabels> best(std::size_t(width), BestLabels(3));
+            Eigen::MatrixXf takesOfBlock, dots, twicePsi;
+            Eigen::VectorXf takeWeights;
+            const auto library = Eigen::Index(count);
+            for (Eigen::Index start = 0; start < library; start += kBlock) {
+                const Eigen::Index rows = std::min(kBlock, library - start);
+                twicePsi.setZero(rows, width);
+                for (int i = 0; i < core.k; ++i) {
+                    // Column t: take start + t's i-th singular vector.
+                    const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> takes(
+                        core.psiVectors.data() + std::size_t(start) * stride + std::size_t(i) * std::size_t(n), n, rows,
+                        Eigen::OuterStride<>(Eigen::Index(stride)));
+                    takeWeights = Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<>>(
+                                      core.psiWeights.data() + std::size_t(start) * std::size_t(core.k)
+                                          + std::size_t(i),
+                                      rows, Eigen::InnerStride<>(core.k))
+                                      .cast<float>();
+                    takesOfBlock = takes.cast<float>();
+                    dots.noalias() = takesOfBlock.transpose() * vectors[std::size_t(i)];
+                    for (Eigen::Index b = 0; b < width; ++b)
+                        twicePsi.col(b).array() += (takeWeights.array() + weights(i, b)) * dots.col(b).array().abs();
+                }
+                for (Eigen::Index b = 0; b < width; ++b) {
+                    BestLabels &labels = best[std::size_t(b)];
+                    const QueryOptions &visibility = options[first + std::size_t(b)];
+                    for (Eigen::Index t = 0; t < rows; ++t) {
+                        const double bound = 0.5 * double(twicePsi(t, b)) + slack;
+                        if (labels.full() && bound < labels.threshold() - kBoundSlack)
+                            continue;
+                        const auto slot = Slot(start + t);
+                        if (!visible(slot, visibility))
+                            continue;
+                        const int label = core.labelIds[slot];
+                        if (!labels.skips(bound, label))
+                            labels.offer(psi(profiles[std::size_t(b)], slot), core.ids[slot], slot, label);
+                    }
+                }
+            }
+            for (Eigen::Index b = 0; b < width; ++b) {
+                const Slot q = queries[first + std::size_t(b)];
+                VerdictSample &sample = samples[first + std::size_t(b)];
+                sample.trueLabel = core.labels[std::size_t(core.labelIds[q])];
+                sample.evidence = best[std::size_t(b)].evidence(*this);
+                sample.unknown = best[std::size_t(b)].evidence(*this, core.labelIds[q]);
+            }
+        },
+        0, 1);
     core.calibration = VerdictCalibration::fit(samples, core.params.verdict);
     core.calibrationMs = millisecondsSince(start);
 }
@@ -1305,9 +1433,10 @@ IndexStats MotionIndex::stats() const
     s.treeLeaves = core.tree.bucketCount();
     s.treeLeafSlots = core.tree.bucketSlotCount();
     s.treeBytes = core.tree.memoryBytes();
-    s.exactIndexBytes = (core.boundPoints.capacity() + std::size_t(core.boundNorms.size() + core.boundWeights.size())
-                         + m_extra->boundPoints.capacity() + m_extra->boundNorms.capacity())
-                        * sizeof(double);
+    s.exactIndexBytes = (core.boundPoints.capacity() + m_extra->boundPoints.capacity()) * sizeof(float)
+                        + (std::size_t(core.boundNorms.size() + core.boundWeights.size())
+                           + m_extra->boundNorms.capacity())
+                              * sizeof(double);
     s.meanReplication = core.size() ? double(s.treeLeafSlots) / double(core.size()) : 0.0;
     s.signatureBytes = (core.psiVectors.capacity() + core.psiWeights.capacity() + m_extra->psiVectors.capacity()
                         + m_extra->psiWeights.capacity())

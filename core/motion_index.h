@@ -280,7 +280,7 @@ private:
     const double *featureData(Slot slot) const;
     struct BoundQuery;
     BoundQuery boundQuery(const PsiProfile &query) const;
-    const double *boundPoint(Slot slot) const;
+    const float *boundPoint(Slot slot) const;
     double takeBound(const BoundQuery &q, Slot slot, double *distance = nullptr) const;
     double boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance = nullptr) const;
     Eigen::ArrayXd firstBounds(const BoundQuery &q) const;

@@ -114,7 +114,7 @@ void TracePanel::refresh()
     case SearchMode::Exact:
         m_search->setText(
             tr("Exact search: a first bound of each of the %1 takes, refined with the other singular vectors "
-               "for %2 of them, then Ψ in decreasing order of bound: %3 takes Ψ-scored (%4%). %5")
+               "for %2 of them, then Ψ bin by bin from the highest bounds: %3 takes Ψ-scored (%4%). %5")
                 .arg(s.considered)
                 .arg(s.refined)
                 .arg(s.psiEvaluated)

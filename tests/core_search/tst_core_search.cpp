@@ -342,6 +342,7 @@ private slots:
 
     // The verdict.
     void verdictEvidenceIsTheFullScans();
+    void calibrationIsWhatSearchesSay();
     void noiseIsNeverAMatch();
     void removedLabelsAreRarelyMatched();
     void otherChannelLayoutIsRefused();
@@ -1186,6 +1187,46 @@ void tst_CoreSearch::verdictEvidenceIsTheFullScans()
             QVERIFY2(v.score == expected,
                      qPrintable(where + QStringLiteral(": score %1, scan says %2").arg(v.score).arg(expected)));
         }
+    }
+}
+
+// The calibration scores its samples in batches of matrix products rather
+// than through searches; its samples, and so its thresholds, must be exactly
+// what the exact search says of each take with its session left out.
+void tst_CoreSearch::calibrationIsWhatSearchesSay()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd6");
+    const TakeSet &set = auslan();
+    const MotionIndex &index = auslanIndex(Normalisation::Centred);
+    QVERIFY(index.size() <= std::size_t(index.params().verdict.maxCalibrationQueries)); // every take a sample
+    std::vector<VerdictSample> samples;
+    for (Slot s = 0; s < Slot(index.slotCount()); ++s) {
+        const auto id = std::size_t(index.idOf(s));
+        QueryOptions options = plain(1, SearchMode::Exact);
+        options.excludeId = index.idOf(s);
+        bool otherSession = false;
+        for (Slot t = 0; t < Slot(index.slotCount()); ++t)
+            otherSession |= index.labelIdOf(t) == index.labelIdOf(s) && index.groupOf(t) != index.groupOf(s);
+        if (otherSession)
+            options.excludeGroup = index.groupOf(s);
+        const PsiProfile profile = index.describe(set.moments[id]);
+        VerdictSample sample;
+        sample.trueLabel = index.labelOf(s);
+        sample.evidence = index.evidence(profile, options);
+        options.excludeLabels.push_back(index.labelIdOf(s));
+        sample.unknown = index.evidence(profile, options);
+        samples.push_back(sample);
+    }
+    const VerdictCalibration want = VerdictCalibration::fit(samples, index.params().verdict);
+    const VerdictCalibration &got = index.calibration();
+    QCOMPARE(got.samples(), want.samples());
+    QCOMPARE(got.leaveOneOutAccuracy(), want.leaveOneOutAccuracy());
+    QCOMPARE(got.pooled().wrong, want.pooled().wrong);
+    QCOMPARE(got.pooled().match, want.pooled().match);
+    QCOMPARE(got.perLabel().size(), want.perLabel().size());
+    for (std::size_t i = 0; i < want.perLabel().size(); ++i) {
+        QCOMPARE(got.perLabel()[i].label, want.perLabel()[i].label);
+        QCOMPARE(got.perLabel()[i].wrong, want.perLabel()[i].wrong);
     }
 }
 
