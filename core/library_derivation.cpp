@@ -113,7 +113,7 @@ DerivationResult deriveIndex(const DerivationInput &input, const IndexParams &pa
     result.signaturesMs = millisecondsSince(start);
 
     start = std::chrono::steady_clock::now();
-    result.index = MotionIndex::build(std::move(takes), params, normalisation);
+    result.index = MotionIndex::build(std::move(takes), params, normalisation, threads);
     result.buildMs = millisecondsSince(start);
     return result;
 }

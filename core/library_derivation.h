@@ -39,7 +39,8 @@ struct DerivationResult
 // under them, then Z, the ranges, δ, the trees and the verdict's calibration
 // (MotionIndex::build). The same takes in the same order give a bit-identical
 // index whatever the thread count: statistics are accumulated in fixed
-// blocks and merged in order.
+// blocks and merged in order. `threads` (0: one per core) bounds the
+// statistics, the signatures and the calibration alike.
 DerivationResult deriveIndex(const DerivationInput &input, const IndexParams &params, unsigned threads = 0);
 
 } // namespace motiondex

@@ -358,7 +358,7 @@ void IndexedTakes::add(const IndexedTake &take, int wantedK)
 }
 
 MotionIndex MotionIndex::build(std::vector<IndexedTake> takes, const IndexParams &params,
-                               InputNormalisation normalisation)
+                               InputNormalisation normalisation, unsigned threads)
 {
     IndexedTakes flat;
     // k is the smallest profile's, so that every take contributes the same number of vectors.
@@ -368,10 +368,11 @@ MotionIndex MotionIndex::build(std::vector<IndexedTake> takes, const IndexParams
     for (const IndexedTake &take : takes)
         flat.add(take, k);
     takes.clear();
-    return build(std::move(flat), params, std::move(normalisation));
+    return build(std::move(flat), params, std::move(normalisation), threads);
 }
 
-MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, InputNormalisation normalisation)
+MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, InputNormalisation normalisation,
+                               unsigned threads)
 {
     checkIndexParams(params);
     auto core = std::make_shared<Core>();
@@ -503,7 +504,7 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     index.m_alive = count;
     index.m_extra = std::make_shared<Extra>();
     std::const_pointer_cast<Extra>(index.m_extra)->removed.assign(count, 0);
-    index.calibrate();
+    index.calibrate(threads);
     return index;
 }
 
@@ -1242,7 +1243,7 @@ VerdictEvidence MotionIndex::evidence(const PsiProfile &profile, const QueryOpti
     return evidence;
 }
 
-void MotionIndex::calibrate()
+void MotionIndex::calibrate(unsigned threads)
 {
     Core &core = const_cast<Core &>(*m_core);
     const auto start = std::chrono::steady_clock::now();
@@ -1289,7 +1290,7 @@ void MotionIndex::calibrate()
     constexpr Eigen::Index kBlock = 2048; // takes per product: its result stays in cache
     const std::size_t batches = (queries.size() + kBatch - 1) / kBatch;
     // Each batch writes its own samples, so the order, and the fit, is the
-    // same on any number of threads.
+    // same on any number of threads (tests/core_search checks 1 against 2).
     parallelFor(
         batches,
         [&](std::size_t batch) {
@@ -1363,7 +1364,7 @@ void MotionIndex::calibrate()
                 sample.unknown = best[std::size_t(b)].evidence(*this, core.labelIds[q]);
             }
         },
-        0, 1);
+        threads, 1);
     core.calibration = VerdictCalibration::fit(samples, core.params.verdict);
     core.calibrationMs = millisecondsSince(start);
 }

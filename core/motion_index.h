@@ -210,10 +210,13 @@ public:
 
     // Slots follow the input order: the same takes in the same order give a
     // bit-identical index. Throws std::invalid_argument when takes have
-    // different channel counts or the parameters are out of range.
+    // different channel counts or the parameters are out of range. The
+    // verdict's calibration runs on up to `threads` threads (0: one per core;
+    // the application's worker passes 1, leaving the GUI thread a core).
     static MotionIndex build(std::vector<IndexedTake> takes, const IndexParams &params,
-                             InputNormalisation normalisation = {});
-    static MotionIndex build(IndexedTakes takes, const IndexParams &params, InputNormalisation normalisation = {});
+                             InputNormalisation normalisation = {}, unsigned threads = 0);
+    static MotionIndex build(IndexedTakes takes, const IndexParams &params, InputNormalisation normalisation = {},
+                             unsigned threads = 0);
 
     // The profile of a take (library take or query) in this index's space.
     // Throws std::invalid_argument when it has no signature or another channel count.
@@ -296,7 +299,7 @@ private:
     // The best label's best Ψ and the best Ψ of any other label, in one walk.
     VerdictEvidence bestTwoLabels(const PsiProfile &query, const QueryOptions &options) const;
     bool visible(Slot slot, const QueryOptions &options) const;
-    void calibrate();
+    void calibrate(unsigned threads);
 
     std::shared_ptr<const Core> m_core;
     // The overlay since the build. Shared until changed (copy on write).
