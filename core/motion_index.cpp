@@ -27,17 +27,21 @@ constexpr double kBoundSlack = 1e-9;
 
 // The takes' projections are stored in single precision (half the memory, and
 // half the bytes every query reads). A stored projection is within 2⁻²⁴ of the
-// exact one, and the first bounds' dot products are summed in single
-// precision; together they can make a computed dᵢ² exceed the true one by at
-// most 2.4·10⁻⁶ (docs/exact-search.md, section 5), so every dᵢ² is lowered by
-// this before it bounds anything: the bound stays an upper bound of Ψ.
-constexpr double kProjectionSlack = 1e-5;
+// exact one, and the first bounds' dot products of r' components are summed
+// in single precision; together they can make a computed dᵢ² exceed the true
+// one by at most (2r' + 6)·2⁻²⁴ (2.3·10⁻⁶ at the default 16;
+// docs/exact-search.md, section 5), so every dᵢ² is lowered by at least twice
+// that before it bounds anything: the bound stays an upper bound of Ψ.
+double projectionSlack(int components)
+{
+    return std::max(1e-5, (4.0 * components + 12.0) * std::ldexp(1.0, -24));
+}
 
 // dᵢ² = ‖gᵢ‖² + ‖fᵢ‖² − 2|gᵢ·fᵢ|, the squared distance of two projections
 // under the nearer sign, less the projections' rounding slack; never negative.
-double nearerSquaredDistance(double queryNorm, double takeNorm, double dot)
+double nearerSquaredDistance(double queryNorm, double takeNorm, double dot, double slack)
 {
-    return std::max(0.0, queryNorm + takeNorm - 2.0 * std::abs(dot) - kProjectionSlack);
+    return std::max(0.0, queryNorm + takeNorm - 2.0 * std::abs(dot) - slack);
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point start)
@@ -254,7 +258,8 @@ struct MotionIndex::Core
     std::vector<FeatureSpace> boundSpaces;
     int bm = 0;
     int br = 0;
-    std::vector<float> boundPoints; // bm·br per slot (single precision: kProjectionSlack)
+    std::vector<float> boundPoints; // bm·br per slot (single precision: projectionSlack)
+    double projectionSlack = 0.0;   // of br components
     // Per bounded vector i, one value per slot (column i): ‖fᵢ‖² and bᵢ, so
     // that the bounds of all built takes are a few vector operations.
     Eigen::MatrixXd boundNorms;
@@ -477,6 +482,7 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     const auto exactStart = std::chrono::steady_clock::now();
     core->bm = int(std::min<Eigen::Index>({Eigen::Index(params.boundVectors), Eigen::Index(core->k), n}));
     core->br = int(std::min<Eigen::Index>(params.boundComponents, n));
+    core->projectionSlack = projectionSlack(core->br);
     for (int i = 0; i < core->bm; ++i) {
         core->boundSpaces.push_back(librarySpace(count, n, core->br, [&](std::size_t t) {
             return Eigen::Map<const Eigen::VectorXd>(
@@ -874,7 +880,7 @@ double MotionIndex::boundFromDots(const BoundQuery &q, Slot slot, const double *
     for (int i = 0; i < core.bm; ++i) {
         const double norm = inCore ? core.boundNorms(Eigen::Index(local), i)
                                    : m_extra->boundNorms[local * std::size_t(core.bm) + std::size_t(i)];
-        const double nearer = nearerSquaredDistance(q.norms[std::size_t(i)], norm, dots[i]);
+        const double nearer = nearerSquaredDistance(q.norms[std::size_t(i)], norm, dots[i], core.projectionSlack);
         squared += nearer;
         loss += (q.weights[std::size_t(i)] + weights[i]) * std::min(1.0, 0.5 * nearer);
     }
@@ -953,17 +959,17 @@ Eigen::ArrayXd MotionIndex::firstBounds(const BoundQuery &q) const
     auto head = bounds.head(built);
     head = Eigen::Map<const Eigen::ArrayXd>(core.weightSum.data(), built) + q.weightSum;
     // The dot products in single precision, as the points are stored: the
-    // pass reads half the bytes (kProjectionSlack covers the rounding).
+    // pass reads half the bytes (projectionSlack covers the rounding).
     Eigen::VectorXf dots(built);
     const Eigen::VectorXf g = Eigen::Map<const Eigen::VectorXd>(q.point.data(), core.br).cast<float>();
     dots.noalias() = points.topRows(core.br).transpose() * g;
     // d₁² under the nearer sign, less the slack, then (a₁ + b₁)·min(1, d₁²/2).
-    head -=
-        (q.weights[0] + core.boundWeights.col(0).array())
-        * (0.5
-           * (q.norms[0] + core.boundNorms.col(0).array() - 2.0 * dots.cast<double>().array().abs() - kProjectionSlack)
-                 .max(0.0))
-              .min(1.0);
+    head -= (q.weights[0] + core.boundWeights.col(0).array())
+            * (0.5
+               * (q.norms[0] + core.boundNorms.col(0).array() - 2.0 * dots.cast<double>().array().abs()
+                  - core.projectionSlack)
+                     .max(0.0))
+                  .min(1.0);
     head *= 0.5;
     for (Eigen::Index slot = built; slot < bounds.size(); ++slot)
         bounds(slot) = takeBound(q, Slot(slot));
@@ -987,7 +993,7 @@ double MotionIndex::refinedBound(const BoundQuery &q, Slot slot, double first, d
         for (int j = 0; j < core.br; ++j)
             dot += g[j] * f[j];
         const double nearer = nearerSquaredDistance(q.norms[std::size_t(i)], core.boundNorms(Eigen::Index(slot), i),
-                                                    dot);
+                                                    dot, core.projectionSlack);
         loss += (q.weights[std::size_t(i)] + core.boundWeights(Eigen::Index(slot), i)) * std::min(1.0, 0.5 * nearer);
         if (first - 0.5 * loss < enough)
             break;
