@@ -70,6 +70,12 @@ FeatureSpace librarySpace(std::size_t count, Eigen::Index n, int components, con
     return FeatureSpace::fromGram(gram, components);
 }
 
+// The order of every answer: Ψ descending, ties by take id ascending.
+template<class Entry> bool better(const Entry &a, const Entry &b)
+{
+    return a.psi > b.psi || (a.psi == b.psi && a.id < b.id);
+}
+
 // Best k by Ψ descending, ties by id ascending; the worst of them on top.
 class TopK
 {
@@ -114,7 +120,6 @@ public:
     }
 
 private:
-    static bool better(const Entry &a, const Entry &b) { return a.psi > b.psi || (a.psi == b.psi && a.id < b.id); }
     struct Worse
     {
         bool operator()(const Entry &a, const Entry &b) const { return better(a, b); }
@@ -167,27 +172,27 @@ public:
         } else {
             return;
         }
-        std::sort(m_entries.begin(), m_entries.end(), better);
+        std::sort(m_entries.begin(), m_entries.end(), better<Entry>);
     }
     // What the verdict needs from the best labels other than `excluded` (-1: none).
     VerdictEvidence evidence(const MotionIndex &index, int excluded = -1) const
     {
         VerdictEvidence e;
-        std::vector<const Entry *> kept;
-        for (const Entry &entry : m_entries)
-            if (entry.label != excluded)
-                kept.push_back(&entry);
-        if (kept.empty())
-            return e;
-        e.found = true;
-        e.label = index.labelOf(kept[0]->slot);
-        e.psi = kept[0]->psi;
-        e.otherPsi = kept.size() > 1 ? kept[1]->psi : 0.0;
+        for (const Entry &entry : m_entries) {
+            if (entry.label == excluded)
+                continue;
+            if (e.found) {
+                e.otherPsi = entry.psi;
+                break;
+            }
+            e.found = true;
+            e.label = index.labelOf(entry.slot);
+            e.psi = entry.psi;
+        }
         return e;
     }
 
 private:
-    static bool better(const Entry &a, const Entry &b) { return a.psi > b.psi || (a.psi == b.psi && a.id < b.id); }
     const Entry *find(int label) const
     {
         const auto it = std::find_if(m_entries.begin(), m_entries.end(),
