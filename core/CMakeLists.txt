@@ -39,8 +39,9 @@ add_library(motiondex-core STATIC
     motion_index.cpp
     motion_signature.cpp
     practice.cpp
-    small_side_svd.cpp
     psi_similarity.cpp
+    small_side_svd.cpp
+    slot_list.cpp
     recall_tuning.cpp
     segmentation_study.cpp
     synthetic_motion.cpp

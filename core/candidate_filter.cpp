@@ -29,19 +29,32 @@ std::uint64_t *CandidateFilter::bits(int level, int entry)
 
 void CandidateFilter::reserveSlot(Slot slot)
 {
+    m_slotLimit = std::max(m_slotLimit, std::size_t(slot) + 1);
     if (std::size_t(slot) < m_words * 64)
         return;
     std::size_t words = std::max<std::size_t>(m_words * 2, 1);
     while (words * 64 <= std::size_t(slot))
         words *= 2;
+    setWords(words);
+}
+
+void CandidateFilter::setWords(std::size_t words)
+{
     for (int level = 0; level < levels(); ++level) {
         const int entries = m_partitions[std::size_t(level)].entries;
-        std::vector<std::uint64_t> grown(std::size_t(entries) * words, 0);
+        std::vector<std::uint64_t> resized(std::size_t(entries) * words, 0);
         for (int e = 0; e < entries; ++e)
-            std::copy_n(bits(level, e), m_words, grown.data() + std::size_t(e) * words);
-        m_bits[std::size_t(level)] = std::move(grown);
+            std::copy_n(bits(level, e), std::min(words, m_words), resized.data() + std::size_t(e) * words);
+        m_bits[std::size_t(level)] = std::move(resized);
     }
     m_words = words;
+}
+
+void CandidateFilter::shrinkToFit()
+{
+    const std::size_t needed = (m_slotLimit + 63) / 64;
+    if (needed < m_words)
+        setWords(needed);
 }
 
 void CandidateFilter::insert(Slot slot, const Eigen::VectorXd &feature)
@@ -76,7 +89,8 @@ std::vector<CandidateFilter::Slot> CandidateFilter::candidates(const Eigen::Vect
         return result;
     std::vector<const std::uint64_t *> rows(static_cast<std::size_t>(levels()));
     for (int level = 0; level < levels(); ++level)
-        rows[std::size_t(level)] = bits(level, m_partitions[std::size_t(level)].entryCovering(feature(m_offset + level)));
+        rows[std::size_t(level)] = bits(level,
+                                        m_partitions[std::size_t(level)].entryCovering(feature(m_offset + level)));
     for (std::size_t w = 0; w < m_words; ++w) {
         std::uint64_t word = rows[0][w];
         for (std::size_t level = 1; level < rows.size() && word; ++level)
@@ -113,7 +127,8 @@ std::vector<std::size_t> CandidateFilter::reachablePerLevel(const Eigen::VectorX
     std::vector<std::size_t> counts(std::size_t(levels()), 0);
     std::vector<std::uint64_t> running(m_words, ~std::uint64_t(0));
     for (int level = 0; level < levels(); ++level) {
-        const std::uint64_t *row = bits(level, m_partitions[std::size_t(level)].entryCovering(feature(m_offset + level)));
+        const std::uint64_t *row = bits(level,
+                                        m_partitions[std::size_t(level)].entryCovering(feature(m_offset + level)));
         std::size_t count = 0;
         for (std::size_t w = 0; w < m_words; ++w) {
             running[w] &= row[w];

@@ -42,15 +42,19 @@ public:
     int pruningLevel(Slot slot, const Eigen::VectorXd &feature) const;
 
     std::size_t memoryBytes() const;
+    // Gives back the spare words that growth by inserting leaves (after a build).
+    void shrinkToFit();
 
 private:
     const std::uint64_t *bits(int level, int entry) const;
     std::uint64_t *bits(int level, int entry);
     void reserveSlot(Slot slot);
+    void setWords(std::size_t words); // keeps the bits of the first min(words, m_words) words
 
     std::vector<LevelPartition> m_partitions;
     std::vector<std::vector<std::uint64_t>> m_bits; // [level][entry * m_words + word]
     std::size_t m_words = 0;
+    std::size_t m_slotLimit = 0; // 1 + the largest slot inserted
     int m_offset = 0;
 };
 

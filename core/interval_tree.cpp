@@ -51,9 +51,8 @@ std::uint32_t IntervalTree::newBucket()
 {
     Bucket bucket;
     if (m_materialised < levels()) {
-        bucket.filter = CandidateFilter(std::vector<LevelPartition>(m_partitions.begin() + m_materialised,
-                                                                    m_partitions.end()),
-                                        m_materialised);
+        bucket.filter = CandidateFilter(
+            std::vector<LevelPartition>(m_partitions.begin() + m_materialised, m_partitions.end()), m_materialised);
     }
     m_buckets.push_back(std::move(bucket));
     return std::uint32_t(m_buckets.size() - 1);
@@ -92,10 +91,8 @@ void IntervalTree::insert(Slot slot, const Eigen::VectorXd &feature)
 void IntervalTree::insertIntoBucket(std::uint32_t bucket, Slot slot, const Eigen::VectorXd &feature)
 {
     Bucket &b = m_buckets[bucket];
-    if (!b.members.empty() && b.members.back() != kFree && b.members.back() >= slot)
-        throw std::invalid_argument("tree slots must be inserted in ascending order");
     const auto local = CandidateFilter::Slot(b.members.size());
-    b.members.push_back(slot);
+    b.members.append(slot); // throws unless ascending
     if (m_materialised < levels())
         b.filter.insert(local, feature);
     ++b.reach;
@@ -118,15 +115,18 @@ void IntervalTree::insertBelow(int level, std::uint32_t node, Slot slot, const E
 bool IntervalTree::removeFromBucket(std::uint32_t bucket, Slot slot, const Eigen::VectorXd &feature)
 {
     Bucket &b = m_buckets[bucket];
-    const auto it = std::find(b.members.begin(), b.members.end(), slot);
-    if (it == b.members.end())
+    const std::size_t position = b.members.find(slot);
+    if (position == b.members.size())
         return b.reach == 0;
     if (m_materialised < levels()) {
         // Local indices are bit positions: keep the place, clear the bits.
-        b.filter.remove(CandidateFilter::Slot(it - b.members.begin()), feature);
-        *it = kFree;
+        // A take's bits are set at its own entries, so a cleared one was removed before.
+        const auto local = CandidateFilter::Slot(position);
+        if (b.filter.pruningLevel(local, feature) != -1)
+            return b.reach == 0;
+        b.filter.remove(local, feature);
     } else {
-        b.members.erase(it);
+        b.members.erase(position);
     }
     --b.reach;
     --m_bucketSlots;
@@ -163,7 +163,8 @@ void IntervalTree::removeBelow(int level, std::uint32_t node, Slot slot, const E
         // reclaimed by the next rebuild.
         if (emptied) {
             auto &edges = m_nodes[std::size_t(level)][node].edges;
-            edges.erase(std::find_if(edges.begin(), edges.end(), [&](const Edge &e) { return e.entry == std::uint32_t(k); }));
+            edges.erase(
+                std::find_if(edges.begin(), edges.end(), [&](const Edge &e) { return e.entry == std::uint32_t(k); }));
         }
     }
 }
@@ -188,10 +189,9 @@ std::vector<IntervalTree::Slot> IntervalTree::search(const Eigen::VectorXd &feat
         return {};
     const Bucket &b = m_buckets[std::size_t(bucket)];
     if (m_materialised == levels())
-        return b.members;
+        return b.members.toVector();
     std::vector<Slot> result = b.filter.candidates(feature);
-    for (auto &local : result)
-        local = b.members[local];
+    b.members.mapPositions(result);
     return result;
 }
 
@@ -263,8 +263,17 @@ std::size_t IntervalTree::memoryBytes() const
     }
     bytes += m_buckets.capacity() * sizeof(Bucket);
     for (const auto &bucket : m_buckets)
-        bytes += bucket.members.capacity() * sizeof(Slot) + bucket.filter.memoryBytes() - sizeof(CandidateFilter);
+        bytes += bucket.members.memoryBytes() + bucket.filter.memoryBytes() - sizeof(CandidateFilter);
     return bytes;
+}
+
+void IntervalTree::shrinkToFit()
+{
+    for (auto &bucket : m_buckets) {
+        bucket.members.shrinkToFit();
+        bucket.filter.shrinkToFit();
+    }
+    m_buckets.shrink_to_fit();
 }
 
 } // namespace motiondex

@@ -5,6 +5,7 @@
 
 #include "candidate_filter.h"
 #include "level_partition.h"
+#include "slot_list.h"
 
 #include <Eigen/Core>
 
@@ -34,10 +35,10 @@ public:
 
     struct TraceStep
     {
-        int level = 0;             // 1-based, as in the paper
-        double value = 0.0;        // the query's component at this level
-        int entry = 0;             // 0-based entry taken
-        double lower = 0.0;        // its interval
+        int level = 0;      // 1-based, as in the paper
+        double value = 0.0; // the query's component at this level
+        int entry = 0;      // 0-based entry taken
+        double lower = 0.0; // its interval
         double upper = 0.0;
         int nodeEntries = 0;       // entries in the node (the level's partition)
         int occupiedEntries = -1;  // of those, how many lead anywhere (-1 inside a bucket: not stored)
@@ -71,6 +72,8 @@ public:
     std::size_t bucketCount() const { return m_buckets.size(); }
     std::size_t bucketSlotCount() const { return m_bucketSlots; } // Σ replication
     std::size_t memoryBytes() const;
+    // Gives back the spare capacity that growth by inserting leaves (after a build).
+    void shrinkToFit();
 
 private:
     struct Edge
@@ -85,12 +88,10 @@ private:
     };
     struct Bucket
     {
-        std::vector<Slot> members; // local index -> slot; kFree where removed
-        CandidateFilter filter;  // over levels L..r-1 (none when L = r)
+        SlotList members;       // local index -> slot (kept where removed: the filter's bits are cleared)
+        CandidateFilter filter; // over levels L..r-1 (none when L = r)
         std::uint32_t reach = 0;
     };
-    static constexpr Slot kFree = ~Slot(0);
-
     const Edge *findEdge(const Node &node, std::uint32_t entry) const;
     std::uint32_t childFor(int level, std::uint32_t node, std::uint32_t entry);
     void insertBelow(int level, std::uint32_t node, Slot slot, const Eigen::VectorXd &feature);

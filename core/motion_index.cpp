@@ -481,6 +481,7 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
         core->maxReplication = std::max(core->maxReplication, core->tree.replicationOf(feature, r));
         core->tree.insert(Slot(t), feature);
     }
+    core->tree.shrinkToFit();
     core->insertMs = millisecondsSince(insertStart);
 
     // The exact search: one SVD per bounded vector over the library, then every take's projections.

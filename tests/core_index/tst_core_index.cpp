@@ -7,11 +7,13 @@
 #include "motion_index.h"
 #include "psi_similarity.h"
 #include "shared_data.h"
+#include "slot_list.h"
 #include "take_loader.h"
 
 #include <QTest>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -94,6 +96,7 @@ private slots:
     void multiInsertionReplicates();
     void searchOutOfRangeTakesEndEntry();
     void removeUndoesInsert();
+    void slotListKeepsEverySlot();
     void everyTakeWithinEpsilonDeltaIsACandidate();
     void filterEqualsTreeOnRandomData();
     void filterEqualsTreeOnAuslan();
@@ -195,6 +198,47 @@ void tst_CoreIndex::removeUndoesInsert()
     tree.remove(1, b);
     QVERIFY(tree.search(a).empty());
     QCOMPARE(tree.bucketSlotCount(), std::size_t(0));
+}
+
+void tst_CoreIndex::slotListKeepsEverySlot()
+{
+    // Gaps of every encoded length (1 to 5 bytes), across block boundaries.
+    std::mt19937 random(3);
+    std::vector<SlotList::Slot> expected;
+    SlotList list;
+    SlotList::Slot slot = 0;
+    for (int i = 0; i < 1000; ++i) {
+        const int bits = i % 100 == 50 ? 28 : int(random() % 17); // 2²⁸ and more needs five bytes
+        const SlotList::Slot gap = 1 + SlotList::Slot(random() % (std::uint64_t(1) << bits));
+        if (slot > std::numeric_limits<SlotList::Slot>::max() - gap)
+            break;
+        slot += gap;
+        list.append(slot);
+        expected.push_back(slot);
+    }
+    QVERIFY(expected.size() > 3 * SlotList::kBlock);
+    QCOMPARE(list.toVector(), expected);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, list.append(expected.back()));
+    for (std::size_t i = 0; i < expected.size(); i += 13) {
+        QCOMPARE(list.find(expected[i]), i);
+        QCOMPARE(list.find(expected[i] + 1),
+                 i + 1 < expected.size() && expected[i + 1] == expected[i] + 1 ? i + 1 : list.size());
+    }
+    QCOMPARE(list.find(0), list.size());
+    std::vector<SlotList::Slot> positions{0, 1, 63, 64, 65, 200, SlotList::Slot(expected.size() - 1)};
+    list.mapPositions(positions);
+    QCOMPARE(positions, (std::vector<SlotList::Slot>{expected[0], expected[1], expected[63], expected[64], expected[65],
+                                                     expected[200], expected.back()}));
+    for (std::size_t position : {std::size_t(130), std::size_t(64), std::size_t(0), std::size_t(990)}) {
+        list.erase(position);
+        expected.erase(expected.begin() + std::ptrdiff_t(position));
+        QCOMPARE(list.toVector(), expected);
+    }
+    list.append(expected.back() + 1); // appending goes on from the last slot left
+    expected.push_back(expected.back() + 1);
+    list.shrinkToFit();
+    QCOMPARE(list.toVector(), expected);
+    QVERIFY(list.memoryBytes() < expected.size() * sizeof(SlotList::Slot));
 }
 
 void tst_CoreIndex::everyTakeWithinEpsilonDeltaIsACandidate()
