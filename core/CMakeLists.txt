@@ -48,6 +48,7 @@ add_library(motiondex-core STATIC
     take_loader.cpp
     take_moments.cpp
     input_limits.h
+    mixed_dot.h
     take_validation.cpp
     verdict.cpp
     window_calibration.cpp

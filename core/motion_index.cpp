@@ -3,6 +3,7 @@
 
 #include "motion_index.h"
 
+#include "mixed_dot.h"
 #include "parallel_for.h"
 
 #include <algorithm>
@@ -20,10 +21,11 @@ namespace motiondex {
 
 namespace {
 
-// Rounding slack of the exact search: the bound and Ψ are computed from the
-// same stored vectors in double precision, so they can disagree by a few
-// ulps; a take is skipped only when its bound is below the k-th best by more.
-constexpr double kBoundSlack = 1e-9;
+// Rounding slack of the exact search: a take is skipped only when its bound
+// is below the k-th best by more than Ψ can exceed it (the stored vectors'
+// length, MotionIndex::kStoredVectorExcess) and a few ulps of double
+// arithmetic; twice that (docs/exact-search.md section 5).
+constexpr double kBoundSlack = 2.0 * (MotionIndex::kStoredVectorExcess + 1e-9);
 
 // The takes' projections are stored in single precision (half the memory, and
 // half the bytes every query reads). A stored projection is within 2⁻²⁴ of the
@@ -276,8 +278,10 @@ struct MotionIndex::Core
     std::vector<std::int64_t> ids;
     std::vector<int> labelIds;
     std::vector<int> groupIds;
-    std::vector<double> features;   // r per slot
-    std::vector<double> psiVectors; // attributes·k per slot, column-major
+    std::vector<double> features; // r per slot
+    // attributes·k per slot, column-major, in single precision: the largest
+    // part of the index, and Ψ needs no more (docs/exact-search.md section 5).
+    std::vector<float> psiVectors;
     std::vector<double> psiWeights; // k per slot
     std::vector<double> weightSum;  // Σᵢ≤k bᵢ per slot
     std::vector<std::string> labels;
@@ -309,7 +313,7 @@ struct MotionIndex::Extra
     std::vector<int> groupIds;
     std::vector<char> alive;
     std::vector<double> features;
-    std::vector<double> psiVectors;
+    std::vector<float> psiVectors; // as the core's
     std::vector<double> psiWeights;
     std::vector<double> weightSum;
     std::vector<float> boundPoints;  // bm·br per tail slot, as the core's
@@ -416,12 +420,10 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
         takes.psiWeights.resize(count * std::size_t(core->k));
     }
     const std::size_t k = std::size_t(core->k);
-    core->psiVectors = std::move(takes.psiVectors);
+    std::vector<double> vectors = std::move(takes.psiVectors);
     core->psiWeights = std::move(takes.psiWeights);
     const std::size_t stride = std::size_t(n) * k;
-    auto firstVector = [&](std::size_t t) {
-        return Eigen::Map<const Eigen::VectorXd>(core->psiVectors.data() + t * stride, n);
-    };
+    auto firstVector = [&](std::size_t t) { return Eigen::Map<const Eigen::VectorXd>(vectors.data() + t * stride, n); };
 
     // The library SVD from Σ u₁u₁ᵀ, without holding the N×n matrix A.
     const auto svdStart = std::chrono::steady_clock::now();
@@ -433,6 +435,11 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
         Eigen::Map<Eigen::VectorXd>(core->features.data() + t * std::size_t(r),
                                     r) = core->space.project(firstVector(t));
     core->featureSpaceMs = millisecondsSince(svdStart);
+    // Z and the features (so the paper's tree) from the vectors as computed;
+    // everything after them, the exact search's projections and Ψ, from the
+    // vectors as stored.
+    core->psiVectors.assign(vectors.begin(), vectors.end());
+    std::vector<double>().swap(vectors);
 
     core->ids = std::move(takes.ids);
     core->labelIds.reserve(count);
@@ -491,8 +498,9 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     core->projectionSlack = projectionSlack(core->br);
     for (int i = 0; i < core->bm; ++i) {
         core->boundSpaces.push_back(librarySpace(count, n, core->br, [&](std::size_t t) {
-            return Eigen::Map<const Eigen::VectorXd>(
-                core->psiVectors.data() + t * stride + std::size_t(i) * std::size_t(n), n);
+            return Eigen::Map<const Eigen::VectorXf>(
+                       core->psiVectors.data() + t * stride + std::size_t(i) * std::size_t(n), n)
+                .cast<double>();
         }));
     }
     const std::size_t dims = std::size_t(core->bm) * std::size_t(core->br);
@@ -500,9 +508,7 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     core->boundNorms.resize(Eigen::Index(count), core->bm);
     core->boundWeights.resize(Eigen::Index(count), core->bm);
     for (std::size_t t = 0; t < count; ++t) {
-        PsiProfile view;
-        view.vectors = Eigen::Map<const Eigen::MatrixXd>(core->psiVectors.data() + t * stride, n, core->k);
-        const std::vector<float> point = storedPoint(index.boundPointOf(view));
+        const std::vector<float> point = storedPoint(index.boundPointOf(index.storedProfile(Slot(t))));
         std::copy(point.begin(), point.end(), core->boundPoints.begin() + std::ptrdiff_t(t * dims));
         std::vector<double> norms;
         appendNorms(point, core->br, norms);
@@ -612,11 +618,15 @@ void MotionIndex::insert(IndexedTake take)
     extra.alive.push_back(1);
     extra.features.insert(extra.features.end(), feature.data(), feature.data() + feature.size());
     const std::size_t k = std::size_t(core.k);
+    // As build() does: the feature from the vectors as computed, the rest from them as stored.
+    PsiProfile stored;
+    stored.vectors = take.profile.vectors.leftCols(Eigen::Index(k)).cast<float>().cast<double>();
+    stored.weights = take.profile.weights.head(Eigen::Index(k));
     extra.psiVectors.insert(extra.psiVectors.end(), take.profile.vectors.data(),
                             take.profile.vectors.data() + std::size_t(core.attributes) * k);
-    extra.psiWeights.insert(extra.psiWeights.end(), take.profile.weights.data(), take.profile.weights.data() + k);
-    extra.weightSum.push_back(take.profile.weights.head(Eigen::Index(k)).sum());
-    const std::vector<float> point = storedPoint(boundPointOf(take.profile));
+    extra.psiWeights.insert(extra.psiWeights.end(), stored.weights.data(), stored.weights.data() + k);
+    extra.weightSum.push_back(stored.weights.sum());
+    const std::vector<float> point = storedPoint(boundPointOf(stored));
     extra.boundPoints.insert(extra.boundPoints.end(), point.begin(), point.end());
     appendNorms(point, m_core->br, extra.boundNorms);
     extra.slotById[take.id] = slot;
@@ -807,14 +817,13 @@ double MotionIndex::psi(const PsiProfile &query, Slot slot) const
     const std::size_t stride = std::size_t(n) * std::size_t(core.k);
     const bool inCore = slot < core.size();
     const std::size_t local = inCore ? slot : slot - core.size();
-    const double *vectors = (inCore ? core.psiVectors.data() : m_extra->psiVectors.data()) + local * stride;
+    const float *vectors = (inCore ? core.psiVectors.data() : m_extra->psiVectors.data()) + local * stride;
     const double *weights = (inCore ? core.psiWeights.data() : m_extra->psiWeights.data())
                             + local * std::size_t(core.k);
-    const Eigen::Map<const Eigen::MatrixXd> v(vectors, n, core.k);
     double sum = 0.0;
     const Eigen::Index k = std::min<Eigen::Index>(core.k, query.weights.size());
     for (Eigen::Index i = 0; i < k; ++i)
-        sum += (query.weights(i) + weights[i]) * std::abs(query.vectors.col(i).dot(v.col(i)));
+        sum += (query.weights(i) + weights[i]) * std::abs(mixedDot(query.vectors.col(i).data(), vectors + i * n, n));
     return 0.5 * sum;
 }
 
@@ -893,6 +902,22 @@ double MotionIndex::boundFromDots(const BoundQuery &q, Slot slot, const double *
     if (distance)
         *distance = std::sqrt(squared);
     return 0.5 * (q.weightSum + takeSum - loss);
+}
+
+PsiProfile MotionIndex::storedProfile(Slot slot) const
+{
+    const Core &core = *m_core;
+    const Eigen::Index n = core.attributes;
+    const bool inCore = slot < core.size();
+    const std::size_t local = inCore ? slot : slot - core.size();
+    PsiProfile profile;
+    profile.vectors = Eigen::Map<const Eigen::MatrixXf>((inCore ? core.psiVectors.data() : m_extra->psiVectors.data())
+                                                            + local * std::size_t(n) * std::size_t(core.k),
+                                                        n, core.k)
+                          .cast<double>();
+    profile.weights = Eigen::Map<const Eigen::VectorXd>(
+        (inCore ? core.psiWeights.data() : m_extra->psiWeights.data()) + local * std::size_t(core.k), core.k);
+    return profile;
 }
 
 double MotionIndex::psiBound(const PsiProfile &query, Slot slot) const
@@ -1310,12 +1335,13 @@ void MotionIndex::calibrate(unsigned threads)
             const auto width = Eigen::Index(std::min(kBatch, queries.size() - first));
             const Eigen::Index n = core.attributes;
             const std::size_t stride = std::size_t(n) * std::size_t(core.k);
-            // All in single precision (twice the numbers per instruction).
-            // Rounding both unit vectors to single moves their dot product by
-            // at most 2·2⁻²⁴ and summing n products by n·2⁻²⁴; Ψ's weights sum
+            // All in single precision (twice the numbers per instruction),
+            // from the stored single vectors psi() reads too: summing n
+            // products moves a dot product by at most n·2⁻²⁴; Ψ's weights sum
             // to at most 2, and rounding them and summing the k weighted terms
-            // adds at most (k + 1)·2⁻²⁴. So this Ψ is within (n + k + 3)·2⁻²⁴
-            // of psi()'s; twice that is the slack of its bound.
+            // adds at most (k + 1)·2⁻²⁴. So this Ψ is within (n + k + 1)·2⁻²⁴
+            // of psi()'s; the slack of its bound, 2(n + k + 3)·2⁻²⁴, is more
+            // than twice that.
             const double slack = 2.0 * double(n + core.k + 3) * std::ldexp(1.0, -24);
             std::vector<Eigen::MatrixXf> vectors(std::size_t(core.k), Eigen::MatrixXf(n, width));
             Eigen::MatrixXf weights(core.k, width);
@@ -1323,15 +1349,13 @@ void MotionIndex::calibrate(unsigned threads)
             for (Eigen::Index b = 0; b < width; ++b) {
                 const std::size_t q = queries[first + std::size_t(b)];
                 PsiProfile &profile = profiles[std::size_t(b)];
-                profile.vectors = Eigen::Map<const Eigen::MatrixXd>(core.psiVectors.data() + q * stride, n, core.k);
-                profile.weights = Eigen::Map<const Eigen::VectorXd>(core.psiWeights.data() + q * std::size_t(core.k),
-                                                                    core.k);
+                profile = storedProfile(Slot(q));
                 for (int i = 0; i < core.k; ++i)
                     vectors[std::size_t(i)].col(b) = profile.vectors.col(i).cast<float>();
                 weights.col(b) = profile.weights.cast<float>();
             }
             std::vector<BestLabels> best(std::size_t(width), BestLabels(3));
-            Eigen::MatrixXf takesOfBlock, dots, twicePsi;
+            Eigen::MatrixXf dots, twicePsi;
             Eigen::VectorXf takeWeights;
             const auto library = Eigen::Index(count);
             for (Eigen::Index start = 0; start < library; start += kBlock) {
@@ -1339,7 +1363,7 @@ void MotionIndex::calibrate(unsigned threads)
                 twicePsi.setZero(rows, width);
                 for (int i = 0; i < core.k; ++i) {
                     // Column t: take start + t's i-th singular vector.
-                    const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> takes(
+                    const Eigen::Map<const Eigen::MatrixXf, 0, Eigen::OuterStride<>> takes(
                         core.psiVectors.data() + std::size_t(start) * stride + std::size_t(i) * std::size_t(n), n, rows,
                         Eigen::OuterStride<>(Eigen::Index(stride)));
                     takeWeights = Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<>>(
@@ -1347,8 +1371,7 @@ void MotionIndex::calibrate(unsigned threads)
                                           + std::size_t(i),
                                       rows, Eigen::InnerStride<>(core.k))
                                       .cast<float>();
-                    takesOfBlock = takes.cast<float>();
-                    dots.noalias() = takesOfBlock.transpose() * vectors[std::size_t(i)];
+                    dots.noalias() = takes.transpose() * vectors[std::size_t(i)];
                     for (Eigen::Index b = 0; b < width; ++b)
                         twicePsi.col(b).array() += (takeWeights.array() + weights(i, b)) * dots.col(b).array().abs();
                 }
@@ -1451,9 +1474,8 @@ IndexStats MotionIndex::stats() const
                            + m_extra->boundNorms.capacity())
                               * sizeof(double);
     s.meanReplication = core.size() ? double(s.treeLeafSlots) / double(core.size()) : 0.0;
-    s.signatureBytes = (core.psiVectors.capacity() + core.psiWeights.capacity() + m_extra->psiVectors.capacity()
-                        + m_extra->psiWeights.capacity())
-                       * sizeof(double);
+    s.signatureBytes = (core.psiVectors.capacity() + m_extra->psiVectors.capacity()) * sizeof(float)
+                       + (core.psiWeights.capacity() + m_extra->psiWeights.capacity()) * sizeof(double);
     s.maxReplication = core.maxReplication;
     s.featureSpaceMs = core.featureSpaceMs;
     s.insertMs = core.insertMs;

@@ -268,8 +268,14 @@ public:
     int labelId(const std::string &label) const;
     int groupId(const std::string &group) const;
     double psi(const PsiProfile &query, Slot slot) const;
-    // The upper bound of Ψ(query, slot) the exact search uses (docs/exact-search.md).
+    // A take's Ψ profile as the index keeps it: its vectors rounded to single
+    // precision (what psi() and the calibration read).
+    PsiProfile storedProfile(Slot slot) const;
+    // The upper bound (3) of Ψ(query, slot) the exact search uses (docs/exact-search.md).
     double psiBound(const PsiProfile &query, Slot slot) const;
+    // How far psi() can exceed psiBound(): the stored vectors are within 2⁻²⁴
+    // of unit length, the bound assumes unit (docs/exact-search.md section 5).
+    static constexpr double kStoredVectorExcess = 0x1p-23;
 
     IndexStats stats() const;
 

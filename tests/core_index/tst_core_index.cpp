@@ -449,8 +449,9 @@ void tst_CoreIndex::indexBuildQueryAndExplain()
             const auto why = index.explain(other.id, input.profile);
             QVERIFY(why.has_value());
             QCOMPARE(why->level, 0);
-            // The exact search's view of the same pair: Ψ never exceeds its bound.
-            QVERIFY(why->psi <= why->psiBound + 1e-12);
+            // The exact search's view of the same pair: Ψ never exceeds its bound
+            // (but for the stored vectors' rounding).
+            QVERIFY(why->psi <= why->psiBound + MotionIndex::kStoredVectorExcess);
         }
     }
     // A pruned take says where and why.

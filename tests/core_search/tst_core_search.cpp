@@ -326,6 +326,7 @@ private slots:
     void exactBreaksTiesLikeTheScan();
     void exactOnIdenticalTakes();
     void exactStopsOnlyWhenNothingBetterRemains();
+    void storedVectorsMovePsiByLessThanTheirRounding();
     void boundHoldsOnEveryPair_data();
     void boundHoldsOnEveryPair();
     void overlayAnswersLikeAScan();
@@ -624,7 +625,7 @@ void tst_CoreSearch::exactStopsOnlyWhenNothingBetterRemains()
     QCOMPARE(top.size(), std::size_t(2));
     QCOMPARE(top[0].id, std::int64_t(100));
     QCOMPARE(top[1].id, std::int64_t(101));
-    QVERIFY(std::abs(top[0].psi - 0.33) < 1e-12);
+    QVERIFY(std::abs(top[0].psi - 0.33) < 1e-7); // the index keeps the vectors in single precision
     QCOMPARE(index.query(query, plain(1, SearchMode::Exact)).matches.front().id, std::int64_t(100));
     for (int k : {1, 2, 3, 8}) {
         const QString problem = checkExact(index, query, plain(k, SearchMode::Exact));
@@ -659,6 +660,29 @@ void tst_CoreSearch::exactStopsOnlyWhenNothingBetterRemains()
     }
 }
 
+// The index keeps the singular vectors in single precision. Its Ψ must be
+// Ψ of those stored vectors, summed in double precision, and within 2⁻²⁴ of
+// Ψ of the vectors as computed (docs/exact-search.md section 5).
+void tst_CoreSearch::storedVectorsMovePsiByLessThanTheirRounding()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd6");
+    const TakeSet &set = auslan();
+    const MotionIndex &index = auslanIndex(Normalisation::Centred);
+    const auto &queries = auslanSplit().queries;
+    double largestMove = 0.0;
+    for (std::size_t i = 0; i < queries.size(); i += 15) {
+        const PsiProfile query = index.describe(set.moments[queries[i]]);
+        for (Slot s = 0; s < Slot(index.slotCount()); ++s) {
+            const double stored = index.psi(query, s);
+            QVERIFY(std::abs(stored - psiSimilarity(query, index.storedProfile(s))) <= 1e-14);
+            const PsiProfile computed = index.describe(set.moments[std::size_t(index.idOf(s))]);
+            largestMove = std::max(largestMove, std::abs(stored - psiSimilarity(query, computed)));
+        }
+    }
+    QVERIFY2(largestMove <= std::ldexp(1.0, -24), qPrintable(QString::number(largestMove, 'g', 3)));
+    QVERIFY(largestMove > 0.0); // they are rounded
+}
+
 void tst_CoreSearch::boundHoldsOnEveryPair_data()
 {
     QTest::addColumn<int>("normalisation");
@@ -687,7 +711,7 @@ void tst_CoreSearch::boundHoldsOnEveryPair()
             ++pairs;
             worstExcess = std::max(worstExcess, psi - bound);
             meanGap += bound - psi;
-            if (!(psi <= bound + 1e-12) || !(bound <= 1.0 + 1e-12))
+            if (!(psi <= bound + MotionIndex::kStoredVectorExcess) || !(bound <= 1.0 + 1e-12))
                 QFAIL(qPrintable(QStringLiteral("%1 against take %2: Ψ %3, bound %4")
                                      .arg(QString::fromStdString(set.takes[q].source))
                                      .arg(index.idOf(s))
@@ -697,11 +721,13 @@ void tst_CoreSearch::boundHoldsOnEveryPair()
     }
     QCOMPARE(pairs, std::size_t(285 * 1425));
     // The bound is tight where it must be: a library take against itself
-    // (feature distance 0) has Ψ equal to its bound.
+    // (feature distance 0) has Ψ equal to its bound, but for the rounding of
+    // the stored vectors.
     for (Slot s = 0; s < Slot(index.slotCount()); ++s) {
         const PsiProfile own = index.describe(set.moments[std::size_t(index.idOf(s))]);
         const double psi = index.psi(own, s);
-        QVERIFY2(std::abs(index.psiBound(own, s) - psi) < 1e-12, qPrintable(QString::number(s)));
+        QVERIFY2(std::abs(index.psiBound(own, s) - psi) <= MotionIndex::kStoredVectorExcess,
+                 qPrintable(QString::number(s)));
     }
     qInfo("%zu pairs: largest Ψ − bound %.3g, mean bound − Ψ %.3f", pairs, worstExcess, meanGap / double(pairs));
 }
@@ -1196,12 +1222,10 @@ void tst_CoreSearch::verdictEvidenceIsTheFullScans()
 void tst_CoreSearch::calibrationIsWhatSearchesSay()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd6");
-    const TakeSet &set = auslan();
     const MotionIndex &index = auslanIndex(Normalisation::Centred);
     QVERIFY(index.size() <= std::size_t(index.params().verdict.maxCalibrationQueries)); // every take a sample
     std::vector<VerdictSample> samples;
     for (Slot s = 0; s < Slot(index.slotCount()); ++s) {
-        const auto id = std::size_t(index.idOf(s));
         QueryOptions options = plain(1, SearchMode::Exact);
         options.excludeId = index.idOf(s);
         bool otherSession = false;
@@ -1209,7 +1233,7 @@ void tst_CoreSearch::calibrationIsWhatSearchesSay()
             otherSession |= index.labelIdOf(t) == index.labelIdOf(s) && index.groupOf(t) != index.groupOf(s);
         if (otherSession)
             options.excludeGroup = index.groupOf(s);
-        const PsiProfile profile = index.describe(set.moments[id]);
+        const PsiProfile profile = index.storedProfile(s); // the calibration's queries are the takes as stored
         VerdictSample sample;
         sample.trueLabel = index.labelOf(s);
         sample.evidence = index.evidence(profile, options);
