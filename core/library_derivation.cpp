@@ -60,6 +60,7 @@ DerivationResult deriveIndex(const DerivationInput &input, const IndexParams &pa
     IndexedTakes takes;
     takes.attributes = n;
     takes.k = k;
+    takes.firstVectors.resize(input.count * std::size_t(n));
     takes.psiVectors.resize(input.count * stride);
     takes.psiWeights.resize(input.count * std::size_t(k));
     std::vector<std::string> failures(input.count);
@@ -79,6 +80,7 @@ DerivationResult deriveIndex(const DerivationInput &input, const IndexParams &pa
                     return;
                 }
                 const PsiProfile profile = PsiProfile::fromSignature(normalisation.signature(m), k);
+                std::copy_n(profile.vectors.data(), n, takes.firstVectors.begin() + std::ptrdiff_t(i * std::size_t(n)));
                 std::copy_n(profile.vectors.data(), stride, takes.psiVectors.begin() + std::ptrdiff_t(i * stride));
                 std::copy_n(profile.weights.data(), k, takes.psiWeights.begin() + std::ptrdiff_t(i * std::size_t(k)));
                 ok[i] = 1;
@@ -94,6 +96,8 @@ DerivationResult deriveIndex(const DerivationInput &input, const IndexParams &pa
             continue;
         }
         if (kept != i) {
+            std::copy_n(takes.firstVectors.begin() + std::ptrdiff_t(i * std::size_t(n)), n,
+                        takes.firstVectors.begin() + std::ptrdiff_t(kept * std::size_t(n)));
             std::copy_n(takes.psiVectors.begin() + std::ptrdiff_t(i * stride), stride,
                         takes.psiVectors.begin() + std::ptrdiff_t(kept * stride));
             std::copy_n(takes.psiWeights.begin() + std::ptrdiff_t(i * std::size_t(k)), k,
@@ -104,9 +108,11 @@ DerivationResult deriveIndex(const DerivationInput &input, const IndexParams &pa
         takes.groups.push_back(input.group ? input.group(i) : std::string());
         ++kept;
     }
+    takes.firstVectors.resize(kept * std::size_t(n));
     takes.psiVectors.resize(kept * stride);
     takes.psiWeights.resize(kept * std::size_t(k));
     if (kept < input.count - input.count / 10) { // worth a copy only when much was dropped
+        takes.firstVectors.shrink_to_fit();
         takes.psiVectors.shrink_to_fit();
         takes.psiWeights.shrink_to_fit();
     }

@@ -367,6 +367,7 @@ void IndexedTakes::add(const IndexedTake &take, int wantedK)
     ids.push_back(take.id);
     labels.push_back(take.label);
     groups.push_back(take.group);
+    firstVectors.insert(firstVectors.end(), v.data(), v.data() + attributes);
     psiVectors.insert(psiVectors.end(), v.data(), v.data() + std::size_t(attributes) * std::size_t(k));
     psiWeights.insert(psiWeights.end(), take.profile.weights.data(), take.profile.weights.data() + k);
 }
@@ -403,6 +404,7 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     const Eigen::Index n = takes.attributes;
     const std::size_t count = takes.size();
     if (takes.k < 1 || takes.psiVectors.size() != count * std::size_t(n) * std::size_t(takes.k)
+        || takes.firstVectors.size() != count * std::size_t(n)
         || takes.psiWeights.size() != count * std::size_t(takes.k) || takes.labels.size() != count
         || takes.groups.size() != count)
         throw std::invalid_argument("the takes' Ψ profiles do not match their count");
@@ -420,10 +422,15 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
         takes.psiWeights.resize(count * std::size_t(core->k));
     }
     const std::size_t k = std::size_t(core->k);
-    std::vector<double> vectors = std::move(takes.psiVectors);
+    core->psiVectors = std::move(takes.psiVectors);
     core->psiWeights = std::move(takes.psiWeights);
     const std::size_t stride = std::size_t(n) * k;
-    auto firstVector = [&](std::size_t t) { return Eigen::Map<const Eigen::VectorXd>(vectors.data() + t * stride, n); };
+    // Z and the features (so the paper's tree) from the first vectors as
+    // computed; everything after them, the exact search's projections and Ψ,
+    // from the vectors as stored.
+    auto firstVector = [&](std::size_t t) {
+        return Eigen::Map<const Eigen::VectorXd>(takes.firstVectors.data() + t * std::size_t(n), n);
+    };
 
     // The library SVD from Σ u₁u₁ᵀ, without holding the N×n matrix A.
     const auto svdStart = std::chrono::steady_clock::now();
@@ -435,11 +442,6 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
         Eigen::Map<Eigen::VectorXd>(core->features.data() + t * std::size_t(r),
                                     r) = core->space.project(firstVector(t));
     core->featureSpaceMs = millisecondsSince(svdStart);
-    // Z and the features (so the paper's tree) from the vectors as computed;
-    // everything after them, the exact search's projections and Ψ, from the
-    // vectors as stored.
-    core->psiVectors.assign(vectors.begin(), vectors.end());
-    std::vector<double>().swap(vectors);
 
     core->ids = std::move(takes.ids);
     core->labelIds.reserve(count);
@@ -822,6 +824,8 @@ double MotionIndex::psi(const PsiProfile &query, Slot slot) const
                             + local * std::size_t(core.k);
     double sum = 0.0;
     const Eigen::Index k = std::min<Eigen::Index>(core.k, query.weights.size());
+    if (query.vectors.rows() != n || query.vectors.cols() < k) // mixedDot reads n values of each
+        throw std::invalid_argument("the query's Ψ profile does not have the library's channels");
     for (Eigen::Index i = 0; i < k; ++i)
         sum += (query.weights(i) + weights[i]) * std::abs(mixedDot(query.vectors.col(i).data(), vectors + i * n, n));
     return 0.5 * sum;

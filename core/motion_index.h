@@ -184,8 +184,9 @@ struct IndexedTakes
     std::vector<std::int64_t> ids;
     std::vector<std::string> labels;
     std::vector<std::string> groups;
-    std::vector<double> psiVectors; // n·k per take, column-major
-    std::vector<double> psiWeights; // k per take
+    std::vector<double> firstVectors; // n per take: each take's first vector as computed (Z and the features)
+    std::vector<float> psiVectors;    // n·k per take, column-major, as the index keeps them (single precision)
+    std::vector<double> psiWeights;   // k per take
 
     std::size_t size() const { return ids.size(); }
     // Appends a take; its profile must have n rows and at least k columns (the rest are dropped).
