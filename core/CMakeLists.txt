@@ -30,6 +30,7 @@ add_library(motiondex-core STATIC
     delta_estimation.cpp
     evaluation.cpp
     feature_space.cpp
+    gait_cycles.cpp
     input_error.cpp
     input_normalisation.cpp
     interval_tree.cpp

@@ -621,14 +621,11 @@ void MotionIndex::insert(IndexedTake take)
     extra.features.insert(extra.features.end(), feature.data(), feature.data() + feature.size());
     const std::size_t k = std::size_t(core.k);
     // As build() does: the feature from the vectors as computed, the rest from them as stored.
-    PsiProfile stored;
-    stored.vectors = take.profile.vectors.leftCols(Eigen::Index(k)).cast<float>().cast<double>();
-    stored.weights = take.profile.weights.head(Eigen::Index(k));
     extra.psiVectors.insert(extra.psiVectors.end(), take.profile.vectors.data(),
                             take.profile.vectors.data() + std::size_t(core.attributes) * k);
-    extra.psiWeights.insert(extra.psiWeights.end(), stored.weights.data(), stored.weights.data() + k);
-    extra.weightSum.push_back(stored.weights.sum());
-    const std::vector<float> point = storedPoint(boundPointOf(stored));
+    extra.psiWeights.insert(extra.psiWeights.end(), take.profile.weights.data(), take.profile.weights.data() + k);
+    extra.weightSum.push_back(take.profile.weights.head(Eigen::Index(k)).sum());
+    const std::vector<float> point = storedPoint(boundPointOf(storedProfile(slot)));
     extra.boundPoints.insert(extra.boundPoints.end(), point.begin(), point.end());
     appendNorms(point, m_core->br, extra.boundNorms);
     extra.slotById[take.id] = slot;
@@ -816,12 +813,8 @@ double MotionIndex::psi(const PsiProfile &query, Slot slot) const
 {
     const Core &core = *m_core;
     const Eigen::Index n = core.attributes;
-    const std::size_t stride = std::size_t(n) * std::size_t(core.k);
-    const bool inCore = slot < core.size();
-    const std::size_t local = inCore ? slot : slot - core.size();
-    const float *vectors = (inCore ? core.psiVectors.data() : m_extra->psiVectors.data()) + local * stride;
-    const double *weights = (inCore ? core.psiWeights.data() : m_extra->psiWeights.data())
-                            + local * std::size_t(core.k);
+    const float *vectors = storedVectors(slot);
+    const double *weights = storedWeights(slot);
     double sum = 0.0;
     const Eigen::Index k = std::min<Eigen::Index>(core.k, query.weights.size());
     if (query.vectors.rows() != n || query.vectors.cols() < k) // mixedDot reads n values of each
@@ -892,8 +885,7 @@ double MotionIndex::boundFromDots(const BoundQuery &q, Slot slot, const double *
     const Core &core = *m_core;
     const bool inCore = slot < core.size();
     const std::size_t local = inCore ? slot : slot - core.size();
-    const double *weights = (inCore ? core.psiWeights.data() : m_extra->psiWeights.data())
-                            + local * std::size_t(core.k);
+    const double *weights = storedWeights(slot);
     const double takeSum = inCore ? core.weightSum[local] : m_extra->weightSum[local];
     double loss = 0.0, squared = 0.0;
     for (int i = 0; i < core.bm; ++i) {
@@ -908,19 +900,28 @@ double MotionIndex::boundFromDots(const BoundQuery &q, Slot slot, const double *
     return 0.5 * (q.weightSum + takeSum - loss);
 }
 
+const float *MotionIndex::storedVectors(Slot slot) const
+{
+    const Core &core = *m_core;
+    const std::size_t stride = std::size_t(core.attributes) * std::size_t(core.k);
+    return slot < core.size() ? core.psiVectors.data() + std::size_t(slot) * stride
+                              : m_extra->psiVectors.data() + std::size_t(slot - core.size()) * stride;
+}
+
+const double *MotionIndex::storedWeights(Slot slot) const
+{
+    const Core &core = *m_core;
+    const std::size_t k = std::size_t(core.k);
+    return slot < core.size() ? core.psiWeights.data() + std::size_t(slot) * k
+                              : m_extra->psiWeights.data() + std::size_t(slot - core.size()) * k;
+}
+
 PsiProfile MotionIndex::storedProfile(Slot slot) const
 {
     const Core &core = *m_core;
-    const Eigen::Index n = core.attributes;
-    const bool inCore = slot < core.size();
-    const std::size_t local = inCore ? slot : slot - core.size();
     PsiProfile profile;
-    profile.vectors = Eigen::Map<const Eigen::MatrixXf>((inCore ? core.psiVectors.data() : m_extra->psiVectors.data())
-                                                            + local * std::size_t(n) * std::size_t(core.k),
-                                                        n, core.k)
-                          .cast<double>();
-    profile.weights = Eigen::Map<const Eigen::VectorXd>(
-        (inCore ? core.psiWeights.data() : m_extra->psiWeights.data()) + local * std::size_t(core.k), core.k);
+    profile.vectors = Eigen::Map<const Eigen::MatrixXf>(storedVectors(slot), core.attributes, core.k).cast<double>();
+    profile.weights = Eigen::Map<const Eigen::VectorXd>(storedWeights(slot), core.k);
     return profile;
 }
 

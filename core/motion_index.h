@@ -291,6 +291,9 @@ private:
     struct BoundQuery;
     BoundQuery boundQuery(const PsiProfile &query) const;
     const float *boundPoint(Slot slot) const;
+    // A take's Ψ vectors (k columns of `attributes`, single precision) and weights, where they are kept.
+    const float *storedVectors(Slot slot) const;
+    const double *storedWeights(Slot slot) const;
     double takeBound(const BoundQuery &q, Slot slot, double *distance = nullptr) const;
     double boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance = nullptr) const;
     Eigen::ArrayXd firstBounds(const BoundQuery &q) const;

@@ -13,17 +13,29 @@ namespace motiondex {
 
 namespace {
 
-// First frames of at most `most` windows spread evenly over `frames` frames.
-std::vector<Eigen::Index> windowStarts(Eigen::Index frames, int window, int most)
+// At most `most` windows spread evenly over `frames` frames.
+std::vector<FrameSpan> windowSpans(Eigen::Index frames, int window, int most)
 {
-    std::vector<Eigen::Index> starts;
+    std::vector<FrameSpan> spans;
     if (window <= 0 || frames < window || most <= 0)
-        return starts;
+        return spans;
     const Eigen::Index span = frames - window; // the last window starts here
     const Eigen::Index count = std::min<Eigen::Index>(most, span + 1);
     for (Eigen::Index i = 0; i < count; ++i)
-        starts.push_back(count == 1 ? 0 : i * span / (count - 1));
-    return starts;
+        spans.push_back({count == 1 ? 0 : i * span / (count - 1), window});
+    return spans;
+}
+
+// At most `most` of a take's gait cycles, spread evenly over them.
+std::vector<FrameSpan> cycleSpans(const CalibrationTake &take, int most)
+{
+    const std::vector<FrameSpan> cycles = findGaitCycles(take.frames, take.frameRate).cycles;
+    if (most <= 0 || cycles.size() <= std::size_t(most))
+        return cycles;
+    std::vector<FrameSpan> spread;
+    for (std::size_t i = 0; i < std::size_t(most); ++i)
+        spread.push_back(cycles[most == 1 ? 0 : i * (cycles.size() - 1) / std::size_t(most - 1)]);
+    return spread;
 }
 
 // The targeted score of one window, or nothing when the window does not move or
@@ -42,13 +54,13 @@ std::optional<double> windowScore(const MotionIndex &index, const Eigen::MatrixX
     return index.calibration().score(evidence);
 }
 
-} // namespace
-
-WindowCalibration calibrateWindows(const MotionIndex &index, const std::string &target,
-                                   const std::vector<CalibrationTake> &takes, int window, int windowsPerTake)
+// What calibrateWindows and calibrateCycles share: the pieces of each take
+// that `spansOf` cuts are the samples.
+template<typename SpansOf>
+WindowCalibration calibrate(const MotionIndex &index, const std::string &target,
+                            const std::vector<CalibrationTake> &takes, SpansOf spansOf)
 {
     WindowCalibration calibration;
-    calibration.window = window;
     std::vector<double> wrong, right;
     for (const CalibrationTake &take : takes) {
         const auto slot = index.slotOf(take.id);
@@ -75,8 +87,8 @@ WindowCalibration calibrateWindows(const MotionIndex &index, const std::string &
         };
         const bool reference = take.label == target;
         bool gaveSamples = false;
-        for (const Eigen::Index start : windowStarts(take.frames.rows(), window, windowsPerTake)) {
-            const Eigen::MatrixXd frames = take.frames.middleRows(start, window);
+        for (const FrameSpan &span : spansOf(take)) {
+            const Eigen::MatrixXd frames = take.frames.middleRows(span.first, span.count);
             if (reference) {
                 if (const auto score = leftOut(frames, withGroup))
                     right.push_back(*score);
@@ -97,6 +109,27 @@ WindowCalibration calibrateWindows(const MotionIndex &index, const std::string &
         calibration.referenceWindowsAccepted = std::size_t(
             std::count_if(right.begin(), right.end(), [&](double s) { return s >= calibration.thresholds.match; }));
     }
+    return calibration;
+}
+
+} // namespace
+
+WindowCalibration calibrateWindows(const MotionIndex &index, const std::string &target,
+                                   const std::vector<CalibrationTake> &takes, int window, int windowsPerTake)
+{
+    WindowCalibration calibration = calibrate(index, target, takes, [&](const CalibrationTake &take) {
+        return windowSpans(take.frames.rows(), window, windowsPerTake);
+    });
+    calibration.window = window;
+    return calibration;
+}
+
+WindowCalibration calibrateCycles(const MotionIndex &index, const std::string &target,
+                                  const std::vector<CalibrationTake> &takes, int cyclesPerTake)
+{
+    WindowCalibration calibration =
+        calibrate(index, target, takes, [&](const CalibrationTake &take) { return cycleSpans(take, cyclesPerTake); });
+    calibration.gaitCycles = true;
     return calibration;
 }
 

@@ -3,6 +3,7 @@
 
 #pragma once
 
+#include "gait_cycles.h"
 #include "motion_index.h"
 #include "verdict.h"
 
@@ -36,12 +37,14 @@ struct CalibrationTake
     std::int64_t id = 0; // as the index knows it
     std::string label;
     Eigen::MatrixXd frames;
+    double frameRate = 0.0; // frames per second, for gait cycles (0: not known)
 };
 
 struct WindowCalibration
 {
     VerdictCalibration::Thresholds thresholds; // from the wrong windows' scores
-    int window = 0;
+    int window = 0;          // frames; 0 with gaitCycles
+    bool gaitCycles = false; // calibrated on gait cycles (calibrateCycles), not windows
     std::size_t otherTakes = 0;               // takes of other labels that gave wrong windows
     std::size_t referenceWindows = 0;         // right-answer windows scored
     std::size_t referenceWindowsAccepted = 0; // of them, at or above the match threshold
@@ -59,5 +62,11 @@ struct WindowCalibration
 // so a library of long recordings calibrates in a bounded time.
 WindowCalibration calibrateWindows(const MotionIndex &index, const std::string &target,
                                    const std::vector<CalibrationTake> &takes, int window, int windowsPerTake = 16);
+
+// The same on gait cycles (findGaitCycles) instead of windows, for a recording
+// cut into its strides: at most `cyclesPerTake` cycles of a take, spread evenly
+// over it; a take in which no cycle is found gives no samples.
+WindowCalibration calibrateCycles(const MotionIndex &index, const std::string &target,
+                                  const std::vector<CalibrationTake> &takes, int cyclesPerTake = 16);
 
 } // namespace motiondex

@@ -12,11 +12,19 @@
 # sessions 1-5 (docs/verdict.md). Which wrong windows calibrate them was chosen
 # on the unseen participants' first walks (_00, "unseen, tuning"); their other
 # 16 walks ("unseen, report") were not looked at for it.
-# Usage: docs/compare-study.sh [build-dir] [out.json]
+# With `cycles` the walks are cut into gait cycles instead (compare --cycles),
+# their thresholds calibrated on the library's cycles the same way.
+# Usage: docs/compare-study.sh [build-dir] [out.json] [windows|cycles]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
-json=${2:-$root/docs/results/compare-windows.json}
+cut=${3:-windows}
+case $cut in
+windows) cutArgs=(--window 128 --hop 64) ;;
+cycles) cutArgs=(--cycles) ;;
+*) echo "usage: $0 [build-dir] [out.json] [windows|cycles]" >&2; exit 2 ;;
+esac
+json=${2:-$root/docs/results/compare-$cut.json}
 data=${MOTIONDEX_SHARED_DATA:-$root/../shared/data}/hugadb
 cli=$build/app/cli/motiondex-cli
 work=$(mktemp -d)
@@ -37,7 +45,7 @@ report=(03_01 05_01 05_02 05_03 07_01 07_02 07_03 07_04 08_01 08_02 10_01 10_02 
 for patient in 01 04 06 09 12; do
     for w in "${new[@]}" "${tuning[@]}" "${report[@]}"; do
         "$cli" compare "$library" "$(walk "$w")" --reference-label "HuGaDB_v1_walking_$patient" \
-            --window 128 --hop 64 --csv "$work/p.csv" --json "$work/$patient-$w.json" >/dev/null
+            "${cutArgs[@]}" --csv "$work/p.csv" --json "$work/$patient-$w.json" >/dev/null
     done
 done
 python3 - "$work" "$json" "${tuning[*]}" <<'PY'
@@ -59,7 +67,7 @@ for f in sorted(work.glob("*-*.json")):
     r[kind][1] += len(verdicts)
 def cell(a):
     return f"{a[0]:,} / {a[1]:,} ({100 * a[0] / a[1]:.1f}%)" if a[1] else "–"
-print("| patient | own new walks | other library participants' new walks | unseen participants, tuning | unseen participants, report | threshold | references' own windows |")
+print("| patient | own new walks | other library participants' new walks | unseen participants, tuning | unseen participants, report | threshold | references' own pieces |")
 print("|---|---:|---:|---:|---:|---:|---:|")
 total = {k: [0, 0] for k in kinds}
 for p, r in sorted(rows.items()):

@@ -72,6 +72,15 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     m_hop->setValue(64);
     m_hop->setSuffix(tr(" frames"));
     describeControl(m_hop, tr("Hop"), tr("Frames between the starts of two windows"));
+    m_cycles = new QCheckBox(tr("By gait c&ycle"));
+    m_cycles->setObjectName(QStringLiteral("comparisonByCycle"));
+    describeControl(m_cycles, tr("By gait cycle"),
+                    tr("The recording is cut into its strides, where it repeats like a walk, and judged stride by "
+                       "stride instead of in windows, as the CLI's --cycles"));
+    connect(m_cycles, &QCheckBox::toggled, this, [this](bool cycles) {
+        m_window->setEnabled(!cycles);
+        m_hop->setEnabled(!cycles);
+    });
     auto *labelText = new QLabel(tr("Refere&nces:"));
     labelText->setBuddy(m_label);
     auto *windowText = new QLabel(tr("&Window:"));
@@ -86,6 +95,7 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     top->addWidget(m_window);
     top->addWidget(hopText);
     top->addWidget(m_hop);
+    top->addWidget(m_cycles);
     top->addStretch(1);
 
     m_compareRecordings = new QCheckBox(tr("Compare each recording made on this tab"));
@@ -231,8 +241,14 @@ bool ComparisonPanel::setReferenceLabel(const QString &label)
 
 void ComparisonPanel::setWindow(int window, int hop)
 {
+    m_cycles->setChecked(false);
     m_window->setValue(window);
     m_hop->setValue(hop);
+}
+
+void ComparisonPanel::setByGaitCycle()
+{
+    m_cycles->setChecked(true);
 }
 
 bool ComparisonPanel::comparesRecordings() const
@@ -243,7 +259,7 @@ bool ComparisonPanel::comparesRecordings() const
 ComparisonQuestion ComparisonPanel::question() const
 {
     // Every comparison made here is kept: the trend is built from them.
-    return {referenceLabel(), m_window->value(), m_hop->value(), true};
+    return {referenceLabel(), m_window->value(), m_hop->value(), true, m_cycles->isChecked()};
 }
 
 void ComparisonPanel::compareFile(const QString &file, const LoadOptions &options)
@@ -291,9 +307,12 @@ void ComparisonPanel::display(const Comparison &c)
                 .arg(c.windows.front().verdict.score, 0, 'f', 3)
                 .arg(c.windows.front().verdict.matchThreshold, 0, 'f', 3));
     else
-        m_summary->setText(tr("%1 against %n reference take(s) labelled \"%2\": %3 window(s), %4 match, %5 "
-                              "uncertain, %6 no match",
-                              nullptr, c.references)
+        m_summary->setText((c.gaitCycles ? tr("%1 against %n reference take(s) labelled \"%2\": %3 stride(s), %4 "
+                                              "match, %5 uncertain, %6 no match",
+                                              nullptr, c.references)
+                                         : tr("%1 against %n reference take(s) labelled \"%2\": %3 window(s), %4 "
+                                              "match, %5 uncertain, %6 no match",
+                                              nullptr, c.references))
                                .arg(take, c.referenceLabel)
                                .arg(c.windows.size())
                                .arg(c.count(VerdictKind::Match))
@@ -322,7 +341,7 @@ void ComparisonPanel::display(const Comparison &c)
     m_chart->addSeries(score);
     m_chart->addSeries(threshold);
     auto *x = new QValueAxis;
-    x->setTitleText(tr("first frame of the window"));
+    x->setTitleText(c.gaitCycles ? tr("first frame of the stride") : tr("first frame of the window"));
     x->setLabelFormat(QStringLiteral("%d"));
     x->setRange(c.windows.front().firstFrame, std::max(c.windows.back().firstFrame, c.windows.front().lastFrame));
     auto *y = new QValueAxis;

@@ -44,6 +44,8 @@ public:
     bool setReferenceLabel(const QString &label);
     // Windows of `window` frames every `hop` (0: the whole recording).
     void setWindow(int window, int hop);
+    // Stride by stride (gait cycles) instead of windows.
+    void setByGaitCycle();
     // The last answer, if any.
     const std::optional<Comparison> &comparison() const { return m_comparison; }
     bool comparesRecordings() const;
@@ -72,6 +74,7 @@ private:
     LabelCombo *m_label = nullptr;
     QSpinBox *m_window = nullptr;
     QSpinBox *m_hop = nullptr;
+    QCheckBox *m_cycles = nullptr;
     QCheckBox *m_compareRecordings = nullptr;
     QPushButton *m_compareFile = nullptr;
     QLabel *m_summary = nullptr;

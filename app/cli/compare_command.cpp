@@ -26,6 +26,9 @@ int runCompare(const QStringList &arguments)
     parser.addOption({"reference-label", "The label of the reference takes (required).", "LABEL"});
     parser.addOption({"window", "Judge the recording in windows of N frames [the whole recording].", "N"});
     parser.addOption({"hop", "Frames between window starts [the window length].", "H"});
+    parser.addOption({"cycles",
+                      "Judge the recording stride by stride: cut it into gait cycles, where it repeats like a walk "
+                      "(instead of --window)."});
     parser.addOption({"csv", "Write the per-channel profile to OUT, one row per channel (required).", "OUT"});
     parser.addOption({"json", "Also write the profile and the verdict of each window as JSON to OUT.", "OUT"});
     parser.addOption(
@@ -40,7 +43,7 @@ int runCompare(const QStringList &arguments)
         return parser.isSet("help") ? 0 : kExitUsage;
     const QStringList args = parser.positionalArguments();
     const char *usage =
-        "usage: motiondex-cli compare LIBRARY TAKE --reference-label LABEL [--window N [--hop H]] "
+        "usage: motiondex-cli compare LIBRARY TAKE --reference-label LABEL [--window N [--hop H] | --cycles] "
         "--csv OUT [--json OUT] [--pdf OUT] [--keep]\n";
     if (args.size() != 2 || !parser.isSet("csv") || !parser.isSet("reference-label")) {
         err() << usage;
@@ -50,6 +53,10 @@ int runCompare(const QStringList &arguments)
     if (!load)
         return kExitUsage;
     int window = 0, hop = 0;
+    if (parser.isSet("cycles") && (parser.isSet("window") || parser.isSet("hop"))) {
+        err() << "error: --cycles cuts the recording itself; it takes no --window or --hop\n";
+        return kExitUsage;
+    }
     if (parser.isSet("window")) {
         const auto w = intList(parser.value("window"), "window");
         const auto h = parser.isSet("hop") ? intList(parser.value("hop"), "hop") : w;
@@ -60,7 +67,8 @@ int runCompare(const QStringList &arguments)
         window = w->front();
         hop = h->front();
     }
-    const ComparisonQuestion question{parser.value("reference-label"), window, hop, parser.isSet("keep")};
+    const ComparisonQuestion question{parser.value("reference-label"), window, hop, parser.isSet("keep"),
+                                      parser.isSet("cycles")};
     const QString &label = question.referenceLabel;
     if (!requireExisting(args[0]))
         return kExitInput;
@@ -79,8 +87,9 @@ int runCompare(const QStringList &arguments)
     const Comparison &c = *answer;
 
     out() << args[1] << " against " << c.references << " reference take(s) labelled \"" << label << "\"\n"
-          << QStringLiteral("%1 window(s): %2 match, %3 uncertain, %4 no-match\n")
+          << QStringLiteral("%1 %2: %3 match, %4 uncertain, %5 no-match\n")
                  .arg(c.windows.size())
+                 .arg(c.gaitCycles ? QStringLiteral("gait cycle(s)") : QStringLiteral("window(s)"))
                  .arg(c.count(VerdictKind::Match))
                  .arg(c.count(VerdictKind::Uncertain))
                  .arg(c.count(VerdictKind::NoMatch));

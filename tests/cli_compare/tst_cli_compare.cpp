@@ -55,6 +55,7 @@ private slots:
     void profileMeasuresLevelAndRangeInReferenceSpreads();
     void sameParticipantsNewWalkIsLikeTheReferences();
     void otherParticipantsWalksAreNot();
+    void walksAreComparedStrideByStride();
     void reportIsPrinted();
     void keptComparisonsMakeTheTrend();
     void refusals();
@@ -219,6 +220,66 @@ void TestCliCompare::otherParticipantsWalksAreNot()
     QVERIFY(windows > 400);
     QVERIFY2(accepted <= 0.03 * windows,
              qPrintable(QStringLiteral("%1 of %2 windows accepted").arg(accepted).arg(windows)));
+}
+
+// --cycles: the walk is cut into its strides (core/gait_cycles.h), each judged
+// against thresholds calibrated on the library's strides.
+void TestCliCompare::walksAreComparedStrideByStride()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_04_04.txt"));
+    QVERIFY(!m_library.isEmpty());
+    const QStringList cycles{QStringLiteral("--cycles")};
+    const Comparison own = compare(walk(QStringLiteral("04_04")), cycles);
+    QVERIFY2(own.run.code == 0, qPrintable(own.run.text()));
+    QCOMPARE(own.json.value("cut").toString(), QStringLiteral("gait-cycles"));
+    const int stride = own.json.value("stride_frames").toInt();
+    QVERIFY2(stride >= 40 && stride <= 75, qPrintable(QString::number(stride))); // about 1 s at HuGaDB's 56 Hz
+    QVERIFY(own.json.value("stride_channel").toString().startsWith(QLatin1String("gyro_")));
+    const QJsonArray strides = own.json.value("windows").toArray();
+    // 6,188 frames: about 119 strides; measured 116, the walk's ends standing.
+    QVERIFY2(strides.size() >= 100 && strides.size() <= 130, qPrintable(QString::number(strides.size())));
+    QVERIFY2(own.run.out.contains(QStringLiteral("%1 gait cycle(s):").arg(strides.size())), qPrintable(own.run.out));
+    int lastFrame = 0, matched = 0;
+    for (const QJsonValue &w : strides) {
+        const QStringList frames = w.toObject().value("frames").toString().split(QChar(0x2013));
+        QCOMPARE(frames.size(), 2);
+        const int first = frames[0].toInt(), last = frames[1].toInt();
+        QVERIFY(first > lastFrame && last - first + 1 >= stride * 6 / 10 && last - first + 1 <= stride * 3 / 2);
+        lastFrame = last;
+        matched += w.toObject().value("verdict").toString() == QLatin1String("match") ? 1 : 0;
+    }
+    // The thresholds: 16 strides of each of the 12 other participants' walks, each
+    // with its walk and with its participant left out; the references' own strides
+    // (04_03 has 14) with their reference left out.
+    const QJsonObject calibration = own.json.value("window_calibration").toObject();
+    QVERIFY(calibration.value("gait_cycles").toBool());
+    QCOMPARE(calibration.value("other_takes").toInt(), 12);
+    QCOMPARE(calibration.value("wrong_windows").toInt(), 12 * 16 * 2);
+    QCOMPARE(calibration.value("reference_windows").toInt(), 3 * 16 + 14);
+    // Measured 76 of 116 strides (windows of 128 frames: 52 of 95); half is asserted.
+    QVERIFY2(matched >= strides.size() / 2, qPrintable(QString::number(matched)));
+
+    int others = 0, accepted = 0;
+    for (const char *other : {"06_06", "12_06", "01_03", "07_00"}) {
+        const Comparison c = compare(walk(QString::fromLatin1(other)), cycles);
+        QVERIFY2(c.run.code == 0, qPrintable(c.run.text()));
+        for (const QJsonValue &w : c.json.value("windows").toArray()) {
+            ++others;
+            accepted += w.toObject().value("verdict").toString() == QLatin1String("match") ? 1 : 0;
+        }
+    }
+    QVERIFY(others > 400);
+    QVERIFY2(accepted <= 0.03 * others, qPrintable(QStringLiteral("%1 of %2 strides accepted").arg(accepted).arg(others)));
+
+    // A recording too short for a stride, and both cuts at once, are refused.
+    const Comparison tooShort = compare(walk(QStringLiteral("04_05")), cycles);
+    QCOMPARE(tooShort.run.code, 1);
+    QVERIFY2(tooShort.run.err.contains(QLatin1String("HuGaDB_v1_walking_04_05.txt: no gait cycles:")),
+             qPrintable(tooShort.run.text()));
+    const Comparison both = compare(walk(QStringLiteral("04_04")), {QStringLiteral("--cycles"), QStringLiteral("--window"),
+                                                                     QStringLiteral("128")});
+    QCOMPARE(both.run.code, 2);
+    QVERIFY(both.run.err.contains(QLatin1String("--cycles")));
 }
 
 // --pdf: the therapist's printed report, read back with poppler, says what the CSV and the JSON say.

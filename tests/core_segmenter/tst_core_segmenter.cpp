@@ -3,9 +3,11 @@
 
 // Cutting attempts from a stream by motion: on made-up streams whose bounds are
 // exact, and on Auslan session 6 (held out: the segmenter's speeds were chosen
-// on sessions 1–5) joined into one stream with pauses.
+// on sessions 1–5) joined into one stream with pauses; and cutting a walk
+// into gait cycles, on a made-up walk whose strides are known and on HuGaDB.
 #include "shared_data.h"
 
+#include "gait_cycles.h"
 #include "motion_segmenter.h"
 #include "segmentation_study.h"
 #include "take_loader.h"
@@ -50,6 +52,9 @@ private slots:
     void endOfStreamEndsTheAttempt();
     void badArgumentsAreRefused();
     void heldOutSessionIsCutIntoItsSigns();
+    void walkIsCutIntoItsStrides();
+    void noCyclesWhereNothingRepeats();
+    void realWalksAreCutIntoStrides();
 };
 
 void TestCoreSegmenter::oneMovementIsOneAttempt()
@@ -156,4 +161,87 @@ void TestCoreSegmenter::heldOutSessionIsCutIntoItsSigns()
 }
 
 QTEST_MAIN(TestCoreSegmenter)
+// A made-up walk: strides of 100 frames (1 s) on four channels of different
+// phases and harmonics, noise, and a 3-second pause in the middle.
+void TestCoreSegmenter::walkIsCutIntoItsStrides()
+{
+    std::mt19937 random(11);
+    std::normal_distribution<double> noise(0.0, 0.05);
+    const Eigen::Index frames = 2300, pauseFrom = 1000, pauseTo = 1300;
+    Eigen::MatrixXd walk(frames, 4);
+    for (Eigen::Index r = 0; r < frames; ++r) {
+        const double phase = 2 * 3.141592653589793 * double(r) / 100.0;
+        const bool paused = r >= pauseFrom && r < pauseTo;
+        for (Eigen::Index c = 0; c < 4; ++c) {
+            const double swing = std::sin(phase + double(c)) + 0.6 * std::sin(2 * phase + 0.5 * double(c));
+            walk(r, c) = (paused ? 0.0 : swing) + noise(random);
+        }
+    }
+    const GaitCycles g = findGaitCycles(walk, kRate);
+    QVERIFY2(g.failure.empty(), g.failure.c_str());
+    QVERIFY2(std::abs(g.stride - 100) <= 2, qPrintable(QString::number(g.stride)));
+    QVERIFY(g.periodicity > 0.5);
+    QVERIFY(g.eventChannel >= 0 && g.eventChannel < 4);
+    // 10 strides before the pause, 10 after; a cycle on either side of the pause
+    // may be lost to it, none spans it, and each is one stride long.
+    QVERIFY2(g.cycles.size() >= 17 && g.cycles.size() <= 19, qPrintable(QString::number(g.cycles.size())));
+    Eigen::Index end = 0;
+    for (const FrameSpan &c : g.cycles) {
+        QVERIFY(c.first >= end); // in time order, not overlapping
+        end = c.first + c.count;
+        QVERIFY2(std::abs(c.count - 100) <= 5, qPrintable(QString::number(c.count)));
+        QVERIFY(end <= pauseFrom + 5 || c.first >= pauseTo - 5);
+    }
+    QVERIFY(end <= frames);
+}
+
+void TestCoreSegmenter::noCyclesWhereNothingRepeats()
+{
+    std::mt19937 random(5);
+    std::normal_distribution<double> step(0.0, 1.0);
+    Eigen::MatrixXd wander(2000, 3); // a random walk of the hand, not of the feet
+    wander.row(0).setZero();
+    for (Eigen::Index r = 1; r < wander.rows(); ++r)
+        for (Eigen::Index c = 0; c < 3; ++c)
+            wander(r, c) = wander(r - 1, c) + step(random);
+    const GaitCycles g = findGaitCycles(wander, kRate);
+    QVERIFY(g.cycles.empty());
+    QVERIFY2(g.failure.find("does not repeat like a walk") != std::string::npos, g.failure.c_str());
+    const GaitCycles still = findGaitCycles(Eigen::MatrixXd::Constant(500, 3, 2.0), kRate);
+    QVERIFY(still.cycles.empty());
+    QCOMPARE(still.failure, std::string("no channel moves"));
+    const GaitCycles sign = findGaitCycles(Eigen::MatrixXd::Random(60, 22), kRate); // an Auslan sign's length
+    QVERIFY(sign.cycles.empty());
+    QVERIFY2(sign.failure.find("too short to find a stride") != std::string::npos, sign.failure.c_str());
+}
+
+// HuGaDB's walks, read as the application reads them (the rate unknown: 100 Hz
+// assumed; HuGaDB's sensors run at about 56 Hz): a stride of about a second,
+// cut at a gyroscope's peaks (on the shin or thigh, which swing once a stride),
+// covering nearly the whole walk.
+void TestCoreSegmenter::realWalksAreCutIntoStrides()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_01_00.txt"));
+    for (const char *name : {"01_00", "04_04", "08_00", "10_01", "12_06"}) {
+        const QString file = sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_%1.txt").arg(QLatin1String(name)));
+        const Take take = loadTake(file.toStdString());
+        const GaitCycles g = findGaitCycles(take.frames, take.frameRate);
+        const QString what = QStringLiteral("%1: stride %2, %3 cycles, channel %4 %5")
+                                 .arg(QLatin1String(name))
+                                 .arg(g.stride)
+                                 .arg(g.cycles.size())
+                                 .arg(g.eventChannel)
+                                 .arg(QString::fromStdString(g.failure));
+        QVERIFY2(g.failure.empty(), qPrintable(what));
+        QVERIFY2(g.stride >= 40 && g.stride <= 75, qPrintable(what)); // 0.7–1.3 s at 56 Hz
+        const std::string channel = take.channelNames.at(std::size_t(g.eventChannel));
+        QVERIFY2(channel.rfind("gyro_", 0) == 0 && (channel[6] == 's' || channel[6] == 't'), qPrintable(what));
+        Eigen::Index covered = 0;
+        for (const FrameSpan &c : g.cycles)
+            covered += c.count;
+        // Measured: 97–100% of each of these walks (standing at either end is not a stride).
+        QVERIFY2(double(covered) >= 0.9 * double(take.frameCount()), qPrintable(what));
+    }
+}
+
 #include "tst_core_segmenter.moc"

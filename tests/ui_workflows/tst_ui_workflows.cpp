@@ -523,6 +523,26 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     QVERIFY2(glove->error.contains(QLatin1String("hello-1.tsd")) && glove->error.contains(QLatin1String("22 channels")),
              qPrintable(glove->error));
 
+    // Stride by stride (Alt+Y: "By gait cycle"): the walk cut into its gait cycles,
+    // judged by thresholds calibrated on the library's strides; pressed twice, back to windows.
+    auto *byCycle = panel->findChild<QCheckBox *>(QStringLiteral("comparisonByCycle"));
+    QVERIFY(byCycle && !byCycle->isChecked());
+    QTest::keyClick(&window, Qt::Key_Y, Qt::AltModifier);
+    QTRY_VERIFY(byCycle->isChecked());
+    const auto strides = compare(walk("04_04"));
+    QVERIFY(strides);
+    QVERIFY2(strides->error.isEmpty(), qPrintable(strides->error));
+    QVERIFY(strides->gaitCycles && strides->windowCalibration.gaitCycles);
+    QVERIFY2(strides->windows.size() >= 100 && strides->windows.size() <= 130,
+             qPrintable(QString::number(strides->windows.size())));
+    QVERIFY2(summary->text().contains(QStringLiteral("%1 stride(s)").arg(strides->windows.size())),
+             qPrintable(summary->text()));
+    QVERIFY2(calibration->text().contains(QLatin1String("strides of about")), qPrintable(calibration->text()));
+    QVERIFY2(strides->count(VerdictKind::Match) >= int(strides->windows.size()) / 2,
+             qPrintable(QString::number(strides->count(VerdictKind::Match))));
+    QTest::keyClick(&window, Qt::Key_Y, Qt::AltModifier);
+    QTRY_VERIFY(!byCycle->isChecked());
+
     // The report and the CSV of the last comparison that succeeded.
     QVERIFY(compare(walk("04_04")));
     QSignalSpy exported(panel, &ComparisonPanel::exportFinished);

@@ -3,6 +3,8 @@
 
 #include "comparison.h"
 
+#include "gait_cycles.h"
+
 #include "query_export.h"
 #include "session_records.h"
 #include "take_loader.h"
@@ -38,6 +40,7 @@ ComparisonSummary Comparison::summary(const QDateTime &when) const
     s.when = when;
     s.take = take;
     s.window = window;
+    s.gaitCycles = gaitCycles;
     s.windows = int(windows.size());
     s.matched = count(VerdictKind::Match);
     std::vector<double> scores, deviations;
@@ -65,15 +68,16 @@ std::vector<ComparisonSummary> Comparison::trend(const QDateTime &now) const
 }
 
 Comparison compareWithReferences(const MotionIndex &index, const Take &take, const QString &name,
-                                 const QString &referenceLabel, const std::vector<Eigen::MatrixXd> &references,
-                                 int window, int hop, const WindowCalibration *windows, const LibraryLayout &layout)
+                                 const ComparisonQuestion &question, const std::vector<Eigen::MatrixXd> &references,
+                                 const WindowCalibration *pieces, const LibraryLayout &layout)
 {
     Comparison c;
     c.take = name;
-    c.referenceLabel = referenceLabel;
+    c.referenceLabel = question.referenceLabel;
     c.references = int(references.size());
-    c.window = window;
-    c.hop = window > 0 ? hop : 0;
+    c.gaitCycles = question.gaitCycles;
+    c.window = c.gaitCycles ? 0 : question.window;
+    c.hop = c.window > 0 ? question.hop : 0;
     if (take.frames.cols() != index.attributes()) {
         c.error = QStringLiteral("%1: the take has %2 channels; the library's takes have %3")
                       .arg(name)
@@ -82,49 +86,71 @@ Comparison compareWithReferences(const MotionIndex &index, const Take &take, con
         return c;
     }
     if (references.empty()) {
-        c.error = QStringLiteral("the library has no indexed take labelled \"%1\"").arg(referenceLabel);
+        c.error = QStringLiteral("the library has no indexed take labelled \"%1\"").arg(c.referenceLabel);
         return c;
     }
-    // The verdict over time: each window asks "does this move like the references?".
-    const std::vector<Take> pieces = window > 0 ? cutIntoWindows(take, window, hop) : std::vector<Take>{take};
-    if (pieces.empty()) {
-        c.error = QStringLiteral("%1: %2 frames are fewer than one window of %3")
-                      .arg(name)
-                      .arg(take.frames.rows())
-                      .arg(window);
-        return c;
+    // The verdict over time: each window or stride asks "does this move like the references?".
+    std::vector<FrameSpan> spans;
+    if (c.gaitCycles) {
+        const GaitCycles cycles = findGaitCycles(take.frames, take.frameRate);
+        if (!cycles.failure.empty()) {
+            c.error = QStringLiteral("%1: no gait cycles: %2").arg(name, QString::fromStdString(cycles.failure));
+            return c;
+        }
+        spans = cycles.cycles;
+        c.stride = cycles.stride;
+        c.strideChannel = layout.name(cycles.eventChannel);
+    } else if (c.window > 0) {
+        for (Eigen::Index start = 0; start + c.window <= take.frameCount(); start += c.hop)
+            spans.push_back({start, c.window});
+        if (spans.empty()) {
+            c.error = QStringLiteral("%1: %2 frames are fewer than one window of %3")
+                          .arg(name)
+                          .arg(take.frames.rows())
+                          .arg(c.window);
+            return c;
+        }
+    } else {
+        spans.push_back({0, take.frameCount()});
     }
     QueryOptions options;
     options.topK = 1;
     options.withTrace = false;
-    options.targetLabel = referenceLabel.toStdString();
-    const bool windowThresholds = window > 0 && windows && windows->isCalibrated();
-    if (windowThresholds) {
-        c.windowCalibration = *windows;
+    options.targetLabel = c.referenceLabel.toStdString();
+    const bool cut = c.gaitCycles || c.window > 0;
+    const bool pieceThresholds = cut && pieces && pieces->isCalibrated();
+    const QString what = c.gaitCycles ? QStringLiteral("gait cycles (strides)")
+                                      : QStringLiteral("windows of %1 frames").arg(c.window);
+    if (pieceThresholds) {
+        c.windowCalibration = *pieces;
         c.calibrationNote =
             QStringLiteral(
-                "Each window is judged against thresholds calibrated on %1 windows of %2 frames from %3 "
-                "other take(s) of the library; of the references' own windows, each with its reference "
-                "left out, %4% reach the match threshold.")
-                .arg(windows->thresholds.wrongSamples)
-                .arg(window)
-                .arg(windows->otherTakes)
-                .arg(100.0 * windows->referenceAcceptance(), 0, 'f', 0);
-    } else if (window > 0) {
+                "Each %1 is judged against thresholds calibrated on %2 %3 from %4 other take(s) of the "
+                "library; of the references' own, each with its reference left out, %5% reach the match threshold.")
+                .arg(c.gaitCycles ? QStringLiteral("stride") : QStringLiteral("window"))
+                .arg(pieces->thresholds.wrongSamples)
+                .arg(what)
+                .arg(pieces->otherTakes)
+                .arg(100.0 * pieces->referenceAcceptance(), 0, 'f', 0);
+    } else if (cut) {
         c.calibrationNote = QStringLiteral(
-                                "The library has no take of another label long enough for windows of %1 "
-                                "frames, so the windows are judged by thresholds calibrated on whole takes, "
-                                "which a window rarely reaches.")
-                                .arg(window);
+                                "The library has no take of another label to cut into %1, so they are judged by "
+                                "thresholds calibrated on whole takes, which a piece of a take rarely reaches.")
+                                .arg(what);
     }
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
-        const int first = window > 0 ? int(i) * hop + 1 : 1;
-        ComparisonWindow w{first, first + int(pieces[i].frames.rows()) - 1, {}};
+    if (c.gaitCycles)
+        c.calibrationNote = QStringLiteral("%1 strides of about %2 frames, cut at the peaks of %3. ")
+                                .arg(spans.size())
+                                .arg(c.stride)
+                                .arg(c.strideChannel)
+                            + c.calibrationNote;
+    for (const FrameSpan &span : spans) {
+        ComparisonWindow w{int(span.first) + 1, int(span.first + span.count), {}};
         try {
-            const PsiProfile profile = index.describe(TakeMoments::of(pieces[i].frames));
-            w.verdict = windowThresholds ? index.calibration().judgeWith(index.evidence(profile, options),
-                                                                         windows->thresholds, *options.targetLabel)
-                                         : index.query(profile, options).verdict;
+            const PsiProfile profile = index.describe(TakeMoments::of(take.frames.middleRows(span.first, span.count)));
+            w.verdict = pieceThresholds ? index.calibration().judgeWith(index.evidence(profile, options),
+                                                                        pieces->thresholds, *options.targetLabel)
+                                        : index.query(profile, options).verdict;
         } catch (const std::invalid_argument &error) {
             w.verdict.reason = error.what(); // a window in which nothing moves: no match, and why
         }
@@ -170,17 +196,24 @@ QJsonObject comparisonJson(const Comparison &c)
     QJsonObject json{{"take", c.take},
                      {"reference_label", c.referenceLabel},
                      {"references", c.references},
+                     {"cut", c.gaitCycles ? QStringLiteral("gait-cycles") : c.window > 0 ? QStringLiteral("windows")
+                                                                                         : QStringLiteral("whole")},
                      {"channels", channels},
                      {"windows", verdicts}};
     if (c.windowCalibration.isCalibrated()) {
         const WindowCalibration &w = c.windowCalibration;
         json["window_calibration"] = QJsonObject{{"window", w.window},
+                                                 {"gait_cycles", w.gaitCycles},
                                                  {"wrong_windows", qint64(w.thresholds.wrongSamples)},
                                                  {"other_takes", qint64(w.otherTakes)},
                                                  {"match_threshold", w.thresholds.match},
                                                  {"uncertain_threshold", w.thresholds.uncertain},
                                                  {"reference_windows", qint64(w.referenceWindows)},
                                                  {"reference_windows_accepted", qint64(w.referenceWindowsAccepted)}};
+    }
+    if (c.gaitCycles) {
+        json["stride_frames"] = c.stride;
+        json["stride_channel"] = c.strideChannel;
     }
     if (!c.calibrationNote.isEmpty())
         json["calibration"] = c.calibrationNote;

@@ -36,14 +36,16 @@ struct ComparisonWindow
 };
 
 // What the therapist asks: compare with the takes labelled `referenceLabel`,
-// in windows of `window` frames every `hop` (0: the whole recording); `keep`
-// adds the comparison to the library's history (session_records.h).
+// in windows of `window` frames every `hop` (0: the whole recording), or stride
+// by stride when `gaitCycles` (core/gait_cycles.h; `window` is then ignored);
+// `keep` adds the comparison to the library's history (session_records.h).
 struct ComparisonQuestion
 {
     QString referenceLabel;
     int window = 0;
     int hop = 0;
     bool keep = false;
+    bool gaitCycles = false;
 };
 
 // One comparison as the library's history keeps it: what a trend over a
@@ -53,7 +55,8 @@ struct ComparisonSummary
     QDateTime when; // UTC
     QString take;
     int window = 0;
-    int windows = 0;
+    bool gaitCycles = false;
+    int windows = 0; // or cycles
     int matched = 0;
     double medianScore = 0.0;
     double medianDeviations = 0.0; // of the profile's channels
@@ -68,8 +71,11 @@ struct Comparison
     QString take; // the recording's file, or what it was called
     QString referenceLabel;
     int references = 0;
-    int window = 0; // 0: the whole recording
+    int window = 0; // 0: the whole recording, or gait cycles
     int hop = 0;
+    bool gaitCycles = false;
+    int stride = 0;                         // with gaitCycles: the stride found, in frames
+    QString strideChannel;                  // and the channel whose peaks cut it
     std::vector<ComparisonWindow> windows;  // in time order; one for the whole recording
     std::vector<ChannelDifference> profile; // in channel order
     QStringList channelNames;               // of `profile`
@@ -92,14 +98,15 @@ struct Comparison
     std::vector<ComparisonSummary> trend(const QDateTime &now) const;
 };
 
-// `window` 0: the whole recording, judged by the library's own thresholds;
-// otherwise each window, by `windows` (calibrateWindows for the same label and
-// window length) when it is calibrated. Never throws; a recording that cannot
-// be compared (another channel count, fewer frames than a window, no
-// references) comes back with its error.
+// The question's `window` 0: the whole recording, judged by the library's own
+// thresholds; otherwise each window or gait cycle, by `pieces` (calibrateWindows
+// or calibrateCycles for the same label and cut) when it is calibrated. Never
+// throws; a recording that cannot be compared (another channel count, fewer
+// frames than a window, no gait cycle found, no references) comes back with
+// its error.
 Comparison compareWithReferences(const MotionIndex &index, const Take &take, const QString &name,
-                                 const QString &referenceLabel, const std::vector<Eigen::MatrixXd> &references,
-                                 int window, int hop, const WindowCalibration *windows, const LibraryLayout &layout);
+                                 const ComparisonQuestion &question, const std::vector<Eigen::MatrixXd> &references,
+                                 const WindowCalibration *pieces, const LibraryLayout &layout);
 
 // The profile as CSV (channel, difference, spread, deviations), everything as
 // JSON, and the printed report's lines.

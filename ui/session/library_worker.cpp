@@ -1039,9 +1039,9 @@ void LibraryWorker::compareRecording(quint64 request, const QString &file, const
         emit compared(request, refused);
         return;
     }
-    const WindowCalibration *windows = question.window > 0 ? &windowCalibration(*j, label, question.window) : nullptr;
-    Comparison c = compareWithReferences(*j->index, j->take, file, label, j->references, question.window, question.hop,
-                                         windows, m_layout);
+    const bool cut = question.gaitCycles || question.window > 0;
+    const WindowCalibration *pieces = cut ? &pieceCalibration(*j, question) : nullptr;
+    Comparison c = compareWithReferences(*j->index, j->take, file, question, j->references, pieces, m_layout);
     if (c.error.isEmpty())
         keepInHistory(c, question.keep);
     emit compared(request, c);
@@ -1067,7 +1067,8 @@ void LibraryWorker::keepInHistory(Comparison &c, bool keep)
         const auto summary = comparisonFromRecord(record, c.referenceLabel);
         if (!summary)
             continue;
-        const bool same = !path.isEmpty() && summary->take == path && summary->window == c.window;
+        const bool same = !path.isEmpty() && summary->take == path && summary->window == c.window
+                          && summary->gaitCycles == c.gaitCycles;
         if (same)
             replaced << key;
         (same ? again : c.history).push_back(*summary);
@@ -1114,17 +1115,21 @@ void LibraryWorker::saveRecord(quint64 request, const QString &key, const QJsonO
     emit requestFinished(request, ok, ok ? QString() : why);
 }
 
-const WindowCalibration &LibraryWorker::windowCalibration(const Judgement &j, const QString &label, int window)
+const WindowCalibration &LibraryWorker::pieceCalibration(const Judgement &j, const ComparisonQuestion &question)
 {
+    const QString &label = question.referenceLabel;
+    const int window = question.gaitCycles ? 0 : question.window;
     WindowCalibrationCache &cache = m_windowCalibration;
-    if (cache.index.lock() == j.index && cache.label == label && cache.calibration.window == window)
+    if (cache.index.lock() == j.index && cache.label == label && cache.calibration.window == window
+        && cache.calibration.gaitCycles == question.gaitCycles)
         return cache.calibration;
     // The references, and other labels' takes: every one up to a bound, beyond
     // it a reproducible spread over them in id order (each gives up to 16 windows).
     constexpr std::size_t kMostOtherTakes = 240;
     std::vector<CalibrationTake> takes;
+    // The references' rates are the new recording's: the same person on the same device.
     for (std::size_t i = 0; i < j.referenceIds.size(); ++i)
-        takes.push_back({j.referenceIds[i], label.toStdString(), j.references[i]});
+        takes.push_back({j.referenceIds[i], label.toStdString(), j.references[i], j.take.frameRate});
     std::vector<qint64> others;
     for (const auto &[id, entry] : m_entries)
         if (entry.label != label.toStdString() && j.index->slotOf(id))
@@ -1134,9 +1139,11 @@ const WindowCalibration &LibraryWorker::windowCalibration(const Judgement &j, co
     for (std::size_t i = 0; i < count; ++i) {
         const qint64 id = others[i * others.size() / count];
         if (std::optional<Take> take = m_store->take(id))
-            takes.push_back({id, take->label, std::move(take->frames)});
+            takes.push_back({id, take->label, std::move(take->frames), take->frameRate});
     }
-    cache = {j.index, label, calibrateWindows(*j.index, label.toStdString(), takes, window)};
+    cache = {j.index, label,
+             question.gaitCycles ? calibrateCycles(*j.index, label.toStdString(), takes)
+                                 : calibrateWindows(*j.index, label.toStdString(), takes, window)};
     return cache.calibration;
 }
 

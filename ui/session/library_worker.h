@@ -148,11 +148,11 @@ private:
     std::optional<Judgement> prepareJudgement(const QString &file, const LoadOptions &options,
                                               const std::optional<Take> &take, const QString &label,
                                               QString *error) const;
-    // The thresholds for windows of `window` frames judged against `label`'s
-    // references (core/window_calibration.h), from the library's takes; kept
-    // until the index or the question changes, so recording after recording on
-    // the Compare tab calibrates once.
-    const WindowCalibration &windowCalibration(const Judgement &judgement, const QString &label, int window);
+    // The thresholds for the question's windows or gait cycles judged against
+    // its label's references (core/window_calibration.h), from the library's
+    // takes; kept until the index or the question changes, so recording after
+    // recording on the Compare tab calibrates once.
+    const WindowCalibration &pieceCalibration(const Judgement &judgement, const ComparisonQuestion &question);
     // Adds the earlier comparisons with c's references to c, and c to them when `keep`.
     void keepInHistory(Comparison &c, bool keep);
     struct WindowCalibrationCache

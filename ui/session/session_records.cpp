@@ -48,6 +48,7 @@ QJsonObject comparisonRecord(const ComparisonSummary &s, const QString &referenc
                        {"take", s.take},
                        {"reference_label", referenceLabel},
                        {"window", s.window},
+                       {"gait_cycles", s.gaitCycles},
                        {"windows", s.windows},
                        {"matched", s.matched},
                        {"median_score", s.medianScore},
@@ -66,6 +67,7 @@ std::optional<ComparisonSummary> comparisonFromRecord(const QJsonObject &record,
         return std::nullopt;
     s.take = record.value("take").toString();
     s.window = record.value("window").toInt();
+    s.gaitCycles = record.value("gait_cycles").toBool();
     s.windows = record.value("windows").toInt();
     s.matched = record.value("matched").toInt();
     s.medianScore = record.value("median_score").toDouble();
