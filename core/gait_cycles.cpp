@@ -62,8 +62,7 @@ std::vector<Eigen::Index> peaks(const Eigen::VectorXd &x, Eigen::Index reach, do
         while (window.front() < centre - reach)
             window.pop_front();
         // The first maximum of [centre - reach, centre + reach] is this frame.
-        if (window.front() == centre && x(centre) > floor
-            && (found.empty() || centre - found.back() > reach))
+        if (window.front() == centre && x(centre) > floor && (found.empty() || centre - found.back() > reach))
             found.push_back(centre);
     }
     return found;
@@ -79,8 +78,7 @@ GaitCycles findGaitCycles(const Eigen::MatrixXd &frames, double rate, const Gait
     const Eigen::Index n = frames.rows();
     const auto shortest = std::max<Eigen::Index>(2, Eigen::Index(std::lround(options.shortestStrideSeconds * rate)));
     const Eigen::Index span = std::min(n, kEstimationFrames);
-    const Eigen::Index longest =
-        std::min(Eigen::Index(std::lround(options.longestStrideSeconds * rate)), span / 2);
+    const Eigen::Index longest = std::min(Eigen::Index(std::lround(options.longestStrideSeconds * rate)), span / 2);
     if (longest < shortest) {
         result.failure = "too short to find a stride: " + std::to_string(n) + " frames, at least "
                          + std::to_string(2 * shortest) + " needed";
@@ -129,12 +127,12 @@ GaitCycles findGaitCycles(const Eigen::MatrixXd &frames, double rate, const Gait
     if (!stride || result.periodicity < options.minimumPeriodicity || result.periodicity - dip < options.minimumRise) {
         auto twoDigits = [](double v) { return std::to_string(std::lround(100.0 * v) / 100.0).substr(0, 4); };
         result.failure = stride ? "does not repeat like a walk: the best stride (" + std::to_string(stride)
-                                      + " frames) correlates " + twoDigits(result.periodicity)
-                                      + " with itself, rising " + twoDigits(result.periodicity - dip)
-                                      + " from half a stride; at least " + twoDigits(options.minimumPeriodicity)
-                                      + " and " + twoDigits(options.minimumRise) + " needed"
-                                : "does not repeat like a walk: nothing recurs between "
-                                      + std::to_string(shortest) + " and " + std::to_string(longest) + " frames";
+                                      + " frames) correlates " + twoDigits(result.periodicity) + " with itself, rising "
+                                      + twoDigits(result.periodicity - dip) + " from half a stride; at least "
+                                      + twoDigits(options.minimumPeriodicity) + " and " + twoDigits(options.minimumRise)
+                                      + " needed"
+                                : "does not repeat like a walk: nothing recurs between " + std::to_string(shortest)
+                                      + " and " + std::to_string(longest) + " frames";
         return result;
     }
     std::size_t event = 0;
@@ -156,8 +154,8 @@ GaitCycles findGaitCycles(const Eigen::MatrixXd &frames, double rate, const Gait
     // A stride's peak stands above half the channel's spread; standing still's
     // noise, a stride apart by chance, does not.
     const double floor = 0.5 * std::sqrt(x.squaredNorm() / double(x.size()));
-    const std::vector<Eigen::Index> events =
-        peaks(smoothed(x, std::max<Eigen::Index>(1, stride / 10)), stride / 2, floor);
+    const std::vector<Eigen::Index> events = peaks(smoothed(x, std::max<Eigen::Index>(1, stride / 10)), stride / 2,
+                                                   floor);
     for (std::size_t i = 1; i < events.size(); ++i) {
         const Eigen::Index length = events[i] - events[i - 1];
         if (length >= options.shortestCycle * double(stride) && length <= options.longestCycle * double(stride))

@@ -127,8 +127,8 @@ WindowCalibration calibrateWindows(const MotionIndex &index, const std::string &
 WindowCalibration calibrateCycles(const MotionIndex &index, const std::string &target,
                                   const std::vector<CalibrationTake> &takes, int cyclesPerTake)
 {
-    WindowCalibration calibration =
-        calibrate(index, target, takes, [&](const CalibrationTake &take) { return cycleSpans(take, cyclesPerTake); });
+    WindowCalibration calibration = calibrate(
+        index, target, takes, [&](const CalibrationTake &take) { return cycleSpans(take, cyclesPerTake); });
     calibration.gaitCycles = true;
     return calibration;
 }

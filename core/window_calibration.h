@@ -43,11 +43,11 @@ struct CalibrationTake
 struct WindowCalibration
 {
     VerdictCalibration::Thresholds thresholds; // from the wrong windows' scores
-    int window = 0;          // frames; 0 with gaitCycles
-    bool gaitCycles = false; // calibrated on gait cycles (calibrateCycles), not windows
-    std::size_t otherTakes = 0;               // takes of other labels that gave wrong windows
-    std::size_t referenceWindows = 0;         // right-answer windows scored
-    std::size_t referenceWindowsAccepted = 0; // of them, at or above the match threshold
+    int window = 0;                            // frames; 0 with gaitCycles
+    bool gaitCycles = false;                   // calibrated on gait cycles (calibrateCycles), not windows
+    std::size_t otherTakes = 0;                // takes of other labels that gave wrong windows
+    std::size_t referenceWindows = 0;          // right-answer windows scored
+    std::size_t referenceWindowsAccepted = 0;  // of them, at or above the match threshold
 
     bool isCalibrated() const { return !thresholds.wrong.empty(); }
     double referenceAcceptance() const

@@ -142,7 +142,7 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
                     tr("Each channel, most different first: how far its level and range (mean and standard deviation) "
                        "lie from the references', in its own units and in the references' usual spread"));
 
-    m_trend = makeResultTable({tr("When"), tr("Windows matched"), tr("Median deviations"), tr("Recording")},
+    m_trend = makeResultTable({tr("When"), tr("Matched"), tr("Median deviations"), tr("Recording")},
                               QStringLiteral("comparisonTrend"));
     describeControl(m_trend, tr("Trend"),
                     tr("The earlier comparisons with these references, kept in the library, oldest first, and this "
@@ -341,6 +341,8 @@ void ComparisonPanel::display(const Comparison &c)
     m_chart->addSeries(score);
     m_chart->addSeries(threshold);
     auto *x = new QValueAxis;
+    m_chart->setTitle(c.gaitCycles ? tr("Score of each stride against the references")
+                                   : tr("Score of each window against the references"));
     x->setTitleText(c.gaitCycles ? tr("first frame of the stride") : tr("first frame of the window"));
     x->setLabelFormat(QStringLiteral("%d"));
     x->setRange(c.windows.front().firstFrame, std::max(c.windows.back().firstFrame, c.windows.front().lastFrame));
@@ -382,9 +384,11 @@ void ComparisonPanel::showTrend(const Comparison &c)
         const bool current = r + 1 == int(trend.size());
         m_trend->setItem(
             r, 0, resultCell(current ? tr("now") : s.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))));
-        m_trend->setItem(
-            r, 1,
-            resultCell(tr("%1 of %2 (%3%)").arg(s.matched).arg(s.windows).arg(100.0 * s.matchedShare(), 0, 'f', 0)));
+        m_trend->setItem(r, 1,
+                         resultCell((s.gaitCycles ? tr("%1 of %2 strides (%3%)") : tr("%1 of %2 windows (%3%)"))
+                                        .arg(s.matched)
+                                        .arg(s.windows)
+                                        .arg(100.0 * s.matchedShare(), 0, 'f', 0)));
         QTableWidgetItem *deviations = resultCell(QString::number(s.medianDeviations, 'f', 2));
         deviations->setForeground(deviationColour(s.medianDeviations));
         m_trend->setItem(r, 2, deviations);

@@ -229,14 +229,15 @@ void TestCliCompare::walksAreComparedStrideByStride()
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("hugadb/HuGaDB_v1_walking_04_04.txt"));
     QVERIFY(!m_library.isEmpty());
     const QStringList cycles{QStringLiteral("--cycles")};
-    const Comparison own = compare(walk(QStringLiteral("04_04")), cycles);
+    const QString pdf = m_dir.filePath(QStringLiteral("strides.pdf"));
+    const Comparison own = compare(walk(QStringLiteral("04_04")), cycles + QStringList{QStringLiteral("--pdf"), pdf});
     QVERIFY2(own.run.code == 0, qPrintable(own.run.text()));
     QCOMPARE(own.json.value("cut").toString(), QStringLiteral("gait-cycles"));
     const int stride = own.json.value("stride_frames").toInt();
     QVERIFY2(stride >= 40 && stride <= 75, qPrintable(QString::number(stride))); // about 1 s at HuGaDB's 56 Hz
     QVERIFY(own.json.value("stride_channel").toString().startsWith(QLatin1String("gyro_")));
     const QJsonArray strides = own.json.value("windows").toArray();
-    // 6,188 frames: about 119 strides; measured 116, the walk's ends standing.
+    // 6,188 frames: about 119 strides; measured 115, the walk's ends standing.
     QVERIFY2(strides.size() >= 100 && strides.size() <= 130, qPrintable(QString::number(strides.size())));
     QVERIFY2(own.run.out.contains(QStringLiteral("%1 gait cycle(s):").arg(strides.size())), qPrintable(own.run.out));
     int lastFrame = 0, matched = 0;
@@ -256,8 +257,14 @@ void TestCliCompare::walksAreComparedStrideByStride()
     QCOMPARE(calibration.value("other_takes").toInt(), 12);
     QCOMPARE(calibration.value("wrong_windows").toInt(), 12 * 16 * 2);
     QCOMPARE(calibration.value("reference_windows").toInt(), 3 * 16 + 14);
-    // Measured 76 of 116 strides (windows of 128 frames: 52 of 95); half is asserted.
+    // Measured 76 of 115 strides (windows of 128 frames: 52 of 95); half is asserted.
     QVERIFY2(matched >= strides.size() / 2, qPrintable(QString::number(matched)));
+    // The printed report counts strides.
+    const PdfText printed = readPdf(pdf);
+    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+    QVERIFY2(hasRow(printed.text, {QStringLiteral("Strides"), QStringLiteral("%1:").arg(strides.size()),
+                                   QString::number(matched), QStringLiteral("match,")}),
+             qPrintable(printed.text.left(2000)));
 
     int others = 0, accepted = 0;
     for (const char *other : {"06_06", "12_06", "01_03", "07_00"}) {
@@ -269,15 +276,16 @@ void TestCliCompare::walksAreComparedStrideByStride()
         }
     }
     QVERIFY(others > 400);
-    QVERIFY2(accepted <= 0.03 * others, qPrintable(QStringLiteral("%1 of %2 strides accepted").arg(accepted).arg(others)));
+    QVERIFY2(accepted <= 0.03 * others,
+             qPrintable(QStringLiteral("%1 of %2 strides accepted").arg(accepted).arg(others)));
 
     // A recording too short for a stride, and both cuts at once, are refused.
     const Comparison tooShort = compare(walk(QStringLiteral("04_05")), cycles);
     QCOMPARE(tooShort.run.code, 1);
     QVERIFY2(tooShort.run.err.contains(QLatin1String("HuGaDB_v1_walking_04_05.txt: no gait cycles:")),
              qPrintable(tooShort.run.text()));
-    const Comparison both = compare(walk(QStringLiteral("04_04")), {QStringLiteral("--cycles"), QStringLiteral("--window"),
-                                                                     QStringLiteral("128")});
+    const Comparison both = compare(walk(QStringLiteral("04_04")),
+                                    {QStringLiteral("--cycles"), QStringLiteral("--window"), QStringLiteral("128")});
     QCOMPARE(both.run.code, 2);
     QVERIFY(both.run.err.contains(QLatin1String("--cycles")));
 }

@@ -493,7 +493,7 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     // Every comparison on the tab is kept in the library: the trend starts with this one.
     auto *trend = panel->findChild<QTableWidget *>(QStringLiteral("comparisonTrend"));
     QCOMPARE(trend->rowCount(), 1);
-    QCOMPARE(trend->item(0, 1)->text(), QStringLiteral("%1 of 95 (%2%)")
+    QCOMPARE(trend->item(0, 1)->text(), QStringLiteral("%1 of 95 windows (%2%)")
                                             .arg(own->count(VerdictKind::Match))
                                             .arg(100.0 * own->count(VerdictKind::Match) / 95.0, 0, 'f', 0));
     QVERIFY(own->kept);
@@ -538,6 +538,11 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     QVERIFY2(summary->text().contains(QStringLiteral("%1 stride(s)").arg(strides->windows.size())),
              qPrintable(summary->text()));
     QVERIFY2(calibration->text().contains(QLatin1String("strides of about")), qPrintable(calibration->text()));
+    QCOMPARE(trend->item(trend->rowCount() - 1, 1)->text(),
+             QStringLiteral("%1 of %2 strides (%3%)")
+                 .arg(strides->count(VerdictKind::Match))
+                 .arg(strides->windows.size())
+                 .arg(100.0 * strides->count(VerdictKind::Match) / double(strides->windows.size()), 0, 'f', 0));
     QVERIFY2(strides->count(VerdictKind::Match) >= int(strides->windows.size()) / 2,
              qPrintable(QString::number(strides->count(VerdictKind::Match))));
     QTest::keyClick(&window, Qt::Key_Y, Qt::AltModifier);

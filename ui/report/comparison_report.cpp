@@ -55,7 +55,9 @@ void paintComparisonReport(QPagedPaintDevice &device, const ComparisonReport &re
          {QStringLiteral("Library"), report.library},
          {QStringLiteral("References"),
           QStringLiteral("%1 take(s) labelled \"%2\"").arg(report.references).arg(report.referenceLabel)},
-         {whole ? QStringLiteral("Verdict") : QStringLiteral("Windows"),
+         {whole            ? QStringLiteral("Verdict")
+          : report.strides ? QStringLiteral("Strides")
+                           : QStringLiteral("Windows"),
           whole ? QStringLiteral("%1 (score %2, threshold %3)")
                       .arg(report.windows.front().verdict)
                       .arg(report.windows.front().score, 0, 'f', 3)
@@ -76,8 +78,9 @@ void paintComparisonReport(QPagedPaintDevice &device, const ComparisonReport &re
         page.paragraph(report.calibration);
 
     if (!whole) {
-        LineChart overTime{QStringLiteral("Score of each window against the references"),
-                           QStringLiteral("first frame of the window"),
+        const QString piece = report.strides ? QStringLiteral("stride") : QStringLiteral("window");
+        LineChart overTime{QStringLiteral("Score of each %1 against the references").arg(piece),
+                           QStringLiteral("first frame of the %1").arg(piece),
                            QStringLiteral("score"),
                            {}};
         PlotSeries score{QStringLiteral("score"), QColor(0x3b, 0x6e, 0xa8), {}, PlotSeries::Line};

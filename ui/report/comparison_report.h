@@ -55,6 +55,7 @@ struct ComparisonReport
     std::vector<ComparisonWindowLine> windows;   // in time order; one for the whole recording
     std::vector<ComparisonChannelLine> channels; // in channel order
     std::vector<ComparisonTrendLine> trend;      // oldest first, this comparison last; empty without history
+    bool strides = false;                        // each verdict is a gait cycle's, not a window's
 };
 
 // The therapist's report on A4 pages: the verdict counts, the score over time

@@ -196,8 +196,9 @@ QJsonObject comparisonJson(const Comparison &c)
     QJsonObject json{{"take", c.take},
                      {"reference_label", c.referenceLabel},
                      {"references", c.references},
-                     {"cut", c.gaitCycles ? QStringLiteral("gait-cycles") : c.window > 0 ? QStringLiteral("windows")
-                                                                                         : QStringLiteral("whole")},
+                     {"cut", c.gaitCycles   ? QStringLiteral("gait-cycles")
+                             : c.window > 0 ? QStringLiteral("windows")
+                                            : QStringLiteral("whole")},
                      {"channels", channels},
                      {"windows", verdicts}};
     if (c.windowCalibration.isCalibrated()) {
@@ -229,7 +230,8 @@ QJsonObject comparisonJson(const Comparison &c)
 report::ComparisonReport comparisonReport(const Comparison &c, const QString &library)
 {
     report::ComparisonReport r{
-        c.take, library, c.referenceLabel, c.references, QDateTime::currentDateTime(), c.calibrationNote, {}, {}, {}};
+        c.take, library, c.referenceLabel, c.references, QDateTime::currentDateTime(), c.calibrationNote, {},
+        {},     {},      c.gaitCycles};
     for (const ComparisonWindow &w : c.windows)
         r.windows.push_back({w.firstFrame, w.lastFrame, QString::fromLatin1(verdictKindName(w.verdict.kind)),
                              w.verdict.score, w.verdict.matchThreshold, w.verdict.falseAcceptRate});
