@@ -3,6 +3,7 @@
 
 #include "take_loader.h"
 
+#include "gait_cycles.h"
 #include "input_error.h"
 #include "readers/reader_registry.h"
 
@@ -53,19 +54,34 @@ Take loadTake(const std::filesystem::path &file, const LoadOptions &options)
     return take;
 }
 
+namespace {
+
+Take pieceOf(const Take &take, Eigen::Index start, Eigen::Index count)
+{
+    Take piece = take;
+    piece.frames = take.frames.middleRows(start, count);
+    piece.source = take.source + " [frames " + std::to_string(start + 1) + "–" + std::to_string(start + count) + "]";
+    return piece;
+}
+
+} // namespace
+
 std::vector<Take> cutIntoWindows(const Take &take, int window, int hop)
 {
     std::vector<Take> windows;
     if (window < 2 || hop < 1)
         return windows;
-    for (Eigen::Index start = 0; start + window <= take.frameCount(); start += hop) {
-        Take piece = take;
-        piece.frames = take.frames.middleRows(start, window);
-        piece.source = take.source + " [frames " + std::to_string(start + 1) + "–" + std::to_string(start + window)
-                       + "]";
-        windows.push_back(std::move(piece));
-    }
+    for (Eigen::Index start = 0; start + window <= take.frameCount(); start += hop)
+        windows.push_back(pieceOf(take, start, window));
     return windows;
+}
+
+std::vector<Take> cutIntoGaitCycles(const Take &take)
+{
+    std::vector<Take> strides;
+    for (const FrameSpan &cycle : findGaitCycles(take.frames, take.frameRate).cycles)
+        strides.push_back(pieceOf(take, cycle.first, cycle.count));
+    return strides;
 }
 
 LoadedLibrary loadTakes(const std::filesystem::path &root, const LoadOptions &options)

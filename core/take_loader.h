@@ -56,4 +56,8 @@ Take loadTake(const std::filesystem::path &file, const LoadOptions &options = {}
 // performer, and its source names the frames ("walk.txt [frames 129–256]").
 std::vector<Take> cutIntoWindows(const Take &take, int window, int hop);
 
+// Cuts a walk into its gait cycles (findGaitCycles), one take per stride,
+// named as windows are; none when the recording does not repeat like a walk.
+std::vector<Take> cutIntoGaitCycles(const Take &take);
+
 } // namespace motiondex

@@ -95,6 +95,9 @@ int runEval(const QStringList &arguments)
                       "one recording never count as relevant or irrelevant for each other.",
                       "N"});
     parser.addOption({"hop", "Frames between window starts [the window length].", "H"});
+    parser.addOption({"cycles",
+                      "Cut each recording into its gait cycles, one take per stride, where it repeats like a walk "
+                      "(instead of --window); strides of one recording count as its windows do."});
     parser.addOption({"holdout",
                       "Takes in folders named NAME only query; the others form the library (and give Z "
                       "and δ), e.g. --holdout tctodd6.",
@@ -175,23 +178,36 @@ int runEval(const QStringList &arguments)
         for (const Take &take : library.takes)
             groups.push_back(calibrationGroup == "folder" ? folderOf(take) : take.performer);
     }
-    if (parser.isSet("window")) {
-        const auto window = intList(parser.value("window"), "window");
-        const auto hop = intList(parser.isSet("hop") ? parser.value("hop") : parser.value("window"), "hop");
-        if (!window || !hop || window->front() < 2)
-            return 2;
+    if (parser.isSet("cycles") && parser.isSet("window")) {
+        err() << "error: --cycles and --window are two ways to cut a recording; give one\n";
+        return 2;
+    }
+    if (parser.isSet("window") || parser.isSet("cycles")) {
+        const bool cycles = parser.isSet("cycles");
+        int window = 0, hop = 0;
+        if (!cycles) {
+            const auto w = intList(parser.value("window"), "window");
+            const auto h = intList(parser.isSet("hop") ? parser.value("hop") : parser.value("window"), "hop");
+            if (!w || !h || w->front() < 2)
+                return 2;
+            window = w->front();
+            hop = h->front();
+        }
         std::vector<Take> windows;
         std::vector<std::string> windowGroups;
         for (std::size_t t = 0; t < library.takes.size(); ++t) {
             const Take &take = library.takes[t];
-            for (Take &piece : cutIntoWindows(take, window->front(), hop->front())) {
+            for (Take &piece : cycles ? cutIntoGaitCycles(take) : cutIntoWindows(take, window, hop)) {
                 windowGroups.push_back(groups.empty() ? take.source : groups[t]);
                 windows.push_back(std::move(piece));
             }
         }
         groups = std::move(windowGroups);
-        out() << "windows: " << windows.size() << " of " << window->front() << " frames every " << hop->front()
-              << " from " << library.takes.size() << " recordings\n";
+        if (cycles)
+            out() << "gait cycles: " << windows.size() << " strides from " << library.takes.size() << " recordings\n";
+        else
+            out() << "windows: " << windows.size() << " of " << window << " frames every " << hop << " from "
+                  << library.takes.size() << " recordings\n";
         library.takes = std::move(windows);
     }
     if (library.takes.size() < 2) {

@@ -30,6 +30,7 @@ private slots:
     void heldOutQueriesMeetTheLibrary();
     void cliEvalWritesJson();
     void cliReportsSkippedFiles();
+    void cliEvalCutsWalksIntoStrides();
     void cliQueryListsMatchesAndTrace();
     void cliInfoNamesTheBadPlace();
 };
@@ -247,6 +248,39 @@ void tst_CoreEvaluation::cliReportsSkippedFiles()
     QVERIFY2(errors.contains("a-1.tsd: the file is empty"), qPrintable(errors));
     QVERIFY2(errors.contains("b-1.tsd: line 2, column 2: value is not finite"), qPrintable(errors));
     QVERIFY(QString::fromUtf8(cli.readAllStandardOutput()).contains("takes: 3"));
+}
+
+// eval --cycles: each HuGaDB walk cut into its strides, one take per stride, a
+// participant's first walk querying the others (participants 08 and 09).
+void tst_CoreEvaluation::cliEvalCutsWalksIntoStrides()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("hugadb/HuGaDB_v1_walking_08_00.txt");
+    QTemporaryDir dir;
+    const QString json = dir.filePath("strides.json");
+    QProcess cli;
+    cli.start(MOTIONDEX_CLI, {"eval", sharedDataPath("hugadb"), "--cycles", "--subset", "walking_0[89]_",
+                              "--holdout-match", "_00\\.txt$", "--json", json});
+    QVERIFY(cli.waitForFinished(120000));
+    const QString stdOut = QString::fromUtf8(cli.readAllStandardOutput());
+    QVERIFY2(cli.exitCode() == 0, qPrintable(stdOut + cli.readAllStandardError()));
+    // 8 walks of 595 to 7,322 frames, a stride about 52 frames: measured 330 strides.
+    const QRegularExpression cut(QStringLiteral("gait cycles: (\\d+) strides from 8 recordings"));
+    const QRegularExpressionMatch m = cut.match(stdOut);
+    QVERIFY2(m.hasMatch(), qPrintable(stdOut));
+    QVERIFY2(m.captured(1).toInt() >= 300 && m.captured(1).toInt() <= 360, qPrintable(m.captured(1)));
+    QFile file(json);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonObject row = QJsonDocument::fromJson(file.readAll()).array().at(0).toObject();
+    QCOMPARE(row["queries"].toInt(), 12 + 44); // the strides of 08_00 and 09_00
+    // The participant of every stride of a first walk is found among the other walks' strides.
+    QVERIFY2(row["top1_label_accuracy"].toDouble() >= 0.95,
+             qPrintable(QString::number(row["top1_label_accuracy"].toDouble())));
+
+    QProcess both;
+    both.start(MOTIONDEX_CLI, {"eval", sharedDataPath("hugadb"), "--cycles", "--window", "128"});
+    QVERIFY(both.waitForFinished(60000));
+    QCOMPARE(both.exitCode(), 2);
+    QVERIFY(QString::fromUtf8(both.readAllStandardError()).contains("--cycles and --window"));
 }
 
 void tst_CoreEvaluation::cliQueryListsMatchesAndTrace()
