@@ -461,15 +461,10 @@ int runBench(const QStringList &arguments)
         }
         modes.push_back(*mode);
     }
-    int window = 0, hop = 0;
-    if (parser.isSet("window")) {
-        const auto w = intList(parser.value("window"), "window");
-        const auto h = intList(parser.isSet("hop") ? parser.value("hop") : parser.value("window"), "hop");
-        if (!w || !h || w->front() < 2)
-            return 2;
-        window = w->front();
-        hop = h->front();
-    }
+    const auto cut = windowCutFrom(parser);
+    if (!cut)
+        return 2;
+    const auto [window, hop] = *cut;
     const int topK = top->front();
 
     out() << "normalise "

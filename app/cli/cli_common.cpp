@@ -111,6 +111,21 @@ void addLoadOptions(QCommandLineParser &parser)
                       "points|analog", "points"});
 }
 
+std::optional<WindowCut> windowCutFrom(const QCommandLineParser &parser)
+{
+    if (!parser.isSet("window"))
+        return WindowCut{};
+    const auto w = intList(parser.value("window"), "window");
+    const auto h = parser.isSet("hop") ? intList(parser.value("hop"), "hop") : w;
+    if (!w || !h)
+        return std::nullopt;
+    if (w->size() != 1 || h->size() != 1 || w->front() < 2) {
+        err() << "error: --window needs one length of at least 2 frames, --hop one step of at least 1\n";
+        return std::nullopt;
+    }
+    return WindowCut{w->front(), h->front()};
+}
+
 std::optional<std::vector<int>> intList(const QString &text, const char *what)
 {
     std::vector<int> values;

@@ -30,6 +30,16 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser);
 void chooseNormalisation(const QCommandLineParser &parser, IndexParams &params, const std::vector<Take> &takes);
 std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser);
 std::optional<std::vector<int>> intList(const QString &text, const char *what);
+
+// --window N [--hop H] (H defaults to N) of eval, bench and compare: {0, 0}
+// when --window is not given; nothing, after saying why, unless both are one
+// number (a window of at least 2 frames).
+struct WindowCut
+{
+    int window = 0;
+    int hop = 0;
+};
+std::optional<WindowCut> windowCutFrom(const QCommandLineParser &parser);
 std::optional<std::vector<double>> doubleList(const QString &text, const char *what);
 
 // One take file; nothing (after printing the InputError: file, place, reason) when it cannot be read.

@@ -52,21 +52,14 @@ int runCompare(const QStringList &arguments)
     const auto load = loadOptionsFrom(parser);
     if (!load)
         return kExitUsage;
-    int window = 0, hop = 0;
     if (parser.isSet("cycles") && (parser.isSet("window") || parser.isSet("hop"))) {
         err() << "error: --cycles cuts the recording itself; it takes no --window or --hop\n";
         return kExitUsage;
     }
-    if (parser.isSet("window")) {
-        const auto w = intList(parser.value("window"), "window");
-        const auto h = parser.isSet("hop") ? intList(parser.value("hop"), "hop") : w;
-        if (!w || !h || w->size() != 1 || h->size() != 1 || w->front() < 2 || h->front() < 1) {
-            err() << "error: --window needs one length of at least 2 frames, --hop one step of at least 1\n";
-            return kExitUsage;
-        }
-        window = w->front();
-        hop = h->front();
-    }
+    const auto cut = windowCutFrom(parser);
+    if (!cut)
+        return kExitUsage;
+    const auto [window, hop] = *cut;
     const ComparisonQuestion question{parser.value("reference-label"), window, hop, parser.isSet("keep"),
                                       parser.isSet("cycles")};
     const QString &label = question.referenceLabel;

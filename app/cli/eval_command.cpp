@@ -184,15 +184,10 @@ int runEval(const QStringList &arguments)
     }
     if (parser.isSet("window") || parser.isSet("cycles")) {
         const bool cycles = parser.isSet("cycles");
-        int window = 0, hop = 0;
-        if (!cycles) {
-            const auto w = intList(parser.value("window"), "window");
-            const auto h = intList(parser.isSet("hop") ? parser.value("hop") : parser.value("window"), "hop");
-            if (!w || !h || w->front() < 2)
-                return 2;
-            window = w->front();
-            hop = h->front();
-        }
+        const auto cut = windowCutFrom(parser);
+        if (!cut)
+            return 2;
+        const auto [window, hop] = *cut;
         std::vector<Take> windows;
         std::vector<std::string> windowGroups;
         for (std::size_t t = 0; t < library.takes.size(); ++t) {
