@@ -11,10 +11,14 @@ namespace motiondex {
 
 namespace {
 
-// Frames the stride is estimated on: a walk repeats within its first minute,
-// and a bounded span keeps a 13,000-frame recording's search to a few
-// million products per lag.
+// The stride is estimated on at most a minute of the recording, averaged down
+// to at most 100 frames a second, and on at most 96 of its channels: a walk
+// repeats within a minute, a stride is found to a hundredth of a second, and
+// a 13,000-frame recording, or a 10 kHz one of 900 channels, costs at most a
+// few hundred million products.
+constexpr double kEstimationRate = 100.0;
 constexpr Eigen::Index kEstimationFrames = 6000;
+constexpr Eigen::Index kEstimationChannels = 96;
 
 // Pearson correlation of a channel with itself `lag` frames later.
 double autocorrelation(const Eigen::VectorXd &x, Eigen::Index lag)
@@ -61,8 +65,12 @@ std::vector<Eigen::Index> peaks(const Eigen::VectorXd &x, Eigen::Index reach, do
             continue;
         while (window.front() < centre - reach)
             window.pop_front();
-        // The first maximum of [centre - reach, centre + reach] is this frame.
-        if (window.front() == centre && x(centre) > floor && (found.empty() || centre - found.back() > reach))
+        // The (last) maximum of [centre - reach, centre + reach] is this frame,
+        // and not the first or last frame: a recording that begins falling or
+        // ends rising has its peak outside it.
+        const bool interior = centre > 0 && centre + 1 < n;
+        if (window.front() == centre && interior && x(centre) > floor
+            && (found.empty() || centre - found.back() > reach))
             found.push_back(centre);
     }
     return found;
@@ -76,24 +84,34 @@ GaitCycles findGaitCycles(const Eigen::MatrixXd &frames, double rate, const Gait
     if (!(rate > 0.0))
         rate = 100.0;
     const Eigen::Index n = frames.rows();
-    const auto shortest = std::max<Eigen::Index>(2, Eigen::Index(std::lround(options.shortestStrideSeconds * rate)));
-    const Eigen::Index span = std::min(n, kEstimationFrames);
-    const Eigen::Index longest = std::min(Eigen::Index(std::lround(options.longestStrideSeconds * rate)), span / 2);
+    const auto factor = std::max<Eigen::Index>(1, Eigen::Index(std::ceil(rate / kEstimationRate)));
+    const double estimationRate = rate / double(factor);
+    const auto shortest = std::max<Eigen::Index>(
+        2, Eigen::Index(std::lround(options.shortestStrideSeconds * estimationRate)));
+    const Eigen::Index span = std::min(n / factor, kEstimationFrames);
+    const Eigen::Index longest = std::min(Eigen::Index(std::lround(options.longestStrideSeconds * estimationRate)),
+                                          span / 2);
     if (longest < shortest) {
         result.failure = "too short to find a stride: " + std::to_string(n) + " frames, at least "
-                         + std::to_string(2 * shortest) + " needed";
+                         + std::to_string(2 * shortest * factor) + " needed";
         return result;
     }
-    // Each moving channel, centred, over the estimation span.
+    // Each moving channel (up to kEstimationChannels, evenly spread), averaged
+    // over `factor` frames and centred, over the estimation span.
+    std::vector<Eigen::Index> moving;
+    for (Eigen::Index c = 0; c < frames.cols(); ++c) {
+        const auto column = frames.col(c).head(span * factor);
+        if (column.allFinite()
+            && column.maxCoeff() - column.minCoeff() > 1e-12 * std::max(1.0, column.cwiseAbs().maxCoeff()))
+            moving.push_back(c);
+    }
     std::vector<Eigen::VectorXd> channels;
     std::vector<Eigen::Index> columns;
-    for (Eigen::Index c = 0; c < frames.cols(); ++c) {
-        Eigen::VectorXd x = frames.col(c).head(span);
-        if (!x.allFinite())
-            continue;
+    const std::size_t kept = std::min<std::size_t>(moving.size(), kEstimationChannels);
+    for (std::size_t i = 0; i < kept; ++i) {
+        const Eigen::Index c = moving[i * moving.size() / kept];
+        Eigen::VectorXd x = frames.col(c).head(span * factor).reshaped(factor, span).colwise().mean().transpose();
         x.array() -= x.mean();
-        if (x.norm() <= 1e-12 * std::max(1.0, frames.col(c).head(span).cwiseAbs().maxCoeff()))
-            continue; // does not move
         channels.push_back(std::move(x));
         columns.push_back(c);
     }
@@ -122,11 +140,11 @@ GaitCycles findGaitCycles(const Eigen::MatrixXd &frames, double rate, const Gait
         if (isPeak(lag) && at(lag) >= 0.9 * best)
             stride = lag;
     const double dip = stride ? *std::min_element(mean.begin() + 1, mean.begin() + stride) : 0.0;
-    result.stride = int(stride);
+    result.stride = int(stride * factor);
     result.periodicity = stride ? at(stride) : 0.0;
     if (!stride || result.periodicity < options.minimumPeriodicity || result.periodicity - dip < options.minimumRise) {
         auto twoDigits = [](double v) { return std::to_string(std::lround(100.0 * v) / 100.0).substr(0, 4); };
-        result.failure = stride ? "does not repeat like a walk: the best stride (" + std::to_string(stride)
+        result.failure = stride ? "does not repeat like a walk: the best stride (" + std::to_string(result.stride)
                                       + " frames) correlates " + twoDigits(result.periodicity) + " with itself, rising "
                                       + twoDigits(result.periodicity - dip) + " from half a stride; at least "
                                       + twoDigits(options.minimumPeriodicity) + " and " + twoDigits(options.minimumRise)
@@ -145,20 +163,24 @@ GaitCycles findGaitCycles(const Eigen::MatrixXd &frames, double rate, const Gait
         }
     }
     result.eventChannel = int(columns[event]);
-    // The event channel over the whole recording, turned so that its sharper
-    // extremes (the tail its skew points to) are the peaks.
+    // The event channel over the whole recording at its own rate, turned so
+    // that its sharper extremes (the tail its skew points to) are the peaks.
     Eigen::VectorXd x = frames.col(columns[event]);
+    if (!x.allFinite()) {
+        result.failure = "channel " + std::to_string(columns[event] + 1) + " is not finite after the first minute";
+        return result;
+    }
     x.array() -= x.mean();
     if ((x.array().cube()).sum() < 0.0)
         x = -x;
     // A stride's peak stands above half the channel's spread; standing still's
     // noise, a stride apart by chance, does not.
+    const Eigen::Index full = result.stride;
     const double floor = 0.5 * std::sqrt(x.squaredNorm() / double(x.size()));
-    const std::vector<Eigen::Index> events = peaks(smoothed(x, std::max<Eigen::Index>(1, stride / 10)), stride / 2,
-                                                   floor);
+    const std::vector<Eigen::Index> events = peaks(smoothed(x, std::max<Eigen::Index>(1, full / 10)), full / 2, floor);
     for (std::size_t i = 1; i < events.size(); ++i) {
         const Eigen::Index length = events[i] - events[i - 1];
-        if (length >= options.shortestCycle * double(stride) && length <= options.longestCycle * double(stride))
+        if (length >= options.shortestCycle * double(full) && length <= options.longestCycle * double(full))
             result.cycles.push_back({events[i - 1], length});
     }
     if (result.cycles.empty())

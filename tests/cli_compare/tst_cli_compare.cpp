@@ -251,12 +251,12 @@ void TestCliCompare::walksAreComparedStrideByStride()
     }
     // The thresholds: 16 strides of each of the 12 other participants' walks, each
     // with its walk and with its participant left out; the references' own strides
-    // (04_03 has 14) with their reference left out.
+    // (04_03 has 13) with their reference left out.
     const QJsonObject calibration = own.json.value("window_calibration").toObject();
     QVERIFY(calibration.value("gait_cycles").toBool());
     QCOMPARE(calibration.value("other_takes").toInt(), 12);
     QCOMPARE(calibration.value("wrong_windows").toInt(), 12 * 16 * 2);
-    QCOMPARE(calibration.value("reference_windows").toInt(), 3 * 16 + 14);
+    QCOMPARE(calibration.value("reference_windows").toInt(), 3 * 16 + 13);
     // Measured 76 of 115 strides (windows of 128 frames: 52 of 95); half is asserted.
     QVERIFY2(matched >= strides.size() / 2, qPrintable(QString::number(matched)));
     // The printed report counts strides.

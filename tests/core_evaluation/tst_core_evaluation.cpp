@@ -263,7 +263,7 @@ void tst_CoreEvaluation::cliEvalCutsWalksIntoStrides()
     QVERIFY(cli.waitForFinished(120000));
     const QString stdOut = QString::fromUtf8(cli.readAllStandardOutput());
     QVERIFY2(cli.exitCode() == 0, qPrintable(stdOut + cli.readAllStandardError()));
-    // 8 walks of 595 to 7,322 frames, a stride about 52 frames: measured 330 strides.
+    // 8 walks of 595 to 7,322 frames, a stride about 52 frames: measured 329 strides.
     const QRegularExpression cut(QStringLiteral("gait cycles: (\\d+) strides from 8 recordings"));
     const QRegularExpressionMatch m = cut.match(stdOut);
     QVERIFY2(m.hasMatch(), qPrintable(stdOut));
@@ -271,7 +271,7 @@ void tst_CoreEvaluation::cliEvalCutsWalksIntoStrides()
     QFile file(json);
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QJsonObject row = QJsonDocument::fromJson(file.readAll()).array().at(0).toObject();
-    QCOMPARE(row["queries"].toInt(), 12 + 44); // the strides of 08_00 and 09_00
+    QCOMPARE(row["queries"].toInt(), 11 + 44); // the strides of 08_00 and 09_00
     // The participant of every stride of a first walk is found among the other walks' strides.
     QVERIFY2(row["top1_label_accuracy"].toDouble() >= 0.95,
              qPrintable(QString::number(row["top1_label_accuracy"].toDouble())));

@@ -193,6 +193,20 @@ void TestCoreSegmenter::walkIsCutIntoItsStrides()
         QVERIFY(end <= pauseFrom + 5 || c.first >= pauseTo - 5);
     }
     QVERIFY(end <= frames);
+
+    // The same walk sampled at 1 kHz: the stride is searched at 100 Hz, then cut at the full rate.
+    Eigen::MatrixXd fast(8000, 4);
+    for (Eigen::Index r = 0; r < fast.rows(); ++r)
+        for (Eigen::Index c = 0; c < 4; ++c) {
+            const double phase = 2 * 3.141592653589793 * double(r) / 1000.0;
+            fast(r, c) = std::sin(phase + double(c)) + 0.6 * std::sin(2 * phase + 0.5 * double(c)) + noise(random);
+        }
+    const GaitCycles f = findGaitCycles(fast, 1000.0);
+    QVERIFY2(f.failure.empty(), f.failure.c_str());
+    QVERIFY2(std::abs(f.stride - 1000) <= 10, qPrintable(QString::number(f.stride)));
+    QVERIFY2(f.cycles.size() >= 6 && f.cycles.size() <= 7, qPrintable(QString::number(f.cycles.size())));
+    for (const FrameSpan &c : f.cycles)
+        QVERIFY2(std::abs(c.count - 1000) <= 20, qPrintable(QString::number(c.count)));
 }
 
 void TestCoreSegmenter::noCyclesWhereNothingRepeats()
@@ -239,8 +253,10 @@ void TestCoreSegmenter::realWalksAreCutIntoStrides()
         Eigen::Index covered = 0;
         for (const FrameSpan &c : g.cycles)
             covered += c.count;
-        // Measured: 97–100% of each of these walks (standing at either end is not a stride).
-        QVERIFY2(double(covered) >= 0.9 * double(take.frameCount()), qPrintable(what));
+        // Standing at either end, and a turn, are not strides: at most a tenth of a
+        // walk, or three strides of a short one, is left out (measured: 90–100%).
+        const Eigen::Index left = take.frameCount() - covered;
+        QVERIFY2(double(left) <= std::max(0.1 * double(take.frameCount()), 3.0 * g.stride), qPrintable(what));
     }
 }
 
