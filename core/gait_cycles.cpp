@@ -149,8 +149,9 @@ GaitCycles findGaitCycles(const Eigen::MatrixXd &frames, double rate, const Gait
                                       + twoDigits(result.periodicity - dip) + " from half a stride; at least "
                                       + twoDigits(options.minimumPeriodicity) + " and " + twoDigits(options.minimumRise)
                                       + " needed"
-                                : "does not repeat like a walk: nothing recurs between " + std::to_string(shortest)
-                                      + " and " + std::to_string(longest) + " frames";
+                                : "does not repeat like a walk: nothing recurs between "
+                                      + std::to_string(shortest * factor) + " and " + std::to_string(longest * factor)
+                                      + " frames";
         return result;
     }
     std::size_t event = 0;

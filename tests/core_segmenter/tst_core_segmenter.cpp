@@ -224,6 +224,12 @@ void TestCoreSegmenter::noCyclesWhereNothingRepeats()
     const GaitCycles still = findGaitCycles(Eigen::MatrixXd::Constant(500, 3, 2.0), kRate);
     QVERIFY(still.cycles.empty());
     QCOMPARE(still.failure, std::string("no channel moves"));
+    // A drift recorded at 1 kHz: searched at 100 Hz, told in the recording's own frames.
+    Eigen::MatrixXd ramp(8000, 2);
+    for (Eigen::Index r = 0; r < ramp.rows(); ++r)
+        ramp.row(r) << double(r), std::sqrt(double(r));
+    const GaitCycles drift = findGaitCycles(ramp, 1000.0);
+    QCOMPARE(drift.failure, std::string("does not repeat like a walk: nothing recurs between 400 and 3000 frames"));
     const GaitCycles sign = findGaitCycles(Eigen::MatrixXd::Random(60, 22), kRate); // an Auslan sign's length
     QVERIFY(sign.cycles.empty());
     QVERIFY2(sign.failure.find("too short to find a stride") != std::string::npos, sign.failure.c_str());
