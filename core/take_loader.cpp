@@ -66,13 +66,21 @@ Take pieceOf(const Take &take, Eigen::Index start, Eigen::Index count)
 
 } // namespace
 
+std::vector<FrameSpan> windowSpans(Eigen::Index frames, int window, int hop)
+{
+    std::vector<FrameSpan> spans;
+    if (window < 2 || hop < 1)
+        return spans;
+    for (Eigen::Index start = 0; start + window <= frames; start += hop)
+        spans.push_back({start, window});
+    return spans;
+}
+
 std::vector<Take> cutIntoWindows(const Take &take, int window, int hop)
 {
     std::vector<Take> windows;
-    if (window < 2 || hop < 1)
-        return windows;
-    for (Eigen::Index start = 0; start + window <= take.frameCount(); start += hop)
-        windows.push_back(pieceOf(take, start, window));
+    for (const FrameSpan &span : windowSpans(take.frameCount(), window, hop))
+        windows.push_back(pieceOf(take, span.first, span.count));
     return windows;
 }
 

@@ -3,6 +3,7 @@
 
 #pragma once
 
+#include "gait_cycles.h"
 #include "readers/take_reader.h"
 
 #include <filesystem>
@@ -55,6 +56,8 @@ Take loadTake(const std::filesystem::path &file, const LoadOptions &options = {}
 // `hop` frames; a shorter tail is dropped. Each window keeps the label and
 // performer, and its source names the frames ("walk.txt [frames 129–256]").
 std::vector<Take> cutIntoWindows(const Take &take, int window, int hop);
+// The frames those windows cover, for a recording of `frames` frames.
+std::vector<FrameSpan> windowSpans(Eigen::Index frames, int window, int hop);
 
 // Cuts a walk into its gait cycles (findGaitCycles), one take per stride,
 // named as windows are; none when the recording does not repeat like a walk.

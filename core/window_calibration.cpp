@@ -14,7 +14,7 @@ namespace motiondex {
 namespace {
 
 // At most `most` windows spread evenly over `frames` frames.
-std::vector<FrameSpan> windowSpans(Eigen::Index frames, int window, int most)
+std::vector<FrameSpan> spreadWindows(Eigen::Index frames, int window, int most)
 {
     std::vector<FrameSpan> spans;
     if (window <= 0 || frames < window || most <= 0)
@@ -118,7 +118,7 @@ WindowCalibration calibrateWindows(const MotionIndex &index, const std::string &
                                    const std::vector<CalibrationTake> &takes, int window, int windowsPerTake)
 {
     WindowCalibration calibration = calibrate(index, target, takes, [&](const CalibrationTake &take) {
-        return windowSpans(take.frames.rows(), window, windowsPerTake);
+        return spreadWindows(take.frames.rows(), window, windowsPerTake);
     });
     calibration.window = window;
     return calibration;

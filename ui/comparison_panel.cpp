@@ -246,11 +246,6 @@ void ComparisonPanel::setWindow(int window, int hop)
     m_hop->setValue(hop);
 }
 
-void ComparisonPanel::setByGaitCycle()
-{
-    m_cycles->setChecked(true);
-}
-
 bool ComparisonPanel::comparesRecordings() const
 {
     return m_compareRecordings->isChecked() && m_session && !referenceLabel().isEmpty();

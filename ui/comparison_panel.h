@@ -44,8 +44,6 @@ public:
     bool setReferenceLabel(const QString &label);
     // Windows of `window` frames every `hop` (0: the whole recording).
     void setWindow(int window, int hop);
-    // Stride by stride (gait cycles) instead of windows.
-    void setByGaitCycle();
     // The last answer, if any.
     const std::optional<Comparison> &comparison() const { return m_comparison; }
     bool comparesRecordings() const;

@@ -101,8 +101,7 @@ Comparison compareWithReferences(const MotionIndex &index, const Take &take, con
         c.stride = cycles.stride;
         c.strideChannel = layout.name(cycles.eventChannel);
     } else if (c.window > 0) {
-        for (Eigen::Index start = 0; start + c.window <= take.frameCount(); start += c.hop)
-            spans.push_back({start, c.window});
+        spans = windowSpans(take.frameCount(), c.window, c.hop);
         if (spans.empty()) {
             c.error = QStringLiteral("%1: %2 frames are fewer than one window of %3")
                           .arg(name)
