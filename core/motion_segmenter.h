@@ -29,6 +29,8 @@ struct SegmenterOptions
     double minimumSeconds = 0.15; // shorter movements (lead and tail aside) are not attempts
     double maximumSeconds = 10.0; // a longer one is cut here
     double smoothingSeconds = 0.05;
+
+    bool operator==(const SegmenterOptions &) const = default;
 };
 
 class MotionSegmenter

@@ -263,12 +263,14 @@ Take CaptureController::takeOf(const Eigen::MatrixXd &frames, const QString &how
     return take;
 }
 
-void CaptureController::setCuttingByMotion(bool on, const Eigen::VectorXd &weights)
+void CaptureController::setCuttingByMotion(bool on, const Eigen::VectorXd &weights, const SegmenterOptions &options)
 {
-    if (on == m_cutByMotion && weights.size() == m_motionWeights.size() && weights == m_motionWeights)
+    if (on == m_cutByMotion && weights.size() == m_motionWeights.size() && weights == m_motionWeights
+        && options == m_segmenterOptions)
         return;
     m_cutByMotion = on;
     m_motionWeights = weights;
+    m_segmenterOptions = options;
     restartSegmenter();
 }
 
@@ -278,7 +280,8 @@ void CaptureController::restartSegmenter()
     m_segmenter.reset();
     if (m_cutByMotion && m_source && !m_channels.isEmpty()) {
         const bool fits = m_motionWeights.size() == m_channels.size();
-        m_segmenter.emplace(int(m_channels.size()), m_rate, fits ? m_motionWeights : Eigen::VectorXd());
+        m_segmenter.emplace(int(m_channels.size()), m_rate, fits ? m_motionWeights : Eigen::VectorXd(),
+                            m_segmenterOptions);
     }
     if (wasMoving)
         emit motionChanged(false); // an attempt under way is dropped

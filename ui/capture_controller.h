@@ -60,8 +60,9 @@ public:
     // Cutting attempts by motion: while on, every attempt the segmenter finds in
     // the running source ends as a recording does (recordingFinished). `weights`
     // weigh each channel's change (the library's centred scale); empty, or of
-    // another channel count, counts every channel alike.
-    void setCuttingByMotion(bool on, const Eigen::VectorXd &weights = {});
+    // another channel count, counts every channel alike. `options` are the
+    // segmenter's speeds and durations (the Practice tab's settings).
+    void setCuttingByMotion(bool on, const Eigen::VectorXd &weights = {}, const SegmenterOptions &options = {});
     bool isCuttingByMotion() const { return m_cutByMotion; }
     int windowFrames() const { return m_windowFrames; }
     void setWindowFrames(int frames);
@@ -104,6 +105,7 @@ private:
     bool m_recording = false;
     bool m_cutByMotion = false;
     Eigen::VectorXd m_motionWeights;
+    SegmenterOptions m_segmenterOptions;
     std::optional<MotionSegmenter> m_segmenter; // while cutting by motion with a source
     int m_attemptsCut = 0;
     bool m_starting = false;

@@ -42,6 +42,12 @@ void LabelCombo::setPrefix(const QString &prefix)
     refresh();
 }
 
+void LabelCombo::setOnly(std::optional<QStringList> labels)
+{
+    m_only = std::move(labels);
+    refresh();
+}
+
 void LabelCombo::refresh()
 {
     // From the model's label counts, not a pass over its takes: this runs on every
@@ -50,7 +56,8 @@ void LabelCombo::refresh()
     QStringList labels;
     if (m_session)
         for (const QString &label : m_session->takes()->labels())
-            if (!label.isEmpty() && label.startsWith(m_prefix, Qt::CaseInsensitive))
+            if (!label.isEmpty() && label.startsWith(m_prefix, Qt::CaseInsensitive)
+                && (!m_only || m_only->contains(label)))
                 labels << label; // labels() is sorted already
     QStringList shown;
     for (int i = 0; i < count(); ++i)

@@ -5,6 +5,8 @@
 
 #include <QComboBox>
 
+#include <optional>
+
 namespace motiondex {
 
 class LibrarySession;
@@ -26,6 +28,9 @@ public:
     // Only labels that begin with `prefix` (case-insensitive; empty: all): a
     // teacher's lesson, when its signs are labelled "lesson3_…".
     void setPrefix(const QString &prefix);
+    // Only these labels (a saved lesson's signs; those without a take are not
+    // shown), on top of the prefix; nothing: no such restriction.
+    void setOnly(std::optional<QStringList> labels);
 
 signals:
     void labelsChanged(int count);
@@ -35,6 +40,7 @@ private:
 
     LibrarySession *m_session = nullptr;
     QString m_prefix;
+    std::optional<QStringList> m_only;
 };
 
 } // namespace motiondex

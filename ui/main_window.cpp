@@ -168,6 +168,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     };
     connect(m_practice, &PracticePanel::exportFinished, this, reportWritten);
     connect(m_practice, &PracticePanel::cutByMotionToggled, this, &MainWindow::updateCuttingByMotion);
+    connect(m_practice, &PracticePanel::cutSettingsChanged, this, &MainWindow::updateCuttingByMotion);
     connect(m_tabs, &QTabWidget::currentChanged, this, &MainWindow::updateCuttingByMotion);
     connect(m_capture, &CaptureController::motionChanged, m_practice, &PracticePanel::showMotion);
     connect(m_comparison, &ComparisonPanel::exportFinished, this, reportWritten);
@@ -318,6 +319,13 @@ void MainWindow::createActions()
     m_renameLabel = makeAction(QStringLiteral("renameLabelAction"), tr("Rename a &label…"), {},
                                tr("Give every take of a label another one (merge two spellings)"));
     connect(m_renameLabel, &QAction::triggered, this, &MainWindow::renameLabel);
+    m_addToLesson = makeAction(QStringLiteral("addToLessonAction"), tr("Add to a le&sson…"),
+                               QKeySequence(Qt::CTRL | Qt::Key_L),
+                               tr("Put the signs of the selected takes in a lesson (the Practice tab's lessons)"));
+    connect(m_addToLesson, &QAction::triggered, this, &MainWindow::addSelectedToLesson);
+    m_removeFromLesson = makeAction(QStringLiteral("removeFromLessonAction"), tr("Remove from a lesso&n…"), {},
+                                    tr("Take the signs of the selected takes out of a lesson"));
+    connect(m_removeFromLesson, &QAction::triggered, this, &MainWindow::removeSelectedFromLesson);
     m_delete = makeAction(QStringLiteral("deleteAction"), tr("Delete"), QKeySequence::Delete,
                           tr("Delete the selected takes (undoable)"));
     connect(m_delete, &QAction::triggered, this, &MainWindow::deleteSelected);
@@ -417,7 +425,8 @@ void MainWindow::createMenus()
     // The undo group rewrites the texts ("Undo Delete 3 takes"), not the tips.
     undo->setToolTip(
         tr("Undo the last change to the library (%1)").arg(undo->shortcut().toString(QKeySequence::NativeText)));
-    undo->setWhatsThis(tr("Undo the last change to the library: an import, an enroll, a relabel or a delete"));
+    undo->setWhatsThis(
+        tr("Undo the last change to the library: an import, an enroll, a relabel, a delete or a lesson's signs"));
     redo->setToolTip(tr("Redo the change just undone (%1)").arg(redo->shortcut().toString(QKeySequence::NativeText)));
     redo->setWhatsThis(tr("Redo the change just undone"));
     addAction(undo);
@@ -427,6 +436,8 @@ void MainWindow::createMenus()
     edit->addSeparator();
     edit->addAction(m_relabel);
     edit->addAction(m_renameLabel);
+    edit->addAction(m_addToLesson);
+    edit->addAction(m_removeFromLesson);
     edit->addAction(m_delete);
     edit->addAction(m_find);
 
@@ -498,7 +509,8 @@ void MainWindow::updateActions()
     // A disabled edit says why: the file's permissions or the server role's (readOnlyReason).
     const QString marker = QStringLiteral(" — ");
     const QString readOnly = ready && s->isReadOnly() ? marker + s->readOnlyReason() : QString();
-    for (QAction *a : {m_importFiles, m_importFolder, m_export, m_relabel, m_renameLabel, m_delete}) {
+    for (QAction *a : {m_importFiles, m_importFolder, m_export, m_relabel, m_renameLabel, m_addToLesson,
+                       m_removeFromLesson, m_delete}) {
         a->setEnabled(a == m_export ? ready : writable);
         a->setStatusTip(a->statusTip().section(marker, 0, 0) + (a == m_export ? QString() : readOnly));
         a->setToolTip(a->toolTip().section(marker, 0, 0) + (a == m_export ? QString() : readOnly));
@@ -905,7 +917,92 @@ void MainWindow::renameLabel()
         return;
     const QList<qint64> ids = s->takes()->idsWithLabel(from);
     const QStringList old(QList<QString>(ids.size(), from));
-    undoStack()->push(new RelabelCommand(s, ids, old, to, tr("Rename \"%1\" to \"%2\"").arg(from, to)));
+    // The sign's lessons follow it, in the same undo step.
+    undoStack()->beginMacro(tr("Rename \"%1\" to \"%2\"").arg(from, to));
+    undoStack()->push(new RelabelCommand(s, ids, old, to));
+    for (const Lesson &l : s->lessons())
+        if (l.labels.contains(from)) {
+            QStringList now = l.labels;
+            now.removeAll(from);
+            undoStack()->push(new SetLessonCommand(s, l.name, l.labels, lessonLabels(now << to), {}));
+        }
+    undoStack()->endMacro();
+}
+
+QStringList MainWindow::selectedLabels() const
+{
+    QStringList labels;
+    if (LibrarySession *s = session())
+        for (qint64 id : m_library->selectedIds())
+            labels << s->takes()->labelOf(id);
+    return lessonLabels(labels);
+}
+
+void MainWindow::addSelectedToLesson()
+{
+    LibrarySession *s = session();
+    const QStringList labels = selectedLabels();
+    if (!s || s->isReadOnly())
+        return;
+    if (labels.isEmpty()) {
+        say(tr("Select the takes of the signs to put in a lesson first (Library tab)."));
+        return;
+    }
+    bool ok = false;
+    const QString name = QInputDialog::getItem(this, tr("Add to a lesson"),
+                                               tr("Lesson for %n sign(s): %1", nullptr, int(labels.size()))
+                                                   .arg(QLocale().createSeparatedList(labels.mid(0, 8))
+                                                        + (labels.size() > 8 ? tr(" …") : QString())),
+                                               s->lessonNames(), 0, true, &ok)
+                             .trimmed();
+    if (!ok)
+        return;
+    if (const QString problem = lessonNameProblem(name); !problem.isEmpty()) {
+        say(tr("Not added: %1.").arg(problem));
+        return;
+    }
+    const QStringList old = s->lesson(name).value_or(Lesson{}).labels;
+    const QStringList now = lessonLabels(old + labels);
+    if (now == old) {
+        say(tr("The lesson \"%1\" has these signs already.").arg(name));
+        return;
+    }
+    undoStack()->push(new SetLessonCommand(
+        s, name, old, now, tr("Add %n sign(s) to the lesson \"%1\"", nullptr, int(now.size() - old.size())).arg(name)));
+    say(tr("The lesson \"%1\" has %n sign(s); choose it on the Practice tab.", nullptr, int(now.size())).arg(name));
+}
+
+void MainWindow::removeSelectedFromLesson()
+{
+    LibrarySession *s = session();
+    const QStringList labels = selectedLabels();
+    if (!s || s->isReadOnly() || labels.isEmpty())
+        return;
+    QStringList names;
+    for (const Lesson &l : s->lessons())
+        if (std::any_of(labels.begin(), labels.end(), [&](const QString &label) { return l.labels.contains(label); }))
+            names << l.name;
+    if (names.isEmpty()) {
+        say(tr("None of the selected takes' signs is in a lesson."));
+        return;
+    }
+    bool ok = false;
+    const QString name = QInputDialog::getItem(this, tr("Remove from a lesson"),
+                                               tr("Take %n sign(s) out of the lesson:", nullptr, int(labels.size())),
+                                               names, 0, false, &ok);
+    if (!ok)
+        return;
+    const QStringList old = s->lesson(name).value_or(Lesson{}).labels;
+    QStringList now = old;
+    for (const QString &label : labels)
+        now.removeAll(label);
+    undoStack()->push(new SetLessonCommand(
+        s, name, old, now,
+        now.isEmpty()
+            ? tr("Remove the lesson \"%1\"").arg(name)
+            : tr("Take %n sign(s) out of the lesson \"%1\"", nullptr, int(old.size() - now.size())).arg(name)));
+    say(now.isEmpty() ? tr("The lesson \"%1\" had no other sign and is gone; Edit ▸ Undo brings it back.").arg(name)
+                      : tr("The lesson \"%1\" has %n sign(s) left.", nullptr, int(now.size())).arg(name));
 }
 
 // ---- capture and matching --------------------------------------------------------
@@ -952,7 +1049,7 @@ void MainWindow::updateCuttingByMotion()
     Eigen::VectorXd weights; // the library's centred scale: speeds in its channel spreads
     if (const auto index = session() ? session()->snapshot() : nullptr)
         weights = index->normalisation().scale();
-    m_capture->setCuttingByMotion(on, weights);
+    m_capture->setCuttingByMotion(on, weights, m_practice->segmenterOptions());
     if (on)
         m_practice->showMotion(false);
 }

@@ -147,6 +147,10 @@ private:
     void deleteSelected();
     void relabelSelected();
     void renameLabel();
+    void addSelectedToLesson();
+    void removeSelectedFromLesson();
+    // The distinct labels of the selected takes, sorted.
+    QStringList selectedLabels() const;
     void toggleSource();
     void restoreSettings();
     void saveSettings();
@@ -183,6 +187,8 @@ private:
     QAction *m_quit = nullptr;
     QAction *m_relabel = nullptr;
     QAction *m_renameLabel = nullptr;
+    QAction *m_addToLesson = nullptr;
+    QAction *m_removeFromLesson = nullptr;
     QAction *m_delete = nullptr;
     QAction *m_find = nullptr;
     QAction *m_startSource = nullptr;

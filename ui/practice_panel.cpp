@@ -14,6 +14,8 @@
 #include "widget_help.h"
 
 #include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGroupBox>
@@ -26,6 +28,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace motiondex {
@@ -70,13 +73,16 @@ PracticePanel::PracticePanel(QWidget *parent)
     m_random = new QPushButton(tr("Ran&dom target"));
     m_random->setObjectName(QStringLiteral("practiceRandom"));
     describeControl(m_random, tr("Random target"), tr("Picks another sign of the library at random (a quiz)"));
-    m_lesson = new QLineEdit;
+    m_lesson = new QComboBox;
     m_lesson->setObjectName(QStringLiteral("practiceLesson"));
-    m_lesson->setPlaceholderText(tr("all signs"));
-    m_lesson->setClearButtonEnabled(true);
+    m_lesson->setEditable(true);
+    m_lesson->setInsertPolicy(QComboBox::NoInsert); // typing a prefix does not make a lesson
+    m_lesson->setMinimumContentsLength(12);
+    m_lesson->lineEdit()->setPlaceholderText(tr("all signs"));
+    m_lesson->lineEdit()->setClearButtonEnabled(true);
     describeControl(m_lesson, tr("Lesson"),
-                    tr("Only the signs whose label begins with this (a lesson's signs, labelled \"lesson3_…\"): the "
-                       "targets and the random quiz keep to them"));
+                    tr("A lesson of the library (Edit ▸ Add to a lesson, Ctrl+L), or the beginning of its signs' "
+                       "labels (\"lesson3_\"): the targets and the random quiz keep to its signs"));
     m_performer = new QLineEdit;
     m_performer->setObjectName(QStringLiteral("practicePerformer"));
     m_performer->setPlaceholderText(tr("student's name"));
@@ -86,7 +92,7 @@ PracticePanel::PracticePanel(QWidget *parent)
     targetLabel->setBuddy(m_target);
     auto *performerLabel = new QLabel(tr("Performer:"));
     performerLabel->setBuddy(m_performer);
-    auto *lessonLabel = new QLabel(tr("Lesson, &by label prefix:"));
+    auto *lessonLabel = new QLabel(tr("Lesson or label &beginning:"));
     lessonLabel->setBuddy(m_lesson);
     targetRow->addWidget(lessonLabel);
     targetRow->addWidget(m_lesson);
@@ -123,9 +129,48 @@ PracticePanel::PracticePanel(QWidget *parent)
     connect(m_gradeRecordings, &QCheckBox::toggled, m_cutByMotion, &QCheckBox::setEnabled);
     m_motion = new QLabel;
     m_motion->setObjectName(QStringLiteral("practiceMotion"));
+    // The cut's two settings a teacher may need to change: a student who moves
+    // little between signs, or who pauses within one. The defaults are the tuned ones.
+    const SegmenterOptions defaults;
+    m_onsetSpeed = new QDoubleSpinBox;
+    m_onsetSpeed->setObjectName(QStringLiteral("practiceOnset"));
+    m_onsetSpeed->setRange(1.0, 50.0);
+    m_onsetSpeed->setSingleStep(0.5);
+    m_onsetSpeed->setDecimals(1);
+    m_onsetSpeed->setValue(defaults.onsetSpeed);
+    m_onsetSpeed->setSuffix(tr(" spreads/s"));
+    describeControl(m_onsetSpeed, tr("Speed that starts an attempt"),
+                    tr("An attempt starts when the source moves faster than this many of the library's channel "
+                       "spreads a second, and ends below half of it (lower: smaller movements count)"));
+    m_pauseSeconds = new QDoubleSpinBox;
+    m_pauseSeconds->setObjectName(QStringLiteral("practicePause"));
+    m_pauseSeconds->setRange(0.1, 3.0);
+    m_pauseSeconds->setSingleStep(0.05);
+    m_pauseSeconds->setDecimals(2);
+    m_pauseSeconds->setValue(defaults.quietSeconds);
+    m_pauseSeconds->setSuffix(tr(" s"));
+    describeControl(m_pauseSeconds, tr("Pause that ends an attempt"),
+                    tr("An attempt ends once the source has been still this long (longer: a pause within a sign "
+                       "does not cut it in two)"));
+    for (QDoubleSpinBox *box : {m_onsetSpeed, m_pauseSeconds}) {
+        box->setEnabled(false);
+        connect(m_cutByMotion, &QCheckBox::toggled, box, &QWidget::setEnabled);
+        connect(box, &QDoubleSpinBox::valueChanged, this, &PracticePanel::cutSettingsChanged);
+    }
+    auto *onsetLabel = new QLabel(tr("starts above"));
+    onsetLabel->setBuddy(m_onsetSpeed);
+    auto *pauseLabel = new QLabel(tr("ends after"));
+    pauseLabel->setBuddy(m_pauseSeconds);
+    auto *pauseUnit = new QLabel(tr("&quiet"));
+    pauseUnit->setBuddy(m_pauseSeconds);
     auto *attemptRow = new QHBoxLayout;
     attemptRow->addWidget(m_gradeRecordings);
     attemptRow->addWidget(m_cutByMotion);
+    attemptRow->addWidget(onsetLabel);
+    attemptRow->addWidget(m_onsetSpeed);
+    attemptRow->addWidget(pauseLabel);
+    attemptRow->addWidget(m_pauseSeconds);
+    attemptRow->addWidget(pauseUnit);
     attemptRow->addWidget(m_motion);
     attemptRow->addStretch(1);
     attemptRow->addWidget(m_gradeFile);
@@ -201,7 +246,7 @@ PracticePanel::PracticePanel(QWidget *parent)
     layout->addLayout(panes, 1);
 
     connect(m_random, &QPushButton::clicked, this, &PracticePanel::chooseRandomTarget);
-    connect(m_lesson, &QLineEdit::textChanged, m_target, &LabelCombo::setPrefix);
+    connect(m_lesson, &QComboBox::currentTextChanged, this, &PracticePanel::applyLesson);
     connect(m_target, &LabelCombo::labelsChanged, this, [this](int count) {
         m_random->setEnabled(count > 1);
         m_gradeFile->setEnabled(count > 0);
@@ -249,6 +294,43 @@ void PracticePanel::setSession(LibrarySession *session)
             });
     }
     m_target->setSession(session);
+    if (session)
+        connect(session, &LibrarySession::lessonsChanged, this, &PracticePanel::listLessons);
+    listLessons();
+}
+
+void PracticePanel::listLessons()
+{
+    const QStringList names = m_session ? m_session->lessonNames() : QStringList();
+    const QString text = m_lesson->currentText();
+    {
+        const QSignalBlocker block(m_lesson);
+        m_lesson->clear();
+        m_lesson->addItems(names);
+        m_lesson->setEditText(text); // what was typed or chosen stays
+    }
+    applyLesson();
+}
+
+void PracticePanel::applyLesson()
+{
+    const QString text = m_lesson->currentText().trimmed();
+    const std::optional<Lesson> lesson = m_session ? m_session->lesson(text) : std::nullopt;
+    m_target->setPrefix(lesson ? QString() : text);
+    m_target->setOnly(lesson ? std::optional<QStringList>(lesson->labels) : std::nullopt);
+    QString tip = tr("Targets: every sign of the library whose label begins with \"%1\"").arg(text);
+    if (text.isEmpty())
+        tip = tr("Targets: every sign of the library");
+    if (lesson) {
+        QStringList missing;
+        for (const QString &label : lesson->labels)
+            if (m_target->findText(label) < 0)
+                missing << label;
+        tip = tr("Targets: the %n sign(s) of the lesson \"%1\"", nullptr, int(lesson->labels.size())).arg(text);
+        if (!missing.isEmpty())
+            tip += tr("; without a take in the library: %1").arg(missing.join(QStringLiteral(", ")));
+    }
+    m_lesson->setToolTip(m_lesson->whatsThis() + QStringLiteral(".\n") + tip); // what it does, then what it holds now
 }
 
 QString PracticePanel::target() const
@@ -269,6 +351,17 @@ bool PracticePanel::gradesRecordings() const
 bool PracticePanel::cutsByMotion() const
 {
     return gradesRecordings() && m_cutByMotion->isChecked();
+}
+
+SegmenterOptions PracticePanel::segmenterOptions() const
+{
+    SegmenterOptions o;
+    const double ratio = o.offsetSpeed / o.onsetSpeed;
+    o.onsetSpeed = m_onsetSpeed->value();
+    o.offsetSpeed = ratio * o.onsetSpeed;
+    o.quietSeconds = m_pauseSeconds->value();
+    o.tailSeconds = std::min(o.tailSeconds, o.quietSeconds); // the tail is kept from the quiet end
+    return o;
 }
 
 void PracticePanel::showMotion(bool moving)

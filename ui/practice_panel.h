@@ -3,6 +3,7 @@
 
 #pragma once
 
+#include "motion_segmenter.h"
 #include "practice_attempt.h"
 #include "take.h"
 
@@ -13,6 +14,8 @@
 #include <vector>
 
 class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -52,6 +55,9 @@ public:
     bool cutsByMotion() const;
     // The live source's motion, while attempts are cut by it.
     void showMotion(bool moving);
+    // How attempts are cut by motion: the segmenter's defaults with the tab's
+    // onset speed (the offset at half of it) and the pause that ends an attempt.
+    SegmenterOptions segmenterOptions() const;
 
     // Each file graded against the current target, in order.
     void gradeFiles(const QStringList &files, const LoadOptions &options);
@@ -70,8 +76,12 @@ signals:
     void attemptGraded(const motiondex::PracticeAttempt &attempt);
     void exportFinished(bool ok, const QString &message);
     void cutByMotionToggled(bool on);
+    void cutSettingsChanged();
 
 private:
+    // The targets as the lesson field says: a saved lesson's signs, or the labels with its text as prefix.
+    void applyLesson();
+    void listLessons();
     void onGraded(quint64 request, const PracticeAttempt &attempt);
     void showAttempt(const PracticeAttempt &attempt);
     void appendRow(const PracticeAttempt &attempt);
@@ -86,11 +96,13 @@ private:
     quint64 m_keepRequest = 0; // the latest save of it
     LabelCombo *m_target = nullptr;
     QPushButton *m_random = nullptr;
-    QLineEdit *m_lesson = nullptr;
+    QComboBox *m_lesson = nullptr; // a saved lesson's name, or a label prefix
     QLineEdit *m_performer = nullptr;
     QCheckBox *m_gradeRecordings = nullptr;
     QCheckBox *m_cutByMotion = nullptr;
     QLabel *m_motion = nullptr;
+    QDoubleSpinBox *m_onsetSpeed = nullptr;
+    QDoubleSpinBox *m_pauseSeconds = nullptr;
     QPushButton *m_gradeFile = nullptr;
     QLabel *m_verdict = nullptr;
     QLabel *m_details = nullptr;

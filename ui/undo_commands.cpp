@@ -33,6 +33,26 @@ void RelabelCommand::undo()
     m_session->relabel(m_ids, m_old);
 }
 
+SetLessonCommand::SetLessonCommand(LibrarySession *session, QString name, QStringList oldLabels, QStringList newLabels,
+                                   QString text)
+    : m_session(session)
+    , m_name(std::move(name))
+    , m_old(std::move(oldLabels))
+    , m_new(std::move(newLabels))
+{
+    setText(text);
+}
+
+void SetLessonCommand::redo()
+{
+    m_session->setLesson(m_name, m_new);
+}
+
+void SetLessonCommand::undo()
+{
+    m_session->setLesson(m_name, m_old);
+}
+
 DeleteTakesCommand::DeleteTakesCommand(LibrarySession *session, QList<qint64> ids)
     : m_session(session)
     , m_ids(std::move(ids))

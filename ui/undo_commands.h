@@ -31,6 +31,22 @@ private:
     QString m_new;
 };
 
+// Sets the signs of a lesson (adds or removes some, makes or removes the
+// lesson); undo sets the signs it had back.
+class SetLessonCommand : public QUndoCommand
+{
+public:
+    SetLessonCommand(LibrarySession *session, QString name, QStringList oldLabels, QStringList newLabels, QString text);
+    void redo() override;
+    void undo() override;
+
+private:
+    LibrarySession *m_session;
+    QString m_name;
+    QStringList m_old;
+    QStringList m_new;
+};
+
 // Removes takes; undo puts them back under their ids from what the worker kept.
 class DeleteTakesCommand : public QUndoCommand
 {

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 MotionDex developers
 // SPDX-License-Identifier: MIT
 
-// library create|import|list|query|remove|relabel|check|configure LIBRARY ...: a
+// library create|import|list|query|remove|relabel|lesson|check|configure LIBRARY ...: a
 // library file or server database through the same session code as the desktop application
 // (same import batching, same layout rule, same re-derivation of the index).
 #include "cli_common.h"
@@ -146,10 +146,9 @@ int list(const QCommandLineParser &parser, const QStringList &args)
     if (!requireExisting(args[0]))
         return kExitInput;
     OpenLibrary library(args[0]);
-    if (!library.waitOpened() || !library.waitIndexed())
+    if (!library.waitListed())
         return kExitInput;
     TakeTableModel *takes = library.session().takes();
-    waitUntil([takes] { return !takes->isInserting(); });
     QJsonArray rows;
     out() << QStringLiteral("%1  %2  %3  %4  %5  %6\n")
                  .arg("id", 6)
@@ -326,6 +325,76 @@ int relabel(const QStringList &args)
     return 0;
 }
 
+QJsonObject lessonJson(const Lesson &lesson)
+{
+    return QJsonObject{{"name", lesson.name}, {"labels", QJsonArray::fromStringList(lesson.labels)}};
+}
+
+// library lesson LIBRARY [NAME [LABEL...]] [--remove]: lists the lessons, one
+// lesson's signs, adds signs to a lesson, or (--remove) takes them out of it
+// or removes it, as Edit ▸ Add to a lesson does in the window.
+int lesson(const QCommandLineParser &parser, const QStringList &args)
+{
+    const bool removing = parser.isSet("remove");
+    if (args.isEmpty() || (removing && args.size() < 2)) {
+        err() << "usage: motiondex-cli library lesson LIBRARY [NAME [LABEL...]] [--remove] [--json OUT]\n";
+        return kExitUsage;
+    }
+    const QString name = args.value(1);
+    if (args.size() > 1)
+        if (const QString problem = lessonNameProblem(name); !problem.isEmpty()) {
+            err() << "error: " << problem << "\n";
+            return kExitUsage;
+        }
+    if (!requireExisting(args[0]))
+        return kExitInput;
+    OpenLibrary library(args[0]);
+    if (!library.waitListed())
+        return kExitInput;
+    LibrarySession &session = library.session();
+    if (args.size() == 1) {
+        QJsonArray lessons;
+        for (const Lesson &l : session.lessons()) {
+            out() << l.name << ": " << l.labels.size() << " sign(s): " << l.labels.join(", ") << "\n";
+            lessons.append(lessonJson(l));
+        }
+        if (session.lessons().isEmpty())
+            out() << "the library has no lesson\n";
+        return parser.isSet("json") && !writeJson(parser.value("json"), lessons) ? kExitInput : 0;
+    }
+    const QStringList old = session.lesson(name).value_or(Lesson{}).labels;
+    const QStringList given = lessonLabels(args.mid(2));
+    if (old.isEmpty() && (removing || given.isEmpty())) {
+        sayNoSuchLesson(session, name);
+        return kExitInput;
+    }
+    QStringList now = old;
+    if (removing) {
+        for (const QString &label : given)
+            now.removeAll(label);
+        if (given.isEmpty())
+            now.clear();
+    } else {
+        QStringList unknown;
+        const QStringList labels = session.takes()->labels();
+        for (const QString &label : given)
+            if (!labels.contains(label))
+                unknown << label;
+        if (!unknown.isEmpty()) {
+            err() << "error: the library " << args[0] << " has no take labelled " << unknown.join(", ") << "\n";
+            return kExitInput;
+        }
+        now = lessonLabels(old + given);
+    }
+    if (now != old && !library.request([&] { return session.setLesson(name, now); }))
+        return kExitInput;
+    if (now.isEmpty())
+        out() << "removed the lesson \"" << name << "\"\n";
+    else
+        out() << "lesson \"" << name << "\": " << now.size() << " sign(s): " << now.join(", ") << "\n";
+    return parser.isSet("json") && !writeJson(parser.value("json"), lessonJson({name, now})) ? kExitInput : 0;
+}
+
 int check(const QStringList &args)
 {
     if (args.size() != 1) {
@@ -396,27 +465,31 @@ int configure(const QCommandLineParser &parser, const QStringList &args)
 int runLibrary(const QStringList &arguments)
 {
     QCommandLineParser parser;
-    parser.addPositionalArgument("ACTION", "create, import, list, query, remove, relabel, check or configure.");
+    parser.addPositionalArgument("ACTION", "create, import, list, query, remove, relabel, lesson, check or configure.");
     parser.addPositionalArgument("LIBRARY",
                                  "The library: a .motiondex file, or a PostgreSQL database as "
                                  "postgresql://user@host:port/database[?sslmode=require] (the password from "
                                  "~/.pgpass or PGPASSWORD).");
-    parser.addPositionalArgument("ARGS", "import: PATH...; query: TAKE_FILE; remove: ID...; relabel: ID LABEL.",
-                                 "[ARGS...]");
+    parser.addPositionalArgument(
+        "ARGS", "import: PATH...; query: TAKE_FILE; remove: ID...; relabel: ID LABEL; lesson: [NAME [LABEL...]].",
+        "[ARGS...]");
     addIndexOptions(parser, false);
     addLoadOptions(parser);
     parser.addOption({"performer", "import: the performer of every imported take [its folder's name].", "NAME"});
     parser.addOption({"top", "query: how many matches to list [5].", "K", "5"});
     parser.addOption(
         {"target", "query: ask whether the take is an attempt at LABEL (the teacher's question).", "LABEL"});
-    parser.addOption({"json", "import, list, query: also write the answer as JSON to OUT.", "OUT"});
+    parser.addOption({"json", "import, list, query, lesson: also write the answer as JSON to OUT.", "OUT"});
+    parser.addOption({"remove", "lesson: take the LABELs out of lesson NAME (all of them: remove the lesson)."});
     if (!parseSubcommand(parser, arguments,
                          "Works on a library file as the desktop application does: create it, import takes into it, "
-                         "list, query, remove or relabel them, check it, or set its index parameters."))
+                         "list, query, remove or relabel them, group their signs into lessons, check it, or set its "
+                         "index parameters."))
         return parser.isSet("help") ? 0 : kExitUsage;
     QStringList args = parser.positionalArguments();
     if (args.isEmpty()) {
-        err() << "error: library needs an action (create, import, list, query, remove, relabel, check, configure)\n";
+        err() << "error: library needs an action (create, import, list, query, remove, relabel, lesson, check, "
+                 "configure)\n";
         return kExitUsage;
     }
     const QString action = args.takeFirst();
@@ -432,6 +505,8 @@ int runLibrary(const QStringList &arguments)
         return remove(args);
     if (action == "relabel")
         return relabel(args);
+    if (action == "lesson")
+        return lesson(parser, args);
     if (action == "check")
         return check(args);
     if (action == "configure")

@@ -60,6 +60,15 @@ bool OpenLibrary::waitOpened()
     return true;
 }
 
+void sayNoSuchLesson(const LibrarySession &session, const QString &name)
+{
+    const QStringList names = session.lessonNames();
+    err() << "error: the library " << session.path() << " has no lesson \"" << name << "\" ("
+          << (names.isEmpty() ? QStringLiteral("it has none; make one with motiondex-cli library lesson")
+                              : QStringLiteral("its lessons: %1").arg(names.join(", ")))
+          << ")\n";
+}
+
 bool OpenLibrary::waitIndexed()
 {
     const bool ok = waitUntil([this] { return m_session->summary().state != IndexSummary::State::Rebuilding; });
@@ -70,11 +79,17 @@ bool OpenLibrary::waitIndexed()
     return ok;
 }
 
-std::shared_ptr<const MotionIndex> OpenLibrary::waitQueryable()
+bool OpenLibrary::waitListed()
 {
     if (!waitOpened() || !waitIndexed())
+        return false;
+    return waitUntil([this] { return !m_session->takes()->isInserting(); });
+}
+
+std::shared_ptr<const MotionIndex> OpenLibrary::waitQueryable()
+{
+    if (!waitListed())
         return nullptr;
-    waitUntil([this] { return !m_session->takes()->isInserting(); });
     std::shared_ptr<const MotionIndex> index = m_session->snapshot();
     if (!index || index->isEmpty()) {
         err() << "error: " << m_session->path() << " has no indexed take to compare with\n";

@@ -23,6 +23,9 @@ bool waitUntil(const std::function<bool()> &done, int timeoutMs = 600000);
 // False (after saying so, and how to make one) when there is no library at `path`.
 bool requireExisting(const QString &path);
 
+// Says that the library has no lesson `name`, and which it has (how to make one when none).
+void sayNoSuchLesson(const LibrarySession &session, const QString &name);
+
 // An open library for the length of one command: the same session the desktop
 // application opens, driven from the CLI's event loop.
 class OpenLibrary
@@ -37,6 +40,9 @@ public:
     bool waitOpened();
     // Until the index is derived from the library as it is.
     bool waitIndexed();
+    // Opened, derived and every take a row of the take table (false, after
+    // printing why, when the library could not be opened or derived).
+    bool waitListed();
     // Opened, derived and every take a row: the index to query, or null (after
     // printing why) when the library cannot be opened or has no indexed take.
     std::shared_ptr<const MotionIndex> waitQueryable();

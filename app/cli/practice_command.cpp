@@ -26,6 +26,10 @@ int runPractice(const QStringList &arguments)
                       "(its folder's name) [name].",
                       "name|folder"});
     parser.addOption({"target", "Every attempt's target is LABEL (instead of --target-from).", "LABEL"});
+    parser.addOption({"lesson",
+                      "Grade only the attempts at the signs of the library's lesson NAME (library lesson); the others "
+                      "are named and skipped.",
+                      "NAME"});
     parser.addOption({"csv", "Write one row per attempt to OUT (required).", "OUT"});
     parser.addOption(
         {"json", "Also write the attempts, their verdicts and channel differences as JSON to OUT.", "OUT"});
@@ -44,7 +48,7 @@ int runPractice(const QStringList &arguments)
     QStringList args = parser.positionalArguments();
     if (args.size() < 2 || !parser.isSet("csv")) {
         err() << "usage: motiondex-cli practice LIBRARY ATTEMPT... [--target-from name|folder] [--target LABEL] "
-                 "--csv OUT [--json OUT] [--pdf OUT] [--performer NAME] [--keep]\n";
+                 "[--lesson NAME] --csv OUT [--json OUT] [--pdf OUT] [--performer NAME] [--keep]\n";
         return kExitUsage;
     }
     auto load = loadOptionsFrom(parser);
@@ -66,15 +70,30 @@ int runPractice(const QStringList &arguments)
     if (!index)
         return kExitInput;
     LibrarySession &session = library.session();
+    std::optional<Lesson> lesson;
+    if (parser.isSet("lesson")) {
+        lesson = session.lesson(parser.value("lesson"));
+        if (!lesson) {
+            sayNoSuchLesson(session, parser.value("lesson"));
+            return kExitInput;
+        }
+    }
 
     // Graded one after another on the library's worker, as the window's practice panel grades them.
     const QDateTime started = QDateTime::currentDateTimeUtc();
     std::vector<PracticeAttempt> attempts;
     int failures = 0;
     QMap<QString, int> outcomes;
+    int skipped = 0;
     for (const QString &file : args) {
         const QString target = parser.isSet("target") ? parser.value("target")
                                                       : QString::fromStdString(labelFor(file.toStdString(), *load));
+        if (lesson && !lesson->labels.contains(target)) {
+            out()
+                << QStringLiteral("%1  target %2: skipped, not in the lesson \"%3\"\n").arg(file, target, lesson->name);
+            ++skipped;
+            continue;
+        }
         const std::optional<PracticeAttempt> graded = library.answer(
             &LibrarySession::attemptGraded, [&] { return session.gradeAttempt(file, *load, target); });
         if (!graded) {
@@ -95,12 +114,15 @@ int runPractice(const QStringList &arguments)
         out() << "\n";
         attempts.push_back(a);
     }
-    out() << QStringLiteral("%1 attempts: %2 match, %3 wrong, %4 no-match, %5 not graded\n")
+    out() << QStringLiteral("%1 attempts: %2 match, %3 wrong, %4 no-match, %5 not graded")
                  .arg(attempts.size())
                  .arg(outcomes.value("match"))
                  .arg(outcomes.value("wrong"))
                  .arg(outcomes.value("no-match"))
                  .arg(outcomes.value("error"));
+    if (lesson)
+        out() << QStringLiteral("; %1 skipped (not in the lesson \"%2\")").arg(skipped).arg(lesson->name);
+    out() << "\n";
     if (!writeFile(parser.value("csv"), practiceCsv(attempts)))
         return kExitInput;
     if (parser.isSet("json") && !writeJson(parser.value("json"), practiceJson(attempts)))

@@ -7,4 +7,4 @@ add_dependencies(tst_cli_library motiondex-cli)
 
 # The same subcommands against a library on PostgreSQL: the tests that are not
 # about files (locks, bytes compared, foreign files) run with server libraries.
-motiondex_add_postgresql_run(cli_library_postgresql cli_library import query remove relabel check configure)
+motiondex_add_postgresql_run(cli_library_postgresql cli_library import query remove relabel lesson check configure)

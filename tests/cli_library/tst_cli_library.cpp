@@ -118,6 +118,7 @@ private slots:
     void query();
     void remove();
     void relabel();
+    void lesson();
     void check();
     void configure();
     void missingForeignAndLockedLibraries();
@@ -477,6 +478,56 @@ void TestCliLibrary::relabel()
     const Run unknown = cli({QStringLiteral("relabel"), library, QStringLiteral("9999"), QStringLiteral("x")});
     QVERIFY2(unknown.code == 1, qPrintable(unknown.text()));
     QVERIFY2(unknown.err.contains(QLatin1String("9999")), qPrintable(unknown.text()));
+}
+
+void TestCliLibrary::lesson()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
+    const QString library = copyOfLibrary(QStringLiteral("lesson.motiondex"));
+    QVERIFY(!library.isEmpty());
+    const QString lesson = QStringLiteral("Lesson 1");
+    const auto run = [&](const QStringList &args) {
+        return cli(QStringList{QStringLiteral("lesson"), library} + args);
+    };
+    const Run none = run({});
+    QVERIFY2(none.code == 0 && none.out.contains(QLatin1String("no lesson")), qPrintable(none.text()));
+
+    const Run made = run({lesson, QStringLiteral("I"), QStringLiteral("God")});
+    QVERIFY2(made.code == 0, qPrintable(made.text()));
+    QVERIFY2(made.out.contains(QLatin1String("2 sign(s): God, I")), qPrintable(made.text()));
+    const QString json = path(QStringLiteral("lesson.json"));
+    const Run added = run({lesson, QStringLiteral("alive"), QStringLiteral("--json"), json});
+    QVERIFY2(added.code == 0, qPrintable(added.text()));
+    QCOMPARE(readJson(json).object().value("labels").toArray().toVariantList(),
+             QVariantList({QStringLiteral("alive"), QStringLiteral("God"), QStringLiteral("I")}));
+
+    // A sign the library has no take of is refused, naming it; the lesson stays as it was.
+    const Run unknown = run({lesson, QStringLiteral("zebra")});
+    QVERIFY2(unknown.code == 1 && unknown.err.contains(QLatin1String("zebra")), qPrintable(unknown.text()));
+    const QString all = path(QStringLiteral("lessons.json"));
+    const Run listed = run({QStringLiteral("--json"), all});
+    QVERIFY2(listed.code == 0 && listed.out.contains(QLatin1String("Lesson 1: 3 sign(s): alive, God, I")),
+             qPrintable(listed.text()));
+    QCOMPARE(readJson(all).array().size(), 1);
+    QCOMPARE(readJson(all).array().first().toObject().value("name").toString(), lesson);
+
+    const Run missing = run({QStringLiteral("Lesson 2"), QStringLiteral("--remove")});
+    QVERIFY2(missing.code == 1 && missing.err.contains(QLatin1String("no lesson \"Lesson 2\""))
+                 && missing.err.contains(lesson),
+             qPrintable(missing.text()));
+    const Run badName = run({QStringLiteral(" padded"), QStringLiteral("God")});
+    QVERIFY2(badName.code == 2, qPrintable(badName.text()));
+
+    const Run fewer = run({lesson, QStringLiteral("--remove"), QStringLiteral("I")});
+    QVERIFY2(fewer.code == 0 && fewer.out.contains(QLatin1String("2 sign(s): alive, God")), qPrintable(fewer.text()));
+    const Run shown = run({lesson});
+    QVERIFY2(shown.code == 0 && shown.out.contains(QLatin1String("2 sign(s): alive, God")), qPrintable(shown.text()));
+    const Run gone = run({lesson, QStringLiteral("--remove")});
+    QVERIFY2(gone.code == 0 && gone.out.contains(QLatin1String("removed the lesson")), qPrintable(gone.text()));
+    const Run empty = run({});
+    QVERIFY2(empty.code == 0 && empty.out.contains(QLatin1String("no lesson")), qPrintable(empty.text()));
+    // The takes are untouched by all of it.
+    QCOMPARE(listJson(library, path(QStringLiteral("lesson-list.json"))).size(), m_takes);
 }
 
 void TestCliLibrary::check()

@@ -61,6 +61,7 @@ private slots:
     void channelDifferencesRefuseWhatCannotBeCompared();
     void heldOutSessionIsGraded();
     void attemptsAtAnotherSignAreNotAccepted();
+    void lessonKeepsToItsSigns();
     void unreadableAttemptIsAnErrorRow();
     void sessionReportIsPrinted();
     void usageErrors();
@@ -189,6 +190,44 @@ void TestCliPractice::heldOutSessionIsGraded()
                                   .arg(counts["wrong"])
                                   .arg(counts["no-match"])),
              qPrintable(run.out.right(400)));
+}
+
+// `practice --lesson`: a teacher grades a whole session's files, and only the
+// attempts at the lesson's signs are graded; the others are named as skipped.
+void TestCliPractice::lessonKeepsToItsSigns()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    QVERIFY(!m_library.isEmpty());
+    const QStringList signs{QStringLiteral("God"), QStringLiteral("alive"), QStringLiteral("thank")};
+    const Run made = command(
+        QStringList{QStringLiteral("library"), QStringLiteral("lesson"), m_library, QStringLiteral("lesson 1")}
+        + signs);
+    QVERIFY2(made.code == 0, qPrintable(made.text()));
+    int inLesson = 0;
+    for (const QString &file : m_session6)
+        inLesson += signs.contains(QString::fromStdString(motiondex::labelFromFileName(file.toStdString()))) ? 1 : 0;
+    QCOMPARE(inLesson, 9); // three attempts at each sign
+    const QString csv = path(QStringLiteral("lesson.csv"));
+    const Run run = command(
+        QStringList{QStringLiteral("practice"), m_library} + m_session6
+        + QStringList{QStringLiteral("--lesson"), QStringLiteral("lesson 1"), QStringLiteral("--csv"), csv});
+    QVERIFY2(run.code == 0, qPrintable(run.text()));
+    QVERIFY2(run.out.contains(QStringLiteral("9 attempts:")) && run.out.contains(QStringLiteral("276 skipped")),
+             qPrintable(run.text().left(4000)));
+    const auto records = csvRecords(csv);
+    QCOMPARE(records.size(), std::size_t(inLesson));
+    for (const auto &r : records)
+        QVERIFY2(signs.contains(r.at("target")), qPrintable(r.at("file")));
+
+    const Run unknown = command({QStringLiteral("practice"), m_library, m_session6.front(), QStringLiteral("--lesson"),
+                                 QStringLiteral("lesson 2"), QStringLiteral("--csv"), path(QStringLiteral("x.csv"))});
+    QVERIFY2(unknown.code == 1 && unknown.err.contains(QLatin1String("no lesson \"lesson 2\""))
+                 && unknown.err.contains(QLatin1String("lesson 1")),
+             qPrintable(unknown.text()));
+    // The library the other tests use is left without it.
+    const Run removed = command({QStringLiteral("library"), QStringLiteral("lesson"), m_library,
+                                 QStringLiteral("lesson 1"), QStringLiteral("--remove")});
+    QVERIFY2(removed.code == 0, qPrintable(removed.text()));
 }
 
 void TestCliPractice::attemptsAtAnotherSignAreNotAccepted()

@@ -11,4 +11,4 @@ motiondex_add_postgresql_run(postgresql_session_library session_library
          batchedImportsGiveTheIndexOfOneImport indexIsRederivedAsTheLibraryGrows
          openingIsNotUpToDateBeforeTheDerivation anotherChannelLayoutIsRefused cancelledQueuedImportImportsNothing
          removedTakesComeBackUnderTheirIds parametersBelongToTheLibrary bodyCaptureLibraryKeepsRawValues
-         damagedBlobIsNotIndexed switchingLibrariesLeavesNothingBehind queryAnswerIsExported)
+         damagedBlobIsNotIndexed switchingLibrariesLeavesNothingBehind lessonsBelongToTheLibrary queryAnswerIsExported)

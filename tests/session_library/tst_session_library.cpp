@@ -253,6 +253,7 @@ private slots:
     void foreignAndNewerFilesAreLeftUntouched();
     void damagedBlobIsNotIndexed();
     void switchingLibrariesLeavesNothingBehind();
+    void lessonsBelongToTheLibrary();
     void queryAnswerIsExported();
     void serverAddressesAreRead_data();
     void serverAddressesAreRead();
@@ -1145,6 +1146,83 @@ void TestSessionLibrary::damagedBlobIsNotIndexed()
 }
 
 // ---- SessionManager -------------------------------------------------------------
+
+// A teacher's lessons: kept in the library they were made in (either back-end),
+// read again when it opens, followed by another workstation of a server
+// library, never shown in another library; a name that cannot be one is refused.
+void TestSessionLibrary::lessonsBelongToTheLibrary()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd1");
+    QTemporaryDir dir;
+    const QString pathA = location(dir, QStringLiteral("a.motiondex"));
+    const QString pathB = location(dir, QStringLiteral("b.motiondex"));
+    const auto setLesson = [](Library &lib, const QString &name, const QStringList &labels) {
+        const auto answer = lib.waitRequest(lib->setLesson(name, labels));
+        return answer ? *answer : std::pair{false, QStringLiteral("no answer")};
+    };
+    {
+        Library a(pathA);
+        QVERIFY2(a.waitOpened(), qPrintable(a->failure()));
+        QVERIFY(a.import(auslanFiles("tctodd1").mid(0, 6)));
+        QVERIFY(a.waitUpToDate(6));
+        QVERIFY(a->lessons().isEmpty());
+        QSignalSpy changed(&a.session(), &LibrarySession::lessonsChanged);
+        // Given unsorted, twice and with an empty label: kept sorted as a reader looks for them, each once.
+        QVERIFY(setLesson(a, QStringLiteral("Lesson 1"), {"you", "God", "", "alive", "God"}).first);
+        QTRY_COMPARE_WITH_TIMEOUT(changed.size(), 1, kWaitMs);
+        QCOMPARE(a->lessons().size(), 1);
+        QCOMPARE(a->lessons().front().name, QStringLiteral("Lesson 1"));
+        QCOMPARE(a->lessons().front().labels, QStringList({"alive", "God", "you"}));
+        QVERIFY(setLesson(a, QStringLiteral("greetings"), {"hello"}).first);
+        QTRY_COMPARE_WITH_TIMEOUT(a->lessons().size(), 2, kWaitMs);
+        QCOMPARE(a->lessons().front().name, QStringLiteral("greetings")); // names in order, whatever their case
+        QVERIFY(setLesson(a, QStringLiteral("greetings"), {}).first);     // no sign left: no lesson
+        QTRY_COMPARE_WITH_TIMEOUT(a->lessons().size(), 1, kWaitMs);
+        for (const QString &bad :
+             {QString(), QStringLiteral(" padded"), QString(101, QLatin1Char('x')), QStringLiteral("tab\there")}) {
+            const auto refused = setLesson(a, bad, {"God"});
+            QVERIFY2(!refused.first, qPrintable(bad));
+            QVERIFY2(refused.second.contains(QLatin1String("lesson")), qPrintable(refused.second));
+        }
+        QCOMPARE(a->lessons().size(), 1);
+        QVERIFY(!a->lesson(QStringLiteral("greetings")));
+        QVERIFY(a->lesson(QStringLiteral("Lesson 1")));
+
+        if (m_onServer) {
+            // Another workstation on the same server library sees the lesson change.
+            Library other(pathA);
+            QVERIFY2(other.waitOpened(), qPrintable(other->failure()));
+            QTRY_COMPARE_WITH_TIMEOUT(other->lessons().size(), 1, kWaitMs);
+            QVERIFY(setLesson(a, QStringLiteral("Lesson 1"), {"God"}).first);
+            QTRY_VERIFY_WITH_TIMEOUT(
+                other->lessons().size() == 1 && other->lessons().front().labels == QStringList{"God"}, kWaitMs);
+            QVERIFY(setLesson(other, QStringLiteral("Lesson 1"), {"alive", "God", "you"}).first);
+            QTRY_VERIFY_WITH_TIMEOUT(a->lessons().front().labels.size() == 3, kWaitMs);
+        }
+    }
+    {
+        Library b(pathB);
+        QVERIFY2(b.waitOpened(), qPrintable(b->failure()));
+        QVERIFY(b.import(auslanFiles("tctodd1").mid(6, 3)));
+        QVERIFY(b.waitUpToDate(3));
+        QVERIFY(b->lessons().isEmpty()); // another library's lessons are not this one's
+    }
+    {
+        // A record this version cannot read is left alone, not taken for a lesson.
+        LibraryStore store;
+        QString error;
+        QVERIFY2(store.open(pathA, &error), qPrintable(error));
+        QVERIFY2(store.setMeta(QStringLiteral("lesson/broken"), QJsonObject{{"labels", 3}}, &error), qPrintable(error));
+        QVERIFY2(store.setMeta(QStringLiteral("lesson/"), QJsonObject{{"labels", QJsonArray{"God"}}}, &error),
+                 qPrintable(error));
+    }
+    Library a(pathA);
+    QVERIFY2(a.waitOpened(), qPrintable(a->failure()));
+    QVERIFY(a.waitUpToDate(6));
+    QCOMPARE(a->lessons().size(), 1);
+    QCOMPARE(a->lessons().front().name, QStringLiteral("Lesson 1"));
+    QCOMPARE(a->lessons().front().labels, QStringList({"alive", "God", "you"}));
+}
 
 void TestSessionLibrary::switchingLibrariesLeavesNothingBehind()
 {

@@ -15,6 +15,7 @@
 
 #include "capture_controller.h"
 #include "comparison_panel.h"
+#include "library_panel.h"
 #include "library_session.h"
 #include "library_store.h"
 #include "main_window.h"
@@ -24,23 +25,31 @@
 #include "take_loader.h"
 #include "take_table_model.h"
 
+#include <QAction>
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QJsonArray>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextStream>
+#include <QTimer>
+#include <QUndoStack>
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <optional>
 
 using namespace motiondex;
@@ -89,6 +98,31 @@ QString attemptFile(const QString &session, const QString &sign, int take)
 QString labelOf(const QString &sign)
 {
     return QString::fromStdString(labelFor(QStringLiteral("%1-1.tsd").arg(sign).toStdString(), LabelSource::FileName));
+}
+
+// Answers the next input dialogs (Edit ▸ Add to a lesson's, Rename a label's)
+// with `answers`, one each, typed or chosen from the dialog's list, and OK.
+// Returns how many it has answered so far.
+std::shared_ptr<int> answerInputDialogs(QStringList answers)
+{
+    auto answered = std::make_shared<int>(0);
+    auto *timer = new QTimer;
+    timer->setInterval(20);
+    QObject::connect(timer, &QTimer::timeout, [timer, answers, answered]() mutable {
+        for (QWidget *w : QApplication::topLevelWidgets())
+            if (auto *dialog = qobject_cast<QInputDialog *>(w); dialog && dialog->isVisible()) {
+                dialog->setTextValue(answers.takeFirst());
+                dialog->accept();
+                ++*answered;
+                if (answers.isEmpty()) {
+                    timer->stop();
+                    timer->deleteLater();
+                }
+                return;
+            }
+    });
+    timer->start();
+    return answered;
 }
 
 } // namespace
@@ -165,9 +199,9 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     const auto inLesson = int(std::count_if(
         labels.begin(), labels.end(), [&](const QString &l) { return l.startsWith(prefix, Qt::CaseInsensitive); }));
     QVERIFY(inLesson >= 2 && inLesson < 20);
-    auto *lesson = panel->findChild<QLineEdit *>(QStringLiteral("practiceLesson"));
-    QVERIFY(lesson);
-    lesson->setText(prefix);
+    auto *lesson = panel->findChild<QComboBox *>(QStringLiteral("practiceLesson"));
+    QVERIFY(lesson && lesson->isEditable());
+    lesson->setEditText(prefix);
     QCOMPARE(combo->count(), inLesson);
     for (int quiz = 0; quiz < 10; ++quiz) {
         const QString before = panel->target();
@@ -175,7 +209,66 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
         QVERIFY2(panel->target().startsWith(prefix, Qt::CaseInsensitive), qPrintable(panel->target()));
         QVERIFY(panel->target() != before);
     }
-    lesson->clear();
+    lesson->setEditText(QString());
+    QCOMPARE(combo->count(), 20);
+
+    // A saved lesson: two signs' takes selected on the Library tab, Ctrl+L, a name.
+    const QStringList chosen = lessonLabels({labels.at(11), labels.at(2)});
+    QTest::keyClick(&window, Qt::Key_L, Qt::AltModifier);
+    QTableView *view = window.libraryPanel()->view();
+    QTRY_VERIFY(view->isVisible());
+    view->setFocus();
+    for (int r = 0; r < view->model()->rowCount(); ++r)
+        if (chosen.contains(view->model()->index(r, TakeTableModel::Label).data().toString()))
+            view->selectionModel()->select(view->model()->index(r, 0),
+                                           QItemSelectionModel::Select | QItemSelectionModel::Rows);
+    QCOMPARE(window.libraryPanel()->selectedIds().size(), 30); // three takes of five sessions, two signs
+    const auto named = answerInputDialogs({QStringLiteral("Lesson A")});
+    QTest::keyClick(view, Qt::Key_L, Qt::ControlModifier);
+    QTRY_COMPARE(*named, 1);
+    QTRY_COMPARE_WITH_TIMEOUT(window.session()->lessons().size(), 1, kWaitMs);
+    QCOMPARE(window.session()->lessons().front().name, QStringLiteral("Lesson A"));
+    QCOMPARE(window.session()->lessons().front().labels, chosen);
+    // Ctrl+L again on the same takes adds nothing, and puts nothing on the undo stack.
+    const int commands = window.undoStack()->count();
+    window.activateWindow(); // the dialog took the focus (and the window's shortcuts) with it
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    view->setFocus();
+    const auto namedAgain = answerInputDialogs({QStringLiteral("Lesson A")});
+    QTest::keyClick(view, Qt::Key_L, Qt::ControlModifier);
+    QTRY_COMPARE(*namedAgain, 1);
+    QCOMPARE(window.undoStack()->count(), commands);
+    QCOMPARE(window.session()->lessons().front().labels, chosen);
+
+    // On the Practice tab the lesson is listed; chosen, the targets and the quiz keep to its signs.
+    QTest::keyClick(&window, Qt::Key_P, Qt::AltModifier);
+    QTRY_COMPARE(lesson->count(), 1);
+    lesson->setCurrentIndex(0);
+    QCOMPARE(lesson->currentText(), QStringLiteral("Lesson A"));
+    QCOMPARE(combo->count(), 2);
+    for (int quiz = 0; quiz < 4; ++quiz) {
+        panel->findChild<QPushButton *>(QStringLiteral("practiceRandom"))->click();
+        QVERIFY2(chosen.contains(panel->target()), qPrintable(panel->target()));
+    }
+    // Undone, the lesson is gone: its name, left in the field, begins no label.
+    window.undoStack()->undo();
+    QTRY_COMPARE_WITH_TIMEOUT(lesson->count(), 0, kWaitMs);
+    QCOMPARE(combo->count(), 0);
+    window.undoStack()->redo();
+    QTRY_COMPARE_WITH_TIMEOUT(combo->count(), 2, kWaitMs);
+    // A sign renamed (Edit ▸ Rename a label) stays in its lesson under its new name, in one undo step.
+    const auto renaming = answerInputDialogs({chosen.front(), QStringLiteral("zz renamed")});
+    window.findChild<QAction *>(QStringLiteral("renameLabelAction"))->trigger();
+    QTRY_COMPARE(*renaming, 2);
+    const QStringList renamed = lessonLabels({chosen.back(), QStringLiteral("zz renamed")});
+    QTRY_COMPARE_WITH_TIMEOUT(window.session()->lessons().front().labels, renamed, kWaitMs);
+    QTRY_COMPARE_WITH_TIMEOUT(combo->count(), 2, kWaitMs);
+    QVERIFY(panel->setTarget(QStringLiteral("zz renamed")));
+    window.undoStack()->undo();
+    QTRY_COMPARE_WITH_TIMEOUT(window.session()->lessons().front().labels, chosen, kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(window.session()->takes()->labels().contains(chosen.front()), kWaitMs);
+    QTRY_VERIFY(panel->setTarget(chosen.front()));
+    lesson->setEditText(QString());
     QCOMPARE(combo->count(), 20);
 
     // The student performs each sign three times (session 6), asked for that sign.
@@ -396,6 +489,23 @@ void TestUiWorkflows::attemptsAreCutFromTheLiveSourceByMotion()
     QCOMPARE(int(panel->attempts().size()), 6);
     for (std::size_t i = 0; i < 3; ++i) // what the file gives is what the take gave
         QCOMPARE(panel->attempts()[3 + i].outcome(), panel->attempts()[i].outcome());
+
+    // A longer pause to end an attempt: at 1.5 s the three signs and the two
+    // 1-second pauses between them are one attempt.
+    auto *pause = panel->findChild<QDoubleSpinBox *>(QStringLiteral("practicePause"));
+    QVERIFY(pause && pause->isEnabled());
+    pause->setValue(1.5);
+    QCOMPARE(window.capture()->isCuttingByMotion(), true);
+    window.startReplay(stream, false);
+    QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), 7, kWaitMs);
+    QTRY_VERIFY_WITH_TIMEOUT(!window.capture()->isRunning(), kWaitMs);
+    QTest::qWait(300);
+    QCOMPARE(int(panel->attempts().size()), 7);
+    Eigen::Index signFrames = 0;
+    for (const Take &t : performed)
+        signFrames += t.frames.rows();
+    QVERIFY2(cutFrames.back() >= signFrames + 150, qPrintable(QString::number(cutFrames.back())));
+    pause->setValue(SegmenterOptions{}.quietSeconds);
 
     // Away from the Practice tab (or with the box cleared) nothing is cut.
     window.showTab(MainWindow::RecordTab);

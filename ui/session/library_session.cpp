@@ -192,6 +192,10 @@ void LibrarySession::connectWorker()
         m_layout = layout;
         emit layoutChanged(layout);
     });
+    in->relay(m_worker, &LibraryWorker::lessonsChanged, [this](const QList<Lesson> &lessons) {
+        m_lessons = lessons;
+        emit lessonsChanged();
+    });
     in->relay(m_worker, &LibraryWorker::paramsChanged, [this](const IndexParams &params) {
         m_params = params;
         emit paramsChanged(params);
@@ -321,6 +325,29 @@ quint64 LibrarySession::saveRecord(const QString &key, const QJsonObject &record
     const quint64 id = m_nextRequest++;
     post([w = m_worker, id, key, record] { w->saveRecord(id, key, record); });
     return id;
+}
+
+quint64 LibrarySession::setLesson(const QString &name, const QStringList &labels)
+{
+    const quint64 id = m_nextRequest++;
+    post([w = m_worker, id, name, labels = lessonLabels(labels)] { w->setLesson(id, name, labels); });
+    return id;
+}
+
+std::optional<Lesson> LibrarySession::lesson(const QString &name) const
+{
+    for (const Lesson &l : m_lessons)
+        if (l.name == name)
+            return l;
+    return std::nullopt;
+}
+
+QStringList LibrarySession::lessonNames() const
+{
+    QStringList names;
+    for (const Lesson &l : m_lessons)
+        names << l.name;
+    return names;
 }
 
 quint64 LibrarySession::exportTakes(const QList<qint64> &ids, const QString &file)

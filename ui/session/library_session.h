@@ -9,6 +9,7 @@
 #include "match_model.h"
 #include "practice_attempt.h"
 #include "query_runner.h"
+#include "session_records.h"
 #include "sweep.h"
 #include "take_loader.h"
 #include "take_table_model.h"
@@ -57,6 +58,10 @@ public:
     // Why the library cannot be changed (a file's permissions, a server role); empty when it can.
     QString readOnlyReason() const { return m_readOnlyReason; }
     const LibraryLayout &layout() const { return m_layout; }
+    // The library's lessons (session_records.h), in name order, as the worker last read them.
+    const QList<Lesson> &lessons() const { return m_lessons; }
+    std::optional<Lesson> lesson(const QString &name) const;
+    QStringList lessonNames() const;
 
     TakeTableModel *takes() const { return m_takes; }
     TakeFilterModel *filteredTakes() const { return m_filter; }
@@ -105,6 +110,9 @@ public:
     quint64 compareRecording(Take take, const QString &name, const ComparisonQuestion &question);
     // Writes a record of the library's history (session_records.h); answered by requestFinished.
     quint64 saveRecord(const QString &key, const QJsonObject &record);
+    // Makes `name` the lesson of `labels` (sorted and made unique), or removes
+    // it when `labels` is empty; answered by requestFinished, then lessonsChanged.
+    quint64 setLesson(const QString &name, const QStringList &labels);
 
     // Queries run on the current snapshot; the answer updates matches(), trace() and lastOutcome().
     void query(Eigen::MatrixXd frames, const QueryOptions &options, qint64 newestSampleNs = 0);
@@ -122,6 +130,7 @@ signals:
     void indexChanged(const motiondex::IndexSummary &summary);
     void paramsChanged(const motiondex::IndexParams &params);
     void layoutChanged(const motiondex::LibraryLayout &layout);
+    void lessonsChanged();
     void importProgress(quint64 request, int done, int total, const QString &file);
     void importFinished(quint64 request, const motiondex::ImportReport &report);
     void requestFinished(quint64 request, bool ok, const QString &error);
@@ -146,6 +155,7 @@ private:
     QString m_failure;
     QString m_readOnlyReason;
     LibraryLayout m_layout;
+    QList<Lesson> m_lessons;
     IndexParams m_params;
     IndexSummary m_summary;
     QueryOutcome m_lastOutcome;

@@ -220,6 +220,8 @@ void LibraryWorker::open(const QString &path)
     // The window lists the takes now; their frames are read next (a large
     // library's blobs take seconds: m_reading), and every request waits behind that.
     emit opened(path, withStatus(infos), m_params, m_store->readOnlyReason(), m_layout);
+    m_lessons.clear();
+    readLessons();
     readTakes(path, infos);
 }
 
@@ -726,7 +728,10 @@ void LibraryWorker::followOtherClients()
             scheduleDerivation();
         }
     }
+    const bool lessonsChanged = readLessons();
     QStringList what;
+    if (lessonsChanged)
+        what << tr("the lessons changed");
     if (!added.empty())
         what << tr("%n take(s) added", nullptr, int(added.size()));
     if (!gone.isEmpty())
@@ -1113,6 +1118,43 @@ void LibraryWorker::saveRecord(quint64 request, const QString &key, const QJsonO
     QString why;
     const bool ok = m_store->setMeta(key, record, &why);
     emit requestFinished(request, ok, ok ? QString() : why);
+}
+
+void LibraryWorker::setLesson(quint64 request, const QString &name, const QStringList &labels)
+{
+    if (!requireOpen(request))
+        return;
+    QString why = lessonNameProblem(name);
+    const bool ok = why.isEmpty()
+                    && (labels.isEmpty() ? m_store->removeMeta(lessonKey(name), &why)
+                                         : m_store->setMeta(lessonKey(name), lessonRecord(labels), &why));
+    if (ok)
+        readLessons();
+    emit requestFinished(request, ok, ok ? QString() : why);
+}
+
+bool LibraryWorker::readLessons()
+{
+    QString why;
+    const auto records = m_store->metaWithPrefix(QLatin1String(kLessonPrefix), &why);
+    if (!records) {
+        emit notify({Notification::Severity::Warning, tr("The library's lessons could not be read: %1").arg(why)});
+        return false;
+    }
+    QList<Lesson> lessons;
+    for (const auto &[key, record] : *records)
+        if (std::optional<Lesson> lesson = lessonFromRecord(key, record))
+            lessons << *lesson;
+    // In one order on either back-end (the server's collation orders its keys its own way).
+    std::sort(lessons.begin(), lessons.end(), [](const Lesson &a, const Lesson &b) {
+        const int c = a.name.compare(b.name, Qt::CaseInsensitive);
+        return c != 0 ? c < 0 : a.name < b.name;
+    });
+    if (lessons == m_lessons)
+        return false;
+    m_lessons = lessons;
+    emit lessonsChanged(m_lessons);
+    return true;
 }
 
 const WindowCalibration &LibraryWorker::pieceCalibration(const Judgement &j, const ComparisonQuestion &question)

@@ -7,6 +7,7 @@
 #include "library_params.h"
 #include "library_types.h"
 #include "practice_attempt.h"
+#include "session_records.h"
 #include "take_loader.h"
 
 #include <QFutureWatcher>
@@ -93,6 +94,9 @@ public slots:
     // Writes one record of the library's history (session_records.h), replacing
     // one of the same key; answers requestFinished.
     void saveRecord(quint64 request, const QString &key, const QJsonObject &record);
+    // Makes `name` the lesson of `labels`, or removes it when `labels` is
+    // empty; answers requestFinished, and lessonsChanged when the lessons did.
+    void setLesson(quint64 request, const QString &name, const QStringList &labels);
     // Waits for a derivation in progress and closes the store (before the thread ends).
     void shutdown();
 
@@ -118,6 +122,9 @@ signals:
     void attemptGraded(quint64 request, const motiondex::PracticeAttempt &attempt);
     void compared(quint64 request, const motiondex::Comparison &comparison);
     void notify(const motiondex::Notification &notification);
+    // Every lesson of the library, in name order: after opening (when there is
+    // one), and whenever a lesson is set here or on another workstation.
+    void lessonsChanged(const QList<motiondex::Lesson> &lessons);
 
 private:
     struct Entry
@@ -185,6 +192,8 @@ private:
     // What a removal and a relabel do to the entries and the published index, wherever they were made.
     void forget(const QList<qint64> &ids);
     void applyLabels(const QList<qint64> &ids, const QStringList &labels);
+    // Reads the lessons again; true (after lessonsChanged) when they changed.
+    bool readLessons();
 
     std::unique_ptr<LibraryStore> m_store;
     std::unordered_map<qint64, Entry> m_entries;
@@ -194,6 +203,7 @@ private:
     // chose the default for its kind of data (chooseDefaultsFor).
     bool m_paramsChosen = false;
     LibraryLayout m_layout;
+    QList<Lesson> m_lessons;
     bool m_followPending = false;
     bool m_reading = false; // opened: the take list is out, the frames are being read
 

@@ -4,6 +4,9 @@
 #include "session_records.h"
 
 #include <QJsonArray>
+#include <QObject>
+
+#include <algorithm>
 
 namespace motiondex {
 
@@ -29,6 +32,58 @@ QString comparisonKeyPrefix(const QString &referenceLabel)
 QString comparisonKey(const QString &referenceLabel, const QDateTime &when)
 {
     return comparisonKeyPrefix(referenceLabel) + stamp(when);
+}
+
+QString lessonKey(const QString &name)
+{
+    return QLatin1String(kLessonPrefix) + name;
+}
+
+QString lessonNameProblem(const QString &name)
+{
+    if (name.trimmed().isEmpty())
+        return QObject::tr("a lesson needs a name");
+    if (name != name.trimmed())
+        return QObject::tr("the lesson name \"%1\" begins or ends with a space").arg(name);
+    constexpr int kLongestName = 100;
+    if (name.size() > kLongestName)
+        return QObject::tr("the lesson name is %1 characters long, at most %2 are kept")
+            .arg(name.size())
+            .arg(kLongestName);
+    for (const QChar c : name)
+        if (c.category() == QChar::Other_Control)
+            return QObject::tr("the lesson name \"%1\" holds a control character").arg(name.toHtmlEscaped());
+    return {};
+}
+
+QStringList lessonLabels(QStringList labels)
+{
+    labels.removeAll(QString());
+    // As a reader looks for a sign ("alive" before "God"), in one order whatever the input's.
+    std::sort(labels.begin(), labels.end(), [](const QString &a, const QString &b) {
+        const int c = a.compare(b, Qt::CaseInsensitive);
+        return c != 0 ? c < 0 : a < b;
+    });
+    labels.removeDuplicates();
+    return labels;
+}
+
+QJsonObject lessonRecord(const QStringList &labels)
+{
+    return QJsonObject{{"labels", QJsonArray::fromStringList(lessonLabels(labels))}};
+}
+
+std::optional<Lesson> lessonFromRecord(const QString &key, const QJsonObject &record)
+{
+    if (!key.startsWith(QLatin1String(kLessonPrefix)) || !record.value("labels").isArray())
+        return std::nullopt;
+    Lesson lesson{key.mid(int(qstrlen(kLessonPrefix))), {}};
+    for (const QJsonValue &label : record.value("labels").toArray())
+        lesson.labels << label.toString();
+    lesson.labels = lessonLabels(lesson.labels);
+    if (lesson.labels.isEmpty() || !lessonNameProblem(lesson.name).isEmpty())
+        return std::nullopt;
+    return lesson;
 }
 
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,

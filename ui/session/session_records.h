@@ -9,6 +9,7 @@
 #include <QDateTime>
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <vector>
@@ -23,6 +24,10 @@ namespace motiondex {
 // "comparison/<reference label>/<when>" (times in UTC, ISO 8601 with ms).
 inline constexpr char kPracticeSessionPrefix[] = "practice_session/";
 inline constexpr char kComparisonPrefix[] = "comparison/";
+// A lesson: the signs a teacher practises together, named ("lesson/<name>" ->
+// {"labels": [...]}). A tag on signs rather than on takes: a sign's every
+// take, present and future, is in the lessons its label is in.
+inline constexpr char kLessonPrefix[] = "lesson/";
 
 QString practiceSessionKey(const QDateTime &started);
 QString comparisonKeyPrefix(const QString &referenceLabel);
@@ -32,6 +37,24 @@ QString comparisonKey(const QString &referenceLabel, const QDateTime &when);
 // counts, and every attempt as practiceJson gives it.
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
                                   const QDateTime &started, const QDateTime &updated);
+
+struct Lesson
+{
+    QString name;
+    QStringList labels; // sorted, each once, never empty
+
+    bool operator==(const Lesson &) const = default;
+};
+
+QString lessonKey(const QString &name);
+// Why `name` cannot name a lesson (empty, longer than 100 characters, a
+// control character), or an empty string when it can.
+QString lessonNameProblem(const QString &name);
+QJsonObject lessonRecord(const QStringList &labels);
+// Nothing when the record is not a lesson this version can read.
+std::optional<Lesson> lessonFromRecord(const QString &key, const QJsonObject &record);
+// `labels` sorted, each once, the empty ones left out.
+QStringList lessonLabels(QStringList labels);
 
 QJsonObject comparisonRecord(const ComparisonSummary &summary, const QString &referenceLabel);
 // Nothing when the record is not a comparison with `referenceLabel` (a longer
