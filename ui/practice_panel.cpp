@@ -312,6 +312,12 @@ void PracticePanel::listLessons()
     applyLesson();
 }
 
+QString PracticePanel::lessonName() const
+{
+    const QString text = m_lesson->currentText().trimmed();
+    return m_session && m_session->lesson(text) ? text : QString();
+}
+
 void PracticePanel::applyLesson()
 {
     const QString text = m_lesson->currentText().trimmed();
@@ -423,7 +429,7 @@ void PracticePanel::keepSession()
     m_kept->setText(tr("Saving in the library…"));
     m_keepRequest = m_session->saveRecord(
         practiceSessionKey(m_started),
-        practiceSessionRecord(m_attempts, m_performer->text().trimmed(), m_started, now));
+        practiceSessionRecord(m_attempts, m_performer->text().trimmed(), m_started, now, lessonName()));
 }
 
 void PracticePanel::showAttempt(const PracticeAttempt &a)
@@ -552,7 +558,7 @@ void PracticePanel::exportCsv(const QString &file)
 void PracticePanel::saveReport(const QString &file)
 {
     const report::PracticeReport printed = practiceReport(m_attempts, m_session ? m_session->displayName() : QString(),
-                                                          m_performer->text().trimmed());
+                                                          m_performer->text().trimmed(), lessonName());
     writeInBackground(file, [file, printed] {
         return report::writePdf(file, tr("Practice session"),
                                 [&](QPagedPaintDevice &device) { report::paintPracticeReport(device, printed); });

@@ -79,6 +79,8 @@ signals:
     void cutSettingsChanged();
 
 private:
+    // The saved lesson the lesson field names (empty for none, or a label prefix).
+    QString lessonName() const;
     // The targets as the lesson field says: a saved lesson's signs, or the labels with its text as prefix.
     void applyLesson();
     void listLessons();

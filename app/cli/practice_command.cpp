@@ -128,8 +128,8 @@ int runPractice(const QStringList &arguments)
     if (parser.isSet("json") && !writeJson(parser.value("json"), practiceJson(attempts)))
         return kExitInput;
     if (parser.isSet("pdf")) {
-        const report::PracticeReport printed = practiceReport(attempts, locationDisplayName(libraryPath),
-                                                              parser.value("performer"));
+        const report::PracticeReport printed = practiceReport(
+            attempts, locationDisplayName(libraryPath), parser.value("performer"), lesson ? lesson->name : QString());
         if (!writePdf(parser.value("pdf"), QStringLiteral("Practice session"),
                       [&](QPagedPaintDevice &device) { report::paintPracticeReport(device, printed); }))
             return kExitInput;
@@ -138,7 +138,8 @@ int runPractice(const QStringList &arguments)
         const QString key = practiceSessionKey(started);
         if (!library.request([&] {
                 return session.saveRecord(key, practiceSessionRecord(attempts, parser.value("performer"), started,
-                                                                     QDateTime::currentDateTimeUtc()));
+                                                                     QDateTime::currentDateTimeUtc(),
+                                                                     lesson ? lesson->name : QString()));
             }))
             return kExitInput; // the CSV and the reports are written: only the keeping failed
         out() << "saved in the library as " << key << "\n";

@@ -336,7 +336,8 @@ void TestCliCompare::keptComparisonsMakeTheTrend()
     const Comparison first = compare(walk(QStringLiteral("04_04")), windows + QStringList{QStringLiteral("--keep")});
     QVERIFY2(first.run.code == 0, qPrintable(first.run.text()));
     const int before = first.json.value("earlier_comparisons").toArray().size();
-    QVERIFY2(first.run.out.contains(QStringLiteral("after %1 earlier comparison(s)").arg(before)),
+    QVERIFY2(first.run.out.contains(before == 0 ? QStringLiteral("the first comparison with these references")
+                                                : QStringLiteral("after %1 earlier comparison(s)").arg(before)),
              qPrintable(first.run.out));
     const Comparison other = compare(walk(QStringLiteral("06_06")), windows + QStringList{QStringLiteral("--keep")});
     QVERIFY2(other.run.code == 0, qPrintable(other.run.text()));

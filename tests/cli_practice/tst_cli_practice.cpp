@@ -11,6 +11,7 @@
 #include "pdf_text.h"
 #include "practice.h"
 #include "shared_data.h"
+#include "sqlite_access.h"
 #include "take_loader.h"
 
 #include <QDir>
@@ -208,9 +209,11 @@ void TestCliPractice::lessonKeepsToItsSigns()
         inLesson += signs.contains(QString::fromStdString(motiondex::labelFromFileName(file.toStdString()))) ? 1 : 0;
     QCOMPARE(inLesson, 9); // three attempts at each sign
     const QString csv = path(QStringLiteral("lesson.csv"));
-    const Run run = command(
-        QStringList{QStringLiteral("practice"), m_library} + m_session6
-        + QStringList{QStringLiteral("--lesson"), QStringLiteral("lesson 1"), QStringLiteral("--csv"), csv});
+    const QString pdf = path(QStringLiteral("lesson.pdf"));
+    const Run run = command(QStringList{QStringLiteral("practice"), m_library} + m_session6
+                            + QStringList{QStringLiteral("--lesson"), QStringLiteral("lesson 1"),
+                                          QStringLiteral("--csv"), csv, QStringLiteral("--pdf"), pdf,
+                                          QStringLiteral("--keep")});
     QVERIFY2(run.code == 0, qPrintable(run.text()));
     QVERIFY2(run.out.contains(QStringLiteral("9 attempts:")) && run.out.contains(QStringLiteral("276 skipped")),
              qPrintable(run.text().left(4000)));
@@ -218,6 +221,20 @@ void TestCliPractice::lessonKeepsToItsSigns()
     QCOMPARE(records.size(), std::size_t(inLesson));
     for (const auto &r : records)
         QVERIFY2(signs.contains(r.at("target")), qPrintable(r.at("file")));
+    // The report and the session kept in the library name the lesson.
+    const PdfText printed = readPdf(pdf);
+    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+    QVERIFY2(printed.text.contains(QLatin1String("lesson lesson 1")), qPrintable(printed.text.left(600)));
+    QStringList lessons;
+    QVERIFY(withDatabase(m_library, [&](QSqlDatabase &db) {
+        QSqlQuery q(db);
+        if (!q.exec(QStringLiteral("SELECT value FROM meta WHERE key LIKE 'practice_session/%'")))
+            return false;
+        while (q.next())
+            lessons << QJsonDocument::fromJson(q.value(0).toString().toUtf8()).object().value("lesson").toString();
+        return true;
+    }));
+    QVERIFY2(lessons.contains(QStringLiteral("lesson 1")), qPrintable(lessons.join(", ")));
 
     const Run unknown = command({QStringLiteral("practice"), m_library, m_session6.front(), QStringLiteral("--lesson"),
                                  QStringLiteral("lesson 2"), QStringLiteral("--csv"), path(QStringLiteral("x.csv"))});

@@ -238,7 +238,7 @@ void TestLibraryPostgresql::cliGivesTheAnswersOfASqliteFile()
                                   QStringLiteral("--json"),
                                   json};
         run = command(compare + QStringList{QStringLiteral("--keep")});
-        QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("after 0 earlier comparison(s)")),
+        QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("the first comparison with these references")),
                  qPrintable(run.text()));
         run = command(compare + QStringList{QStringLiteral("--keep")});
         QVERIFY2(run.code == 0 && run.out.contains(QLatin1String("in place of the earlier comparison of this file")),

@@ -67,6 +67,8 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
     QStringList subtitle;
     if (!report.performer.isEmpty())
         subtitle << report.performer;
+    if (!report.lesson.isEmpty())
+        subtitle << QStringLiteral("lesson %1").arg(report.lesson);
     subtitle << when << QFileInfo(report.library).fileName();
     page.title(QStringLiteral("Practice session"), subtitle.join(QStringLiteral(" · ")));
 

@@ -32,6 +32,7 @@ struct PracticeReport
 {
     QString library;   // as the user named it (a file or a server address without password)
     QString performer; // may be empty
+    QString lesson;    // the lesson practised; may be empty
     QDateTime when;
     std::vector<PracticeAttemptLine> attempts;
 };

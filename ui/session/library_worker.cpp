@@ -1102,7 +1102,9 @@ void LibraryWorker::keepInHistory(Comparison &c, bool keep)
         replaceNone();
         return;
     }
-    c.historyNote = again.empty()
+    c.historyNote = again.empty() && c.history.empty()
+                        ? tr("Kept in the library's history: the first comparison with these references.")
+                    : again.empty()
                         ? tr("Kept in the library's history, after %n earlier comparison(s) with these references.",
                              nullptr, int(c.history.size()))
                         : tr(

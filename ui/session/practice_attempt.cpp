@@ -121,9 +121,9 @@ QJsonArray practiceJson(const std::vector<PracticeAttempt> &attempts)
 }
 
 report::PracticeReport practiceReport(const std::vector<PracticeAttempt> &attempts, const QString &library,
-                                      const QString &performer)
+                                      const QString &performer, const QString &lesson)
 {
-    report::PracticeReport r{library, performer, QDateTime::currentDateTime(), {}};
+    report::PracticeReport r{library, performer, lesson, QDateTime::currentDateTime(), {}};
     for (const PracticeAttempt &a : attempts) {
         report::PracticeAttemptLine line;
         line.file = a.file;

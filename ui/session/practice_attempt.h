@@ -45,11 +45,11 @@ PracticeAttempt gradePracticeAttempt(const MotionIndex &index, const Take &attem
 // The session as one CSV row per attempt (file, target, verdict, matched_label,
 // nearest_label, score, threshold, target_verdict, false_accept_rate, the three
 // most different channels with their deviations, reason), as JSON, and as the
-// printed report's lines.
+// printed report's lines (`lesson`: the lesson practised, empty for none).
 QByteArray practiceCsv(const std::vector<PracticeAttempt> &attempts);
 QJsonArray practiceJson(const std::vector<PracticeAttempt> &attempts);
 report::PracticeReport practiceReport(const std::vector<PracticeAttempt> &attempts, const QString &library,
-                                      const QString &performer);
+                                      const QString &performer, const QString &lesson = {});
 
 } // namespace motiondex
 

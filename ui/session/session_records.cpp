@@ -87,14 +87,17 @@ std::optional<Lesson> lessonFromRecord(const QString &key, const QJsonObject &re
 }
 
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
-                                  const QDateTime &started, const QDateTime &updated)
+                                  const QDateTime &started, const QDateTime &updated, const QString &lesson)
 {
     QJsonObject counts{{"match", 0}, {"wrong", 0}, {"no-match", 0}, {"error", 0}};
     for (const PracticeAttempt &a : attempts)
         counts[a.outcome()] = counts.value(a.outcome()).toInt() + 1;
-    return QJsonObject{{"started", stamp(started)}, {"updated", stamp(updated)},
+    QJsonObject record{{"started", stamp(started)}, {"updated", stamp(updated)},
                        {"performer", performer},    {"attempts", int(attempts.size())},
                        {"outcomes", counts},        {"graded", practiceJson(attempts)}};
+    if (!lesson.isEmpty())
+        record["lesson"] = lesson;
+    return record;
 }
 
 QJsonObject comparisonRecord(const ComparisonSummary &s, const QString &referenceLabel)

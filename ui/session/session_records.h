@@ -33,10 +33,11 @@ QString practiceSessionKey(const QDateTime &started);
 QString comparisonKeyPrefix(const QString &referenceLabel);
 QString comparisonKey(const QString &referenceLabel, const QDateTime &when);
 
-// A practice session: when it started and was last graded, who performed, the
-// counts, and every attempt as practiceJson gives it.
+// A practice session: when it started and was last graded, who performed (and
+// the lesson, when one was practised), the counts, and every attempt as
+// practiceJson gives it.
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
-                                  const QDateTime &started, const QDateTime &updated);
+                                  const QDateTime &started, const QDateTime &updated, const QString &lesson = {});
 
 struct Lesson
 {
