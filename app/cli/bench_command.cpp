@@ -135,8 +135,8 @@ BenchLibrary realLibrary(const QString &name, std::vector<Take> takes, int windo
         };
         auto pieces = std::make_shared<std::vector<Piece>>();
         for (std::size_t t = 0; t < takes.size(); ++t)
-            for (Eigen::Index s = 0; s + window <= takes[t].frameCount(); s += hop)
-                pieces->push_back({std::uint32_t(t), std::uint32_t(s)});
+            for (const FrameSpan &span : windowSpans(takes[t].frameCount(), window, hop))
+                pieces->push_back({std::uint32_t(t), std::uint32_t(span.first)});
         auto shared = std::make_shared<std::vector<Take>>(std::move(takes));
         source.count = pieces->size();
         source.frames = [shared, pieces, window](std::size_t i) {
