@@ -18,6 +18,16 @@ int demoClassCount()
     return demoOptions().classes;
 }
 
+std::vector<std::pair<QString, QStringList>> demoLessons()
+{
+    // Half the classes each, in class order; the names are the classes' own.
+    std::vector<std::pair<QString, QStringList>> lessons{{QStringLiteral("Lesson 1"), {}},
+                                                         {QStringLiteral("Lesson 2"), {}}};
+    for (int c = 0; c < demoClassCount(); ++c)
+        lessons[c < demoClassCount() / 2 ? 0 : 1].second << QString::fromStdString(syntheticGestureName(c));
+    return lessons;
+}
+
 std::vector<Take> demoLibraryTakes()
 {
     std::vector<Take> takes = makeSyntheticGestureLibrary(demoOptions());

@@ -5,6 +5,10 @@
 
 #include "synthetic_motion.h"
 
+#include <QString>
+#include <QStringList>
+
+#include <utility>
 #include <vector>
 
 namespace motiondex {
@@ -15,6 +19,9 @@ namespace motiondex {
 SyntheticGestureOptions demoOptions();
 std::vector<Take> demoLibraryTakes();
 int demoClassCount();
+// Two lessons of the demo's gestures (name, labels), so that the Practice
+// tab's lessons show on first start.
+std::vector<std::pair<QString, QStringList>> demoLessons();
 // A repetition of class `classIndex` that the demo library does not contain.
 Take demoReplayTake(int classIndex);
 

@@ -72,10 +72,10 @@ LibraryPanel::LibraryPanel(const QList<QAction *> &actions, QWidget *parent)
     m_header->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_search = new QLineEdit;
     m_search->setObjectName(QStringLiteral("searchEdit"));
-    m_search->setPlaceholderText(tr("Search label, performer, source…"));
+    m_search->setPlaceholderText(tr("Search label, performer, source, lesson…"));
     m_search->setClearButtonEnabled(true);
     describeControl(m_search, tr("Search the library"),
-                    tr("Show only the takes whose label, performer or source contains this text (Ctrl+F)"));
+                    tr("Show only the takes whose label, performer, source or lessons contain this text (Ctrl+F)"));
     connect(m_search, &QLineEdit::textChanged, this, [this](const QString &text) {
         if (m_session)
             m_session->setFilterText(text);
@@ -159,9 +159,13 @@ void LibraryPanel::setSession(LibrarySession *session)
     }
     auto *header = m_view->horizontalHeader();
     // Fixed widths: ResizeToContents measures every row, which stalls the GUI on a 10,000-take library.
-    header->resizeSection(TakeTableModel::Performer, 120);
-    header->resizeSection(TakeTableModel::Created, 140);
-    header->resizeSection(TakeTableModel::Indexed, 90);
+    header->resizeSection(TakeTableModel::Performer, 110);
+    header->resizeSection(TakeTableModel::Created, 130);
+    header->resizeSection(TakeTableModel::Frames, 65);
+    header->resizeSection(TakeTableModel::Duration, 75);
+    header->resizeSection(TakeTableModel::Attributes, 70);
+    header->resizeSection(TakeTableModel::Indexed, 70);
+    header->resizeSection(TakeTableModel::Lessons, 110);
     header->setSectionResizeMode(TakeTableModel::Source, QHeaderView::Stretch);
     m_view->sortByColumn(TakeTableModel::Created, Qt::AscendingOrder);
     connect(m_view->selectionModel(), &QItemSelectionModel::currentRowChanged, this,

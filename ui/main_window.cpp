@@ -653,8 +653,11 @@ void MainWindow::onOpened()
         auto *watcher = new QFutureWatcher<std::vector<Take>>(this);
         QPointer<LibrarySession> target = s;
         connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, target] {
-            if (target && target == session())
+            if (target && target == session()) {
                 target->enroll(watcher->result());
+                for (const auto &[name, labels] : demoLessons())
+                    target->setLesson(name, labels);
+            }
             watcher->deleteLater();
         });
         watcher->setFuture(QtConcurrent::run(&m_demoPool, [] { return demoLibraryTakes(); }));

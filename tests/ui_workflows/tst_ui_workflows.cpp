@@ -229,6 +229,15 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     QTRY_COMPARE_WITH_TIMEOUT(window.session()->lessons().size(), 1, kWaitMs);
     QCOMPARE(window.session()->lessons().front().name, QStringLiteral("Lesson A"));
     QCOMPARE(window.session()->lessons().front().labels, chosen);
+    // The Library tab shows each take's lessons, and finds the lesson's takes by its name.
+    TakeTableModel *takes = window.session()->takes();
+    for (int r = 0; r < takes->rowCount(); ++r)
+        QCOMPARE(takes->index(r, TakeTableModel::Lessons).data().toString(),
+                 chosen.contains(takes->at(r).label) ? QStringLiteral("Lesson A") : QString());
+    window.session()->setFilterText(QStringLiteral("lesson a"));
+    QCOMPARE(view->model()->rowCount(), 30);
+    window.session()->setFilterText(QString());
+    QCOMPARE(view->model()->rowCount(), takes->rowCount());
     // Ctrl+L again on the same takes adds nothing, and puts nothing on the undo stack.
     const int commands = window.undoStack()->count();
     window.activateWindow(); // the dialog took the focus (and the window's shortcuts) with it

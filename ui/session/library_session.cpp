@@ -194,6 +194,7 @@ void LibrarySession::connectWorker()
     });
     in->relay(m_worker, &LibraryWorker::lessonsChanged, [this](const QList<Lesson> &lessons) {
         m_lessons = lessons;
+        m_takes->setLessons(lessons);
         emit lessonsChanged();
     });
     in->relay(m_worker, &LibraryWorker::paramsChanged, [this](const IndexParams &params) {

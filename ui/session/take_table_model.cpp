@@ -39,7 +39,7 @@ QVariant TakeTableModel::data(const QModelIndex &index, int role) const
         return t.source;
     if (role == Qt::ToolTipRole && !t.indexed)
         return tr("Not searchable: %1").arg(t.reason);
-    if (role == Qt::TextAlignmentRole && index.column() >= Frames)
+    if (role == Qt::TextAlignmentRole && index.column() >= Frames && index.column() <= Indexed)
         return int(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::EditRole && index.column() == Label)
         return t.label;
@@ -65,6 +65,7 @@ QVariant TakeTableModel::data(const QModelIndex &index, int role) const
         return t.frameRate > 0 ? QStringLiteral("%1 s").arg(t.durationSeconds(), 0, 'f', 2) : QStringLiteral("–");
     case Attributes: return t.attributes;
     case Indexed: return t.indexed ? tr("yes") : tr("no: %1").arg(t.reason);
+    case Lessons: return m_lessonsByLabel.value(t.label);
     default: return {};
     }
 }
@@ -82,6 +83,7 @@ QVariant TakeTableModel::headerData(int section, Qt::Orientation orientation, in
     case Duration: return tr("Duration");
     case Attributes: return tr("Channels");
     case Indexed: return tr("Indexed");
+    case Lessons: return tr("Lessons");
     default: return {};
     }
 }
@@ -243,7 +245,7 @@ void TakeTableModel::setLabel(qint64 id, const QString &label)
     const bool added = countLabel(label, +1);
     take->label = label;
     if (row >= 0)
-        emit dataChanged(index(row, Label), index(row, Label));
+        emit dataChanged(index(row, Label), index(row, Lessons)); // a sign's lessons are the label's
     if (gone || added)
         emit labelsChanged();
 }
@@ -324,6 +326,21 @@ int TakeTableModel::typicalFrames() const
     return frames[frames.size() / 2];
 }
 
+void TakeTableModel::setLessons(const QList<Lesson> &lessons)
+{
+    QHash<QString, QString> byLabel;
+    for (const Lesson &lesson : lessons) // in name order: so is each take's list
+        for (const QString &label : lesson.labels) {
+            QString &names = byLabel[label];
+            names += (names.isEmpty() ? QString() : QStringLiteral(", ")) + lesson.name;
+        }
+    if (byLabel == m_lessonsByLabel)
+        return;
+    m_lessonsByLabel = std::move(byLabel);
+    if (!m_takes.isEmpty())
+        emit dataChanged(index(0, Lessons), index(int(m_takes.size()) - 1, Lessons));
+}
+
 TakeFilterModel::TakeFilterModel(QObject *parent)
     : QSortFilterProxyModel(parent)
 {
@@ -356,6 +373,7 @@ bool TakeFilterModel::lessThan(const QModelIndex &left, const QModelIndex &right
     case TakeTableModel::Duration: return byId(a.durationSeconds(), b.durationSeconds());
     case TakeTableModel::Attributes: return byId(a.attributes, b.attributes);
     case TakeTableModel::Indexed: return byId(a.indexed, b.indexed);
+    case TakeTableModel::Lessons: return byText(model->lessonsOf(a.label), model->lessonsOf(b.label));
     default: return QSortFilterProxyModel::lessThan(left, right);
     }
 }

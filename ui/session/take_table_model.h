@@ -4,6 +4,7 @@
 #pragma once
 
 #include "library_types.h"
+#include "session_records.h"
 
 #include <QAbstractTableModel>
 #include <QHash>
@@ -26,7 +27,7 @@ class TakeTableModel : public QAbstractTableModel
     Q_OBJECT
 
 public:
-    enum Column { Label, Performer, Source, Created, Frames, Duration, Attributes, Indexed, ColumnCount };
+    enum Column { Label, Performer, Source, Created, Frames, Duration, Attributes, Indexed, Lessons, ColumnCount };
     enum Role { IdRole = Qt::UserRole + 1 };
 
     static constexpr int insertChunk = 256;
@@ -48,6 +49,9 @@ public:
     void remove(const QList<qint64> &ids);
     void setLabel(qint64 id, const QString &label);
     void setLabels(const QList<qint64> &ids, const QStringList &labels);
+    // The lessons of each label (session_records.h), for the Lessons column: a
+    // take shows its sign's lessons, whatever its label becomes.
+    void setLessons(const QList<Lesson> &lessons);
     // Whether each listed take is in the index, and why not (only id, indexed and reason are read).
     void setStatus(const QList<TakeInfo> &takes);
 
@@ -66,6 +70,7 @@ public:
     // Sort keys for TakeFilterModel, without QVariant or QFileInfo per comparison.
     qint64 createdKey(int row) const { return m_createdMs[std::size_t(row)]; }
     const QString &sourceName(int row) const { return m_sourceNames.at(row); }
+    QString lessonsOf(const QString &label) const { return m_lessonsByLabel.value(label); }
 
 signals:
     void labelEditRequested(qint64 id, const QString &oldLabel, const QString &newLabel);
@@ -86,6 +91,7 @@ private:
     QStringList m_sourceNames;
     QHash<qint64, int> m_rowById;
     QHash<QString, int> m_labelCounts;
+    QHash<QString, QString> m_lessonsByLabel; // "Lesson 1, Lesson 2"
     QTimer m_feeder;
 };
 
