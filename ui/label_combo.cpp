@@ -36,15 +36,10 @@ bool LabelCombo::select(const QString &label)
     return i >= 0;
 }
 
-void LabelCombo::setPrefix(const QString &prefix)
+void LabelCombo::setFilter(const QString &prefix, std::optional<QStringList> only)
 {
     m_prefix = prefix.trimmed();
-    refresh();
-}
-
-void LabelCombo::setOnly(std::optional<QStringList> labels)
-{
-    m_only = std::move(labels);
+    m_only = std::move(only);
     refresh();
 }
 

@@ -23,14 +23,14 @@ public:
     explicit LabelCombo(QWidget *parent = nullptr);
 
     void setSession(LibrarySession *session);
-    // Selects `label` when the library has it (and the prefix lets it through); false otherwise.
+    // Selects `label` when the library has it (and the filter lets it through); false otherwise.
     bool select(const QString &label);
     // Only labels that begin with `prefix` (case-insensitive; empty: all): a
-    // teacher's lesson, when its signs are labelled "lesson3_…".
-    void setPrefix(const QString &prefix);
-    // Only these labels (a saved lesson's signs; those without a take are not
-    // shown), on top of the prefix; nothing: no such restriction.
-    void setOnly(std::optional<QStringList> labels);
+    // teacher's lesson, when its signs are labelled "lesson3_…"; and, when
+    // `only` holds a list, only its labels (a saved lesson's signs; those
+    // without a take are not shown). One call, so the choice is kept when it
+    // is in both the old and the new filter.
+    void setFilter(const QString &prefix, std::optional<QStringList> only = std::nullopt);
 
 signals:
     void labelsChanged(int count);

@@ -322,8 +322,7 @@ void PracticePanel::applyLesson()
 {
     const QString text = m_lesson->currentText().trimmed();
     const std::optional<Lesson> lesson = m_session ? m_session->lesson(text) : std::nullopt;
-    m_target->setPrefix(lesson ? QString() : text);
-    m_target->setOnly(lesson ? std::optional<QStringList>(lesson->labels) : std::nullopt);
+    m_target->setFilter(lesson ? QString() : text, lesson ? std::optional<QStringList>(lesson->labels) : std::nullopt);
     QString tip = tr("Targets: every sign of the library whose label begins with \"%1\"").arg(text);
     if (text.isEmpty())
         tip = tr("Targets: every sign of the library");

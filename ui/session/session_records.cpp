@@ -47,12 +47,12 @@ QString lessonNameProblem(const QString &name)
         return QObject::tr("the lesson name \"%1\" begins or ends with a space").arg(name);
     constexpr int kLongestName = 100;
     if (name.size() > kLongestName)
-        return QObject::tr("the lesson name is %1 characters long, at most %2 are kept")
+        return QObject::tr("the lesson name is %1 characters long, at most %2 are allowed")
             .arg(name.size())
             .arg(kLongestName);
     for (const QChar c : name)
         if (c.category() == QChar::Other_Control)
-            return QObject::tr("the lesson name \"%1\" holds a control character").arg(name.toHtmlEscaped());
+            return QObject::tr("the lesson name holds a control character (a tab, a line break)");
     return {};
 }
 
