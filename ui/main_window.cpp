@@ -53,6 +53,8 @@
 #include <QUndoStack>
 #include <QWhatsThis>
 
+#include <cmath>
+
 namespace motiondex {
 
 namespace {
@@ -1159,6 +1161,15 @@ void MainWindow::restoreSettings()
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
     m_tabs->setCurrentIndex(s.value(QStringLiteral("window/tab"), 0).toInt());
     m_loadOptions = ImportOptionsDialog::fromSettings();
+    // A teacher who changed the cut for a student keeps it; a value that is not a number keeps the default.
+    const SegmenterOptions cut = m_practice->segmenterOptions();
+    const auto number = [&s](const QString &key, double fallback) {
+        bool ok = false;
+        const double value = s.value(key).toDouble(&ok);
+        return ok && std::isfinite(value) ? value : fallback;
+    };
+    m_practice->setCutSettings(number(QStringLiteral("practice/onsetSpeed"), cut.onsetSpeed),
+                               number(QStringLiteral("practice/pauseSeconds"), cut.quietSeconds));
 }
 
 void MainWindow::saveSettings()
@@ -1169,6 +1180,9 @@ void MainWindow::saveSettings()
     s.setValue(QStringLiteral("window/geometry"), saveGeometry());
     s.setValue(QStringLiteral("window/state"), saveState());
     s.setValue(QStringLiteral("window/tab"), m_tabs->currentIndex());
+    const SegmenterOptions cut = m_practice->segmenterOptions();
+    s.setValue(QStringLiteral("practice/onsetSpeed"), cut.onsetSpeed);
+    s.setValue(QStringLiteral("practice/pauseSeconds"), cut.quietSeconds);
 }
 
 void MainWindow::closeEvent(QCloseEvent *event)

@@ -369,6 +369,12 @@ SegmenterOptions PracticePanel::segmenterOptions() const
     return o;
 }
 
+void PracticePanel::setCutSettings(double onsetSpeed, double pauseSeconds)
+{
+    m_onsetSpeed->setValue(onsetSpeed);
+    m_pauseSeconds->setValue(pauseSeconds);
+}
+
 void PracticePanel::showMotion(bool moving)
 {
     m_motion->setText(moving ? tr("<b>attempt under way…</b>") : tr("waiting for motion"));

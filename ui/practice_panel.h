@@ -58,6 +58,8 @@ public:
     // How attempts are cut by motion: the segmenter's defaults with the tab's
     // onset speed (the offset at half of it) and the pause that ends an attempt.
     SegmenterOptions segmenterOptions() const;
+    // The tab's two cut settings (remembered between runs by the window); out-of-range values are clamped.
+    void setCutSettings(double onsetSpeed, double pauseSeconds);
 
     // Each file graded against the current target, in order.
     void gradeFiles(const QStringList &files, const LoadOptions &options);

@@ -14,6 +14,8 @@
 #include "library_session.h"
 #include "live_plot.h"
 #include "main_window.h"
+#include "motion_segmenter.h"
+#include "practice_panel.h"
 #include "server_library_dialog.h"
 #include "welcome_dialog.h"
 #include "window_options.h"
@@ -27,6 +29,7 @@
 #include <QChartView>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QGraphicsView>
 #include <QHeaderView>
 #include <QLineEdit>
@@ -156,6 +159,7 @@ private slots:
     void guideIsBuiltInWithItsPictures();
     void userGuideOpensOnceOnF1();
     void welcomeOnlyOnFirstStartWithSettings();
+    void cutSettingsAreRemembered();
     void aboutStatesTheLicences();
 };
 
@@ -386,6 +390,42 @@ void TestUiAccessibility::welcomeOnlyOnFirstStartWithSettings()
         QVERIFY(!window.welcomeDialog()); // once only
         window.showWelcome();             // Help ▸ Welcome
         QVERIFY(window.welcomeDialog()->isVisible());
+    }
+    QSettings().clear();
+}
+
+void TestUiAccessibility::cutSettingsAreRemembered()
+{
+    QSettings().clear();
+    QTemporaryDir dir;
+    MainWindowOptions options = testWindowOptions(dir.filePath(QStringLiteral("c.motiondex")));
+    options.useSettings = true;
+    const SegmenterOptions tuned;
+    {
+        MainWindow window(options);
+        QCOMPARE(window.practicePanel()->segmenterOptions(), tuned); // nothing remembered yet
+        auto *onset = window.findChild<QDoubleSpinBox *>(QStringLiteral("practiceOnset"));
+        auto *pause = window.findChild<QDoubleSpinBox *>(QStringLiteral("practicePause"));
+        QVERIFY(onset && pause);
+        onset->setValue(4.5);
+        pause->setValue(1.5);
+        window.close(); // the window keeps its settings as it closes
+    }
+    {
+        MainWindow window(options);
+        const SegmenterOptions cut = window.practicePanel()->segmenterOptions();
+        QCOMPARE(cut.onsetSpeed, 4.5);
+        QCOMPARE(cut.offsetSpeed, 4.5 * tuned.offsetSpeed / tuned.onsetSpeed); // the end stays at half
+        QCOMPARE(cut.quietSeconds, 1.5);
+    }
+    // Settings edited by hand: not a number keeps the default, out of range is clamped.
+    QSettings().setValue(QStringLiteral("practice/onsetSpeed"), QStringLiteral("fast"));
+    QSettings().setValue(QStringLiteral("practice/pauseSeconds"), 1e9);
+    {
+        MainWindow window(options);
+        const SegmenterOptions cut = window.practicePanel()->segmenterOptions();
+        QCOMPARE(cut.onsetSpeed, tuned.onsetSpeed);
+        QCOMPARE(cut.quietSeconds, 3.0);
     }
     QSettings().clear();
 }

@@ -1148,10 +1148,8 @@ bool LibraryWorker::readLessons()
         if (std::optional<Lesson> lesson = lessonFromRecord(key, record))
             lessons << *lesson;
     // In one order on either back-end (the server's collation orders its keys its own way).
-    std::sort(lessons.begin(), lessons.end(), [](const Lesson &a, const Lesson &b) {
-        const int c = a.name.compare(b.name, Qt::CaseInsensitive);
-        return c != 0 ? c < 0 : a.name < b.name;
-    });
+    std::sort(lessons.begin(), lessons.end(),
+              [](const Lesson &a, const Lesson &b) { return readerOrderLess(a.name, b.name); });
     if (lessons == m_lessons)
         return false;
     m_lessons = lessons;

@@ -56,14 +56,16 @@ QString lessonNameProblem(const QString &name)
     return {};
 }
 
+bool readerOrderLess(const QString &a, const QString &b)
+{
+    const int c = a.compare(b, Qt::CaseInsensitive);
+    return c != 0 ? c < 0 : a < b;
+}
+
 QStringList lessonLabels(QStringList labels)
 {
     labels.removeAll(QString());
-    // As a reader looks for a sign ("alive" before "God"), in one order whatever the input's.
-    std::sort(labels.begin(), labels.end(), [](const QString &a, const QString &b) {
-        const int c = a.compare(b, Qt::CaseInsensitive);
-        return c != 0 ? c < 0 : a < b;
-    });
+    std::sort(labels.begin(), labels.end(), readerOrderLess);
     labels.removeDuplicates();
     return labels;
 }

@@ -54,7 +54,10 @@ QString lessonNameProblem(const QString &name);
 QJsonObject lessonRecord(const QStringList &labels);
 // Nothing when the record is not a lesson this version can read.
 std::optional<Lesson> lessonFromRecord(const QString &key, const QJsonObject &record);
-// `labels` sorted, each once, the empty ones left out.
+// The order a reader looks for a sign or a lesson in ("alive" before "God"):
+// case-insensitive, then exact, so it is one order whatever the input's.
+bool readerOrderLess(const QString &a, const QString &b);
+// `labels` sorted in reader order, each once, the empty ones left out.
 QStringList lessonLabels(QStringList labels);
 
 QJsonObject comparisonRecord(const ComparisonSummary &summary, const QString &referenceLabel);
