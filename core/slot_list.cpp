@@ -4,6 +4,7 @@
 #include "slot_list.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace motiondex {
@@ -13,6 +14,10 @@ void SlotList::append(Slot slot)
     if (m_size > 0 && slot <= m_last)
         throw std::invalid_argument("slots must be appended in ascending order");
     if (m_size % kBlock == 0) {
+        // A block's offset is 32 bits: 4 GiB of gaps in one bucket, billions of
+        // slots, is past any index that fits in memory, but must not wrap silently.
+        if (m_gaps.size() > std::numeric_limits<std::uint32_t>::max())
+            throw std::length_error("a slot list's gaps outgrew their 32-bit offsets");
         m_blocks.push_back(Block{slot, std::uint32_t(m_gaps.size())});
     } else {
         Slot gap = slot - m_last;
