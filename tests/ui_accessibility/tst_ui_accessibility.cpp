@@ -17,6 +17,7 @@
 #include "motion_segmenter.h"
 #include "practice_panel.h"
 #include "server_library_dialog.h"
+#include "translations.h"
 #include "welcome_dialog.h"
 #include "window_options.h"
 
@@ -38,15 +39,18 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScrollBar>
+#include <QSet>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTabBar>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
 #include <QTextBrowser>
 #include <QTextDocument>
 #include <QTextFormat>
+#include <QTranslator>
 
 using namespace motiondex;
 
@@ -160,6 +164,7 @@ private slots:
     void userGuideOpensOnceOnF1();
     void welcomeOnlyOnFirstStartWithSettings();
     void cutSettingsAreRemembered();
+    void germanWindowHasDistinctKeys();
     void aboutStatesTheLicences();
 };
 
@@ -428,6 +433,66 @@ void TestUiAccessibility::cutSettingsAreRemembered()
         QCOMPARE(cut.quietSeconds, 3.0);
     }
     QSettings().clear();
+}
+
+namespace {
+
+// The Alt keys of the menu bar and of the main tabs, which are all reachable at once.
+QStringList topLevelMnemonics(MainWindow &window)
+{
+    QStringList texts;
+    for (const QAction *action : window.menuBar()->actions())
+        texts << action->text();
+    auto *tabs = qobject_cast<QTabWidget *>(window.centralWidget());
+    for (int i = 0; tabs && i < tabs->count(); ++i)
+        texts << tabs->tabText(i);
+    QStringList keys;
+    for (const QString &text : texts) {
+        for (qsizetype i = 0; i + 1 < text.size(); ++i) {
+            if (text[i] != QLatin1Char('&'))
+                continue;
+            if (text[i + 1] != QLatin1Char('&')) {
+                keys << text.mid(i + 1, 1).toLower() + QStringLiteral(" (") + text + QLatin1Char(')');
+                break;
+            }
+            ++i; // "&&" is a literal ampersand
+        }
+    }
+    return keys;
+}
+
+} // namespace
+
+void TestUiAccessibility::germanWindowHasDistinctKeys()
+{
+    auto distinct = [](const QStringList &keys) { // each key is its letter, then the text it is in
+        QSet<QChar> letters;
+        for (const QString &key : keys)
+            letters.insert(key.front());
+        return letters.size() == keys.size();
+    };
+    QTemporaryDir dir;
+    {
+        MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("en.motiondex"))));
+        const QStringList keys = topLevelMnemonics(window);
+        QCOMPARE(keys.size(), 12); // six menus, six tabs
+        QVERIFY2(distinct(keys), qPrintable(keys.join(QStringLiteral(", "))));
+    }
+    const QLocale before;
+    QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    QVERIFY(installTranslations(*QCoreApplication::instance()) >= 1); // MotionDex's own, built in
+    {
+        MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("de.motiondex"))));
+        const QStringList keys = topLevelMnemonics(window);
+        QVERIFY2(keys.contains(QStringLiteral("d (&Datei)")), qPrintable(keys.join(QStringLiteral(", "))));
+        QCOMPARE(keys.size(), 12);
+        QVERIFY2(distinct(keys), qPrintable(keys.join(QStringLiteral(", "))));
+    }
+    for (QTranslator *translator : QCoreApplication::instance()->findChildren<QTranslator *>()) {
+        QCoreApplication::removeTranslator(translator);
+        delete translator;
+    }
+    QLocale::setDefault(before);
 }
 
 void TestUiAccessibility::aboutStatesTheLicences()
