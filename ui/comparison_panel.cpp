@@ -10,6 +10,7 @@
 #include "label_combo.h"
 #include "library_session.h"
 #include "pdf_report.h"
+#include "setting_names.h"
 #include "widget_help.h"
 
 #include <QChart>
@@ -298,7 +299,7 @@ void ComparisonPanel::display(const Comparison &c)
     if (c.windows.size() == 1)
         m_summary->setText(
             tr("%1 against %n reference take(s) labelled \"%2\": %3 (score %4, threshold %5)", nullptr, c.references)
-                .arg(take, c.referenceLabel, QString::fromLatin1(verdictKindName(c.windows.front().verdict.kind)))
+                .arg(take, c.referenceLabel, verdictKindText(c.windows.front().verdict.kind))
                 .arg(c.windows.front().verdict.score, 0, 'f', 3)
                 .arg(c.windows.front().verdict.matchThreshold, 0, 'f', 3));
     else

@@ -5,6 +5,7 @@
 
 #include "chart_format.h"
 #include "library_session.h"
+#include "setting_names.h"
 #include "widget_help.h"
 
 #include <QAction>
@@ -39,8 +40,7 @@ QString describeIndex(const IndexSummary &s)
         text += QObject::tr(
                     "<br>Normalisation: %1 · search: %2<br>%3 levels, ε = %4<br>Entries per level: %5<br>"
                     "Tree: %6 of %7 levels as nodes, %8 leaves; a take is in %9 leaves on average")
-                    .arg(QString::fromUtf8(normalisationName(s.params.normalisation)),
-                         QString::fromUtf8(searchModeName(s.params.search)))
+                    .arg(normalisationText(s.params.normalisation), searchModeText(s.params.search))
                     .arg(st.levels)
                     .arg(s.params.epsilon)
                     .arg(entries.join(QStringLiteral(" · ")))

@@ -11,6 +11,7 @@
 #include "label_combo.h"
 #include "library_session.h"
 #include "pdf_report.h"
+#include "setting_names.h"
 #include "widget_help.h"
 
 #include <QCheckBox>
@@ -464,7 +465,7 @@ void PracticePanel::showAttempt(const PracticeAttempt &a)
     m_details->setText(tr("Score %1 against the threshold %2 of \"%3\" (%4); false-accept rate at this score %5%.")
                            .arg(v.score, 0, 'f', 3)
                            .arg(v.matchThreshold, 0, 'f', 3)
-                           .arg(a.target, QString::fromLatin1(verdictKindName(v.kind)))
+                           .arg(a.target, verdictKindText(v.kind))
                            .arg(100.0 * v.falseAcceptRate, 0, 'f', 1));
     QStringList nearest;
     for (const Match &m : a.grade->nearest)

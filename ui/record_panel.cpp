@@ -7,6 +7,7 @@
 #include "library_session.h"
 #include "live_plot.h"
 #include "psi_bar_delegate.h"
+#include "setting_names.h"
 #include "widget_help.h"
 
 #include <QAction>
@@ -437,7 +438,7 @@ void RecordPanel::onQueryFinished(const QueryOutcome &outcome)
                    .arg(time)
                    .arg(s.psiEvaluated)
                    .arg(s.libraryTakes)
-                   .arg(QString::fromUtf8(searchModeName(s.mode)))
+                   .arg(searchModeText(s.mode))
                    .arg(formatQueryTime(outcome.elapsedMs)));
 }
 

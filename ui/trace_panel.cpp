@@ -5,6 +5,7 @@
 
 #include "chart_format.h"
 #include "library_session.h"
+#include "setting_names.h"
 #include "widget_help.h"
 
 #include <QBarCategoryAxis>
@@ -106,10 +107,9 @@ void TracePanel::refresh()
     }
     const QueryResult &r = outcome->result;
     const SearchStats &s = r.search;
-    m_status->setText(
-        tr("Query at %1 (%2 search, ε = %3).")
-            .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), QString::fromUtf8(searchModeName(s.mode)))
-            .arg(outcome->index->params().epsilon));
+    m_status->setText(tr("Query at %1 (%2 search, ε = %3).")
+                          .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), searchModeText(s.mode))
+                          .arg(outcome->index->params().epsilon));
     switch (s.mode) {
     case SearchMode::Exact:
         m_search->setText(

@@ -17,6 +17,7 @@
 #include "motion_segmenter.h"
 #include "practice_panel.h"
 #include "server_library_dialog.h"
+#include "setting_names.h"
 #include "translations.h"
 #include "welcome_dialog.h"
 #include "window_options.h"
@@ -164,7 +165,7 @@ private slots:
     void userGuideOpensOnceOnF1();
     void welcomeOnlyOnFirstStartWithSettings();
     void cutSettingsAreRemembered();
-    void germanWindowHasDistinctKeys();
+    void germanWindowIsTranslatedWithDistinctKeys();
     void aboutStatesTheLicences();
 };
 
@@ -463,7 +464,7 @@ QStringList topLevelMnemonics(MainWindow &window)
 
 } // namespace
 
-void TestUiAccessibility::germanWindowHasDistinctKeys()
+void TestUiAccessibility::germanWindowIsTranslatedWithDistinctKeys()
 {
     auto distinct = [](const QStringList &keys) { // each key is its letter, then the text it is in
         QSet<QChar> letters;
@@ -487,6 +488,10 @@ void TestUiAccessibility::germanWindowHasDistinctKeys()
         QVERIFY2(keys.contains(QStringLiteral("d (&Datei)")), qPrintable(keys.join(QStringLiteral(", "))));
         QCOMPARE(keys.size(), 12);
         QVERIFY2(distinct(keys), qPrintable(keys.join(QStringLiteral(", "))));
+        // The settings' values and the verdict's kinds inside the window's sentences, not core's names.
+        QCOMPARE(normalisationText(Normalisation::Centred), QStringLiteral("zentriert"));
+        QCOMPARE(searchModeText(SearchMode::Exact), QStringLiteral("exakt"));
+        QCOMPARE(verdictKindText(VerdictKind::NoMatch), QStringLiteral("kein Treffer"));
     }
     for (QTranslator *translator : QCoreApplication::instance()->findChildren<QTranslator *>()) {
         QCoreApplication::removeTranslator(translator);

@@ -20,6 +20,7 @@ add_library(motiondex-session STATIC
     query_runner.cpp query_runner.h
     session_manager.cpp session_manager.h
     session_records.cpp session_records.h
+    setting_names.cpp setting_names.h
     sweep.cpp sweep.h
     take_table_model.cpp take_table_model.h
 )

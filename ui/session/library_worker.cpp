@@ -10,6 +10,7 @@
 #include "library_location.h"
 #include "library_store.h"
 #include "readers/reader_registry.h"
+#include "setting_names.h"
 
 #include <QDir>
 #include <QDirIterator>
@@ -373,7 +374,7 @@ void LibraryWorker::chooseDefaultsFor(const std::vector<Take> &takes)
     emit notify({Notification::Severity::Info,
                  tr("These takes are body capture: the library's input normalisation is set to \"%1\", which measured "
                     "best for body capture (docs/results.md). Change it on the Tuning tab.")
-                     .arg(QString::fromUtf8(normalisationName(chosen)))});
+                     .arg(normalisationText(chosen))});
 }
 
 void LibraryWorker::enterTakes(const std::vector<TakeInfo> &infos, const std::vector<Take> &takes, bool intoSnapshot)

@@ -1,0 +1,40 @@
+// SPDX-FileCopyrightText: 2026 MotionDex developers
+// SPDX-License-Identifier: MIT
+
+#include "setting_names.h"
+
+#include <QCoreApplication>
+
+namespace motiondex {
+
+QString normalisationText(Normalisation kind)
+{
+    switch (kind) {
+    case Normalisation::None: return QCoreApplication::translate("motiondex::SettingNames", "none");
+    case Normalisation::Channels: return QCoreApplication::translate("motiondex::SettingNames", "channels");
+    case Normalisation::Centred: break;
+    }
+    return QCoreApplication::translate("motiondex::SettingNames", "centred");
+}
+
+QString searchModeText(SearchMode mode)
+{
+    switch (mode) {
+    case SearchMode::Tree: return QCoreApplication::translate("motiondex::SettingNames", "tree");
+    case SearchMode::Scan: return QCoreApplication::translate("motiondex::SettingNames", "scan");
+    case SearchMode::Exact: break;
+    }
+    return QCoreApplication::translate("motiondex::SettingNames", "exact");
+}
+
+QString verdictKindText(VerdictKind kind)
+{
+    switch (kind) {
+    case VerdictKind::Match: return QCoreApplication::translate("motiondex::SettingNames", "match");
+    case VerdictKind::Uncertain: return QCoreApplication::translate("motiondex::SettingNames", "uncertain");
+    case VerdictKind::NoMatch: break;
+    }
+    return QCoreApplication::translate("motiondex::SettingNames", "no match");
+}
+
+} // namespace motiondex
