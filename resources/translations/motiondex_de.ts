@@ -903,6 +903,117 @@
     </message>
 </context>
 <context>
+    <name>motiondex::LibraryStore</name>
+    <message>
+        <source>The server refused the change to %1: your role may not make it (%2). Nothing was changed.</source>
+        <translation>Der Server hat die Änderung an %1 abgelehnt: Ihre Rolle darf sie nicht vornehmen (%2). Es wurde nichts geändert.</translation>
+    </message>
+    <message>
+        <source>The database of %1 does not exist on the server. Ask its administrator to create it (createdb), then open it again.</source>
+        <translation>Die Datenbank von %1 existiert auf dem Server nicht. Bitten Sie die Administration, sie anzulegen (createdb), und öffnen Sie sie dann erneut.</translation>
+    </message>
+    <message>
+        <source>The server of %1 refused the login: give the password to PostgreSQL in ~/.pgpass or PGPASSWORD (MotionDex does not keep passwords). The server said: %2</source>
+        <translation>Der Server von %1 hat die Anmeldung abgelehnt: Geben Sie PostgreSQL das Passwort in ~/.pgpass oder PGPASSWORD (MotionDex speichert keine Passwörter). Der Server meldete: %2</translation>
+    </message>
+    <message>
+        <source>The server of %1 cannot be reached: %2</source>
+        <translation>Der Server von %1 ist nicht erreichbar: %2</translation>
+    </message>
+    <message>
+        <source>The server of %1 accepts only reads; nothing was changed.</source>
+        <translation>Der Server von %1 erlaubt nur Lesezugriffe; es wurde nichts geändert.</translation>
+    </message>
+    <message>
+        <source>The library %1 is locked by another program. Close it there or choose another library.</source>
+        <translation>Die Bibliothek %1 ist von einem anderen Programm gesperrt. Schließen Sie sie dort oder wählen Sie eine andere Bibliothek.</translation>
+    </message>
+    <message>
+        <source>The library %1 is read-only. Choose a library you can write to.</source>
+        <translation>Die Bibliothek %1 ist schreibgeschützt. Wählen Sie eine Bibliothek, in die Sie schreiben können.</translation>
+    </message>
+    <message>
+        <source>%1 is not a MotionDex library, or it is damaged (it is not an SQLite file). It was left unchanged; choose another library.</source>
+        <translation>%1 ist keine MotionDex-Bibliothek oder ist beschädigt (keine SQLite-Datei). Sie blieb unverändert; wählen Sie eine andere Bibliothek.</translation>
+    </message>
+    <message>
+        <source>The library %1 is damaged (%2). Choose another library.</source>
+        <translation>Die Bibliothek %1 ist beschädigt (%2). Wählen Sie eine andere Bibliothek.</translation>
+    </message>
+    <message>
+        <source>The library %1 cannot be used: %2</source>
+        <translation>Die Bibliothek %1 kann nicht verwendet werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 is not a file. Choose a library file.</source>
+        <translation>%1 ist keine Datei. Wählen Sie eine Bibliotheksdatei.</translation>
+    </message>
+    <message>
+        <source>The library %1 is read-only: it can be searched but not changed.</source>
+        <translation>Die Bibliothek %1 ist schreibgeschützt: Sie kann durchsucht, aber nicht geändert werden.</translation>
+    </message>
+    <message>
+        <source>Opening the server library %1 needs the PostgreSQL driver of Qt SQL (the Debian package libqt6sql6-psql), which is not installed.</source>
+        <translation>Zum Öffnen der Server-Bibliothek %1 wird der PostgreSQL-Treiber von Qt SQL benötigt (Debian-Paket libqt6sql6-psql), der nicht installiert ist.</translation>
+    </message>
+    <message>
+        <source>The server of %1 accepts only reads (a standby or a read-only database): the library can be searched and practised, not changed.</source>
+        <translation>Der Server von %1 erlaubt nur Lesezugriffe (ein Standby-Server oder eine schreibgeschützte Datenbank): Die Bibliothek kann durchsucht und zum Üben genutzt, aber nicht geändert werden.</translation>
+    </message>
+    <message>
+        <source>The role %1 may not change the library %2 (it lacks the right to insert, update or delete): it can be searched and practised, not changed. Ask the server&apos;s administrator for write access.</source>
+        <translation>Die Rolle %1 darf die Bibliothek %2 nicht ändern (ihr fehlt das Recht zum Einfügen, Ändern oder Löschen): Sie kann durchsucht und zum Üben genutzt, aber nicht geändert werden. Bitten Sie die Administration des Servers um Schreibrechte.</translation>
+    </message>
+    <message>
+        <source>The library %1 is empty and read-only.</source>
+        <translation>Die Bibliothek %1 ist leer und schreibgeschützt.</translation>
+    </message>
+    <message>
+        <source>The library %1 needs upgrading but is read-only.</source>
+        <translation>Die Bibliothek %1 muss aktualisiert werden, ist aber schreibgeschützt.</translation>
+    </message>
+    <message>
+        <source>%1 is not a MotionDex library (it holds the tables %2). It was left unchanged; choose another library.</source>
+        <translation>%1 ist keine MotionDex-Bibliothek (sie enthält die Tabellen %2). Sie blieb unverändert; wählen Sie eine andere Bibliothek.</translation>
+    </message>
+    <message>
+        <source>%1 is not a MotionDex library (it has no schema version). It was left unchanged.</source>
+        <translation>%1 ist keine MotionDex-Bibliothek (sie hat keine Schemaversion). Sie blieb unverändert.</translation>
+    </message>
+    <message>
+        <source>The library %1 is damaged: its schema version &quot;%2&quot; is not a number. It was left unchanged.</source>
+        <translation>Die Bibliothek %1 ist beschädigt: Ihre Schemaversion „%2“ ist keine Zahl. Sie blieb unverändert.</translation>
+    </message>
+    <message>
+        <source>The library %1 was written by a newer MotionDex (schema %2; this version reads up to %3). It was left unchanged.</source>
+        <translation>Die Bibliothek %1 wurde von einem neueren MotionDex geschrieben (Schema %2; diese Version liest bis %3). Sie blieb unverändert.</translation>
+    </message>
+    <message>
+        <source>The connection to the server of %1 was lost and could not be made again: %2</source>
+        <translation>Die Verbindung zum Server von %1 ist abgebrochen und konnte nicht wiederhergestellt werden: %2</translation>
+    </message>
+    <message>
+        <source>The connection to the server of %1 was lost and is back.</source>
+        <translation>Die Verbindung zum Server von %1 war unterbrochen und besteht wieder.</translation>
+    </message>
+    <message>
+        <source>Take %1 is no longer in the library.</source>
+        <translation>Aufnahme %1 ist nicht mehr in der Bibliothek.</translation>
+    </message>
+    <message>
+        <source>Take %1 cannot be read: %2.</source>
+        <translation>Aufnahme %1 kann nicht gelesen werden: %2.</translation>
+    </message>
+    <message>
+        <source>The library&apos;s &quot;%1&quot; setting is unreadable (%2).</source>
+        <translation>Die Einstellung „%1“ der Bibliothek ist nicht lesbar (%2).</translation>
+    </message>
+    <message>
+        <source>SQLite: %1</source>
+        <translation>SQLite: %1</translation>
+    </message>
+</context>
+<context>
     <name>motiondex::LibraryWorker</name>
     <message>
         <source>The library&apos;s index parameters are unreadable (%1); the defaults are used.</source>

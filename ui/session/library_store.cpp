@@ -48,18 +48,18 @@ QString explainServer(const QSqlError &error, const QString &location)
     const QString text = error.text();
     const QString state = error.nativeErrorCode();
     if (state == QLatin1String("42501") || text.contains(QLatin1String("permission denied"), Qt::CaseInsensitive))
-        return QStringLiteral(
+        return LibraryStore::tr(
                    "The server refused the change to %1: your role may not make it (%2). Nothing was "
                    "changed.")
             .arg(location, text.trimmed());
     if (text.contains(QLatin1String("does not exist"), Qt::CaseInsensitive) && text.contains(QLatin1String("database")))
-        return QStringLiteral(
+        return LibraryStore::tr(
                    "The database of %1 does not exist on the server. Ask its administrator to create it "
                    "(createdb), then open it again.")
             .arg(location);
     if (text.contains(QLatin1String("password authentication failed"), Qt::CaseInsensitive)
         || text.contains(QLatin1String("no password supplied"), Qt::CaseInsensitive))
-        return QStringLiteral(
+        return LibraryStore::tr(
                    "The server of %1 refused the login: give the password to PostgreSQL in ~/.pgpass or "
                    "PGPASSWORD (MotionDex does not keep passwords). The server said: %2")
             .arg(location, text.trimmed());
@@ -67,9 +67,9 @@ QString explainServer(const QSqlError &error, const QString &location)
         || text.contains(QLatin1String("could not connect"), Qt::CaseInsensitive)
         || text.contains(QLatin1String("timeout expired"), Qt::CaseInsensitive)
         || text.contains(QLatin1String("could not translate host name"), Qt::CaseInsensitive))
-        return QStringLiteral("The server of %1 cannot be reached: %2").arg(location, text.trimmed());
+        return LibraryStore::tr("The server of %1 cannot be reached: %2").arg(location, text.trimmed());
     if (text.contains(QLatin1String("read-only transaction"), Qt::CaseInsensitive))
-        return QStringLiteral("The server of %1 accepts only reads; nothing was changed.").arg(location);
+        return LibraryStore::tr("The server of %1 accepts only reads; nothing was changed.").arg(location);
     return {};
 }
 
@@ -82,20 +82,21 @@ QString explain(const QSqlError &error, const QString &path)
             return server;
     }
     if (isLockError(error))
-        return QStringLiteral("The library %1 is locked by another program. Close it there or choose another library.")
+        return LibraryStore::tr(
+                   "The library %1 is locked by another program. Close it there or choose another library.")
             .arg(path);
     if (text.contains(QLatin1String("readonly"), Qt::CaseInsensitive)
         || text.contains(QLatin1String("read-only"), Qt::CaseInsensitive))
-        return QStringLiteral("The library %1 is read-only. Choose a library you can write to.").arg(path);
+        return LibraryStore::tr("The library %1 is read-only. Choose a library you can write to.").arg(path);
     if (text.contains(QLatin1String("not a database"), Qt::CaseInsensitive))
-        return QStringLiteral(
+        return LibraryStore::tr(
                    "%1 is not a MotionDex library, or it is damaged (it is not an SQLite file). It was left "
                    "unchanged; choose another library.")
             .arg(path);
     if (text.contains(QLatin1String("malformed"), Qt::CaseInsensitive)
         || text.contains(QLatin1String("corrupt"), Qt::CaseInsensitive))
-        return QStringLiteral("The library %1 is damaged (%2). Choose another library.").arg(path, text);
-    return QStringLiteral("The library %1 cannot be used: %2").arg(path, text);
+        return LibraryStore::tr("The library %1 is damaged (%2). Choose another library.").arg(path, text);
+    return LibraryStore::tr("The library %1 cannot be used: %2").arg(path, text);
 }
 
 QString channelsToJson(const std::vector<std::string> &names)
@@ -235,13 +236,13 @@ bool LibraryStore::openFile(QString *error)
 {
     const QFileInfo file(m_path);
     if (file.exists() && !file.isFile()) {
-        *error = QStringLiteral("%1 is not a file. Choose a library file.").arg(m_path);
+        *error = LibraryStore::tr("%1 is not a file. Choose a library file.").arg(m_path);
         return false;
     }
     m_readOnly = file.exists() && !file.isWritable();
     if (m_readOnly)
         m_readOnlyReason =
-            QStringLiteral("The library %1 is read-only: it can be searched but not changed.").arg(m_path);
+            LibraryStore::tr("The library %1 is read-only: it can be searched but not changed.").arg(m_path);
     int version = 0;
     {
         QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), m_connection);
@@ -270,7 +271,7 @@ bool LibraryStore::connectServer(QString *error) const
     if (!server)
         return false;
     if (!QSqlDatabase::isDriverAvailable(QStringLiteral("QPSQL"))) {
-        *error = QStringLiteral(
+        *error = LibraryStore::tr(
                      "Opening the server library %1 needs the PostgreSQL driver of Qt SQL (the Debian "
                      "package libqt6sql6-psql), which is not installed.")
                      .arg(m_path);
@@ -328,13 +329,13 @@ bool LibraryStore::readPrivileges(QSqlDatabase &db, int version, QString *error)
     }
     if (q.value(2).toString() == QLatin1String("on")) {
         m_readOnly = true;
-        m_readOnlyReason = QStringLiteral(
+        m_readOnlyReason = LibraryStore::tr(
                                "The server of %1 accepts only reads (a standby or a read-only "
                                "database): the library can be searched and practised, not changed.")
                                .arg(m_path);
     } else if (!q.value(0).toBool()) {
         m_readOnly = true;
-        m_readOnlyReason = QStringLiteral(
+        m_readOnlyReason = LibraryStore::tr(
                                "The role %1 may not change the library %2 (it lacks the right to insert, "
                                "update or delete): it can be searched and practised, not changed. Ask the "
                                "server's administrator for write access.")
@@ -346,8 +347,8 @@ bool LibraryStore::readPrivileges(QSqlDatabase &db, int version, QString *error)
 bool LibraryStore::upgrade(int version, QString *error)
 {
     if (m_readOnly) {
-        *error = version == 0 ? QStringLiteral("The library %1 is empty and read-only.").arg(m_path)
-                              : QStringLiteral("The library %1 needs upgrading but is read-only.").arg(m_path);
+        *error = version == 0 ? LibraryStore::tr("The library %1 is empty and read-only.").arg(m_path)
+                              : LibraryStore::tr("The library %1 needs upgrading but is read-only.").arg(m_path);
         return false;
     }
     return migrate(error);
@@ -362,7 +363,7 @@ bool LibraryStore::inspect(QSqlDatabase &db, int *version, QString *error)
             return false;
         }
         if (q.value(0).toString() != QLatin1String("ok")) {
-            *error = QStringLiteral("The library %1 is damaged (%2). Choose another library.")
+            *error = LibraryStore::tr("The library %1 is damaged (%2). Choose another library.")
                          .arg(m_path, q.value(0).toString());
             return false;
         }
@@ -392,27 +393,27 @@ bool LibraryStore::readVersion(QSqlDatabase &db, int *version, QString *error) c
         return true;
     }
     if (!tables.contains(QLatin1String("meta")) || !tables.contains(QLatin1String("takes"))) {
-        *error = QStringLiteral(
+        *error = LibraryStore::tr(
                      "%1 is not a MotionDex library (it holds the tables %2). It was left unchanged; choose another "
                      "library.")
                      .arg(m_path, tables.join(QStringLiteral(", ")));
         return false;
     }
     if (!q.exec(QStringLiteral("SELECT value FROM meta WHERE key='schema_version'")) || !q.next()) {
-        *error = QStringLiteral("%1 is not a MotionDex library (it has no schema version). It was left unchanged.")
+        *error = LibraryStore::tr("%1 is not a MotionDex library (it has no schema version). It was left unchanged.")
                      .arg(m_path);
         return false;
     }
     bool ok = false;
     *version = q.value(0).toString().trimmed().toInt(&ok);
     if (!ok || *version < 1) {
-        *error = QStringLiteral(
+        *error = LibraryStore::tr(
                      "The library %1 is damaged: its schema version \"%2\" is not a number. It was left unchanged.")
                      .arg(m_path, q.value(0).toString());
         return false;
     }
     if (*version > schemaVersion) {
-        *error = QStringLiteral(
+        *error = LibraryStore::tr(
                      "The library %1 was written by a newer MotionDex (schema %2; this version reads up to %3). "
                      "It was left unchanged.")
                      .arg(m_path)
@@ -502,14 +503,14 @@ bool LibraryStore::reconnect(QString *error) const
     QString failure;
     while (!connectServer(&failure)) {
         if (deadline.hasExpired()) {
-            *error = QStringLiteral("The connection to the server of %1 was lost and could not be made again: %2")
+            *error = LibraryStore::tr("The connection to the server of %1 was lost and could not be made again: %2")
                          .arg(m_path, failure);
             return false;
         }
         QThread::msleep(500);
     }
     if (m_onReconnect)
-        m_onReconnect(QStringLiteral("The connection to the server of %1 was lost and is back.").arg(m_path));
+        m_onReconnect(LibraryStore::tr("The connection to the server of %1 was lost and is back.").arg(m_path));
     return true;
 }
 
@@ -694,13 +695,13 @@ std::optional<Take> LibraryStore::take(qint64 id, QString *error) const
                 return false;
             }
             if (!q.next()) {
-                answer = QStringLiteral("Take %1 is no longer in the library.").arg(id);
+                answer = LibraryStore::tr("Take %1 is no longer in the library.").arg(id);
                 return rowsComplete(q, m_path, readFailure);
             }
             QString problem;
             Take t = takeFrom(q, &problem, nullptr);
             if (!problem.isEmpty())
-                answer = QStringLiteral("Take %1 cannot be read: %2.").arg(id).arg(problem);
+                answer = LibraryStore::tr("Take %1 cannot be read: %2.").arg(id).arg(problem);
             else
                 result = std::move(t);
             return true;
@@ -922,7 +923,7 @@ std::optional<QJsonObject> LibraryStore::meta(const QString &key, QString *error
     const QJsonDocument doc = QJsonDocument::fromJson(text->toUtf8(), &parse);
     if (!doc.isObject()) {
         if (error)
-            *error = QStringLiteral("The library's \"%1\" setting is unreadable (%2).").arg(key, parse.errorString());
+            *error = LibraryStore::tr("The library's \"%1\" setting is unreadable (%2).").arg(key, parse.errorString());
         return std::nullopt;
     }
     return doc.object();
@@ -1017,7 +1018,7 @@ QStringList LibraryStore::checkIntegrity() const
         }
         while (q.next())
             if (q.value(0).toString() != QLatin1String("ok"))
-                problems << QStringLiteral("SQLite: %1").arg(q.value(0).toString());
+                problems << LibraryStore::tr("SQLite: %1").arg(q.value(0).toString());
     }
     QString error;
     const bool readAll = forEach(

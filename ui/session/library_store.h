@@ -5,6 +5,7 @@
 
 #include "library_types.h"
 
+#include <QCoreApplication>
 #include <QJsonObject>
 #include <QSqlDatabase>
 #include <QString>
@@ -34,6 +35,8 @@ namespace motiondex {
 // transaction, which the server rolled back, runs again.
 class LibraryStore
 {
+    Q_DECLARE_TR_FUNCTIONS(motiondex::LibraryStore) // its messages are the window's too
+
 public:
     static constexpr int schemaVersion = 2;
 
