@@ -39,6 +39,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScopeGuard>
 #include <QScrollBar>
 #include <QSet>
 #include <QSettings>
@@ -481,6 +482,13 @@ void TestUiAccessibility::germanWindowIsTranslatedWithDistinctKeys()
     }
     const QLocale before;
     QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+    const auto backToEnglish = qScopeGuard([&before] { // also when a check below fails
+        for (QTranslator *translator : QCoreApplication::instance()->findChildren<QTranslator *>()) {
+            QCoreApplication::removeTranslator(translator);
+            delete translator;
+        }
+        QLocale::setDefault(before);
+    });
     QVERIFY(installTranslations(*QCoreApplication::instance()) >= 1); // MotionDex's own, built in
     {
         MainWindow window(testWindowOptions(dir.filePath(QStringLiteral("de.motiondex"))));
@@ -493,11 +501,6 @@ void TestUiAccessibility::germanWindowIsTranslatedWithDistinctKeys()
         QCOMPARE(searchModeText(SearchMode::Exact), QStringLiteral("exakt"));
         QCOMPARE(verdictKindText(VerdictKind::NoMatch), QStringLiteral("kein Treffer"));
     }
-    for (QTranslator *translator : QCoreApplication::instance()->findChildren<QTranslator *>()) {
-        QCoreApplication::removeTranslator(translator);
-        delete translator;
-    }
-    QLocale::setDefault(before);
 }
 
 void TestUiAccessibility::aboutStatesTheLicences()
