@@ -28,6 +28,7 @@ add_library(motiondex-core STATIC
     candidate_filter.cpp
     channel_difference.cpp
     delta_estimation.cpp
+    dtw_distance.cpp
     evaluation.cpp
     feature_space.cpp
     gait_cycles.cpp

@@ -3,10 +3,13 @@
 
 #include "evaluation.h"
 
+#include "dtw_distance.h"
+
 #include "keep_alive.h"
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -24,7 +27,8 @@ double microsecondsSince(Clock::time_point start)
 
 } // namespace
 
-Evaluation::Evaluation(const std::vector<Take> &takes, std::vector<std::string> groups, std::vector<char> heldOut)
+Evaluation::Evaluation(const std::vector<Take> &takes, std::vector<std::string> groups, std::vector<char> heldOut,
+                       bool keepFrames)
 {
     if (takes.empty())
         throw std::invalid_argument("the evaluation needs at least one take");
@@ -41,6 +45,8 @@ Evaluation::Evaluation(const std::vector<Take> &takes, std::vector<std::string> 
             m_moments.emplace_back(); // no signature under any normalisation: skipped
         }
         labels.push_back(take.label);
+        if (keepFrames)
+            m_frames.push_back(take.frames);
     }
     m_momentsUs = microsecondsSince(start) / double(takes.size());
     setUp(std::move(labels), std::move(groups), std::move(heldOut));
@@ -99,6 +105,27 @@ std::vector<std::string> Evaluation::excludedLabels(int count) const
     return sorted;
 }
 
+std::string Evaluation::dtwRerankedLabel(std::size_t q, const std::vector<Match> &matches,
+                                         const InputNormalisation &normalisation,
+                                         const EvaluationOptions &options) const
+{
+    if (matches.empty())
+        return {};
+    const Eigen::MatrixXd query = normalisation.apply(m_frames[q]);
+    const std::size_t count = std::min(matches.size(), std::size_t(options.dtwRerank));
+    std::size_t nearest = 0;
+    double nearestDistance = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto take = std::size_t(matches[i].id);
+        const double distance = dtwDistance(query, normalisation.apply(m_frames[take]), options.dtwBand);
+        if (distance < nearestDistance) {
+            nearestDistance = distance;
+            nearest = i;
+        }
+    }
+    return matches[nearest].label;
+}
+
 const Evaluation::Prepared &Evaluation::prepare(Normalisation kind, int psiK, const std::vector<char> &inLibrary) const
 {
     const std::lock_guard lock(m_cacheMutex);
@@ -133,6 +160,11 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
     for (std::size_t t = 0; t < m_labels.size(); ++t)
         if (std::binary_search(excluded.begin(), excluded.end(), m_labels[t]))
             inLibrary[t] = 0;
+    if (options.dtwRerank < 0 || options.dtwRerank > options.topK)
+        throw std::invalid_argument("the DTW reordering takes 0 to top-k (" + std::to_string(options.topK)
+                                    + ") matches, not " + std::to_string(options.dtwRerank));
+    if (options.dtwRerank > 0 && m_frames.size() != m_moments.size())
+        throw std::invalid_argument("the DTW reordering needs an evaluation that kept its takes' frames");
     const Prepared &prepared = prepare(params.normalisation, params.psiK, inLibrary);
 
     std::vector<IndexedTake> library;
@@ -154,6 +186,7 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
     row.normalisation = params.normalisation;
     row.topK = options.topK;
     row.calibrationAccuracy = index.calibration().leaveOneOutAccuracy();
+    row.dtwRerank = options.dtwRerank;
     row.matchThreshold = index.calibration().pooledMatchThreshold();
 
     // Relevant = a library take of the same label from another group; the
@@ -262,6 +295,12 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
         if (enrolled) {
             ++row.enrolledQueries;
             row.top1LabelAccuracy += !result.matches.empty() && result.matches.front().label == m_labels[q] ? 1.0 : 0.0;
+            if (options.dtwRerank > 0) {
+                const auto start = Clock::now();
+                const std::string label = dtwRerankedLabel(q, result.matches, prepared.normalisation, options);
+                row.dtwRerankUs += microsecondsSince(start);
+                row.top1DtwRerank += label == m_labels[q] ? 1.0 : 0.0;
+            }
             if (verdict.kind == VerdictKind::Match)
                 (verdict.label == m_labels[q] ? row.verdictAcceptedCorrect : row.verdictAcceptedWrong) += 1.0;
             else if (verdict.kind == VerdictKind::Uncertain)
@@ -283,6 +322,8 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
     row.psiEvaluatedFraction /= n;
     const double enrolled = double(std::max<std::size_t>(1, row.enrolledQueries));
     row.top1LabelAccuracy /= enrolled;
+    row.top1DtwRerank /= enrolled;
+    row.dtwRerankUs /= enrolled;
     row.verdictAcceptedCorrect /= enrolled;
     row.verdictAcceptedWrong /= enrolled;
     row.verdictUncertain /= enrolled;

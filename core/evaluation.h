@@ -54,6 +54,12 @@ struct EvaluationRow
     double verdictFalseAccept = 0.0;     // unknown: "match" with any label
     double calibrationAccuracy = 0.0;    // the verdict calibration's leave-one-out top-1
     double matchThreshold = 0.0;         // the pooled match threshold
+
+    // A second opinion on the label (EvaluationOptions::dtwRerank): this mode's
+    // `dtwRerank` best matches reordered by DTW (core/dtw_distance.h).
+    int dtwRerank = 0;
+    double top1DtwRerank = 0.0; // enrolled queries whose DTW-reordered top-1 has their label
+    double dtwRerankUs = 0.0;   // the reordering per query (normalising the frames and the DTWs)
 };
 
 struct EvaluationOptions
@@ -71,6 +77,12 @@ struct EvaluationOptions
     // At most this many queries, spread evenly over the takes (0: all).
     std::size_t maxQueries = 0;
     bool timeTreeSearch = true; // the paper's search-time loop (≥ 20 ms)
+    // Reorder this many of the mode's best matches (at most topK) by DTW on the
+    // normalised frames, within a Sakoe–Chiba band of `dtwBand`, and count the
+    // top-1 label again (EvaluationRow::top1DtwRerank). 0: not measured. Needs
+    // an Evaluation that kept its takes' frames.
+    int dtwRerank = 0;
+    double dtwBand = 0.1;
     // For analysing verdicts: called for every query, and for every library take
     // querying the rest (its group left out, as the calibration does), with the
     // best Ψ of each label, best first (`best`), and its three best (`top3`, same order).
@@ -100,8 +112,12 @@ public:
     // held-out one: flagged takes only query, the others form the library
     // (and give the normalisation, Z, the ranges and δ), as when a student's
     // attempt meets a teacher's enrolled references.
+    //
+    // `keepFrames` keeps a copy of every take's frames, which only
+    // EvaluationOptions::dtwRerank needs (a library of windows would hold
+    // every frame many times over).
     explicit Evaluation(const std::vector<Take> &takes, std::vector<std::string> groups = {},
-                        std::vector<char> heldOut = {});
+                        std::vector<char> heldOut = {}, bool keepFrames = false);
     // The same from takes a library already reduced to their moments (an empty
     // TakeMoments is a take without a signature). Nothing is timed end to end.
     Evaluation(std::vector<TakeMoments> moments, std::vector<std::string> labels, std::vector<std::string> groups = {},
@@ -126,6 +142,10 @@ private:
         std::vector<char> usable;
     };
     const Prepared &prepare(Normalisation kind, int psiK, const std::vector<char> &inLibrary) const;
+    // The label of the match, among the first options.dtwRerank, nearest to take q by DTW
+    // (the earlier in Ψ's order on a tie).
+    std::string dtwRerankedLabel(std::size_t q, const std::vector<Match> &matches,
+                                 const InputNormalisation &normalisation, const EvaluationOptions &options) const;
 
     std::vector<TakeMoments> m_moments;
     std::vector<std::string> m_labels;
@@ -136,6 +156,7 @@ private:
     std::vector<std::size_t> m_queries; // takes that query
     bool m_queriesInLibrary = true;
     std::vector<Eigen::MatrixXd> m_timedFrames; // frames of the first queries, for end-to-end timing
+    std::vector<Eigen::MatrixXd> m_frames;      // every take's, when kept (DTW)
     double m_momentsUs = 0.0;
 
     mutable std::mutex m_cacheMutex;

@@ -44,6 +44,11 @@ static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, d
     o["verdict_false_accept"] = row.verdictFalseAccept;
     o["calibration_accuracy"] = row.calibrationAccuracy;
     o["match_threshold"] = row.matchThreshold;
+    if (row.dtwRerank > 0) {
+        o["dtw_rerank"] = row.dtwRerank;
+        o["top1_label_accuracy_dtw_rerank"] = row.top1DtwRerank;
+        o["dtw_rerank_us"] = row.dtwRerankUs;
+    }
     o["exact_index_bytes"] = qint64(row.index.exactIndexBytes);
     o["calibration_ms"] = row.index.calibrationMs;
     o["levels"] = row.levels;
@@ -128,6 +133,13 @@ int runEval(const QStringList &arguments)
                       "the queries: take (a take alone; a recording's windows together), folder "
                       "(its folder: a session) or performer [take].",
                       "take|folder|performer", "take"});
+    parser.addOption({"dtw-rerank",
+                      "Also count the top-1 label after reordering the search's N best matches by "
+                      "dynamic time warping on the normalised frames (top1_label_accuracy_dtw_rerank); "
+                      "N at most --top. The search and the verdict are unchanged [0: not measured].",
+                      "N", "0"});
+    parser.addOption(
+        {"dtw-band", "The Sakoe–Chiba band of --dtw-rerank, as a share of the longer take [0.1].", "B", "0.1"});
     if (!parseSubcommand(parser, arguments,
                          "Runs the paper's section-6 experiment: every take queries the library of all takes "
                          "(itself excluded from the counts)."))
@@ -149,6 +161,14 @@ int runEval(const QStringList &arguments)
     const QString calibrationGroup = parser.value("calibration-group");
     if (!topK || !excludeOk || excludeLabels < 0) {
         err() << "error: --exclude-labels wants a whole number ≥ 0\n";
+        return 2;
+    }
+    bool rerankOk = false;
+    bool bandOk = false;
+    const int dtwRerank = parser.value("dtw-rerank").toInt(&rerankOk);
+    const double dtwBand = parser.value("dtw-band").toDouble(&bandOk);
+    if (!rerankOk || dtwRerank < 0 || !bandOk || !(dtwBand >= 0.0 && dtwBand <= 1.0)) {
+        err() << "error: --dtw-rerank wants a whole number ≥ 0 and --dtw-band a share in [0, 1]\n";
         return 2;
     }
     if (calibrationGroup != "take" && calibrationGroup != "folder" && calibrationGroup != "performer") {
@@ -228,11 +248,13 @@ int runEval(const QStringList &arguments)
             return 1;
         }
     }
-    const Evaluation evaluation(library.takes, groups, heldOut);
+    const Evaluation evaluation(library.takes, groups, heldOut, dtwRerank > 0);
     EvaluationOptions runOptions;
     runOptions.search = params->search;
     runOptions.topK = topK->front();
     runOptions.excludeLabels = excludeLabels;
+    runOptions.dtwRerank = dtwRerank;
+    runOptions.dtwBand = dtwBand;
     QFile dump(parser.value("dump-label-scores"));
     if (parser.isSet("dump-label-scores")) {
         if (!dump.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
@@ -364,6 +386,14 @@ int runEval(const QStringList &arguments)
                                                  : QStringLiteral("–"),
                               6)
                          .arg(entries.join(','));
+            if (row.dtwRerank > 0)
+                out() << QStringLiteral(
+                             "       the best %1 reordered by DTW (band %2): top-1 %3% (Ψ: %4%), %5 µs per query\n")
+                             .arg(row.dtwRerank)
+                             .arg(dtwBand)
+                             .arg(100 * row.top1DtwRerank, 0, 'f', 1)
+                             .arg(100 * row.top1LabelAccuracy, 0, 'f', 1)
+                             .arg(row.dtwRerankUs, 0, 'f', 1);
             out().flush();
             rows.append(
                 toJson(row, p, evaluation.momentsMicrosecondsPerTake(), labelCount, excluded, calibrationGroup));

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 MotionDex developers
 // SPDX-License-Identifier: MIT
 
+#include "dtw_distance.h"
 #include "evaluation.h"
 #include "shared_data.h"
 #include "synthetic_motion.h"
@@ -14,7 +15,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace motiondex;
 
@@ -28,6 +31,8 @@ private slots:
     void smallerEpsilonPrunesMore();
     void syntheticGesturesAreRecognised();
     void heldOutQueriesMeetTheLibrary();
+    void dtwWarpsWithinItsBand();
+    void dtwRerankIsASecondOpinion();
     void cliEvalWritesJson();
     void cliReportsSkippedFiles();
     void cliEvalCutsWalksIntoStrides();
@@ -148,6 +153,100 @@ void tst_CoreEvaluation::heldOutQueriesMeetTheLibrary()
     QVERIFY(row.recall > 0.0);
     // Every take held out leaves no library.
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Evaluation(takes, {}, std::vector<char>(takes.size(), 1)));
+}
+
+// The textbook recurrence over the whole cost matrix, without a band.
+static double fullDtw(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b)
+{
+    const Eigen::Index n = a.rows(), m = b.rows();
+    Eigen::MatrixXd d = Eigen::MatrixXd::Constant(n + 1, m + 1, std::numeric_limits<double>::infinity());
+    d(0, 0) = 0.0;
+    for (Eigen::Index i = 1; i <= n; ++i)
+        for (Eigen::Index j = 1; j <= m; ++j)
+            d(i, j) = (a.row(i - 1) - b.row(j - 1)).squaredNorm()
+                      + std::min({d(i - 1, j - 1), d(i - 1, j), d(i, j - 1)});
+    return d(n, m) / double(n + m);
+}
+
+void tst_CoreEvaluation::dtwWarpsWithinItsBand()
+{
+    const Eigen::MatrixXd a = Eigen::MatrixXd::Random(40, 3);
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(40, 3);
+    QCOMPARE(dtwDistance(a, a), 0.0);
+    // No room to warp: frame against frame.
+    QVERIFY(std::abs(dtwDistance(a, b, 0.0) - (a - b).squaredNorm() / 80.0) < 1e-12);
+    // The whole matrix allowed: the textbook recurrence, also between takes of different lengths.
+    const Eigen::MatrixXd c = Eigen::MatrixXd::Random(27, 3);
+    QVERIFY(std::abs(dtwDistance(a, b, 1.0) - fullDtw(a, b)) < 1e-12);
+    QVERIFY(std::abs(dtwDistance(a, c, 1.0) - fullDtw(a, c)) < 1e-12);
+    QVERIFY(dtwDistance(a, b, 1.0) <= dtwDistance(a, b, 0.1) && dtwDistance(a, b, 0.1) <= dtwDistance(a, b, 0.0));
+    // The same motion at half the speed costs nothing: every frame twice.
+    Eigen::MatrixXd slow(80, 3);
+    for (Eigen::Index i = 0; i < 40; ++i)
+        slow.row(2 * i) = slow.row(2 * i + 1) = a.row(i);
+    QCOMPARE(dtwDistance(a, slow), 0.0);
+    // A pulse 30 frames late is free to a path that may wander that far, not to one held to 10%.
+    Eigen::MatrixXd early = Eigen::MatrixXd::Zero(50, 1), late = Eigen::MatrixXd::Zero(50, 1);
+    early(10, 0) = late(40, 0) = 1.0;
+    QCOMPARE(dtwDistance(early, late, 1.0), 0.0);
+    QVERIFY(dtwDistance(early, late, 0.1) > 0.0);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, dtwDistance(a, Eigen::MatrixXd::Zero(40, 4)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, dtwDistance(a, Eigen::MatrixXd(0, 3)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, dtwDistance(a, b, 1.5));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, dtwDistance(a, b, std::nan("")));
+}
+
+void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
+    LoadedLibrary library = loadTakes(sharedDataPath("auslan-hq/tctodd4").toStdString(), auslanOptions());
+    const LoadedLibrary attempts = loadTakes(sharedDataPath("auslan-hq/tctodd5").toStdString(), auslanOptions());
+    std::vector<char> heldOut(library.takes.size(), 0);
+    library.takes.insert(library.takes.end(), attempts.takes.begin(), attempts.takes.end());
+    heldOut.resize(library.takes.size(), 1);
+    IndexParams params;
+    params.normalisation = Normalisation::Centred;
+    EvaluationOptions options;
+    options.dtwRerank = 5;
+    // Without the frames there is nothing to warp.
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Evaluation(library.takes, {}, heldOut).run(params, options));
+    const Evaluation evaluation(library.takes, {}, heldOut, true);
+    const EvaluationRow five = evaluation.run(params, options);
+    QCOMPARE(five.dtwRerank, 5);
+    QVERIFY2(five.top1DtwRerank > 0.5 && five.top1DtwRerank <= 1.0, qPrintable(QString::number(five.top1DtwRerank)));
+    QVERIFY(five.dtwRerankUs > 0.0);
+    // Reordering one match changes nothing; reordering five does change some answers here.
+    options.dtwRerank = 1;
+    const EvaluationRow one = evaluation.run(params, options);
+    QCOMPARE(one.top1DtwRerank, one.top1LabelAccuracy);
+    QCOMPARE(five.top1LabelAccuracy, one.top1LabelAccuracy); // the search itself is untouched
+    QVERIFY(five.top1DtwRerank != five.top1LabelAccuracy);
+    options.dtwRerank = options.topK + 1;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, evaluation.run(params, options));
+
+    // The CLI reports it beside Ψ's top-1, and refuses more matches than it keeps.
+    QTemporaryDir dir;
+    const QString json = dir.filePath("rerank.json");
+    const QStringList split{"eval",        sharedDataPath("auslan-hq"),
+                            "--alias",     "her=his_hers",
+                            "--subset",    "tctodd[45]/",
+                            "--holdout",   "tctodd5",
+                            "--normalise", "centred"};
+    QProcess cli;
+    cli.start(MOTIONDEX_CLI, split + QStringList{"--dtw-rerank", "5", "--json", json});
+    QVERIFY(cli.waitForFinished(120000));
+    QCOMPARE(cli.exitCode(), 0);
+    QVERIFY(QString::fromUtf8(cli.readAllStandardOutput()).contains("the best 5 reordered by DTW"));
+    QFile file(json);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonObject row = QJsonDocument::fromJson(file.readAll()).array().at(0).toObject();
+    QCOMPARE(row["dtw_rerank"].toInt(), 5);
+    QCOMPARE(row["top1_label_accuracy_dtw_rerank"].toDouble(-1), five.top1DtwRerank);
+    QCOMPARE(row["top1_label_accuracy"].toDouble(-1), five.top1LabelAccuracy);
+    cli.start(MOTIONDEX_CLI, split + QStringList{"--dtw-rerank", "11"});
+    QVERIFY(cli.waitForFinished(120000));
+    QCOMPARE(cli.exitCode(), 1);
+    QVERIFY(QString::fromUtf8(cli.readAllStandardError()).contains("top-k (10)"));
 }
 
 void tst_CoreEvaluation::cliEvalWritesJson()
