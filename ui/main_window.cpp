@@ -966,7 +966,7 @@ void MainWindow::addSelectedToLesson()
         say(tr("Not added: %1.").arg(problem));
         return;
     }
-    const QStringList old = s->lesson(name).value_or(Lesson{}).labels;
+    const QStringList old = s->labelsOfLesson(name);
     const QStringList now = lessonLabels(old + labels);
     if (now == old) {
         say(tr("The lesson \"%1\" has these signs already.").arg(name));
@@ -997,7 +997,7 @@ void MainWindow::removeSelectedFromLesson()
                                                names, 0, false, &ok);
     if (!ok)
         return;
-    const QStringList old = s->lesson(name).value_or(Lesson{}).labels;
+    const QStringList old = s->labelsOfLesson(name);
     QStringList now = old;
     for (const QString &label : labels)
         now.removeAll(label);

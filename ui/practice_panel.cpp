@@ -293,10 +293,9 @@ void PracticePanel::setSession(LibrarySession *session)
                                              .arg(m_started.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
                                        : tr("Not saved in the library: %1").arg(error));
             });
+        connect(session, &LibrarySession::lessonsChanged, this, &PracticePanel::listLessons);
     }
     m_target->setSession(session);
-    if (session)
-        connect(session, &LibrarySession::lessonsChanged, this, &PracticePanel::listLessons);
     listLessons();
 }
 

@@ -343,6 +343,11 @@ std::optional<Lesson> LibrarySession::lesson(const QString &name) const
     return std::nullopt;
 }
 
+QStringList LibrarySession::labelsOfLesson(const QString &name) const
+{
+    return lesson(name).value_or(Lesson{}).labels;
+}
+
 QStringList LibrarySession::lessonNames() const
 {
     QStringList names;

@@ -61,6 +61,7 @@ public:
     // The library's lessons (session_records.h), in name order, as the worker last read them.
     const QList<Lesson> &lessons() const { return m_lessons; }
     std::optional<Lesson> lesson(const QString &name) const;
+    QStringList labelsOfLesson(const QString &name) const; // its signs; none when there is no such lesson
     QStringList lessonNames() const;
 
     TakeTableModel *takes() const { return m_takes; }
