@@ -1,0 +1,245 @@
+#!/usr/bin/env python3
+# SPDX-FileCopyrightText: 2026 MotionDex developers
+# SPDX-License-Identifier: MIT
+"""Compares Ψ with dynamic time warping on held-out Auslan sessions.
+
+Issue 9 asks for a top-1 of 98% on a held-out Auslan session and names DTW
+1-NN (Sakoe–Chiba band of 10%) as the peers' method. This measures, on the
+same splits as `motiondex-cli eval --holdout tctoddS --calibration-group
+folder` (a library of sessions 1–5 without S, the attempts of S as queries;
+"her" is "his_hers"), the top-1 of:
+
+- psi: Ψ (k = 6) over the whole library, the application's answer;
+- dtw: DTW 1-NN over the whole library, the cost the sum of squared frame
+  differences along the path; dtw-norm: the same over n + m (the path's
+  longest length), so long takes are not penalised for their length;
+- rerank-N / rerank-norm-N: Ψ's N best takes reordered by DTW (norm).
+
+Every take is centred on its own channel means and divided by the library's
+spread of centred values, per channel (the application's `centred` input,
+which `docs/results.md` chose for glove data). It is an independent numpy
+re-implementation, not the application's code: its Ψ top-1 per split matches
+`motiondex-cli eval` to the digit.
+
+The choice of N is made on the tuning splits (sessions 1–5, each held out in
+turn, the others as library): the variant with the best mean top-1 there.
+Session 6 is the report split. Takes about 15 minutes (DTW against every
+library take is vectorised over the library, not over the path).
+
+--verdict compares verdict scores instead, calibrated on the library as
+`verdict()` says (a simplification of the application's: pooled thresholds
+only, no label's own).
+
+Needs numpy (Debian: apt-get install python3-numpy; the project's build and
+tests do not). Usage:
+    docs/dtw-study.py [--data ../shared/data/auslan-hq] [--splits 1,2,3,4,5,6] [--band 0.1]
+    docs/dtw-study.py --verdict [--rate 0.05] [--splits 1,2,3,4,5] [--exclude LABEL,...]
+"""
+import argparse
+import os
+import re
+
+import numpy as np
+
+K = 6
+RERANK = (3, 5, 10, 20)
+
+
+def load(root):
+    takes = []
+    for session in range(1, 7):
+        folder = os.path.join(root, f"tctodd{session}")
+        for name in sorted(os.listdir(folder)):
+            if name.endswith(".tsd"):
+                label = re.sub(r"-\d+\.tsd$", "", name)
+                label = "his_hers" if label == "her" else label.rstrip("_")  # as the application names it
+                takes.append((session, label, np.loadtxt(os.path.join(folder, name), ndmin=2)))
+    return takes
+
+
+def signature(x):
+    weights, vectors = np.linalg.eigh(x.T @ x)
+    weights, vectors = np.maximum(weights[::-1], 0), vectors[:, ::-1]
+    return weights[:K] / weights.sum(), vectors[:, :K]
+
+
+def psi(q, p):
+    return 0.5 * np.sum((q[0] + p[0]) * np.abs(np.sum(q[1] * p[1], 0)))
+
+
+class Library:
+    """The library's takes padded to one length, for DTW against all of them at once."""
+
+    def __init__(self, takes, band):
+        self.lengths = np.array([len(x) for x in takes])
+        longest = self.lengths.max()
+        self.frames = np.zeros((len(takes), longest, takes[0].shape[1]))
+        for j, x in enumerate(takes):
+            self.frames[j, :len(x)] = x
+        self.band = band
+
+    def dtw(self, q):
+        """Cost of the best warping path from q to every library take, Sakoe–Chiba band."""
+        n, lengths = len(q), self.lengths
+        width = np.maximum(np.ceil(self.band * np.maximum(n, lengths)), np.abs(n - lengths))
+        widest = int(width.max())
+        count, longest = self.frames.shape[0], self.frames.shape[1]
+        columns = np.arange(1, longest + 1)
+        previous = np.full((count, longest + 1), np.inf)
+        previous[:, 0] = 0.0
+        for i in range(1, n + 1):
+            cost = ((self.frames - q[i - 1]) ** 2).sum(-1)
+            current = np.full((count, longest + 1), np.inf)
+            for j in range(max(1, i - widest), min(longest, i + widest) + 1):
+                best = np.minimum(np.minimum(previous[:, j - 1], previous[:, j]), current[:, j - 1])
+                current[:, j] = cost[:, j - 1] + best
+            outside = (np.abs(columns - i)[None, :] > width[:, None]) | (columns[None, :] > lengths[:, None])
+            current[:, 1:][outside] = np.inf
+            previous = current
+        return previous[np.arange(count), lengths]
+
+
+def prepare(takes, held_out, band, excluded=()):
+    """A tuning or report split: the library's normalised takes, Ψ's vectors, and a normaliser for queries."""
+    library = [t for t in takes if t[0] <= 5 and t[0] != held_out and t[1] not in excluded]
+    queries = [t for t in takes if t[0] == held_out]
+    centred = np.vstack([x - x.mean(0) for _, _, x in library])
+    scale = centred.std(0)
+    scale[scale < 1e-9] = 1.0
+
+    def normalise(x):
+        return (x - x.mean(0)) / scale
+
+    frames = [normalise(x) for _, _, x in library]
+    signatures = [signature(x) for x in frames]
+    weights = np.array([w for w, _ in signatures])
+    vectors = np.array([v for _, v in signatures])
+    return library, queries, normalise, frames, weights, vectors
+
+
+def psi_all(query, weights, vectors):
+    """Ψ of the query against every library take at once."""
+    a, u = query
+    return 0.5 * np.sum((a[None, :] + weights) * np.abs(np.einsum("nk,lnk->lk", u, vectors)), 1)
+
+
+def top1(takes, held_out, band):
+    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out, band)
+    labels = [label for _, label, _ in library]
+    index = Library(frames, band)
+    right = {}
+
+    def count(name, take, label):
+        right[name] = right.get(name, 0) + (labels[take] == label)
+
+    for _, label, x in queries:
+        q = normalise(x)
+        scores = psi_all(signature(q), weights, vectors)
+        order = np.argsort(-scores, kind="stable")
+        cost = index.dtw(q)
+        normed = cost / (len(q) + index.lengths)
+        count("psi", order[0], label)
+        count("dtw", int(np.argmin(cost)), label)
+        count("dtw-norm", int(np.argmin(normed)), label)
+        for n in RERANK:
+            top = order[:n]
+            count(f"rerank-{n}", int(top[np.argmin(cost[top])]), label)
+            count(f"rerank-norm-{n}", int(top[np.argmin(normed[top])]), label)
+    return {name: 100.0 * hits / len(queries) for name, hits in right.items()}
+
+
+def verdict(takes, held_out, band, rate, excluded=()):
+    """Verdict scores, calibrated as the application does (simplified: pooled thresholds only).
+
+    Every library take queries the rest with its session left out (a sample of a right or a
+    wrong answer), and again with its label left out as well (an unknown motion); the match
+    threshold is the score above which `rate` of the wrong and unknown samples remain.
+    - psi: the application's ratio, (1 − Ψ of the best other label) / (1 − Ψ of the best match);
+    - rerank-psi: the same ratio for the label DTW picks among Ψ's best 5;
+    - rerank-dtw: that label, scored by DTW: the nearest take of another label among Ψ's best
+      10 over its nearest take (10 when the 10 hold no other label).
+    Labels in `excluded` are left out of the library; their queries count as unknown motions.
+    """
+    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out, band, excluded)
+    labels = np.array([label for _, label, _ in library])
+    sessions = np.array([session for session, _, _ in library])
+    lengths = np.array([len(x) for x in frames])
+
+    def evidence(q, visible):
+        scores = np.where(visible, psi_all(signature(q), weights, vectors), -np.inf)
+        order = np.argsort(-scores, kind="stable")[:10]
+        order = order[np.isfinite(scores[order])]
+        cost = Library([frames[i] for i in order], band).dtw(q) / (len(q) + lengths[order])
+
+        def psi_ratio(label):
+            own, other = scores[visible & (labels == label)], scores[visible & (labels != label)]
+            return (1.0 - (other.max() if other.size else 0.0)) / max(1e-12, 1.0 - own.max())
+
+        picked = labels[order[int(np.argmin(cost[:5]))]]
+        nearest = cost[labels[order] == picked].min()
+        others = cost[labels[order] != picked]
+        dtw_ratio = others.min() / max(nearest, 1e-12) if others.size else 10.0
+        return {"psi": (labels[order[0]], psi_ratio(labels[order[0]])),
+                "rerank-psi": (picked, psi_ratio(picked)),
+                "rerank-dtw": (picked, dtw_ratio)}
+
+    wrong = {}
+    for j, (session, label, _) in enumerate(library):
+        other_sessions = sessions != session
+        for answer in (evidence(frames[j], other_sessions), evidence(frames[j], other_sessions & (labels != label))):
+            for name, (picked, score) in answer.items():
+                if picked != label:
+                    wrong.setdefault(name, []).append(score)
+    thresholds = {name: np.quantile(values, 1.0 - rate) for name, values in wrong.items()}
+    counts = {name: [0, 0, 0, 0] for name in wrong}
+    enrolled = [(label, x) for _, label, x in queries if label not in excluded]
+    unknown = [(label, x) for _, label, x in queries if label in excluded]
+    for label, x in enrolled + unknown:
+        for name, (picked, score) in evidence(normalise(x), np.ones(len(library), bool)).items():
+            accepted = score >= thresholds[name]
+            if label in excluded:
+                counts[name][3] += accepted
+            else:
+                counts[name][0] += picked == label
+                counts[name][1] += picked == label and accepted
+                counts[name][2] += picked != label and accepted
+    result = {}
+    for name, (top, right, wrong_accepted, unknown_accepted) in counts.items():
+        result[f"{name} top-1"] = 100.0 * top / len(enrolled)
+        result[f"{name} match-right"] = 100.0 * right / len(enrolled)
+        result[f"{name} match-wrong"] = 100.0 * wrong_accepted / len(enrolled)
+        if unknown:
+            result[f"{name} unknown-accepted"] = 100.0 * unknown_accepted / len(unknown)
+    return result
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=os.path.join(os.path.dirname(__file__), "../../shared/data/auslan-hq"))
+    parser.add_argument("--splits", default="1,2,3,4,5,6")
+    parser.add_argument("--band", type=float, default=0.1)
+    parser.add_argument("--verdict", action="store_true", help="compare verdict scores instead of top-1")
+    parser.add_argument("--rate", type=float, default=0.05, help="the verdict's false-accept rate")
+    parser.add_argument("--exclude", default="", help="labels left out of the library (--verdict), comma-separated")
+    args = parser.parse_args()
+    takes = load(args.data)
+    results = {}
+    excluded = set(filter(None, args.exclude.split(",")))
+    for s in [int(v) for v in args.splits.split(",")]:
+        results[s] = verdict(takes, s, args.band, args.rate, excluded) if args.verdict else top1(takes, s, args.band)
+        print(f"session {s} held out: " + ", ".join(f"{k} {v:.1f}" for k, v in results[s].items()), flush=True)
+    tuning = [s for s in results if s != 6]
+    if tuning:
+        means = {k: sum(results[s][k] for s in tuning) / len(tuning) for k in results[tuning[0]]}
+        print("tuning mean (" + ",".join(map(str, tuning)) + "): " +
+              ", ".join(f"{k} {v:.2f}" for k, v in means.items()))
+        if args.verdict:
+            return
+        chosen = max((k for k in means if k.startswith("rerank")), key=lambda k: means[k])
+        print(f"chosen on the tuning splits: {chosen} ({means[chosen]:.2f})")
+        if 6 in results:
+            print(f"report split (session 6): {chosen} {results[6][chosen]:.1f}, psi {results[6]['psi']:.1f}")
+
+
+if __name__ == "__main__":
+    main()
