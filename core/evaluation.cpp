@@ -291,23 +291,38 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
         row.psiEvaluatedFraction += double(result.search.psiEvaluated) / double(std::max<std::size_t>(1, libraryTakes));
 
         const bool enrolled = relevant > 0;
+        const bool unknown = !enrolled && perLabel[m_labelIds[q]] == 0;
         const Verdict &verdict = result.verdict;
+        // The second opinion, and the verdict on its label: Ψ's own ratio for that
+        // label against the same thresholds (a DTW score did not carry over to a
+        // later session: docs/results.md).
+        std::string reorderedLabel = result.matches.empty() ? std::string() : result.matches.front().label;
+        Verdict reorderedVerdict = verdict;
+        if (options.dtwRerank > 0 && (enrolled || unknown)) {
+            const auto start = Clock::now();
+            reorderedLabel = dtwRerankedLabel(q, result.matches, prepared.normalisation, options);
+            row.dtwRerankUs += microsecondsSince(start);
+            if (reorderedLabel != result.matches.front().label) {
+                QueryOptions o = optionsFor(q, options.search);
+                o.targetLabel = reorderedLabel;
+                reorderedVerdict = index.calibration().judge(index.evidence(profile, o));
+            }
+        }
         if (enrolled) {
             ++row.enrolledQueries;
             row.top1LabelAccuracy += !result.matches.empty() && result.matches.front().label == m_labels[q] ? 1.0 : 0.0;
-            if (options.dtwRerank > 0) {
-                const auto start = Clock::now();
-                const std::string label = dtwRerankedLabel(q, result.matches, prepared.normalisation, options);
-                row.dtwRerankUs += microsecondsSince(start);
-                row.top1DtwRerank += label == m_labels[q] ? 1.0 : 0.0;
-            }
             if (verdict.kind == VerdictKind::Match)
                 (verdict.label == m_labels[q] ? row.verdictAcceptedCorrect : row.verdictAcceptedWrong) += 1.0;
             else if (verdict.kind == VerdictKind::Uncertain)
                 row.verdictUncertain += 1.0;
-        } else if (perLabel[m_labelIds[q]] == 0) {
+            row.top1DtwRerank += reorderedLabel == m_labels[q] ? 1.0 : 0.0;
+            if (reorderedVerdict.kind == VerdictKind::Match)
+                (reorderedVerdict.label == m_labels[q] ? row.dtwVerdictAcceptedCorrect
+                                                       : row.dtwVerdictAcceptedWrong) += 1.0;
+        } else if (unknown) {
             ++row.unknownQueries;
             row.verdictFalseAccept += verdict.kind == VerdictKind::Match ? 1.0 : 0.0;
+            row.dtwVerdictFalseAccept += reorderedVerdict.kind == VerdictKind::Match ? 1.0 : 0.0;
         }
     }
     const double n = double(queries.size());
@@ -323,7 +338,10 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
     const double enrolled = double(std::max<std::size_t>(1, row.enrolledQueries));
     row.top1LabelAccuracy /= enrolled;
     row.top1DtwRerank /= enrolled;
-    row.dtwRerankUs /= enrolled;
+    row.dtwVerdictAcceptedCorrect /= enrolled;
+    row.dtwVerdictAcceptedWrong /= enrolled;
+    row.dtwVerdictFalseAccept /= double(std::max<std::size_t>(1, row.unknownQueries));
+    row.dtwRerankUs /= std::max(1.0, double(row.enrolledQueries + row.unknownQueries));
     row.verdictAcceptedCorrect /= enrolled;
     row.verdictAcceptedWrong /= enrolled;
     row.verdictUncertain /= enrolled;

@@ -56,10 +56,14 @@ struct EvaluationRow
     double matchThreshold = 0.0;         // the pooled match threshold
 
     // A second opinion on the label (EvaluationOptions::dtwRerank): this mode's
-    // `dtwRerank` best matches reordered by DTW (core/dtw_distance.h).
+    // `dtwRerank` best matches reordered by DTW (core/dtw_distance.h), and the
+    // verdict on the label it picks (Ψ's ratio for that label, the same thresholds).
     int dtwRerank = 0;
-    double top1DtwRerank = 0.0; // enrolled queries whose DTW-reordered top-1 has their label
-    double dtwRerankUs = 0.0;   // the reordering per query (normalising the frames and the DTWs)
+    double top1DtwRerank = 0.0;             // enrolled queries whose DTW-reordered top-1 has their label
+    double dtwVerdictAcceptedCorrect = 0.0; // enrolled: "match" with the right label, after the reordering
+    double dtwVerdictAcceptedWrong = 0.0;   // enrolled: "match" with a wrong label, after it
+    double dtwVerdictFalseAccept = 0.0;     // unknown: "match" with any label, after it
+    double dtwRerankUs = 0.0;               // the reordering per query (normalising the frames and the DTWs)
 };
 
 struct EvaluationOptions

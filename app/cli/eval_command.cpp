@@ -47,6 +47,9 @@ static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, d
     if (row.dtwRerank > 0) {
         o["dtw_rerank"] = row.dtwRerank;
         o["top1_label_accuracy_dtw_rerank"] = row.top1DtwRerank;
+        o["verdict_accepted_correct_dtw_rerank"] = row.dtwVerdictAcceptedCorrect;
+        o["verdict_accepted_wrong_dtw_rerank"] = row.dtwVerdictAcceptedWrong;
+        o["verdict_false_accept_dtw_rerank"] = row.dtwVerdictFalseAccept;
         o["dtw_rerank_us"] = row.dtwRerankUs;
     }
     o["exact_index_bytes"] = qint64(row.index.exactIndexBytes);
@@ -388,11 +391,16 @@ int runEval(const QStringList &arguments)
                          .arg(entries.join(','));
             if (row.dtwRerank > 0)
                 out() << QStringLiteral(
-                             "       the best %1 reordered by DTW (band %2): top-1 %3% (Ψ: %4%), %5 µs per query\n")
+                             "       the best %1 reordered by DTW (band %2): top-1 %3% (Ψ: %4%), match %5%, "
+                             "wrong %6%, FA %7, %8 µs per query\n")
                              .arg(row.dtwRerank)
                              .arg(dtwBand)
                              .arg(100 * row.top1DtwRerank, 0, 'f', 1)
                              .arg(100 * row.top1LabelAccuracy, 0, 'f', 1)
+                             .arg(100 * row.dtwVerdictAcceptedCorrect, 0, 'f', 1)
+                             .arg(100 * row.dtwVerdictAcceptedWrong, 0, 'f', 2)
+                             .arg(row.unknownQueries ? QString::number(100 * row.dtwVerdictFalseAccept, 'f', 2) + '%'
+                                                     : QStringLiteral("–"))
                              .arg(row.dtwRerankUs, 0, 'f', 1);
             out().flush();
             rows.append(

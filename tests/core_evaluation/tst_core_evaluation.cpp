@@ -219,6 +219,11 @@ void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
     options.dtwRerank = 1;
     const EvaluationRow one = evaluation.run(params, options);
     QCOMPARE(one.top1DtwRerank, one.top1LabelAccuracy);
+    QCOMPARE(one.dtwVerdictAcceptedCorrect, one.verdictAcceptedCorrect);
+    QCOMPARE(one.dtwVerdictAcceptedWrong, one.verdictAcceptedWrong);
+    // A label DTW picks over Ψ's is judged by Ψ's ratio for it, at most 1: below this library's match threshold.
+    QVERIFY(five.dtwVerdictAcceptedCorrect <= five.verdictAcceptedCorrect);
+    QVERIFY(five.dtwVerdictAcceptedWrong <= five.verdictAcceptedWrong);
     QCOMPARE(five.top1LabelAccuracy, one.top1LabelAccuracy); // the search itself is untouched
     QVERIFY(five.top1DtwRerank != five.top1LabelAccuracy);
     options.dtwRerank = options.topK + 1;
@@ -242,6 +247,7 @@ void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
     const QJsonObject row = QJsonDocument::fromJson(file.readAll()).array().at(0).toObject();
     QCOMPARE(row["dtw_rerank"].toInt(), 5);
     QCOMPARE(row["top1_label_accuracy_dtw_rerank"].toDouble(-1), five.top1DtwRerank);
+    QCOMPARE(row["verdict_accepted_correct_dtw_rerank"].toDouble(-1), five.dtwVerdictAcceptedCorrect);
     QCOMPARE(row["top1_label_accuracy"].toDouble(-1), five.top1LabelAccuracy);
     cli.start(MOTIONDEX_CLI, split + QStringList{"--dtw-rerank", "11"});
     QVERIFY(cli.waitForFinished(120000));
