@@ -12,7 +12,7 @@
 
 namespace motiondex {
 
-double dtwDistance(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double band)
+double dtwDistance(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double band, double abandonAbove)
 {
     if (a.rows() == 0 || b.rows() == 0)
         throw std::invalid_argument("DTW needs two takes with frames");
@@ -32,19 +32,28 @@ double dtwDistance(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double ba
     std::vector<double> previous(std::size_t(m) + 1, unreachable);
     std::vector<double> current(std::size_t(m) + 1, unreachable);
     previous[0] = 0.0;
+    // Costs only grow along a path, so once every cell of a row is above the
+    // limit, so is the end. The limit is a little loose so that rounding never
+    // abandons a distance the last comparison would keep.
+    const double limit = abandonAbove * double(n + m) * (1.0 + 1e-9);
     for (Eigen::Index i = 1; i <= n; ++i) {
         std::fill(current.begin(), current.end(), unreachable);
         const Eigen::Index first = std::max<Eigen::Index>(1, i - width);
         const Eigen::Index last = std::min(m, i + width);
+        double rowBest = unreachable;
         for (Eigen::Index j = first; j <= last; ++j) {
             const double cost = (at.col(i - 1) - bt.col(j - 1)).squaredNorm();
             const double best = std::min(
                 {previous[std::size_t(j - 1)], previous[std::size_t(j)], current[std::size_t(j - 1)]});
             current[std::size_t(j)] = cost + best;
+            rowBest = std::min(rowBest, current[std::size_t(j)]);
         }
+        if (rowBest > limit)
+            return unreachable;
         std::swap(previous, current);
     }
-    return previous[std::size_t(m)] / double(n + m);
+    const double distance = previous[std::size_t(m)] / double(n + m);
+    return distance > abandonAbove ? unreachable : distance;
 }
 
 } // namespace motiondex

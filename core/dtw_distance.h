@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <limits>
+
 namespace motiondex {
 
 // Dynamic time warping between two takes (frames × channels, the same channel
@@ -16,6 +18,11 @@ namespace motiondex {
 // --dtw-rerank` measures it as a second opinion on Ψ's best matches
 // (docs/results.md). Throws std::invalid_argument for an empty take, a
 // channel-count mismatch or a band outside [0, 1].
-double dtwDistance(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double band = 0.1);
+//
+// `abandonAbove`: a caller that only wants to know whether the distance is
+// below a value it already has (the nearest of several takes) gets +∞ as soon
+// as every path so far costs more; a distance at or below it is returned exactly.
+double dtwDistance(const Eigen::MatrixXd &a, const Eigen::MatrixXd &b, double band = 0.1,
+                   double abandonAbove = std::numeric_limits<double>::infinity());
 
 } // namespace motiondex

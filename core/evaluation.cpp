@@ -117,7 +117,8 @@ std::string Evaluation::dtwRerankedLabel(std::size_t q, const std::vector<Match>
     double nearestDistance = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < count; ++i) {
         const auto take = std::size_t(matches[i].id);
-        const double distance = dtwDistance(query, normalisation.apply(m_frames[take]), options.dtwBand);
+        const double distance = dtwDistance(query, normalisation.apply(m_frames[take]), options.dtwBand,
+                                            nearestDistance);
         if (distance < nearestDistance) {
             nearestDistance = distance;
             nearest = i;

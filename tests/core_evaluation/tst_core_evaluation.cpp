@@ -190,6 +190,12 @@ void tst_CoreEvaluation::dtwWarpsWithinItsBand()
     early(10, 0) = late(40, 0) = 1.0;
     QCOMPARE(dtwDistance(early, late, 1.0), 0.0);
     QVERIFY(dtwDistance(early, late, 0.1) > 0.0);
+    // Abandoning: a distance above the limit is +∞, one at or below it is exact.
+    const double ab = dtwDistance(a, b);
+    QCOMPARE(dtwDistance(a, b, 0.1, ab), ab);
+    QCOMPARE(dtwDistance(a, b, 0.1, 2.0 * ab), ab);
+    QVERIFY(std::isinf(dtwDistance(a, b, 0.1, 0.999 * ab)));
+    QVERIFY(std::isinf(dtwDistance(a, b, 0.1, 0.01 * ab)));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, dtwDistance(a, Eigen::MatrixXd::Zero(40, 4)));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, dtwDistance(a, Eigen::MatrixXd(0, 3)));
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, dtwDistance(a, b, 1.5));
