@@ -4,7 +4,6 @@
 #include "evaluation.h"
 
 #include "dtw_distance.h"
-
 #include "keep_alive.h"
 
 #include <algorithm>
@@ -303,7 +302,7 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
             const auto start = Clock::now();
             reorderedLabel = dtwRerankedLabel(q, result.matches, prepared.normalisation, options);
             row.dtwRerankUs += microsecondsSince(start);
-            if (reorderedLabel != result.matches.front().label) {
+            if (!result.matches.empty() && reorderedLabel != result.matches.front().label) {
                 QueryOptions o = optionsFor(q, options.search);
                 o.targetLabel = reorderedLabel;
                 reorderedVerdict = index.calibration().judge(index.evidence(profile, o));

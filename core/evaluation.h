@@ -83,8 +83,9 @@ struct EvaluationOptions
     bool timeTreeSearch = true; // the paper's search-time loop (≥ 20 ms)
     // Reorder this many of the mode's best matches (at most topK) by DTW on the
     // normalised frames, within a Sakoe–Chiba band of `dtwBand`, and count the
-    // top-1 label again (EvaluationRow::top1DtwRerank). 0: not measured. Needs
-    // an Evaluation that kept its takes' frames.
+    // top-1 label and the verdict on it again (EvaluationRow::top1DtwRerank and
+    // the dtwVerdict fields). 0: not measured. Needs an Evaluation that kept its
+    // takes' frames.
     int dtwRerank = 0;
     double dtwBand = 0.1;
     // For analysing verdicts: called for every query, and for every library take

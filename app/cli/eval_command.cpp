@@ -138,8 +138,9 @@ int runEval(const QStringList &arguments)
                       "take|folder|performer", "take"});
     parser.addOption({"dtw-rerank",
                       "Also count the top-1 label after reordering the search's N best matches by "
-                      "dynamic time warping on the normalised frames (top1_label_accuracy_dtw_rerank); "
-                      "N at most --top. The search and the verdict are unchanged [0: not measured].",
+                      "dynamic time warping on the normalised frames (top1_label_accuracy_dtw_rerank) "
+                      "and the verdict on the label it picks (Ψ's ratio for it, the same thresholds); "
+                      "N at most --top. The search and its own verdict are unchanged [0: not measured].",
                       "N", "0"});
     parser.addOption(
         {"dtw-band", "The Sakoe–Chiba band of --dtw-rerank, as a share of the longer take [0.1].", "B", "0.1"});

@@ -204,6 +204,7 @@ void tst_CoreEvaluation::dtwWarpsWithinItsBand()
 
 void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
 {
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd4");
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
     LoadedLibrary library = loadTakes(sharedDataPath("auslan-hq/tctodd4").toStdString(), auslanOptions());
     const LoadedLibrary attempts = loadTakes(sharedDataPath("auslan-hq/tctodd5").toStdString(), auslanOptions());
