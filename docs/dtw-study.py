@@ -99,7 +99,7 @@ class Library:
         return previous[np.arange(count), lengths]
 
 
-def prepare(takes, held_out, band, excluded=()):
+def prepare(takes, held_out, excluded=()):
     """A tuning or report split: the library's normalised takes, Ψ's vectors, and a normaliser for queries."""
     library = [t for t in takes if t[0] <= 5 and t[0] != held_out and t[1] not in excluded]
     queries = [t for t in takes if t[0] == held_out]
@@ -124,7 +124,7 @@ def psi_all(query, weights, vectors):
 
 
 def top1(takes, held_out, band):
-    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out, band)
+    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out)
     labels = [label for _, label, _ in library]
     index = Library(frames, band)
     right = {}
@@ -160,7 +160,7 @@ def verdict(takes, held_out, band, rate, excluded=()):
       10 over its nearest take (10 when the 10 hold no other label).
     Labels in `excluded` are left out of the library; their queries count as unknown motions.
     """
-    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out, band, excluded)
+    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out, excluded)
     labels = np.array([label for _, label, _ in library])
     sessions = np.array([session for session, _, _ in library])
     lengths = np.array([len(x) for x in frames])
