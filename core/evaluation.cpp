@@ -45,7 +45,7 @@ Evaluation::Evaluation(const std::vector<Take> &takes, std::vector<std::string> 
         }
         labels.push_back(take.label);
         if (keepFrames)
-            m_frames.push_back(take.frames);
+            m_frames.push_back(std::make_shared<const Eigen::MatrixXf>(take.frames.cast<float>()));
     }
     m_momentsUs = microsecondsSince(start) / double(takes.size());
     setUp(std::move(labels), std::move(groups), std::move(heldOut));
@@ -104,28 +104,6 @@ std::vector<std::string> Evaluation::excludedLabels(int count) const
     return sorted;
 }
 
-std::string Evaluation::dtwRerankedLabel(std::size_t q, const std::vector<Match> &matches,
-                                         const InputNormalisation &normalisation,
-                                         const EvaluationOptions &options) const
-{
-    if (matches.empty())
-        return {};
-    const Eigen::MatrixXd query = normalisation.apply(m_frames[q]);
-    const std::size_t count = std::min(matches.size(), std::size_t(options.dtwRerank));
-    std::size_t nearest = 0;
-    double nearestDistance = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < count; ++i) {
-        const auto take = std::size_t(matches[i].id);
-        const double distance = dtwDistance(query, normalisation.apply(m_frames[take]), options.dtwBand,
-                                            nearestDistance);
-        if (distance < nearestDistance) {
-            nearestDistance = distance;
-            nearest = i;
-        }
-    }
-    return matches[nearest].label;
-}
-
 const Evaluation::Prepared &Evaluation::prepare(Normalisation kind, int psiK, const std::vector<char> &inLibrary) const
 {
     const std::lock_guard lock(m_cacheMutex);
@@ -170,11 +148,15 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
     std::vector<IndexedTake> library;
     for (std::size_t t = 0; t < m_moments.size(); ++t)
         if (inLibrary[t] && prepared.usable[t])
-            library.push_back({std::int64_t(t), m_labels[t], m_groups[t], prepared.profiles[t]});
+            library.push_back({std::int64_t(t), m_labels[t], m_groups[t], prepared.profiles[t],
+                               options.dtwRerank > 0 ? m_frames[t] : nullptr});
     if (library.empty())
         throw std::invalid_argument("no library take has a signature under this normalisation");
     const std::size_t libraryTakes = library.size();
-    const MotionIndex index = MotionIndex::build(std::move(library), params, prepared.normalisation);
+    IndexParams built = params;
+    built.dtwRerank = options.dtwRerank;
+    built.dtwBand = options.dtwBand;
+    const MotionIndex index = MotionIndex::build(std::move(library), built, prepared.normalisation);
 
     EvaluationRow row;
     row.levels = index.featureSpace().components();
@@ -300,13 +282,13 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
         Verdict reorderedVerdict = verdict;
         if (options.dtwRerank > 0 && (enrolled || unknown)) {
             const auto start = Clock::now();
-            reorderedLabel = dtwRerankedLabel(q, result.matches, prepared.normalisation, options);
+            QueryResult reordered = result;
+            QueryOptions o = optionsFor(q, options.search);
+            o.withVerdict = true;
+            index.reorderByDtw(reordered, profile, m_frames[q]->cast<double>(), o);
             row.dtwRerankUs += microsecondsSince(start);
-            if (!result.matches.empty() && reorderedLabel != result.matches.front().label) {
-                QueryOptions o = optionsFor(q, options.search);
-                o.targetLabel = reorderedLabel;
-                reorderedVerdict = index.calibration().judge(index.evidence(profile, o));
-            }
+            reorderedLabel = reordered.matches.empty() ? std::string() : reordered.matches.front().label;
+            reorderedVerdict = reordered.verdict;
         }
         if (enrolled) {
             ++row.enrolledQueries;

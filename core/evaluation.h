@@ -147,11 +147,6 @@ private:
         std::vector<char> usable;
     };
     const Prepared &prepare(Normalisation kind, int psiK, const std::vector<char> &inLibrary) const;
-    // The label of the match, among the first options.dtwRerank, nearest to take q by DTW
-    // (the earlier in Ψ's order on a tie).
-    std::string dtwRerankedLabel(std::size_t q, const std::vector<Match> &matches,
-                                 const InputNormalisation &normalisation, const EvaluationOptions &options) const;
-
     std::vector<TakeMoments> m_moments;
     std::vector<std::string> m_labels;
     std::vector<std::string> m_groups;
@@ -160,8 +155,8 @@ private:
     std::vector<char> m_inLibrary;      // before any labels are excluded
     std::vector<std::size_t> m_queries; // takes that query
     bool m_queriesInLibrary = true;
-    std::vector<Eigen::MatrixXd> m_timedFrames; // frames of the first queries, for end-to-end timing
-    std::vector<Eigen::MatrixXd> m_frames;      // every take's, when kept (DTW)
+    std::vector<Eigen::MatrixXd> m_timedFrames;                   // frames of the first queries, for end-to-end timing
+    std::vector<std::shared_ptr<const Eigen::MatrixXf>> m_frames; // every take's, when kept (DTW)
     double m_momentsUs = 0.0;
 
     mutable std::mutex m_cacheMutex;

@@ -106,6 +106,8 @@ DerivationResult deriveIndex(const DerivationInput &input, const IndexParams &pa
         takes.ids.push_back(input.id(i));
         takes.labels.push_back(input.label(i));
         takes.groups.push_back(input.group ? input.group(i) : std::string());
+        if (input.frames && params.dtwRerank > 1)
+            takes.frames.push_back(input.frames(i));
         ++kept;
     }
     takes.firstVectors.resize(kept * std::size_t(n));

@@ -22,6 +22,9 @@ struct DerivationInput
     std::function<std::int64_t(std::size_t)> id;
     std::function<std::string(std::size_t)> label;
     std::function<std::string(std::size_t)> group; // may be empty: every take is its own group
+    // May be empty: the index then has no frames for the DTW second opinion
+    // (IndexedTake::frames). Only read when IndexParams::dtwRerank asks for it.
+    std::function<std::shared_ptr<const Eigen::MatrixXf>(std::size_t)> frames;
 };
 
 struct DerivationResult

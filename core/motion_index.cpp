@@ -3,6 +3,7 @@
 
 #include "motion_index.h"
 
+#include "dtw_distance.h"
 #include "mixed_dot.h"
 #include "parallel_for.h"
 
@@ -249,6 +250,10 @@ void checkIndexParams(const IndexParams &params)
         throw std::invalid_argument("the exact search bounds 1 to 8 singular vectors");
     if (params.boundComponents < 1)
         throw std::invalid_argument("the exact search needs at least one component per bounded vector");
+    if (params.dtwRerank < 0 || params.dtwRerank > 100)
+        throw std::invalid_argument("the DTW second opinion reorders 0 to 100 matches");
+    if (!(params.dtwBand >= 0.0 && params.dtwBand <= 1.0))
+        throw std::invalid_argument("the DTW band must lie in [0, 1]");
 }
 
 // What build() derives: immutable once built, shared by every copy.
@@ -282,8 +287,9 @@ struct MotionIndex::Core
     // attributes·k per slot, column-major, in single precision: the largest
     // part of the index, and Ψ needs no more (docs/exact-search.md section 5).
     std::vector<float> psiVectors;
-    std::vector<double> psiWeights; // k per slot
-    std::vector<double> weightSum;  // Σᵢ≤k bᵢ per slot
+    std::vector<double> psiWeights;                             // k per slot
+    std::vector<double> weightSum;                              // Σᵢ≤k bᵢ per slot
+    std::vector<std::shared_ptr<const Eigen::MatrixXf>> frames; // per slot, or none
     std::vector<std::string> labels;
     std::unordered_map<std::string, int> labelIndex;
     std::vector<std::vector<Slot>> slotsByLabel;
@@ -316,9 +322,10 @@ struct MotionIndex::Extra
     std::vector<float> psiVectors; // as the core's
     std::vector<double> psiWeights;
     std::vector<double> weightSum;
-    std::vector<float> boundPoints;  // bm·br per tail slot, as the core's
-    std::vector<double> boundNorms;  // bm per tail slot
-    std::vector<std::string> labels; // label ids from the core's count on
+    std::vector<std::shared_ptr<const Eigen::MatrixXf>> frames; // per tail slot (entries may be null)
+    std::vector<float> boundPoints;                             // bm·br per tail slot, as the core's
+    std::vector<double> boundNorms;                             // bm per tail slot
+    std::vector<std::string> labels;                            // label ids from the core's count on
     std::vector<std::string> groups;
     std::unordered_map<std::int64_t, Slot> slotById; // tail takes only
 };
@@ -364,6 +371,14 @@ void IndexedTakes::add(const IndexedTake &take, int wantedK)
     if (v.cols() < k || take.profile.weights.size() < k || k < 1)
         throw std::invalid_argument("take " + std::to_string(take.id) + " has no Ψ profile of " + std::to_string(k)
                                     + " vectors");
+    if (take.frames && frames.size() != ids.size())
+        throw std::invalid_argument("take " + std::to_string(take.id)
+                                    + " has frames; the takes before it had none (all or none have)");
+    if (!take.frames && !frames.empty())
+        throw std::invalid_argument("take " + std::to_string(take.id)
+                                    + " has no frames; the takes before it had (all or none have)");
+    if (take.frames)
+        frames.push_back(take.frames);
     ids.push_back(take.id);
     labels.push_back(take.label);
     groups.push_back(take.group);
@@ -406,8 +421,11 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     if (takes.k < 1 || takes.psiVectors.size() != count * std::size_t(n) * std::size_t(takes.k)
         || takes.firstVectors.size() != count * std::size_t(n)
         || takes.psiWeights.size() != count * std::size_t(takes.k) || takes.labels.size() != count
-        || takes.groups.size() != count)
+        || takes.groups.size() != count || (!takes.frames.empty() && takes.frames.size() != count))
         throw std::invalid_argument("the takes' Ψ profiles do not match their count");
+    // Frames the second opinion would never read are not kept.
+    if (params.dtwRerank > 1)
+        core->frames = std::move(takes.frames);
     core->attributes = n;
     core->k = int(std::min<Eigen::Index>(takes.k, std::max(1, params.psiK)));
     if (core->k < takes.k) { // keep only the first k vectors of each take
@@ -625,6 +643,7 @@ void MotionIndex::insert(IndexedTake take)
                             take.profile.vectors.data() + std::size_t(core.attributes) * k);
     extra.psiWeights.insert(extra.psiWeights.end(), take.profile.weights.data(), take.profile.weights.data() + k);
     extra.weightSum.push_back(take.profile.weights.head(Eigen::Index(k)).sum());
+    extra.frames.push_back(core.params.dtwRerank > 1 ? std::move(take.frames) : nullptr);
     const std::vector<float> point = storedPoint(boundPointOf(storedProfile(slot)));
     extra.boundPoints.insert(extra.boundPoints.end(), point.begin(), point.end());
     appendNorms(point, m_core->br, extra.boundNorms);
@@ -916,6 +935,15 @@ const double *MotionIndex::storedWeights(Slot slot) const
                               : m_extra->psiWeights.data() + std::size_t(slot - core.size()) * k;
 }
 
+const Eigen::MatrixXf *MotionIndex::framesOf(Slot slot) const
+{
+    const Core &core = *m_core;
+    if (slot < core.size())
+        return slot < core.frames.size() ? core.frames[slot].get() : nullptr;
+    const std::size_t tail = slot - core.size();
+    return tail < m_extra->frames.size() ? m_extra->frames[tail].get() : nullptr;
+}
+
 PsiProfile MotionIndex::storedProfile(Slot slot) const
 {
     const Core &core = *m_core;
@@ -977,7 +1005,7 @@ std::vector<Match> MotionIndex::rankSlots(const PsiProfile &query, const std::ve
     }
     std::vector<Match> matches;
     for (const auto &e : best.takeSorted())
-        matches.push_back(Match{e.id, labelOf(e.slot), e.psi});
+        matches.push_back(Match{e.id, labelOf(e.slot), e.psi, {}});
     stats.kthBest = matches.empty() ? 0.0 : matches.back().psi;
     return matches;
 }
@@ -1161,7 +1189,7 @@ std::vector<Match> MotionIndex::exactSearch(const PsiProfile &query, const Query
     boundOrderedWalk(query, options, stats, best);
     std::vector<Match> matches;
     for (const auto &e : best.takeSorted())
-        matches.push_back(Match{e.id, labelOf(e.slot), e.psi});
+        matches.push_back(Match{e.id, labelOf(e.slot), e.psi, {}});
     stats.kthBest = matches.empty() ? 0.0 : matches.back().psi;
     return matches;
 }
@@ -1245,6 +1273,51 @@ QueryResult MotionIndex::query(const PsiProfile &profile, const QueryOptions &op
     if (options.withVerdict)
         result.verdict = calibration().judge(evidence(profile, options), options.targetLabel.value_or(std::string()));
     return result;
+}
+
+QueryResult MotionIndex::query(const Eigen::MatrixXd &frames, const QueryOptions &options, PsiProfile *profileOut) const
+{
+    const PsiProfile profile = describe(TakeMoments::of(frames));
+    QueryOptions wider = options;
+    wider.topK = std::max(options.topK, options.dtwRerank.value_or(params().dtwRerank));
+    QueryResult result = query(profile, wider);
+    reorderByDtw(result, profile, frames, wider);
+    if (result.matches.size() > std::size_t(std::max(options.topK, 0)))
+        result.matches.resize(std::size_t(std::max(options.topK, 0)));
+    if (profileOut)
+        *profileOut = profile;
+    return result;
+}
+
+void MotionIndex::reorderByDtw(QueryResult &result, const PsiProfile &profile, const Eigen::MatrixXd &frames,
+                               const QueryOptions &options) const
+{
+    const int wanted = options.dtwRerank.value_or(params().dtwRerank);
+    const std::size_t count = std::min(result.matches.size(), std::size_t(std::max(wanted, 0)));
+    if (count < 2 || frames.cols() != attributes())
+        return;
+    std::vector<const Eigen::MatrixXf *> takes;
+    for (std::size_t i = 0; i < count; ++i) {
+        const auto slot = slotOf(result.matches[i].id);
+        const Eigen::MatrixXf *take = slot ? framesOf(*slot) : nullptr;
+        if (!take)
+            return; // nothing to compare with: Ψ's order stands
+        takes.push_back(take);
+    }
+    const InputNormalisation &input = normalisation();
+    const Eigen::MatrixXd query = input.apply(frames);
+    for (std::size_t i = 0; i < count; ++i)
+        result.matches[i].dtw = dtwDistance(query, input.apply(takes[i]->cast<double>()), params().dtwBand);
+    result.psiTopLabel = result.matches.front().label;
+    std::stable_sort(result.matches.begin(), result.matches.begin() + std::ptrdiff_t(count),
+                     [](const Match &a, const Match &b) { return *a.dtw < *b.dtw; });
+    result.dtwReordered = count;
+    // A targeted question's verdict is about its target, whatever comes first.
+    if (options.withVerdict && !options.targetLabel && result.matches.front().label != result.psiTopLabel) {
+        QueryOptions picked = options;
+        picked.targetLabel = result.matches.front().label;
+        result.verdict = calibration().judge(evidence(profile, picked));
+    }
 }
 
 VerdictEvidence MotionIndex::evidence(const PsiProfile &profile, const QueryOptions &options) const
@@ -1481,6 +1554,9 @@ IndexStats MotionIndex::stats() const
     s.meanReplication = core.size() ? double(s.treeLeafSlots) / double(core.size()) : 0.0;
     s.signatureBytes = (core.psiVectors.capacity() + m_extra->psiVectors.capacity()) * sizeof(float)
                        + (core.psiWeights.capacity() + m_extra->psiWeights.capacity()) * sizeof(double);
+    for (const auto *frames : {&core.frames, &m_extra->frames})
+        for (const auto &f : *frames)
+            s.framesBytes += f ? std::size_t(f->size()) * sizeof(float) : 0;
     s.maxReplication = core.maxReplication;
     s.featureSpaceMs = core.featureSpaceMs;
     s.insertMs = core.insertMs;

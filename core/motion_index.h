@@ -53,6 +53,15 @@ struct IndexParams
     int boundVectors = 6;
     int boundComponents = 16;
     VerdictParams verdict;
+    // A second opinion on the label: the query's `dtwRerank` best matches by Ψ
+    // are reordered by DTW on the normalised frames (core/dtw_distance.h),
+    // within a Sakoe–Chiba band of `dtwBand`; 0 leaves Ψ's order. It needs the
+    // takes' frames (IndexedTake::frames) and a query given as frames. Five and
+    // 10% were chosen on the Auslan tuning splits (docs/results.md, "A second
+    // opinion by DTW"): held-out top-1 rises by about three points, at the cost
+    // of five DTWs per query.
+    int dtwRerank = 5;
+    double dtwBand = 0.1;
     // The paper's tree replicates a take into up to 3ʳ leaves. The index
     // materialises as many levels as fit in this many bytes per take and
     // filters the rest inside the buckets (same candidates, see IntervalTree),
@@ -78,6 +87,9 @@ struct Match
     std::int64_t id = 0;
     std::string label;
     double psi = 0.0;
+    // The DTW distance to the query, for the matches the second opinion
+    // reordered (IndexParams::dtwRerank); unset for the others.
+    std::optional<double> dtw;
 };
 
 using TraceStep = IntervalTree::TraceStep;
@@ -108,16 +120,23 @@ struct QueryOptions
     // Teacher's question: "was this an attempt at this label?" The verdict then
     // compares with this label's references (see verdict.h).
     std::optional<std::string> targetLabel;
+    // How many best matches the DTW second opinion reorders (unset: IndexParams::dtwRerank).
+    std::optional<int> dtwRerank;
 };
 
 struct QueryResult
 {
-    Eigen::VectorXd feature;        // the query's feature vector
-    std::vector<Match> matches;     // best first: Ψ descending, ties by take id ascending
+    Eigen::VectorXd feature; // the query's feature vector
+    // Best first: Ψ descending, ties by take id ascending; when the DTW second
+    // opinion ran (dtwReordered > 0), its first dtwReordered matches are in
+    // order of their DTW distance instead (ties keep Ψ's order).
+    std::vector<Match> matches;
     std::size_t candidateCount = 0; // tree: takes the tree kept; exact and scan: takes Ψ-scored
     SearchStats search;
     std::vector<TraceStep> trace; // the tree path, one step per level (shorter if it ends early)
     Verdict verdict;
+    std::size_t dtwReordered = 0; // matches the DTW second opinion reordered (0: it did not run)
+    std::string psiTopLabel;      // when it ran: the label Ψ put first
 };
 
 // Why one library take was or was not a candidate of a query.
@@ -154,6 +173,7 @@ struct IndexStats
     std::size_t treeBytes = 0;
     std::size_t exactIndexBytes = 0; // the exact search's projections
     std::size_t signatureBytes = 0;  // what Psi keeps per take
+    std::size_t framesBytes = 0;     // the takes' frames the DTW second opinion reads
     double meanReplication = 0.0;
     std::uint64_t maxReplication = 0; // most leaves one take has in the fully materialised tree
     double featureSpaceMs = 0.0;      // the library SVD
@@ -173,6 +193,10 @@ struct IndexedTake
     // evaluate each other; an empty group is a take's own.
     std::string group;
     PsiProfile profile;
+    // The take's frames as recorded (before normalisation), for the DTW second
+    // opinion; may be null (then the second opinion leaves Ψ's order whenever
+    // this take is among the matches it would reorder). Shared, not copied.
+    std::shared_ptr<const Eigen::MatrixXf> frames;
 };
 
 // Many takes in the layout the index keeps (one flat array per field), so a
@@ -187,6 +211,7 @@ struct IndexedTakes
     std::vector<double> firstVectors; // n per take: each take's first vector as computed (Z and the features)
     std::vector<float> psiVectors;    // n·k per take, column-major, as the index keeps them (single precision)
     std::vector<double> psiWeights;   // k per take
+    std::vector<std::shared_ptr<const Eigen::MatrixXf>> frames; // one per take, or none (IndexedTake::frames)
 
     std::size_t size() const { return ids.size(); }
     // Appends a take; its profile must have n rows and at least k columns (the rest are dropped).
@@ -248,6 +273,21 @@ public:
 
     QueryResult query(const TakeMoments &take, const QueryOptions &options) const;
     QueryResult query(const PsiProfile &profile, const QueryOptions &options) const;
+    // A query given as its frames (as recorded): the search on its profile
+    // (for at least as many matches as the second opinion reorders), then the
+    // DTW second opinion (reorderByDtw), then the top-k. What the application
+    // asks. `profile`, when given, receives the query's profile.
+    QueryResult query(const Eigen::MatrixXd &frames, const QueryOptions &options, PsiProfile *profile = nullptr) const;
+    // The DTW second opinion on a result of query(profile, …) for the same
+    // frames: its first N matches (QueryOptions::dtwRerank, else
+    // IndexParams::dtwRerank) reordered by DTW distance to the query, nearest
+    // first. When that puts another label first and the question was not
+    // targeted, the verdict is judged on that label: Ψ's evidence for it
+    // against the same thresholds, so the verdict never trusts DTW more than
+    // Ψ (docs/verdict.md). Leaves the result alone when N < 2, or when a
+    // match among the first N has no frames in the index.
+    void reorderByDtw(QueryResult &result, const PsiProfile &profile, const Eigen::MatrixXd &frames,
+                      const QueryOptions &options) const;
     std::optional<PruneExplanation> explain(std::int64_t id, const PsiProfile &query) const;
     // What the verdict of query(profile, options) scores: the best label and
     // the best of the others, or with options.targetLabel the target's best
@@ -294,6 +334,7 @@ private:
     // A take's Ψ vectors (k columns of `attributes`, single precision) and weights, where they are kept.
     const float *storedVectors(Slot slot) const;
     const double *storedWeights(Slot slot) const;
+    const Eigen::MatrixXf *framesOf(Slot slot) const; // null when the index has none for it
     double takeBound(const BoundQuery &q, Slot slot, double *distance = nullptr) const;
     double boundFromDots(const BoundQuery &q, Slot slot, const double *dots, double *distance = nullptr) const;
     Eigen::ArrayXd firstBounds(const BoundQuery &q) const;

@@ -354,6 +354,7 @@ void RecordPanel::setSession(LibrarySession *session)
         header->setSectionResizeMode(MatchModel::Psi, QHeaderView::Stretch);
         header->setSectionResizeMode(MatchModel::Rank, QHeaderView::ResizeToContents);
         header->setSectionResizeMode(MatchModel::Label, QHeaderView::ResizeToContents);
+        header->setSectionResizeMode(MatchModel::Dtw, QHeaderView::ResizeToContents);
         header->setSectionResizeMode(MatchModel::Take, QHeaderView::ResizeToContents);
         connect(session, &LibrarySession::queryFinished, this, &RecordPanel::onQueryFinished);
         connect(session->takes(), &TakeTableModel::labelsChanged, this, &RecordPanel::updateLabels);
@@ -433,13 +434,19 @@ void RecordPanel::onQueryFinished(const QueryOutcome &outcome)
     m_shownQuery = m_sentQuery;
     m_viewMatch->setEnabled(!outcome.result.matches.empty());
     m_verdict->setText(describeVerdict(outcome.result.verdict));
-    const SearchStats &s = outcome.result.search;
+    const QueryResult &r = outcome.result;
+    const SearchStats &s = r.search;
+    const bool dtwChanged = r.dtwReordered > 0 && !r.matches.empty() && r.matches.front().label != r.psiTopLabel;
     showStatus(tr("Updated %1 · %2 of %3 takes Ψ-scored (%4 search) · query %5")
                    .arg(time)
                    .arg(s.psiEvaluated)
                    .arg(s.libraryTakes)
                    .arg(searchModeText(s.mode))
-                   .arg(formatQueryTime(outcome.elapsedMs)));
+                   .arg(formatQueryTime(outcome.elapsedMs))
+               + (dtwChanged
+                      ? tr(" · DTW put \"%1\" before Ψ's \"%2\"")
+                            .arg(QString::fromStdString(r.matches.front().label), QString::fromStdString(r.psiTopLabel))
+                      : QString()));
 }
 
 void RecordPanel::onRecordingFinished(const Take &take)

@@ -134,6 +134,21 @@ void TracePanel::refresh()
         break;
     case SearchMode::Scan: m_search->setText(tr("Full scan: all %1 takes Ψ-scored.").arg(s.psiEvaluated)); break;
     }
+    if (r.dtwReordered > 0 && !r.matches.empty()) {
+        const QString first = QString::fromStdString(r.matches.front().label);
+        const QString psiFirst = QString::fromStdString(r.psiTopLabel);
+        m_search->setText(
+            m_search->text() + QLatin1Char(' ')
+            + (first == psiFirst
+                   ? tr("Second opinion: DTW compared the %1 best matches frame by frame and agrees with Ψ on "
+                        "\"%2\".")
+                         .arg(r.dtwReordered)
+                         .arg(first)
+                   : tr("Second opinion: DTW compared the %1 best matches frame by frame and puts \"%2\" first, "
+                        "where Ψ put \"%3\"; the verdict judges \"%2\".")
+                         .arg(r.dtwReordered)
+                         .arg(first, psiFirst)));
+    }
     if (r.trace.empty())
         return;
     auto *set = new QBarSet(tr("candidates"));

@@ -167,6 +167,18 @@ TuningPanel::TuningPanel(QWidget *parent)
                        "of Ψ; Tree follows the paper's single path (fastest, may miss takes); Full scan scores every "
                        "take"));
     form->addRow(tr("Search"), m_search);
+    m_dtwRerank = new QSpinBox;
+    m_dtwRerank->setObjectName(QStringLiteral("dtwRerankSpin"));
+    m_dtwRerank->setRange(0, 20);
+    m_dtwRerank->setSpecialValueText(tr("off (Ψ's order)"));
+    m_dtwRerank->setPrefix(tr("best "));
+    describeControl(m_dtwRerank, tr("Second opinion by DTW"),
+                    tr("Compare this many of Ψ's best matches with the motion frame by frame (dynamic time "
+                       "warping) and put the nearest first; the verdict then judges that label with Ψ's own "
+                       "thresholds. Five was chosen on a signer's earlier sessions, where it gained about a point of "
+                       "right answers, and gained about three on a later session (docs/results.md); it costs a "
+                       "fraction of a millisecond per query."));
+    form->addRow(tr("Second opinion"), m_dtwRerank);
     m_far = new QDoubleSpinBox;
     m_far->setObjectName(QStringLiteral("farSpin"));
     m_far->setRange(0.0, 50.0);
@@ -305,7 +317,7 @@ TuningPanel::TuningPanel(QWidget *parent)
     form->addRow(m_status);
     // Any edit marks the fields as not applied.
     connect(m_epsilon, &QDoubleSpinBox::valueChanged, this, &TuningPanel::updateState);
-    for (QSpinBox *spin : {m_levels, m_maxEntries, m_psiK})
+    for (QSpinBox *spin : {m_levels, m_maxEntries, m_psiK, m_dtwRerank})
         connect(spin, &QSpinBox::valueChanged, this, &TuningPanel::updateState);
     for (QComboBox *combo : {m_estimator, m_normalisation, m_search})
         connect(combo, &QComboBox::currentIndexChanged, this, &TuningPanel::updateState);
@@ -349,6 +361,7 @@ IndexParams TuningPanel::params() const
     p.delta.overrides.clear();
     p.normalisation = Normalisation(m_normalisation->currentData().toInt());
     p.search = SearchMode(m_search->currentData().toInt());
+    p.dtwRerank = m_dtwRerank->value();
     p.verdict.falseAcceptRate = m_far->value() / 100.0;
     p.verdict.uncertainRate = std::max(p.verdict.uncertainRate, p.verdict.falseAcceptRate);
     p.epsilon = m_epsilon->value();
@@ -371,6 +384,7 @@ void TuningPanel::setParams(const IndexParams &p)
 {
     m_normalisation->setCurrentIndex(std::max(0, m_normalisation->findData(int(p.normalisation))));
     m_search->setCurrentIndex(std::max(0, m_search->findData(int(p.search))));
+    m_dtwRerank->setValue(p.dtwRerank);
     m_far->setValue(100.0 * p.verdict.falseAcceptRate);
     m_epsilon->setValue(p.epsilon);
     m_levels->setValue(p.levels);

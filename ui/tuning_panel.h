@@ -62,6 +62,7 @@ private:
     QTableWidget *m_deltaTable = nullptr;
     QComboBox *m_normalisation = nullptr;
     QComboBox *m_search = nullptr;
+    QSpinBox *m_dtwRerank = nullptr;
     QDoubleSpinBox *m_far = nullptr;
     QDoubleSpinBox *m_targetRecall = nullptr;
     QPushButton *m_apply = nullptr;

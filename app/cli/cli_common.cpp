@@ -66,6 +66,16 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
                       QStringLiteral("Exact search: components of each bounded vector's projection [%1].")
                           .arg(defaults.boundComponents),
                       "R", QString::number(defaults.boundComponents)});
+    parser.addOption({"dtw-rerank",
+                      QStringLiteral("The second opinion on the label: reorder the search's N best matches by "
+                                     "dynamic time warping on the normalised frames; the verdict then judges "
+                                     "the label it puts first (0: Psi's order) [%1].")
+                          .arg(defaults.dtwRerank),
+                      "N", QString::number(defaults.dtwRerank)});
+    parser.addOption({"dtw-band",
+                      QStringLiteral("The Sakoe-Chiba band of --dtw-rerank, as a share of the longer take [%1].")
+                          .arg(defaults.dtwBand),
+                      "B", QString::number(defaults.dtwBand)});
     parser.addOption({"far",
                       QStringLiteral("The verdict's false-accept rate: the share of wrong answers a \"match\" "
                                      "may let through, calibrated on the library [%1].")
@@ -229,6 +239,14 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
         return std::nullopt;
     }
     params.search = *search;
+    bool rerankOk = false, bandOk = false;
+    params.dtwRerank = parser.value("dtw-rerank").toInt(&rerankOk);
+    params.dtwBand = parser.value("dtw-band").toDouble(&bandOk);
+    if (!rerankOk || params.dtwRerank < 0 || params.dtwRerank > 100 || !bandOk
+        || !(params.dtwBand >= 0.0 && params.dtwBand <= 1.0)) {
+        err() << "error: --dtw-rerank wants a whole number from 0 to 100 and --dtw-band a share in [0, 1]\n";
+        return std::nullopt;
+    }
     bool farOk = false, uncertainOk = false;
     params.verdict.falseAcceptRate = parser.value("far").toDouble(&farOk);
     params.verdict.uncertainRate = parser.value("uncertain-far").toDouble(&uncertainOk);
@@ -367,11 +385,30 @@ MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &
     input.moments = [&](std::size_t i) { return moments[i]; };
     input.id = [](std::size_t i) { return std::int64_t(i); };
     input.label = [&](std::size_t i) { return takes[i].label; };
+    input.frames = [&](std::size_t i) {
+        return std::make_shared<const Eigen::MatrixXf>(takes[i].frames.cast<float>());
+    };
     DerivationResult derived = deriveIndex(input, params);
     for (const auto &[i, reason] : derived.unindexed)
         err() << "note: " << QString::fromStdString(takes[i].source)
               << " is left out: " << QString::fromStdString(reason) << "\n";
     return std::move(derived.index);
+}
+
+QString dtwCell(const Match &match)
+{
+    return match.dtw ? QString::number(*match.dtw, 'f', 4) : QStringLiteral("-");
+}
+
+QString secondOpinionLine(const QueryResult &result)
+{
+    if (result.dtwReordered == 0 || result.matches.empty())
+        return {};
+    const QString first = QString::fromStdString(result.matches.front().label);
+    const QString psiFirst = QString::fromStdString(result.psiTopLabel);
+    return QStringLiteral("second opinion: DTW reordered the %1 best matches; ").arg(result.dtwReordered)
+           + (first == psiFirst ? QStringLiteral("Psi's first label, \"%1\", stays first\n").arg(first)
+                                : QStringLiteral("it puts \"%1\" first, Psi put \"%2\"\n").arg(first, psiFirst));
 }
 
 bool writeFile(const QString &path, const QByteArray &bytes)

@@ -55,6 +55,12 @@ LoadedLibrary loadLibraryReporting(const QString &folder, const LoadOptions &opt
 MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &params);
 
 // Writes a file whole; prints why and returns false when it cannot.
+// A match table's DTW column: the distance where the second opinion
+// (IndexParams::dtwRerank) measured one, "-" elsewhere.
+QString dtwCell(const Match &match);
+// What the second opinion did, on one line ending in a newline; empty when it did not run.
+QString secondOpinionLine(const QueryResult &result);
+
 bool writeFile(const QString &path, const QByteArray &bytes);
 // Writes a JSON array or object to a file, as writeFile.
 bool writeJson(const QString &path, const QJsonArray &rows);

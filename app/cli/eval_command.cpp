@@ -136,14 +136,6 @@ int runEval(const QStringList &arguments)
                       "the queries: take (a take alone; a recording's windows together), folder "
                       "(its folder: a session) or performer [take].",
                       "take|folder|performer", "take"});
-    parser.addOption({"dtw-rerank",
-                      "Also count the top-1 label after reordering the search's N best matches by "
-                      "dynamic time warping on the normalised frames (top1_label_accuracy_dtw_rerank) "
-                      "and the verdict on the label it picks (Ψ's ratio for it, the same thresholds); "
-                      "N at most --top. The search and its own verdict are unchanged [0: not measured].",
-                      "N", "0"});
-    parser.addOption(
-        {"dtw-band", "The Sakoe–Chiba band of --dtw-rerank, as a share of the longer take [0.1].", "B", "0.1"});
     if (!parseSubcommand(parser, arguments,
                          "Runs the paper's section-6 experiment: every take queries the library of all takes "
                          "(itself excluded from the counts)."))
@@ -167,14 +159,10 @@ int runEval(const QStringList &arguments)
         err() << "error: --exclude-labels wants a whole number ≥ 0\n";
         return 2;
     }
-    bool rerankOk = false;
-    bool bandOk = false;
-    const int dtwRerank = parser.value("dtw-rerank").toInt(&rerankOk);
-    const double dtwBand = parser.value("dtw-band").toDouble(&bandOk);
-    if (!rerankOk || dtwRerank < 0 || !bandOk || !(dtwBand >= 0.0 && dtwBand <= 1.0)) {
-        err() << "error: --dtw-rerank wants a whole number ≥ 0 and --dtw-band a share in [0, 1]\n";
-        return 2;
-    }
+    // The second opinion is counted beside Ψ's own answer (the *_dtw_rerank
+    // figures). By default it reorders as the application does, at most --top.
+    const int dtwRerank = parser.isSet("dtw-rerank") ? params->dtwRerank : std::min(params->dtwRerank, topK->front());
+    const double dtwBand = params->dtwBand;
     if (calibrationGroup != "take" && calibrationGroup != "folder" && calibrationGroup != "performer") {
         err() << "error: --calibration-group is take, folder or performer, got '" << calibrationGroup << "'\n";
         return 2;

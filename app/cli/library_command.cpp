@@ -200,6 +200,8 @@ std::optional<IndexParams> overriddenParams(const QCommandLineParser &parser, co
     take("search", p.search, given->search);
     take("bound-vectors", p.boundVectors, given->boundVectors);
     take("bound-components", p.boundComponents, given->boundComponents);
+    take("dtw-rerank", p.dtwRerank, given->dtwRerank);
+    take("dtw-band", p.dtwBand, given->dtwBand);
     take("far", p.verdict.falseAcceptRate, given->verdict.falseAcceptRate);
     take("uncertain-far", p.verdict.uncertainRate, given->verdict.uncertainRate);
     take("verdict-score", p.verdict.score, given->verdict.score);
@@ -263,12 +265,14 @@ int query(const QCommandLineParser &parser, const QStringList &args)
                  .arg(v.score, 0, 'f', 3)
                  .arg(v.matchThreshold, 0, 'f', 3)
                  .arg(100 * v.falseAcceptRate, 0, 'f', 1)
-          << "\n\nrank  Psi       id     label                source\n";
+          << "\n"
+          << secondOpinionLine(result) << "\nrank  Psi       DTW       id     label                source\n";
     int rank = 1;
     for (const Match &m : result.matches)
-        out() << QStringLiteral("%1  %2  %3  %4 %5\n")
+        out() << QStringLiteral("%1  %2  %3  %4  %5 %6\n")
                      .arg(rank++, 4)
                      .arg(m.psi, 8, 'f', 5)
+                     .arg(dtwCell(m), 8)
                      .arg(m.id, 5)
                      .arg(QString::fromStdString(m.label), -20)
                      .arg(sourceOf(m.id));

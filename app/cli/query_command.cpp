@@ -53,7 +53,7 @@ int runQuery(const QStringList &arguments)
         index = buildFolderIndex(library.takes, *params);
         QueryOptions options;
         options.topK = top->front();
-        const QueryResult result = index.query(TakeMoments::of(query.frames), options);
+        const QueryResult result = index.query(query.frames, options);
         out() << "query: " << QString::fromStdString(query.source) << " (label " << QString::fromStdString(query.label)
               << ")\nlibrary: " << library.takes.size() << " takes, normalise "
               << normalisationName(params->normalisation) << ", search " << searchModeName(result.search.mode) << ": "
@@ -65,13 +65,15 @@ int runQuery(const QStringList &arguments)
                      .arg(v.score, 0, 'f', 3)
                      .arg(v.matchThreshold, 0, 'f', 3)
                      .arg(100 * v.falseAcceptRate, 0, 'f', 1)
-              << "\n\n";
-        out() << "rank  Psi       label                file\n";
+              << "\n"
+              << secondOpinionLine(result) << "\n";
+        out() << "rank  Psi       DTW       label                file\n";
         int rank = 1;
         for (const Match &m : result.matches)
-            out() << QStringLiteral("%1  %2  %3 %4\n")
+            out() << QStringLiteral("%1  %2  %3  %4 %5\n")
                          .arg(rank++, 4)
                          .arg(m.psi, 8, 'f', 5)
+                         .arg(dtwCell(m), 8)
                          .arg(QString::fromStdString(m.label), -20)
                          .arg(QString::fromStdString(library.takes[std::size_t(m.id)].source));
         out() << "\nlevel  value      entry  interval                 entries  reachable\n";

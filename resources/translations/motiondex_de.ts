@@ -1930,6 +1930,14 @@
         <source>Take</source>
         <translation>Aufnahme</translation>
     </message>
+    <message>
+        <source>DTW distance (dynamic time warping), the second opinion: Ψ&apos;s best few matches are compared with the motion frame by frame, and the nearest comes first. Smaller is closer; empty where it was not measured. Set how many on the Tuning tab.</source>
+        <translation>DTW-Abstand (Dynamic Time Warping), die zweite Meinung: Die wenigen besten Treffer nach Ψ werden Bild für Bild mit der Bewegung verglichen, und der nächste kommt zuerst. Kleiner ist näher; leer, wo nicht gemessen. Wie viele, stellt der Tab „Feinabstimmung“ ein.</translation>
+    </message>
+    <message>
+        <source>DTW</source>
+        <translation>DTW</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::MotionPlayer</name>
@@ -2706,6 +2714,10 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <source>query (%1)</source>
         <translation>Abfrage (%1)</translation>
     </message>
+    <message>
+        <source> · DTW put &quot;%1&quot; before Ψ&apos;s &quot;%2&quot;</source>
+        <translation> · DTW stellte „%1“ vor „%2“ von Ψ</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::ServerLibraryDialog</name>
@@ -3033,6 +3045,14 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <source>Exact search: a first bound of each of the %1 takes, refined with the other singular vectors for %2 of them, then Ψ bin by bin from the highest bounds: %3 takes Ψ-scored (%4%). %5</source>
         <translation>Exakte Suche: eine erste Schranke für jede der %1 Aufnahmen, für %2 davon mit den übrigen Singulärvektoren verfeinert, dann Ψ Klasse für Klasse ab den höchsten Schranken: %3 Aufnahmen mit Ψ bewertet (%4 %). %5</translation>
     </message>
+    <message>
+        <source>Second opinion: DTW compared the %1 best matches frame by frame and agrees with Ψ on &quot;%2&quot;.</source>
+        <translation>Zweite Meinung: DTW verglich die %1 besten Treffer Bild für Bild und stimmt mit Ψ in „%2“ überein.</translation>
+    </message>
+    <message>
+        <source>Second opinion: DTW compared the %1 best matches frame by frame and puts &quot;%2&quot; first, where Ψ put &quot;%3&quot;; the verdict judges &quot;%2&quot;.</source>
+        <translation>Zweite Meinung: DTW verglich die %1 besten Treffer Bild für Bild und stellt „%2“ an die erste Stelle, wo Ψ „%3“ hatte; das Urteil bewertet „%2“.</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::TuningPanel</name>
@@ -3323,6 +3343,26 @@ Frame %2 von %3 · %n Punkte</numerusform>
     <message>
         <source>Sweep cancelled: the charts show what was measured.</source>
         <translation>Parameterdurchlauf abgebrochen: Die Diagramme zeigen, was gemessen wurde.</translation>
+    </message>
+    <message>
+        <source>off (Ψ&apos;s order)</source>
+        <translation>aus (Reihenfolge nach Ψ)</translation>
+    </message>
+    <message>
+        <source>best </source>
+        <translation>beste </translation>
+    </message>
+    <message>
+        <source>Second opinion by DTW</source>
+        <translation>Zweite Meinung durch DTW</translation>
+    </message>
+    <message>
+        <source>Compare this many of Ψ&apos;s best matches with the motion frame by frame (dynamic time warping) and put the nearest first; the verdict then judges that label with Ψ&apos;s own thresholds. Five was chosen on a signer&apos;s earlier sessions, where it gained about a point of right answers, and gained about three on a later session (docs/results.md); it costs a fraction of a millisecond per query.</source>
+        <translation>So viele der besten Treffer nach Ψ Bild für Bild mit der Bewegung vergleichen (Dynamic Time Warping) und den nächsten zuerst zeigen; das Urteil bewertet dann diese Bezeichnung mit den eigenen Schwellen von Ψ. Fünf wurde an früheren Sitzungen eines Gebärdenden gewählt, wo es etwa einen Punkt richtiger Antworten brachte, und brachte etwa drei an einer späteren Sitzung (docs/results.md); es kostet einen Bruchteil einer Millisekunde je Abfrage.</translation>
+    </message>
+    <message>
+        <source>Second opinion</source>
+        <translation>Zweite Meinung</translation>
     </message>
 </context>
 <context>

@@ -365,14 +365,17 @@ void TestCliLibrary::query()
         QCOMPARE(o.value("search").toObject().value("mode").toString(), QLatin1String(modes[i]));
         const QJsonArray matches = o.value("matches").toArray();
         QCOMPARE(matches.size(), 5); // --top defaults to 5
-        double previous = 2.0;
+        // The library's default second opinion reorders the five best by DTW: nearest first.
+        QCOMPARE(o.value("dtw_reordered").toInt(), 5);
+        double previous = -1.0;
         for (const QJsonValue &m : matches) {
             const QJsonObject match = m.toObject();
-            for (const char *key : {"id", "label", "source", "psi"})
+            for (const char *key : {"id", "label", "source", "psi", "dtw"})
                 QVERIFY2(match.contains(QLatin1String(key)), key);
-            QVERIFY(match.value("psi").toDouble() <= previous);
-            previous = match.value("psi").toDouble();
+            QVERIFY(match.value("dtw").toDouble(-1.0) >= previous);
+            previous = match.value("dtw").toDouble();
         }
+        QCOMPARE(matches.first().toObject().value("dtw").toDouble(-1.0), 0.0); // the take itself
         const QJsonObject top = matches.first().toObject();
         QCOMPARE(top.value("source").toString(), take);
         QCOMPARE(top.value("label").toString(), QStringLiteral("thank"));
@@ -390,6 +393,21 @@ void TestCliLibrary::query()
     }
     QCOMPARE(answers[1].value("matches").toArray().first(), answers[0].value("matches").toArray().first());
     QCOMPARE(answers[2].value("matches").toArray().first(), answers[0].value("matches").toArray().first());
+    {
+        // Without the second opinion: Ψ's order, no distances.
+        const QString json = path(QStringLiteral("query-psi-order.json"));
+        const Run run = cli({QStringLiteral("query"), m_library, take, QStringLiteral("--dtw-rerank"),
+                             QStringLiteral("0"), QStringLiteral("--json"), json});
+        QVERIFY2(run.code == 0, qPrintable(run.text()));
+        const QJsonObject o = readJson(json).object();
+        QCOMPARE(o.value("dtw_reordered").toInt(-1), 0);
+        double previous = 2.0;
+        for (const QJsonValue &m : o.value("matches").toArray()) {
+            QVERIFY(m.toObject().value("dtw").isNull());
+            QVERIFY(m.toObject().value("psi").toDouble() <= previous);
+            previous = m.toObject().value("psi").toDouble();
+        }
+    }
     // The full scan scores every take; the tree only what it keeps.
     QCOMPARE(answers[2].value("candidates").toInteger(), qint64(m_takes));
     QVERIFY(answers[1].value("candidates").toInteger() >= 1);
@@ -404,6 +422,7 @@ void TestCliLibrary::query()
     const QJsonObject targeted = readJson(json).object();
     QCOMPARE(targeted.value("verdict").toObject().value("target").toString(), QStringLiteral("hello"));
     QCOMPARE(targeted.value("matches").toArray().size(), 3);
+    QCOMPARE(targeted.value("dtw_reordered").toInt(), 5); // the second opinion still looks at five
     // Asked whether "thank" was "hello": not a match.
     QVERIFY2(targeted.value("verdict").toObject().value("kind").toString() != QLatin1String("match"),
              qPrintable(QJsonDocument(targeted.value("verdict").toObject()).toJson()));

@@ -3,6 +3,7 @@
 
 #include "dtw_distance.h"
 #include "evaluation.h"
+#include "library_derivation.h"
 #include "shared_data.h"
 #include "synthetic_motion.h"
 #include "take_loader.h"
@@ -33,6 +34,7 @@ private slots:
     void heldOutQueriesMeetTheLibrary();
     void dtwWarpsWithinItsBand();
     void dtwRerankIsASecondOpinion();
+    void queryFromFramesTakesTheSecondOpinion();
     void cliEvalWritesJson();
     void cliReportsSkippedFiles();
     void cliEvalCutsWalksIntoStrides();
@@ -262,6 +264,108 @@ void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
     QVERIFY(QString::fromUtf8(cli.readAllStandardError()).contains("top-k (10)"));
 }
 
+// The application's query, from frames: Ψ's search, then its five best
+// reordered by DTW, and the verdict judged on the label that comes first.
+void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd4");
+    MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd5");
+    const LoadedLibrary library = loadTakes(sharedDataPath("auslan-hq/tctodd4").toStdString(), auslanOptions());
+    const LoadedLibrary attempts = loadTakes(sharedDataPath("auslan-hq/tctodd5").toStdString(), auslanOptions());
+    const std::vector<Take> &takes = library.takes;
+    QVERIFY(takes.size() > 100 && attempts.takes.size() > 100);
+    auto framesOf = [&](std::size_t i) {
+        return std::make_shared<const Eigen::MatrixXf>(takes[i].frames.cast<float>());
+    };
+    auto build = [&](std::size_t count, bool withFrames) {
+        DerivationInput input;
+        input.count = count;
+        input.moments = [&](std::size_t i) { return TakeMoments::of(takes[i].frames); };
+        input.id = [](std::size_t i) { return std::int64_t(i); };
+        input.label = [&](std::size_t i) { return takes[i].label; };
+        if (withFrames)
+            input.frames = framesOf;
+        return deriveIndex(input, IndexParams{}).index;
+    };
+    QCOMPARE(IndexParams{}.dtwRerank, 5); // the application's default
+    const MotionIndex index = build(takes.size(), true);
+    const MotionIndex withoutFrames = build(takes.size(), false);
+    QVERIFY(index.stats().framesBytes > 0);
+    QCOMPARE(withoutFrames.stats().framesBytes, std::size_t(0));
+    const InputNormalisation &input = index.normalisation();
+
+    int changedFirst = 0;
+    for (const Take &attempt : attempts.takes) {
+        const QueryOptions options; // the top 10
+        PsiProfile profile;
+        const QueryResult answer = index.query(attempt.frames, options, &profile);
+        const QueryResult psi = index.query(profile, options);
+        QCOMPARE(answer.matches.size(), psi.matches.size());
+        QCOMPARE(answer.dtwReordered, std::size_t(5));
+        QCOMPARE(answer.psiTopLabel, psi.matches.front().label);
+        // Ψ's five best, in order of their DTW distance computed here; the rest as Ψ ranked them.
+        const Eigen::MatrixXd query = input.apply(attempt.frames);
+        std::vector<std::pair<double, std::size_t>> expected;
+        for (std::size_t i = 0; i < 5; ++i)
+            expected.emplace_back(
+                dtwDistance(query, input.apply(framesOf(std::size_t(psi.matches[i].id))->cast<double>())), i);
+        std::stable_sort(expected.begin(), expected.end(),
+                         [](const auto &a, const auto &b) { return a.first < b.first; });
+        for (std::size_t i = 0; i < answer.matches.size(); ++i) {
+            const Match &m = answer.matches[i];
+            if (i < 5) {
+                QCOMPARE(m.id, psi.matches[expected[i].second].id);
+                QVERIFY(m.dtw.has_value());
+                QCOMPARE(*m.dtw, expected[i].first);
+            } else {
+                QCOMPARE(m.id, psi.matches[i].id);
+                QVERIFY(!m.dtw);
+            }
+        }
+        // The verdict: Ψ's, unless DTW put another label first; then Ψ's evidence for that label.
+        Verdict verdict = psi.verdict;
+        if (answer.matches.front().label != psi.matches.front().label) {
+            ++changedFirst;
+            QueryOptions picked = options;
+            picked.targetLabel = answer.matches.front().label;
+            verdict = index.calibration().judge(index.evidence(profile, picked));
+        }
+        QCOMPARE(int(answer.verdict.kind), int(verdict.kind));
+        QCOMPARE(answer.verdict.label, verdict.label);
+        QCOMPARE(answer.verdict.score, verdict.score);
+        // A targeted question is judged on its target, whatever comes first.
+        QueryOptions targeted = options;
+        targeted.targetLabel = attempt.label;
+        QCOMPARE(index.query(attempt.frames, targeted).verdict.score, index.query(profile, targeted).verdict.score);
+        // Asking for one match gives the same first match: the second opinion still looks at five.
+        QueryOptions one = options;
+        one.topK = 1;
+        const QueryResult first = index.query(attempt.frames, one);
+        QCOMPARE(first.matches.size(), std::size_t(1));
+        QCOMPARE(first.matches.front().id, answer.matches.front().id);
+        // Switched off, or without frames in the index: Ψ's order.
+        QueryOptions off = options;
+        off.dtwRerank = 0;
+        for (const QueryResult &r : {index.query(attempt.frames, off), withoutFrames.query(attempt.frames, options)}) {
+            QCOMPARE(r.dtwReordered, std::size_t(0));
+            QCOMPARE(r.matches.front().id, psi.matches.front().id);
+            QVERIFY(!r.matches.front().dtw);
+        }
+    }
+    QVERIFY2(changedFirst > 0, "the second opinion never changed an answer on this split");
+
+    // Takes enrolled after the build bring their frames into the overlay: a
+    // late take finds itself first at distance 0.
+    MotionIndex grown = build(takes.size() - 20, true);
+    for (std::size_t i = takes.size() - 20; i < takes.size(); ++i)
+        grown.insert(
+            {std::int64_t(i), takes[i].label, {}, grown.describe(TakeMoments::of(takes[i].frames)), framesOf(i)});
+    const QueryResult late = grown.query(takes.back().frames, QueryOptions{});
+    QCOMPARE(late.dtwReordered, std::size_t(5));
+    QCOMPARE(late.matches.front().id, std::int64_t(takes.size() - 1));
+    QCOMPARE(*late.matches.front().dtw, 0.0);
+}
+
 void tst_CoreEvaluation::cliEvalWritesJson()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd4");
@@ -409,7 +513,10 @@ void tst_CoreEvaluation::cliQueryListsMatchesAndTrace()
     QVERIFY(lines.filter("library: 284 takes").size() == 1);
     QVERIFY(lines.filter("normalise none, search tree").size() == 1);
     QCOMPARE(lines.filter(QRegularExpression("^verdict: (match|uncertain|no-match)")).size(), 1);
-    QCOMPARE(lines.filter(QRegularExpression("^\\s+[1-3]\\s+0\\.\\d{5}\\s+\\S+\\s+\\S+\\.tsd$")).size(), 3);
+    // rank, Ψ, the DTW distance of the second opinion, label, file.
+    QCOMPARE(
+        lines.filter(QRegularExpression("^\\s+[1-3]\\s+0\\.\\d{5}\\s+\\d+\\.\\d{4}\\s+\\S+\\s+\\S+\\.tsd$")).size(), 3);
+    QCOMPARE(lines.filter(QRegularExpression("^second opinion: DTW reordered the 5 best matches; ")).size(), 1);
     QVERIFY(lines.filter("hello-1.tsd").size() == 1); // named once, as the query, never as a match
     // One trace row per level: level, value, entry, interval, entries, reachable.
     QCOMPARE(lines.filter(QRegularExpression("^\\s+[1-6]\\s+-?\\d\\.\\d{5}\\s+\\d+\\s+\\[")).size(), 6);

@@ -45,7 +45,7 @@ std::vector<IntervalTree::Slot> sorted(std::vector<IntervalTree::Slot> found)
 // A take as the index receives it, with the paper's raw values (no normalisation).
 IndexedTake indexedTake(std::int64_t id, const std::string &label, const Eigen::MatrixXd &frames, int k = 6)
 {
-    return IndexedTake{id, label, {}, PsiProfile::fromSignature(computeSignature(frames), k)};
+    return IndexedTake{id, label, {}, PsiProfile::fromSignature(computeSignature(frames), k), {}};
 }
 
 // The paper's configuration: raw values, the one-path tree search.

@@ -176,7 +176,7 @@ std::vector<Match> referenceTopK(const MotionIndex &index, const PsiProfile &que
     std::vector<Match> all;
     for (Slot s = 0; s < Slot(index.slotCount()); ++s)
         if (visibleTo(index, s, options))
-            all.push_back({index.idOf(s), index.labelOf(s), index.psi(query, s)});
+            all.push_back({index.idOf(s), index.labelOf(s), index.psi(query, s), {}});
     std::sort(all.begin(), all.end(),
               [](const Match &a, const Match &b) { return a.psi > b.psi || (a.psi == b.psi && a.id < b.id); });
     all.resize(std::min<std::size_t>(all.size(), std::size_t(std::max(options.topK, 0))));
@@ -500,7 +500,7 @@ void tst_CoreSearch::exactBreaksTiesLikeTheScan()
         partly.vectors.col(2) *= -1.0;
         const std::string label = "c" + std::to_string(d % 8);
         for (const PsiProfile &copy : {p, flipped, partly})
-            takes.push_back({ids[takes.size()], label, {}, copy});
+            takes.push_back({ids[takes.size()], label, {}, copy, {}});
     }
     IndexParams params;
     params.levels = 5;
@@ -532,10 +532,10 @@ void tst_CoreSearch::exactBreaksTiesLikeTheScan()
     // Copies enrolled later (the overlay, scanned before the built takes) with
     // ids below and above the built ones must interleave by id just the same.
     for (int d = 0; d < distinct; d += 3) {
-        index.insert({-1 - d, "late", {}, originals[std::size_t(d)]});
+        index.insert({-1 - d, "late", {}, originals[std::size_t(d)], {}});
         PsiProfile flipped = originals[std::size_t(d)];
         flipped.vectors.col(1) *= -1.0;
-        index.insert({1000 + d, "late", {}, flipped});
+        index.insert({1000 + d, "late", {}, flipped, {}});
     }
     index.remove(ids[4]);
     index.remove(ids[30]);
@@ -563,7 +563,7 @@ void tst_CoreSearch::exactOnIdenticalTakes()
     const std::vector<std::int64_t> ids{40, 3, 17, 8, 25, 11, 2, 30, 19, 5, 14, 22};
     std::vector<IndexedTake> takes;
     for (std::int64_t id : ids)
-        takes.push_back({id, "same", {}, p});
+        takes.push_back({id, "same", {}, p, {}});
     IndexParams params;
     params.levels = 4;
     params.normalisation = Normalisation::None;
@@ -578,8 +578,8 @@ void tst_CoreSearch::exactOnIdenticalTakes()
         const QString problem = checkExact(index, p, plain(k, SearchMode::Exact));
         QVERIFY2(problem.isEmpty(), qPrintable(problem));
     }
-    index.insert({1, "same", {}, p});
-    index.insert({100, "same", {}, p});
+    index.insert({1, "same", {}, p, {}});
+    index.insert({100, "same", {}, p, {}});
     QVERIFY(index.remove(2));
     const auto got = index.query(p, plain(3, SearchMode::Exact)).matches;
     QCOMPARE(got.size(), std::size_t(3));
@@ -614,11 +614,11 @@ void tst_CoreSearch::exactStopsOnlyWhenNothingBetterRemains()
     // Near the query e₁ with little weight: Ψ = ½(0.5 + 0.1)·0.95 = 0.285 …
     for (int i = 0; i < 6; ++i) {
         const double c = 0.95 - 0.01 * i, s = std::sqrt(1 - c * c);
-        takes.push_back({i, "near", {}, profile({c, s * std::cos(i), s * std::sin(i)}, 0.1)});
+        takes.push_back({i, "near", {}, profile({c, s * std::cos(i), s * std::sin(i)}, 0.1), {}});
     }
     // … far from it (|u·v| = 0.6) with much: Ψ = ½(0.5 + 0.6)·0.6 = 0.33, the best.
-    takes.push_back({100, "far", {}, profile({0.6, 0.0, 0.8}, 0.6)});
-    takes.push_back({101, "far", {}, profile({-0.6, 0.8, 0.0}, 0.6)}); // the same through the sign
+    takes.push_back({100, "far", {}, profile({0.6, 0.0, 0.8}, 0.6), {}});
+    takes.push_back({101, "far", {}, profile({-0.6, 0.8, 0.0}, 0.6), {}}); // the same through the sign
     const MotionIndex index = MotionIndex::build(takes, params);
     const PsiProfile query = profile({1.0, 0.0, 0.0}, 0.5);
     const auto top = index.query(query, plain(2, SearchMode::Exact)).matches;
@@ -643,7 +643,8 @@ void tst_CoreSearch::exactStopsOnlyWhenNothingBetterRemains()
             many.push_back({t,
                             "l" + std::to_string(t % 30),
                             {},
-                            profile({normal(random), normal(random), normal(random)}, weight(random))});
+                            profile({normal(random), normal(random), normal(random)}, weight(random)),
+                            {}});
         const MotionIndex randomIndex = MotionIndex::build(many, params);
         std::size_t stopped = 0;
         for (int q = 0; q < 100; ++q) {
@@ -747,8 +748,11 @@ void tst_CoreSearch::overlayAnswersLikeAScan()
     params.verdict.maxCalibrationQueries = 200; // the verdict is not under test here
     std::vector<IndexedTake> early, late, all;
     for (std::size_t t : split.library) {
-        IndexedTake take{std::int64_t(t), set.takes[t].label, set.groups[t],
-                         PsiProfile::fromSignature(normalisation.signature(set.moments[t]), params.psiK)};
+        IndexedTake take{std::int64_t(t),
+                         set.takes[t].label,
+                         set.groups[t],
+                         PsiProfile::fromSignature(normalisation.signature(set.moments[t]), params.psiK),
+                         {}};
         const bool isLate = set.groups[t] == "tctodd4" || set.groups[t] == "tctodd5";
         (isLate ? late : early).push_back(take);
         all.push_back(take);
@@ -1172,8 +1176,11 @@ void tst_CoreSearch::derivationIsIndependentOfThreads()
     // And the index is what MotionIndex::build makes of the same profiles.
     std::vector<IndexedTake> takes;
     for (std::size_t t : split.library)
-        takes.push_back({std::int64_t(t), set.takes[t].label, set.groups[t],
-                         PsiProfile::fromSignature(one.index.normalisation().signature(set.moments[t]), params.psiK)});
+        takes.push_back({std::int64_t(t),
+                         set.takes[t].label,
+                         set.groups[t],
+                         PsiProfile::fromSignature(one.index.normalisation().signature(set.moments[t]), params.psiK),
+                         {}});
     const MotionIndex built = MotionIndex::build(takes, params, one.index.normalisation());
     for (Slot s = 0; s < Slot(built.slotCount()); ++s)
         QVERIFY2(bitEqual(built.featureOfSlot(s), one.index.featureOfSlot(s)), qPrintable(QString::number(s)));

@@ -871,6 +871,8 @@ void TestSessionLibrary::parametersBelongToTheLibrary()
     p.levels = 7;
     p.epsilon = 0.8;
     p.psiK = 4;
+    p.dtwRerank = 3;
+    p.dtwBand = 0.2;
     QVERIFY(!(p == IndexParams{}));
 
     InputNormalisation normalisationA;
@@ -1350,7 +1352,7 @@ void TestSessionLibrary::queryAnswerIsExported()
     QVERIFY2(wroteCsv && wroteCsv->first, qPrintable(wroteCsv ? wroteCsv->second : QString()));
     const QStringList lines = QString::fromUtf8(fileBytes(csv)).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
     QCOMPARE(lines.size(), 6);
-    QCOMPARE(lines[0], QStringLiteral("rank,id,label,source,psi,verdict,verdict_label,score,match_threshold,"
+    QCOMPARE(lines[0], QStringLiteral("rank,id,label,source,psi,dtw,verdict,verdict_label,score,match_threshold,"
                                       "false_accept_rate"));
     for (int i = 0; i < 5; ++i) {
         const QStringList f = lines[i + 1].split(QLatin1Char(','));
@@ -1360,7 +1362,10 @@ void TestSessionLibrary::queryAnswerIsExported()
         QCOMPARE(f.value(2), QString::fromStdString(m.label));
         QCOMPARE(f.value(3), lib.sourceOf(m.id));
         QVERIFY(std::abs(f.value(4).toDouble() - m.psi) < 1e-9);
-        QCOMPARE(f.value(5), QString::fromLatin1(verdictKindName(result.verdict.kind)));
+        // The library's default second opinion measured the five it reordered.
+        QVERIFY(m.dtw.has_value());
+        QVERIFY(std::abs(f.value(5).toDouble() - *m.dtw) < 1e-9);
+        QCOMPARE(f.value(6), QString::fromLatin1(verdictKindName(result.verdict.kind)));
     }
 
     const QString json = dir.filePath(QStringLiteral("matches.json"));
@@ -1369,6 +1374,8 @@ void TestSessionLibrary::queryAnswerIsExported()
     const QJsonObject o = QJsonDocument::fromJson(fileBytes(json)).object();
     QCOMPARE(o.value("matches").toArray().size(), 5);
     QCOMPARE(o.value("matches").toArray().at(0).toObject().value("id").toInteger(), qint64(result.matches[0].id));
+    QCOMPARE(o.value("matches").toArray().at(0).toObject().value("dtw").toDouble(-1), *result.matches[0].dtw);
+    QCOMPARE(o.value("dtw_reordered").toInt(), 5);
     QCOMPARE(o.value("verdict").toObject().value("kind").toString(),
              QString::fromLatin1(verdictKindName(result.verdict.kind)));
     QCOMPARE(o.value("search").toObject().value("psi_evaluated").toInteger(), qint64(result.search.psiEvaluated));

@@ -149,6 +149,8 @@ QJsonObject toJson(const IndexParams &params)
     o[QStringLiteral("search")] = QString::fromUtf8(searchModeName(params.search));
     o[QStringLiteral("bound_vectors")] = params.boundVectors;
     o[QStringLiteral("bound_components")] = params.boundComponents;
+    o[QStringLiteral("dtw_rerank")] = params.dtwRerank;
+    o[QStringLiteral("dtw_band")] = params.dtwBand;
     o[QStringLiteral("verdict")] = toJson(params.verdict);
     o[QStringLiteral("memory_per_take")] = double(params.memoryBudgetPerTake);
     o[QStringLiteral("memory_base")] = double(params.memoryBudgetBase);
@@ -165,6 +167,8 @@ std::optional<IndexParams> indexParamsFromJson(const QJsonObject &json, QString 
         || !readNumber(json, "psi_k", p.psiK, 1, 1000, error)
         || !readNumber(json, "bound_vectors", p.boundVectors, 1, 8, error)
         || !readNumber(json, "bound_components", p.boundComponents, 1, 1000, error)
+        || !readNumber(json, "dtw_rerank", p.dtwRerank, 0, 100, error)
+        || !readNumber(json, "dtw_band", p.dtwBand, 0.0, 1.0, error)
         || !readNumber(json, "memory_per_take", p.memoryBudgetPerTake, 0, 1e15, error)
         || !readNumber(json, "memory_base", p.memoryBudgetBase, 0, 1e15, error)
         || !readNumber(json, "replication_cap", p.maxMeanReplication, 1, 1e300, error))

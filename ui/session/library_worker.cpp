@@ -283,6 +283,7 @@ LibraryWorker::Entry LibraryWorker::makeEntry(const Take &take, quint64 checksum
     }
     try {
         entry.moments = std::make_shared<const TakeMoments>(TakeMoments::of(take.frames));
+        entry.frames = std::make_shared<const Eigen::MatrixXf>(take.frames.cast<float>());
     } catch (const std::invalid_argument &e) {
         entry.reason = QString::fromUtf8(e.what());
     }
@@ -391,7 +392,7 @@ void LibraryWorker::enterTakes(const std::vector<TakeInfo> &infos, const std::ve
         if (next && entry.indexable()) {
             // Projected into the current index at once; the next derivation places it for good.
             try {
-                next->insert({infos[i].id, entry.label, entry.group, next->describe(*entry.moments)});
+                next->insert({infos[i].id, entry.label, entry.group, next->describe(*entry.moments), entry.frames});
             } catch (const std::invalid_argument &e) {
                 entry.signatureReason = QString::fromUtf8(e.what());
             }
@@ -777,6 +778,7 @@ void LibraryWorker::startDerivation()
     std::vector<qint64> ids;
     for (const auto &[checksum, label, group, id] : order) {
         library->moments.push_back(m_entries.at(id).moments);
+        library->frames.push_back(m_entries.at(id).frames);
         library->labels.push_back(label);
         library->groups.push_back(group);
         ids.push_back(id);
@@ -799,6 +801,7 @@ void LibraryWorker::startDerivation()
             DerivationInput input;
             input.count = ids.size();
             input.moments = [&](std::size_t i) { return *library->moments[i]; };
+            input.frames = [&](std::size_t i) { return library->frames[i]; };
             input.id = [&](std::size_t i) { return std::int64_t(ids[i]); };
             input.label = [&](std::size_t i) { return library->labels[i]; };
             input.group = [&](std::size_t i) { return library->groups[i]; };
@@ -860,7 +863,7 @@ void LibraryWorker::onDerived()
             if (!entry.indexable() || outcome->labels.count(id) || unindexed.count(id))
                 continue;
             try {
-                index.insert({id, entry.label, entry.group, index.describe(*entry.moments)});
+                index.insert({id, entry.label, entry.group, index.describe(*entry.moments), entry.frames});
             } catch (const std::invalid_argument &e) {
                 entry.signatureReason = QString::fromUtf8(e.what());
             }

@@ -28,6 +28,7 @@ struct DerivationOutcome;
 struct LibrarySnapshot
 {
     std::vector<std::shared_ptr<const TakeMoments>> moments;
+    std::vector<std::shared_ptr<const Eigen::MatrixXf>> frames; // for the DTW second opinion
     std::vector<std::string> labels;
     std::vector<std::string> groups;
 };
@@ -132,6 +133,9 @@ private:
         std::string label;
         std::string group;
         std::shared_ptr<const TakeMoments> moments; // null when the frames cannot be used
+        // The frames in single precision, for the DTW second opinion
+        // (IndexParams::dtwRerank); shared with every index that holds the take.
+        std::shared_ptr<const Eigen::MatrixXf> frames;
         quint64 checksum = 0;
         LibraryLayout layout;
         QString reason;          // why it can never be indexed (damaged, another layout)

@@ -31,6 +31,7 @@ QVariant MatchModel::data(const QModelIndex &index, int role) const
     case Rank: return index.row() + 1;
     case Label: return QString::fromStdString(m.label);
     case Psi: return QString::number(m.psi, 'f', 3);
+    case Dtw: return m.dtw ? QString::number(*m.dtw, 'f', 3) : QString();
     case Take: return qlonglong(m.id);
     default: return {};
     }
@@ -47,6 +48,11 @@ QVariant MatchModel::headerData(int section, Qt::Orientation orientation, int ro
                 "Ψ (Psi), 0 to 1: how alike the two motions are. 1 is the same motion; values near 0 are "
                 "unrelated. The verdict does not read Ψ alone: it compares the best label's Ψ with the best "
                 "other label's, against thresholds calibrated on this library.");
+        case Dtw:
+            return tr(
+                "DTW distance (dynamic time warping), the second opinion: Ψ's best few matches are compared "
+                "with the motion frame by frame, and the nearest comes first. Smaller is closer; empty where "
+                "it was not measured. Set how many on the Tuning tab.");
         case Take: return tr("The take's number in the library");
         default: return {};
         }
@@ -57,6 +63,7 @@ QVariant MatchModel::headerData(int section, Qt::Orientation orientation, int ro
     case Rank: return tr("#");
     case Label: return tr("Label");
     case Psi: return tr("Psi");
+    case Dtw: return tr("DTW");
     case Take: return tr("Take");
     default: return {};
     }

@@ -9,13 +9,14 @@
 
 namespace motiondex {
 
-// The top-k of the current query, best first.
+// The top-k of the current query, best first (the DTW second opinion's order
+// for the matches it measured: QueryResult::matches).
 class MatchModel : public QAbstractTableModel
 {
     Q_OBJECT
 
 public:
-    enum Column { Rank, Label, Psi, Take, ColumnCount };
+    enum Column { Rank, Label, Psi, Dtw, Take, ColumnCount };
 
     using QAbstractTableModel::QAbstractTableModel;
 

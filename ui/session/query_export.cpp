@@ -31,7 +31,8 @@ QJsonObject queryResultJson(const QueryResult &result, const TakeSource &sourceO
         matches.append(QJsonObject{{"id", qint64(m.id)},
                                    {"label", QString::fromStdString(m.label)},
                                    {"source", sourceOf(m.id)},
-                                   {"psi", m.psi}});
+                                   {"psi", m.psi},
+                                   {"dtw", m.dtw ? QJsonValue(*m.dtw) : QJsonValue()}});
     QJsonArray trace;
     for (const auto &s : result.trace)
         trace.append(QJsonObject{{"level", s.level},
@@ -44,6 +45,8 @@ QJsonObject queryResultJson(const QueryResult &result, const TakeSource &sourceO
     const SearchStats &st = result.search;
     const Verdict &v = result.verdict;
     return QJsonObject{{"matches", matches},
+                       {"dtw_reordered", qint64(result.dtwReordered)},
+                       {"psi_top_label", QString::fromStdString(result.psiTopLabel)},
                        {"candidates", qint64(result.candidateCount)},
                        {"trace", trace},
                        {"search", QJsonObject{{"mode", searchModeName(st.mode)},
@@ -73,12 +76,17 @@ QByteArray matchesCsv(const QueryResult &result, const TakeSource &sourceOf)
                                         number(v.score), number(v.matchThreshold), number(v.falseAcceptRate)}
                                 .join(QLatin1Char(','));
     QString text = QStringLiteral(
-        "rank,id,label,source,psi,verdict,verdict_label,score,match_threshold,"
+        "rank,id,label,source,psi,dtw,verdict,verdict_label,score,match_threshold,"
         "false_accept_rate\n");
     int rank = 1;
     for (const Match &m : result.matches)
-        text += QStringList{QString::number(rank++),  QString::number(m.id), csvField(QString::fromStdString(m.label)),
-                            csvField(sourceOf(m.id)), number(m.psi),         verdict}
+        text += QStringList{QString::number(rank++),
+                            QString::number(m.id),
+                            csvField(QString::fromStdString(m.label)),
+                            csvField(sourceOf(m.id)),
+                            number(m.psi),
+                            m.dtw ? number(*m.dtw) : QString(),
+                            verdict}
                     .join(QLatin1Char(','))
                 + QLatin1Char('\n');
     return text.toUtf8();

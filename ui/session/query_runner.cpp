@@ -57,8 +57,7 @@ void QueryRunner::launch(Request request)
                                 .arg(index->attributes());
         } else {
             try {
-                outcome.profile = index->describe(TakeMoments::of(request.frames));
-                outcome.result = index->query(outcome.profile, request.options);
+                outcome.result = index->query(request.frames, request.options, &outcome.profile);
             } catch (const std::exception &e) {
                 outcome.error = QObject::tr("No ranking for this motion: %1.").arg(QString::fromUtf8(e.what()));
             }
