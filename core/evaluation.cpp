@@ -301,6 +301,8 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
             if (reorderedVerdict.kind == VerdictKind::Match)
                 (reorderedVerdict.label == m_labels[q] ? row.dtwVerdictAcceptedCorrect
                                                        : row.dtwVerdictAcceptedWrong) += 1.0;
+            else if (reorderedVerdict.kind == VerdictKind::Uncertain)
+                row.dtwVerdictUncertain += 1.0;
         } else if (unknown) {
             ++row.unknownQueries;
             row.verdictFalseAccept += verdict.kind == VerdictKind::Match ? 1.0 : 0.0;
@@ -322,6 +324,7 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
     row.top1DtwRerank /= enrolled;
     row.dtwVerdictAcceptedCorrect /= enrolled;
     row.dtwVerdictAcceptedWrong /= enrolled;
+    row.dtwVerdictUncertain /= enrolled;
     row.dtwVerdictFalseAccept /= double(std::max<std::size_t>(1, row.unknownQueries));
     row.dtwRerankUs /= std::max(1.0, double(row.enrolledQueries + row.unknownQueries));
     row.verdictAcceptedCorrect /= enrolled;

@@ -62,6 +62,7 @@ struct EvaluationRow
     double top1DtwRerank = 0.0;             // enrolled queries whose DTW-reordered top-1 has their label
     double dtwVerdictAcceptedCorrect = 0.0; // enrolled: "match" with the right label, after the reordering
     double dtwVerdictAcceptedWrong = 0.0;   // enrolled: "match" with a wrong label, after it
+    double dtwVerdictUncertain = 0.0;       // enrolled: "uncertain", after it
     double dtwVerdictFalseAccept = 0.0;     // unknown: "match" with any label, after it
     double dtwRerankUs = 0.0;               // the reordering per query (normalising the frames and the DTWs)
 };

@@ -57,17 +57,22 @@ def normalisation(d):
 
 
 def verdict(d):
-    print("| run | queries (enrolled / unknown) | top-1 | match, right label | match, wrong label | "
-          "unknown accepted | uncertain | calibration |")
-    print("|---|---:|---:|---:|---:|---:|---:|---|")
+    # The application's answer is the one after the DTW second opinion (dtw_rerank, the library's
+    # 5); its verdict is judged on the label that comes first. Ψ's own top-1 stands beside it.
+    print("| run | queries (enrolled / unknown) | top-1, Ψ | top-1, the application (DTW reorders Ψ's 5 best) | "
+          "match, right label | match, wrong label | unknown accepted | uncertain | calibration |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---|")
     for name, what in (("verdict-report-auslan", "session 6 vs library 1–5"),
                        ("verdict-report-auslan-exclude10", "the same, 10 labels left out of the library")):
         r = row(d, name)
         if not r:
             continue
+        shown = "_dtw_rerank" if r.get("dtw_rerank", 0) > 0 else ""
         print(f"| {what} | {r['enrolled_queries']} / {r['unknown_queries']} | {pct(r['top1_label_accuracy'])} | "
-              f"{pct(r['verdict_accepted_correct'])} | {pct(r['verdict_accepted_wrong'])} | "
-              f"{pct(r['verdict_false_accept']) if r['unknown_queries'] else '—'} | {pct(r['verdict_uncertain'])} | "
+              f"{pct(r['top1_label_accuracy' + shown]) if shown else '—'} | "
+              f"{pct(r['verdict_accepted_correct' + shown])} | {pct(r['verdict_accepted_wrong' + shown])} | "
+              f"{pct(r['verdict_false_accept' + shown]) if r['unknown_queries'] else '—'} | "
+              f"{pct(r['verdict_uncertain' + shown])} | "
               f"{r['verdict_score']}, FAR {r['verdict_far']}, {r['calibration_group']} groups |")
 
 

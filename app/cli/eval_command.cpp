@@ -49,6 +49,7 @@ static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, d
         o["top1_label_accuracy_dtw_rerank"] = row.top1DtwRerank;
         o["verdict_accepted_correct_dtw_rerank"] = row.dtwVerdictAcceptedCorrect;
         o["verdict_accepted_wrong_dtw_rerank"] = row.dtwVerdictAcceptedWrong;
+        o["verdict_uncertain_dtw_rerank"] = row.dtwVerdictUncertain;
         o["verdict_false_accept_dtw_rerank"] = row.dtwVerdictFalseAccept;
         o["dtw_rerank_us"] = row.dtwRerankUs;
     }
@@ -381,7 +382,7 @@ int runEval(const QStringList &arguments)
             if (row.dtwRerank > 0)
                 out() << QStringLiteral(
                              "       the best %1 reordered by DTW (band %2): top-1 %3% (Ψ: %4%), match %5%, "
-                             "wrong %6%, FA %7, %8 µs per query\n")
+                             "wrong %6%, unsure %9%, FA %7, %8 µs per query\n")
                              .arg(row.dtwRerank)
                              .arg(dtwBand)
                              .arg(100 * row.top1DtwRerank, 0, 'f', 1)
@@ -390,7 +391,8 @@ int runEval(const QStringList &arguments)
                              .arg(100 * row.dtwVerdictAcceptedWrong, 0, 'f', 2)
                              .arg(row.unknownQueries ? QString::number(100 * row.dtwVerdictFalseAccept, 'f', 2) + '%'
                                                      : QStringLiteral("–"))
-                             .arg(row.dtwRerankUs, 0, 'f', 1);
+                             .arg(row.dtwRerankUs, 0, 'f', 1)
+                             .arg(100 * row.dtwVerdictUncertain, 0, 'f', 1);
             out().flush();
             rows.append(
                 toJson(row, p, evaluation.momentsMicrosecondsPerTake(), labelCount, excluded, calibrationGroup));
