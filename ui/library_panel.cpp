@@ -48,9 +48,10 @@ QString describeIndex(const IndexSummary &s)
                     .arg(st.levels)
                     .arg(st.treeLeaves)
                     .arg(st.meanReplication, 0, 'f', 1);
-        text += QObject::tr("<br>Memory: %1 (tree %2, exact search %3, Ψ %4)")
-                    .arg(formatBytes(st.treeBytes + st.exactIndexBytes + st.signatureBytes), formatBytes(st.treeBytes),
-                         formatBytes(st.exactIndexBytes), formatBytes(st.signatureBytes));
+        text += QObject::tr("<br>Memory: %1 (tree %2, exact search %3, Ψ %4, frames for DTW %5)")
+                    .arg(formatBytes(st.treeBytes + st.exactIndexBytes + st.signatureBytes + st.framesBytes),
+                         formatBytes(st.treeBytes), formatBytes(st.exactIndexBytes), formatBytes(st.signatureBytes),
+                         formatBytes(st.framesBytes));
         text += QObject::tr("<br>Last rebuild: %1 ms for %2 takes (insert %3 µs per take, calibration %4 ms)")
                     .arg(s.buildMs, 0, 'f', 0)
                     .arg(s.derivedTakes)

@@ -117,10 +117,6 @@
         <translation>&lt;br&gt;Normalisierung: %1 · Suche: %2&lt;br&gt;%3 Ebenen, ε = %4&lt;br&gt;Einträge je Ebene: %5&lt;br&gt;Baum: %6 von %7 Ebenen als Knoten, %8 Blätter; eine Aufnahme liegt im Mittel in %9 Blättern</translation>
     </message>
     <message>
-        <source>&lt;br&gt;Memory: %1 (tree %2, exact search %3, Ψ %4)</source>
-        <translation>&lt;br&gt;Speicher: %1 (Baum %2, exakte Suche %3, Ψ %4)</translation>
-    </message>
-    <message>
         <source>&lt;br&gt;Last rebuild: %1 ms for %2 takes (insert %3 µs per take, calibration %4 ms)</source>
         <translation>&lt;br&gt;Letzter Neuaufbau: %1 ms für %2 Aufnahmen (Einfügen %3 µs je Aufnahme, Kalibrierung %4 ms)</translation>
     </message>
@@ -207,6 +203,10 @@
     <message>
         <source>the lesson name holds a control character (a tab, a line break)</source>
         <translation>der Lektionsname enthält ein Steuerzeichen (Tabulator, Zeilenumbruch)</translation>
+    </message>
+    <message>
+        <source>&lt;br&gt;Memory: %1 (tree %2, exact search %3, Ψ %4, frames for DTW %5)</source>
+        <translation>&lt;br&gt;Speicher: %1 (Baum %2, exakte Suche %3, Ψ %4, Bilder für DTW %5)</translation>
     </message>
 </context>
 <context>
