@@ -3,8 +3,6 @@
 
 #include "practice.h"
 
-#include "take_moments.h"
-
 #include <algorithm>
 #include <string>
 
@@ -20,13 +18,15 @@ const char *practiceOutcomeName(PracticeOutcome outcome)
     return "no-match";
 }
 
-PracticeGrade gradeAttempt(const MotionIndex &index, const TakeMoments &attempt, const std::string &target, int nearest)
+PracticeGrade gradeAttempt(const MotionIndex &index, const Eigen::MatrixXd &attempt, const std::string &target,
+                           int nearest)
 {
-    const PsiProfile profile = index.describe(attempt);
     QueryOptions options;
     options.topK = std::max(1, nearest);
     options.withTrace = false;
-    const QueryResult untargeted = index.query(profile, options);
+    // As the Record tab asks: with the DTW second opinion on the nearest takes.
+    PsiProfile profile;
+    const QueryResult untargeted = index.query(attempt, options, &profile);
     options.topK = 1;
     options.targetLabel = target;
     const QueryResult targeted = index.query(profile, options);

@@ -35,10 +35,10 @@ struct PracticeGrade
     std::vector<Match> nearest; // the nearest library takes, best first
 };
 
-// Grades one attempt with the index's calibrated verdict. Throws
-// std::invalid_argument for a take the index cannot describe (another channel
-// count, no motion).
-PracticeGrade gradeAttempt(const MotionIndex &index, const TakeMoments &attempt, const std::string &target,
+// Grades one attempt (its frames, as recorded) with the index's calibrated
+// verdict. Throws std::invalid_argument for a take the index cannot describe
+// (another channel count, no motion).
+PracticeGrade gradeAttempt(const MotionIndex &index, const Eigen::MatrixXd &attempt, const std::string &target,
                            int nearest = 5);
 
 } // namespace motiondex

@@ -9,7 +9,6 @@
 #include "open_library.h"
 #include "practice.h"
 #include "segmentation_study.h"
-#include "take_moments.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -163,14 +162,14 @@ int runSegment(const QStringList &arguments)
             const auto found = std::find_if(segments.begin(), segments.end(), [&](const auto &s) {
                 return scoreSegments({{first, last}}, {s}).matched == 1;
             });
-            whole[int(gradeAttempt(*index, TakeMoments::of(takes[a].frames), takes[a].label).outcome)]++;
+            whole[int(gradeAttempt(*index, takes[a].frames, takes[a].label).outcome)]++;
             if (found == segments.end()) {
                 ++missed;
                 continue;
             }
             const Eigen::MatrixXd frames = stream.frames.middleRows(found->first, found->second - found->first + 1);
             try {
-                cut[int(gradeAttempt(*index, TakeMoments::of(frames), takes[a].label).outcome)]++;
+                cut[int(gradeAttempt(*index, frames, takes[a].label).outcome)]++;
             } catch (const std::invalid_argument &) {
                 ++cut[int(PracticeOutcome::NoMatch)];
             }

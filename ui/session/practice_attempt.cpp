@@ -4,7 +4,6 @@
 #include "practice_attempt.h"
 
 #include "query_export.h"
-#include "take_moments.h"
 
 #include <QDateTime>
 #include <QJsonObject>
@@ -40,7 +39,7 @@ PracticeAttempt gradePracticeAttempt(const MotionIndex &index, const Take &attem
         if (attempt.frames.cols() != index.attributes())
             throw std::invalid_argument("the take has " + std::to_string(attempt.frames.cols())
                                         + " channels; the library's takes have " + layout.describe().toStdString());
-        PracticeGrade grade = motiondex::gradeAttempt(index, TakeMoments::of(attempt.frames), target.toStdString());
+        PracticeGrade grade = motiondex::gradeAttempt(index, attempt.frames, target.toStdString());
         a.reason = QString::fromStdString(grade.targeted.reason);
         if (!references.empty())
             a.channels = channelDifferences(attempt.frames, references, index.normalisation());
