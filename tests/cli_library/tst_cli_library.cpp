@@ -375,7 +375,8 @@ void TestCliLibrary::query()
             QVERIFY(match.value("dtw").toDouble(-1.0) >= previous);
             previous = match.value("dtw").toDouble();
         }
-        QCOMPARE(matches.first().toObject().value("dtw").toDouble(-1.0), 0.0); // the take itself
+        const double itself = matches.first().toObject().value("dtw").toDouble(-1.0);
+        QVERIFY2(itself >= 0.0 && itself < 1e-9, qPrintable(QString::number(itself))); // the take itself
         const QJsonObject top = matches.first().toObject();
         QCOMPARE(top.value("source").toString(), take);
         QCOMPARE(top.value("label").toString(), QStringLiteral("thank"));

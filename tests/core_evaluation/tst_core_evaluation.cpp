@@ -363,7 +363,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     const QueryResult late = grown.query(takes.back().frames, QueryOptions{});
     QCOMPARE(late.dtwReordered, std::size_t(5));
     QCOMPARE(late.matches.front().id, std::int64_t(takes.size() - 1));
-    QCOMPARE(*late.matches.front().dtw, 0.0);
+    QVERIFY(*late.matches.front().dtw < 1e-9); // the index keeps frames in single precision
 }
 
 void tst_CoreEvaluation::cliEvalWritesJson()

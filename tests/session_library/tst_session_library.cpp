@@ -468,11 +468,17 @@ void TestSessionLibrary::indexIsRederivedAsTheLibraryGrows()
     // than channels holds only those beyond its own span, so the shapes differ).
     const int r = lib->snapshot()->featureSpace().components();
     const Eigen::MatrixXd firstZ = lib->snapshot()->featureSpace().basis().leftCols(r);
+    const std::size_t framesBefore = lib->summary().stats.framesBytes; // what the DTW second opinion reads
+    QVERIFY(framesBefore > 0);
 
     // A few takes enrolled one request later: the index is derived again over all of them.
     std::vector<Take> more;
-    for (int i = 12; i < 15; ++i)
+    std::size_t framesAdded = 0;
+    for (int i = 12; i < 15; ++i) {
         more.push_back(loadTake(files.at(i).toStdString(), auslanOptions()));
+        framesAdded += std::size_t(more.back().frames.size()) * sizeof(float);
+    }
+    const Eigen::MatrixXd lastFrames = more.back().frames;
     const auto enrolled = lib.waitImport(lib->enroll(std::move(more)));
     QVERIFY(enrolled);
     QCOMPARE(enrolled->count(ImportItem::Status::Imported), 3);
@@ -488,6 +494,12 @@ void TestSessionLibrary::indexIsRederivedAsTheLibraryGrows()
     // A new Z, from the 15 takes.
     QCOMPARE(lib->snapshot()->featureSpace().components(), r);
     QVERIFY((lib->snapshot()->featureSpace().basis().leftCols(r) - firstZ).cwiseAbs().maxCoeff() > 0.0);
+    // The enrolled takes brought their frames: the last finds itself first, at DTW distance 0.
+    QCOMPARE(s.stats.framesBytes, framesBefore + framesAdded);
+    const auto outcome = lib.query(lastFrames, QueryOptions{});
+    QVERIFY(outcome && outcome->hasResult());
+    QCOMPARE(outcome->result.dtwReordered, std::size_t(5));
+    QVERIFY(*outcome->result.matches.front().dtw < 1e-9); // the index keeps frames in single precision
 }
 
 void TestSessionLibrary::openingIsNotUpToDateBeforeTheDerivation()
