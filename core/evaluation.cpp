@@ -3,12 +3,10 @@
 
 #include "evaluation.h"
 
-#include "dtw_distance.h"
 #include "keep_alive.h"
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <random>
 #include <set>
 #include <stdexcept>

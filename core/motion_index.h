@@ -137,6 +137,12 @@ struct QueryResult
     Verdict verdict;
     std::size_t dtwReordered = 0; // matches the DTW second opinion reordered (0: it did not run)
     std::string psiTopLabel;      // when it ran: the label Ψ put first
+
+    // The second opinion put another label first than Ψ did.
+    bool dtwChangedFirst() const
+    {
+        return dtwReordered > 0 && !matches.empty() && matches.front().label != psiTopLabel;
+    }
 };
 
 // Why one library take was or was not a candidate of a query.

@@ -436,14 +436,13 @@ void RecordPanel::onQueryFinished(const QueryOutcome &outcome)
     m_verdict->setText(describeVerdict(outcome.result.verdict));
     const QueryResult &r = outcome.result;
     const SearchStats &s = r.search;
-    const bool dtwChanged = r.dtwReordered > 0 && !r.matches.empty() && r.matches.front().label != r.psiTopLabel;
     showStatus(tr("Updated %1 · %2 of %3 takes Ψ-scored (%4 search) · query %5")
                    .arg(time)
                    .arg(s.psiEvaluated)
                    .arg(s.libraryTakes)
                    .arg(searchModeText(s.mode))
                    .arg(formatQueryTime(outcome.elapsedMs))
-               + (dtwChanged
+               + (r.dtwChangedFirst()
                       ? tr(" · DTW put \"%1\" before Ψ's \"%2\"")
                             .arg(QString::fromStdString(r.matches.front().label), QString::fromStdString(r.psiTopLabel))
                       : QString()));

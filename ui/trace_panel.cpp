@@ -139,7 +139,7 @@ void TracePanel::refresh()
         const QString psiFirst = QString::fromStdString(r.psiTopLabel);
         m_search->setText(
             m_search->text() + QLatin1Char(' ')
-            + (first == psiFirst
+            + (!r.dtwChangedFirst()
                    ? tr("Second opinion: DTW compared the %1 best matches frame by frame and agrees with Ψ on "
                         "\"%2\".")
                          .arg(r.dtwReordered)

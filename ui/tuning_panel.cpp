@@ -169,15 +169,16 @@ TuningPanel::TuningPanel(QWidget *parent)
     form->addRow(tr("Search"), m_search);
     m_dtwRerank = new QSpinBox;
     m_dtwRerank->setObjectName(QStringLiteral("dtwRerankSpin"));
-    m_dtwRerank->setRange(0, 20);
+    m_dtwRerank->setRange(0, 100); // as the library file allows
     m_dtwRerank->setSpecialValueText(tr("off (Ψ's order)"));
     m_dtwRerank->setPrefix(tr("best "));
     describeControl(m_dtwRerank, tr("Second opinion by DTW"),
                     tr("Compare this many of Ψ's best matches with the motion frame by frame (dynamic time "
                        "warping) and put the nearest first; the verdict then judges that label with Ψ's own "
                        "thresholds. Five was chosen on a signer's earlier sessions, where it gained about a point of "
-                       "right answers, and gained about three on a later session (docs/results.md); it costs a "
-                       "fraction of a millisecond per query."));
+                       "right answers, and gained about three on a later session (docs/results.md). Five DTWs cost "
+                       "well under a millisecond per query for gloves, a few milliseconds for long body-capture "
+                       "takes."));
     form->addRow(tr("Second opinion"), m_dtwRerank);
     m_far = new QDoubleSpinBox;
     m_far->setObjectName(QStringLiteral("farSpin"));

@@ -407,8 +407,9 @@ QString secondOpinionLine(const QueryResult &result)
     const QString first = QString::fromStdString(result.matches.front().label);
     const QString psiFirst = QString::fromStdString(result.psiTopLabel);
     return QStringLiteral("second opinion: DTW reordered the %1 best matches; ").arg(result.dtwReordered)
-           + (first == psiFirst ? QStringLiteral("Psi's first label, \"%1\", stays first\n").arg(first)
-                                : QStringLiteral("it puts \"%1\" first, Psi put \"%2\"\n").arg(first, psiFirst));
+           + (!result.dtwChangedFirst()
+                  ? QStringLiteral("Psi's first label, \"%1\", stays first\n").arg(first)
+                  : QStringLiteral("it puts \"%1\" first, Psi put \"%2\"\n").arg(first, psiFirst));
 }
 
 bool writeFile(const QString &path, const QByteArray &bytes)

@@ -3357,12 +3357,12 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <translation>Zweite Meinung durch DTW</translation>
     </message>
     <message>
-        <source>Compare this many of Ψ&apos;s best matches with the motion frame by frame (dynamic time warping) and put the nearest first; the verdict then judges that label with Ψ&apos;s own thresholds. Five was chosen on a signer&apos;s earlier sessions, where it gained about a point of right answers, and gained about three on a later session (docs/results.md); it costs a fraction of a millisecond per query.</source>
-        <translation>So viele der besten Treffer nach Ψ Bild für Bild mit der Bewegung vergleichen (Dynamic Time Warping) und den nächsten zuerst zeigen; das Urteil bewertet dann diese Bezeichnung mit den eigenen Schwellen von Ψ. Fünf wurde an früheren Sitzungen eines Gebärdenden gewählt, wo es etwa einen Punkt richtiger Antworten brachte, und brachte etwa drei an einer späteren Sitzung (docs/results.md); es kostet einen Bruchteil einer Millisekunde je Abfrage.</translation>
-    </message>
-    <message>
         <source>Second opinion</source>
         <translation>Zweite Meinung</translation>
+    </message>
+    <message>
+        <source>Compare this many of Ψ&apos;s best matches with the motion frame by frame (dynamic time warping) and put the nearest first; the verdict then judges that label with Ψ&apos;s own thresholds. Five was chosen on a signer&apos;s earlier sessions, where it gained about a point of right answers, and gained about three on a later session (docs/results.md). Five DTWs cost well under a millisecond per query for gloves, a few milliseconds for long body-capture takes.</source>
+        <translation>So viele der besten Treffer nach Ψ Bild für Bild mit der Bewegung vergleichen (Dynamic Time Warping) und den nächsten zuerst zeigen; das Urteil bewertet dann diese Bezeichnung mit den eigenen Schwellen von Ψ. Fünf wurde an früheren Sitzungen eines Gebärdenden gewählt, wo es etwa einen Punkt richtiger Antworten brachte, und brachte etwa drei an einer späteren Sitzung (docs/results.md). Fünf DTW-Vergleiche kosten bei Handschuhen weit unter einer Millisekunde je Abfrage, bei langen Körperaufnahmen einige Millisekunden.</translation>
     </message>
 </context>
 <context>
