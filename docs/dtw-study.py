@@ -34,6 +34,7 @@ Needs numpy (Debian: apt-get install python3-numpy; the project's build and
 tests do not). Usage:
     docs/dtw-study.py [--data ../shared/data/auslan-hq] [--splits 1,2,3,4,5,6] [--band 0.1]
     docs/dtw-study.py --verdict [--rate 0.05] [--splits 1,2,3,4,5] [--exclude LABEL,...]
+    docs/dtw-study.py --orders --splits 1,2,3,4,5
 """
 import argparse
 import os
@@ -213,6 +214,29 @@ def verdict(takes, held_out, band, rate, excluded=()):
     return result
 
 
+def orders(takes, held_out, band):
+    """How Ψ's best N (5, 10) are reordered: by DTW over n + m alone (the application), by DTW
+    times (1 − Ψ) or its square (a take Ψ finds much closer needs a larger DTW lead to lose its
+    place), or by the sum of the two ranks. DTW only against Ψ's 10 best, so a split takes seconds."""
+    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out)
+    labels = [label for _, label, _ in library]
+    right = {}
+    for _, label, x in queries:
+        q = normalise(x)
+        scores = psi_all(signature(q), weights, vectors)
+        best = np.argsort(-scores, kind="stable")[:10]
+        nearest = Library([frames[j] for j in best], band)
+        cost, p = nearest.dtw(q) / (len(q) + nearest.lengths), scores[best]
+        right["psi"] = right.get("psi", 0) + (labels[best[0]] == label)
+        for n in (5, 10):
+            c, d = cost[:n], 1.0 - p[:n]
+            ranks = np.arange(n) + np.argsort(np.argsort(c, kind="stable"), kind="stable")
+            for name, key in ((f"dtw-{n}", c), (f"dtw*(1-psi)-{n}", c * d), (f"dtw*(1-psi)^2-{n}", c * d * d),
+                              (f"rank-sum-{n}", ranks)):
+                right[name] = right.get(name, 0) + (labels[best[int(np.argmin(key))]] == label)
+    return {name: 100.0 * hits / len(queries) for name, hits in right.items()}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.path.join(os.path.dirname(__file__), "../../shared/data/auslan-hq"))
@@ -221,19 +245,21 @@ def main():
     parser.add_argument("--verdict", action="store_true", help="compare verdict scores instead of top-1")
     parser.add_argument("--rate", type=float, default=0.05, help="the verdict's false-accept rate")
     parser.add_argument("--exclude", default="", help="labels left out of the library (--verdict), comma-separated")
+    parser.add_argument("--orders", action="store_true", help="compare ways of reordering Ψ's best instead")
     args = parser.parse_args()
     takes = load(args.data)
     results = {}
     excluded = set(filter(None, args.exclude.split(",")))
     for s in [int(v) for v in args.splits.split(",")]:
-        results[s] = verdict(takes, s, args.band, args.rate, excluded) if args.verdict else top1(takes, s, args.band)
+        study = orders if args.orders else top1
+        results[s] = verdict(takes, s, args.band, args.rate, excluded) if args.verdict else study(takes, s, args.band)
         print(f"session {s} held out: " + ", ".join(f"{k} {v:.1f}" for k, v in results[s].items()), flush=True)
     tuning = [s for s in results if s != 6]
     if tuning:
         means = {k: sum(results[s][k] for s in tuning) / len(tuning) for k in results[tuning[0]]}
         print("tuning mean (" + ",".join(map(str, tuning)) + "): " +
               ", ".join(f"{k} {v:.2f}" for k, v in means.items()))
-        if args.verdict:
+        if args.verdict or args.orders:
             return
         chosen = max((k for k in means if k.startswith("rerank")), key=lambda k: means[k])
         print(f"chosen on the tuning splits: {chosen} ({means[chosen]:.2f})")
