@@ -468,7 +468,11 @@ void PracticePanel::showAttempt(const PracticeAttempt &a)
                            .arg(100.0 * v.falseAcceptRate, 0, 'f', 1));
     QStringList nearest;
     for (const Match &m : a.grade->nearest)
-        nearest << tr("%1 (Ψ %2)").arg(QString::fromStdString(m.label)).arg(m.psi, 0, 'f', 3);
+        nearest << (m.dtw ? tr("%1 (Ψ %2, DTW %3)")
+                                .arg(QString::fromStdString(m.label))
+                                .arg(m.psi, 0, 'f', 3)
+                                .arg(*m.dtw, 0, 'f', 2)
+                          : tr("%1 (Ψ %2)").arg(QString::fromStdString(m.label)).arg(m.psi, 0, 'f', 3));
     m_nearest->setText(tr("Nearest references: %1").arg(nearest.join(QStringLiteral(", "))));
     const int shown = std::min<int>(kChannelsShown, int(a.channels.size()));
     m_channels->setRowCount(shown);

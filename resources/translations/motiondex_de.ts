@@ -2431,6 +2431,10 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <source>Practice session</source>
         <translation>Übungssitzung</translation>
     </message>
+    <message>
+        <source>%1 (Ψ %2, DTW %3)</source>
+        <translation>%1 (Ψ %2, DTW %3)</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::RecordPanel</name>

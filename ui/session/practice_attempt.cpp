@@ -103,8 +103,10 @@ QJsonArray practiceJson(const std::vector<PracticeAttempt> &attempts)
                                             {"match_threshold", g.best.matchThreshold}};
             QJsonArray nearest;
             for (const Match &m : g.nearest)
-                nearest.append(
-                    QJsonObject{{"id", qint64(m.id)}, {"label", QString::fromStdString(m.label)}, {"psi", m.psi}});
+                nearest.append(QJsonObject{{"id", qint64(m.id)},
+                                           {"label", QString::fromStdString(m.label)},
+                                           {"psi", m.psi},
+                                           {"dtw", m.dtw ? QJsonValue(*m.dtw) : QJsonValue()}});
             o["nearest"] = nearest;
         }
         QJsonArray channels;
