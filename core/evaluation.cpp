@@ -43,7 +43,7 @@ Evaluation::Evaluation(const std::vector<Take> &takes, std::vector<std::string> 
         }
         labels.push_back(take.label);
         if (keepFrames)
-            m_frames.push_back(std::make_shared<const Eigen::MatrixXf>(take.frames.cast<float>()));
+            m_frames.push_back(framesForIndex(take.frames));
     }
     m_momentsUs = microsecondsSince(start) / double(takes.size());
     setUp(std::move(labels), std::move(groups), std::move(heldOut));

@@ -106,7 +106,7 @@ DerivationResult deriveIndex(const DerivationInput &input, const IndexParams &pa
         takes.ids.push_back(input.id(i));
         takes.labels.push_back(input.label(i));
         takes.groups.push_back(input.group ? input.group(i) : std::string());
-        if (input.frames && params.dtwRerank > 1)
+        if (input.frames && params.secondOpinionReadsFrames())
             takes.frames.push_back(input.frames(i));
         ++kept;
     }

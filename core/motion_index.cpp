@@ -424,7 +424,7 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
         || takes.groups.size() != count || (!takes.frames.empty() && takes.frames.size() != count))
         throw std::invalid_argument("the takes' Ψ profiles do not match their count");
     // Frames the second opinion would never read are not kept.
-    if (params.dtwRerank > 1)
+    if (params.secondOpinionReadsFrames())
         core->frames = std::move(takes.frames);
     core->attributes = n;
     core->k = int(std::min<Eigen::Index>(takes.k, std::max(1, params.psiK)));
@@ -643,7 +643,7 @@ void MotionIndex::insert(IndexedTake take)
                             take.profile.vectors.data() + std::size_t(core.attributes) * k);
     extra.psiWeights.insert(extra.psiWeights.end(), take.profile.weights.data(), take.profile.weights.data() + k);
     extra.weightSum.push_back(take.profile.weights.head(Eigen::Index(k)).sum());
-    extra.frames.push_back(core.params.dtwRerank > 1 ? std::move(take.frames) : nullptr);
+    extra.frames.push_back(core.params.secondOpinionReadsFrames() ? std::move(take.frames) : nullptr);
     const std::vector<float> point = storedPoint(boundPointOf(storedProfile(slot)));
     extra.boundPoints.insert(extra.boundPoints.end(), point.begin(), point.end());
     appendNorms(point, m_core->br, extra.boundNorms);
@@ -933,6 +933,11 @@ const double *MotionIndex::storedWeights(Slot slot) const
     const std::size_t k = std::size_t(core.k);
     return slot < core.size() ? core.psiWeights.data() + std::size_t(slot) * k
                               : m_extra->psiWeights.data() + std::size_t(slot - core.size()) * k;
+}
+
+std::shared_ptr<const Eigen::MatrixXf> framesForIndex(const Eigen::MatrixXd &frames)
+{
+    return std::make_shared<const Eigen::MatrixXf>(frames.cast<float>());
 }
 
 const Eigen::MatrixXf *MotionIndex::framesOf(Slot slot) const

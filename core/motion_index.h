@@ -62,6 +62,8 @@ struct IndexParams
     // of five DTWs per query.
     int dtwRerank = 5;
     double dtwBand = 0.1;
+    // Reordering fewer than two matches changes nothing, so only then are frames kept.
+    bool secondOpinionReadsFrames() const { return dtwRerank > 1; }
     // The paper's tree replicates a take into up to 3ʳ leaves. The index
     // materialises as many levels as fit in this many bytes per take and
     // filters the rest inside the buckets (same candidates, see IntervalTree),
@@ -204,6 +206,9 @@ struct IndexedTake
     // this take is among the matches it would reorder). Shared, not copied.
     std::shared_ptr<const Eigen::MatrixXf> frames;
 };
+
+// A take's frames as the index keeps them for the second opinion: in single precision.
+std::shared_ptr<const Eigen::MatrixXf> framesForIndex(const Eigen::MatrixXd &frames);
 
 // Many takes in the layout the index keeps (one flat array per field), so a
 // large library is handed over without a second copy of its Ψ profiles.

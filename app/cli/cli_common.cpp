@@ -385,9 +385,7 @@ MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &
     input.moments = [&](std::size_t i) { return moments[i]; };
     input.id = [](std::size_t i) { return std::int64_t(i); };
     input.label = [&](std::size_t i) { return takes[i].label; };
-    input.frames = [&](std::size_t i) {
-        return std::make_shared<const Eigen::MatrixXf>(takes[i].frames.cast<float>());
-    };
+    input.frames = [&](std::size_t i) { return framesForIndex(takes[i].frames); };
     DerivationResult derived = deriveIndex(input, params);
     for (const auto &[i, reason] : derived.unindexed)
         err() << "note: " << QString::fromStdString(takes[i].source)

@@ -274,9 +274,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     const LoadedLibrary attempts = loadTakes(sharedDataPath("auslan-hq/tctodd5").toStdString(), auslanOptions());
     const std::vector<Take> &takes = library.takes;
     QVERIFY(takes.size() > 100 && attempts.takes.size() > 100);
-    auto framesOf = [&](std::size_t i) {
-        return std::make_shared<const Eigen::MatrixXf>(takes[i].frames.cast<float>());
-    };
+    auto framesOf = [&](std::size_t i) { return framesForIndex(takes[i].frames); };
     auto build = [&](std::size_t count, bool withFrames) {
         DerivationInput input;
         input.count = count;

@@ -283,7 +283,7 @@ LibraryWorker::Entry LibraryWorker::makeEntry(const Take &take, quint64 checksum
     }
     try {
         entry.moments = std::make_shared<const TakeMoments>(TakeMoments::of(take.frames));
-        entry.frames = std::make_shared<const Eigen::MatrixXf>(take.frames.cast<float>());
+        entry.frames = framesForIndex(take.frames);
     } catch (const std::invalid_argument &e) {
         entry.reason = QString::fromUtf8(e.what());
     }
