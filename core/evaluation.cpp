@@ -257,37 +257,47 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
         // The shipped search against a full scan, and the verdict.
         QueryOptions modeOptions = optionsFor(q, options.search);
         modeOptions.withVerdict = true;
-        const QueryResult result = index.query(profile, modeOptions);
-        const QueryResult scan = options.search == SearchMode::Scan
+        // The second opinion and the verdict may read more matches than the top-k compared with the scan.
+        const std::size_t topK = std::size_t(std::max(options.topK, 0));
+        if (options.dtwRerank > 0)
+            modeOptions.topK = std::max(options.topK, int(index.secondOpinionMatches(modeOptions)));
+        QueryResult result = index.query(profile, modeOptions);
+        const QueryResult scan = options.search == SearchMode::Scan && result.matches.size() == topK
                                      ? result
                                      : index.query(profile, optionsFor(q, SearchMode::Scan));
         const std::int64_t fullTop1 = scan.matches.empty() ? -1 : scan.matches.front().id;
         row.top1FullScan += fullTop1 >= 0 && m_labelIds[std::size_t(fullTop1)] == m_labelIds[q] ? 1.0 : 0.0;
         row.fullScanTop1Kept += fullTop1 >= 0 && kept.count(fullTop1) ? 1.0 : 0.0;
-        bool equal = result.matches.size() == scan.matches.size();
-        for (std::size_t i = 0; equal && i < result.matches.size(); ++i)
+        bool equal = std::min(result.matches.size(), topK) == scan.matches.size();
+        for (std::size_t i = 0; equal && i < scan.matches.size(); ++i)
             equal = result.matches[i].id == scan.matches[i].id;
         row.topkEqualFullScan += equal ? 1.0 : 0.0;
         row.psiEvaluatedFraction += double(result.search.psiEvaluated) / double(std::max<std::size_t>(1, libraryTakes));
 
         const bool enrolled = relevant > 0;
         const bool unknown = !enrolled && perLabel[m_labelIds[q]] == 0;
-        const Verdict &verdict = result.verdict;
-        // The second opinion, and the verdict on its label: Ψ's own ratio for that
-        // label against the same thresholds (a DTW score did not carry over to a
-        // later session: docs/results.md).
+        // The second opinion (the application's answer), and Ψ's order alone; when
+        // the verdict reads DTW, Ψ's order is judged with DTW's ratio too, since
+        // its thresholds were calibrated with it.
         std::string reorderedLabel = result.matches.empty() ? std::string() : result.matches.front().label;
-        Verdict reorderedVerdict = verdict;
+        Verdict reorderedVerdict = result.verdict;
         if (options.dtwRerank > 0 && (enrolled || unknown)) {
+            const Eigen::MatrixXd frames = m_frames[q]->cast<double>();
+            if (index.verdictReadsDtw()) {
+                QueryResult psiOrder = result;
+                QueryOptions o = modeOptions;
+                o.dtwRerank = 0;
+                index.reorderByDtw(psiOrder, profile, frames, o);
+                result.verdict = psiOrder.verdict;
+            }
             const auto start = Clock::now();
             QueryResult reordered = result;
-            QueryOptions o = optionsFor(q, options.search);
-            o.withVerdict = true;
-            index.reorderByDtw(reordered, profile, m_frames[q]->cast<double>(), o);
+            index.reorderByDtw(reordered, profile, frames, modeOptions);
             row.dtwRerankUs += microsecondsSince(start);
             reorderedLabel = reordered.matches.empty() ? std::string() : reordered.matches.front().label;
             reorderedVerdict = reordered.verdict;
         }
+        const Verdict &verdict = result.verdict;
         if (enrolled) {
             ++row.enrolledQueries;
             row.top1LabelAccuracy += !result.matches.empty() && result.matches.front().label == m_labels[q] ? 1.0 : 0.0;

@@ -1280,12 +1280,25 @@ QueryResult MotionIndex::query(const PsiProfile &profile, const QueryOptions &op
     return result;
 }
 
+bool MotionIndex::verdictReadsDtw() const
+{
+    return params().verdict.score == VerdictParams::Score::RatioDtw && params().secondOpinionReadsFrames();
+}
+
+std::size_t MotionIndex::secondOpinionMatches(const QueryOptions &options) const
+{
+    return std::size_t(std::max({options.dtwRerank.value_or(params().dtwRerank), 0,
+                                 verdictReadsDtw() && options.withVerdict ? kVerdictDtwMatches : 0}));
+}
+
 QueryResult MotionIndex::query(const Eigen::MatrixXd &frames, const QueryOptions &options, PsiProfile *profileOut) const
 {
     const PsiProfile profile = describe(TakeMoments::of(frames));
     QueryOptions wider = options;
-    wider.topK = std::max(options.topK, options.dtwRerank.value_or(params().dtwRerank));
+    wider.topK = std::max(options.topK, int(secondOpinionMatches(options)));
+    wider.withVerdict = false; // judged once, after the second opinion
     QueryResult result = query(profile, wider);
+    wider.withVerdict = options.withVerdict;
     reorderByDtw(result, profile, frames, wider);
     if (result.matches.size() > std::size_t(std::max(options.topK, 0)))
         result.matches.resize(std::size_t(std::max(options.topK, 0)));
@@ -1294,35 +1307,69 @@ QueryResult MotionIndex::query(const Eigen::MatrixXd &frames, const QueryOptions
     return result;
 }
 
+std::vector<std::pair<std::string, double>> MotionIndex::secondOpinion(std::vector<Match> &matches,
+                                                                       const Eigen::MatrixXd &frames,
+                                                                       std::size_t reorder, std::size_t measure) const
+{
+    // The matches measured are a prefix of the list: up to the first without
+    // frames. DTW's ratio needs all `measure` of them, each short enough.
+    const std::size_t wanted = std::min(measure, matches.size());
+    bool forRatio = frames.rows() <= kVerdictDtwMaxFrames;
+    const std::size_t limit = frames.cols() == attributes()
+                                  ? std::min(matches.size(), std::max(reorder, forRatio ? wanted : 0))
+                                  : 0;
+    std::vector<const Eigen::MatrixXf *> takes;
+    for (std::size_t i = 0; i < limit; ++i) {
+        const auto slot = slotOf(matches[i].id);
+        const Eigen::MatrixXf *take = slot ? framesOf(*slot) : nullptr;
+        forRatio = forRatio && take && take->rows() <= kVerdictDtwMaxFrames;
+        if (!take || (i >= reorder && !forRatio))
+            break;
+        takes.push_back(take);
+    }
+    if (takes.empty())
+        return {};
+    const InputNormalisation &input = normalisation();
+    const Eigen::MatrixXd query = input.apply(frames);
+    std::vector<std::pair<std::string, double>> measured;
+    for (std::size_t i = 0; i < takes.size(); ++i)
+        measured.emplace_back(matches[i].label,
+                              dtwDistance(query, input.apply(takes[i]->cast<double>()), params().dtwBand));
+    if (reorder >= 2 && takes.size() >= reorder) {
+        for (std::size_t i = 0; i < reorder; ++i)
+            matches[i].dtw = measured[i].second;
+        std::stable_sort(matches.begin(), matches.begin() + std::ptrdiff_t(reorder),
+                         [](const Match &a, const Match &b) { return *a.dtw < *b.dtw; });
+    }
+    if (!forRatio || takes.size() < wanted)
+        measured.clear();
+    return measured;
+}
+
 void MotionIndex::reorderByDtw(QueryResult &result, const PsiProfile &profile, const Eigen::MatrixXd &frames,
                                const QueryOptions &options) const
 {
     const int wanted = options.dtwRerank.value_or(params().dtwRerank);
-    const std::size_t count = std::min(result.matches.size(), std::size_t(std::max(wanted, 0)));
-    if (count < 2 || frames.cols() != attributes())
-        return;
-    std::vector<const Eigen::MatrixXf *> takes;
-    for (std::size_t i = 0; i < count; ++i) {
-        const auto slot = slotOf(result.matches[i].id);
-        const Eigen::MatrixXf *take = slot ? framesOf(*slot) : nullptr;
-        if (!take)
-            return; // nothing to compare with: Ψ's order stands
-        takes.push_back(take);
+    const std::size_t reorder = std::min(result.matches.size(), std::size_t(std::max(wanted, 0)));
+    const std::string psiTop = result.matches.empty() ? std::string() : result.matches.front().label;
+    const auto measured = secondOpinion(result.matches, frames, reorder,
+                                        verdictReadsDtw() ? std::size_t(kVerdictDtwMatches) : 0);
+    if (reorder >= 2 && result.matches.front().dtw) {
+        result.psiTopLabel = psiTop;
+        result.dtwReordered = reorder;
     }
-    const InputNormalisation &input = normalisation();
-    const Eigen::MatrixXd query = input.apply(frames);
-    for (std::size_t i = 0; i < count; ++i)
-        result.matches[i].dtw = dtwDistance(query, input.apply(takes[i]->cast<double>()), params().dtwBand);
-    result.psiTopLabel = result.matches.front().label;
-    std::stable_sort(result.matches.begin(), result.matches.begin() + std::ptrdiff_t(count),
-                     [](const Match &a, const Match &b) { return *a.dtw < *b.dtw; });
-    result.dtwReordered = count;
-    // A targeted question's verdict is about its target, whatever comes first.
-    if (options.withVerdict && !options.targetLabel && result.matches.front().label != result.psiTopLabel) {
-        QueryOptions picked = options;
-        picked.targetLabel = result.matches.front().label;
-        result.verdict = calibration().judge(evidence(profile, picked));
-    }
+    if (!options.withVerdict || m_alive == 0)
+        return; // an empty library's reason is query()'s
+    // A targeted question's verdict is about its target, whatever comes first;
+    // otherwise about the first label, as a targeted question would get it when
+    // that is not Ψ's.
+    QueryOptions asked = options;
+    if (!options.targetLabel && !result.matches.empty() && result.matches.front().label != psiTop)
+        asked.targetLabel = result.matches.front().label;
+    VerdictEvidence e = evidence(profile, asked);
+    if (verdictReadsDtw() && !measured.empty())
+        e.dtwRatio = dtwRatioOf(measured, e.label);
+    result.verdict = calibration().judge(e, options.targetLabel.value_or(std::string()));
 }
 
 VerdictEvidence MotionIndex::evidence(const PsiProfile &profile, const QueryOptions &options) const
@@ -1483,8 +1530,61 @@ void MotionIndex::calibrate(unsigned threads)
             }
         },
         threads, 1);
+    if (verdictReadsDtw())
+        addSecondOpinion(samples, queries, options, threads);
     core.calibration = VerdictCalibration::fit(samples, core.params.verdict);
     core.calibrationMs = millisecondsSince(start);
+}
+
+void MotionIndex::addSecondOpinion(std::vector<VerdictSample> &samples, const std::vector<Slot> &queries,
+                                   const std::vector<QueryOptions> &options, unsigned threads) const
+{
+    // Each sample asks what a query given as its frames asks (reorderByDtw):
+    // Ψ's best matches, DTW over them, and the verdict's evidence for the label
+    // DTW puts first. One exact search per question: unlike the Ψ-only
+    // evidence above, the matches themselves are needed, not only the best labels.
+    const auto reorder = std::size_t(std::max(params().dtwRerank, 0));
+    const std::size_t measure = std::max(reorder, std::size_t(kVerdictDtwMatches));
+    parallelFor(
+        samples.size(),
+        [&](std::size_t i) {
+            const Slot q = queries[i];
+            const Eigen::MatrixXf *own = framesOf(q);
+            if (!own || own->rows() > kVerdictDtwMaxFrames)
+                return; // judged on Ψ alone, as a query of its length is
+            const Eigen::MatrixXd frames = own->cast<double>();
+            const PsiProfile profile = storedProfile(q);
+            const auto judgeAsAQuery = [&](VerdictEvidence &e, QueryOptions asked) {
+                if (!e.found)
+                    return;
+                asked.topK = int(measure);
+                SearchStats ignored;
+                std::vector<Match> matches = exactSearch(profile, asked, ignored);
+                const auto measured = secondOpinion(matches, frames, reorder, measure);
+                if (measured.empty())
+                    return;
+                const std::string &first = matches.front().label;
+                if (first != e.label) {
+                    // DTW's label: its best take is among the matches, ahead of the one
+                    // DTW picked, and Ψ's first is the best of the other labels.
+                    double ownPsi = 0.0;
+                    double otherPsi = 0.0;
+                    for (const Match &m : matches) {
+                        double &best = m.label == first ? ownPsi : otherPsi;
+                        best = std::max(best, m.psi);
+                    }
+                    e.label = first;
+                    e.psi = ownPsi;
+                    e.otherPsi = otherPsi;
+                }
+                e.dtwRatio = dtwRatioOf(measured, e.label);
+            };
+            judgeAsAQuery(samples[i].evidence, options[i]);
+            QueryOptions unknown = options[i];
+            unknown.excludeLabels.push_back(m_core->labelIds[q]);
+            judgeAsAQuery(samples[i].unknown, unknown);
+        },
+        threads, 1);
 }
 
 std::vector<TraceStep> MotionIndex::trace(const Eigen::VectorXd &feature) const

@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace motiondex {
@@ -290,15 +291,20 @@ public:
     // asks. `profile`, when given, receives the query's profile.
     QueryResult query(const Eigen::MatrixXd &frames, const QueryOptions &options, PsiProfile *profile = nullptr) const;
     // The DTW second opinion on a result of query(profile, …) for the same
-    // frames: its first N matches (QueryOptions::dtwRerank, else
-    // IndexParams::dtwRerank) reordered by DTW distance to the query, nearest
-    // first. When that puts another label first and the question was not
-    // targeted, the verdict is judged on that label: Ψ's evidence for it
-    // against the same thresholds, so the verdict never trusts DTW more than
-    // Ψ (docs/verdict.md). Leaves the result alone when N < 2, or when a
-    // match among the first N has no frames in the index.
+    // frames, and the verdict after it. DTW measures the first
+    // secondOpinionMatches() matches; the first N (QueryOptions::dtwRerank, else
+    // IndexParams::dtwRerank) are reordered by their distance, nearest first.
+    // When that puts another label first and the question was not targeted,
+    // the verdict is judged on that label as a targeted question would be
+    // (docs/verdict.md). With the RatioDtw score it reads DTW's ratio over the
+    // first kVerdictDtwMatches. Reorders nothing when N < 2 or when one of the
+    // first N has no frames in the index; DTW's ratio needs all of its matches'.
     void reorderByDtw(QueryResult &result, const PsiProfile &profile, const Eigen::MatrixXd &frames,
                       const QueryOptions &options) const;
+    // How many of the best matches a query given as frames needs for its second opinion and verdict.
+    std::size_t secondOpinionMatches(const QueryOptions &options) const;
+    // The verdict's score reads DTW (VerdictParams::Score::RatioDtw) and the index keeps frames.
+    bool verdictReadsDtw() const;
     std::optional<PruneExplanation> explain(std::int64_t id, const PsiProfile &query) const;
     // What the verdict of query(profile, options) scores: the best label and
     // the best of the others, or with options.targetLabel the target's best
@@ -361,7 +367,17 @@ private:
     // The best label's best Ψ and the best Ψ of any other label, in one walk.
     VerdictEvidence bestTwoLabels(const PsiProfile &query, const QueryOptions &options) const;
     bool visible(Slot slot, const QueryOptions &options) const;
+    // DTW from the query to the first `measure` matches (a prefix: up to the first
+    // without frames), reordering the first `reorder` when it measured them all.
+    // Returns (label, distance) of every match measured, or nothing when it could
+    // not measure all `measure`.
+    std::vector<std::pair<std::string, double>> secondOpinion(std::vector<Match> &matches,
+                                                              const Eigen::MatrixXd &frames, std::size_t reorder,
+                                                              std::size_t measure) const;
     void calibrate(unsigned threads);
+    // The calibration's samples as the application's queries see them: DTW's label and ratio.
+    void addSecondOpinion(std::vector<VerdictSample> &samples, const std::vector<Slot> &queries,
+                          const std::vector<QueryOptions> &options, unsigned threads) const;
 
     std::shared_ptr<const Core> m_core;
     // The overlay since the build. Shared until changed (copy on write).

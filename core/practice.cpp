@@ -24,12 +24,12 @@ PracticeGrade gradeAttempt(const MotionIndex &index, const Eigen::MatrixXd &atte
     QueryOptions options;
     options.topK = std::max(1, nearest);
     options.withTrace = false;
-    // As the Record tab asks: with the DTW second opinion on the nearest takes.
-    PsiProfile profile;
-    const QueryResult untargeted = index.query(attempt, options, &profile);
+    // As the Record tab asks: with the DTW second opinion on the nearest takes,
+    // and the targeted question with DTW's view of the target too.
+    const QueryResult untargeted = index.query(attempt, options);
     options.topK = 1;
     options.targetLabel = target;
-    const QueryResult targeted = index.query(profile, options);
+    const QueryResult targeted = index.query(attempt, options);
 
     PracticeGrade grade;
     grade.target = target;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 namespace motiondex {
@@ -43,13 +44,15 @@ const char *verdictScoreName(VerdictParams::Score score)
     case VerdictParams::Score::Psi: return "psi";
     case VerdictParams::Score::Margin: return "margin";
     case VerdictParams::Score::Ratio: return "ratio";
+    case VerdictParams::Score::RatioDtw: return "ratio-dtw";
     }
     return "ratio";
 }
 
 bool parseVerdictScore(const std::string &name, VerdictParams::Score &score)
 {
-    for (auto s : {VerdictParams::Score::Psi, VerdictParams::Score::Margin, VerdictParams::Score::Ratio}) {
+    for (auto s : {VerdictParams::Score::Psi, VerdictParams::Score::Margin, VerdictParams::Score::Ratio,
+                   VerdictParams::Score::RatioDtw}) {
         if (name == verdictScoreName(s)) {
             score = s;
             return true;
@@ -68,6 +71,32 @@ const char *verdictKindName(VerdictKind kind)
     return "no-match";
 }
 
+double dtwRatioOf(const std::vector<std::pair<std::string, double>> &measured, const std::string &label)
+{
+    double own = HUGE_VAL;
+    double other = HUGE_VAL;
+    for (const auto &[l, distance] : measured) {
+        double &nearest = l == label ? own : other;
+        nearest = std::min(nearest, distance);
+    }
+    if (own == HUGE_VAL || other == HUGE_VAL)
+        return HUGE_VAL;
+    // A take DTW finds identical (distance 0) is capped as Ψ's ratio caps it.
+    return other / std::max(own, 1e-6);
+}
+
+namespace {
+
+// Distances 1 − Ψ; a perfect match (distance 0) is capped rather than infinite.
+double psiRatio(const VerdictEvidence &evidence)
+{
+    const double own = std::max(1.0 - evidence.psi, 1e-6);
+    const double other = std::max(1.0 - evidence.otherPsi, 0.0);
+    return other / own;
+}
+
+} // namespace
+
 double VerdictCalibration::score(const VerdictEvidence &evidence) const
 {
     if (!evidence.found)
@@ -75,12 +104,8 @@ double VerdictCalibration::score(const VerdictEvidence &evidence) const
     switch (m_params.score) {
     case VerdictParams::Score::Psi: return evidence.psi;
     case VerdictParams::Score::Margin: return evidence.psi - evidence.otherPsi;
-    case VerdictParams::Score::Ratio: {
-        // Distances 1 − Ψ; a perfect match (distance 0) is capped rather than infinite.
-        const double own = std::max(1.0 - evidence.psi, 1e-6);
-        const double other = std::max(1.0 - evidence.otherPsi, 0.0);
-        return other / own;
-    }
+    case VerdictParams::Score::Ratio: return psiRatio(evidence);
+    case VerdictParams::Score::RatioDtw: return std::min(psiRatio(evidence), evidence.dtwRatio);
     }
     return evidence.psi;
 }
@@ -168,16 +193,11 @@ Verdict VerdictCalibration::judge(const VerdictEvidence &evidence, const std::st
     const Thresholds &t = thresholdsFor(evidence.label);
     Verdict verdict = judgeWith(evidence, t, target);
     if (evidence.found && !isCalibrated()) {
-        verdict = Verdict{VerdictKind::Uncertain,
-                          evidence.label,
-                          verdict.score,
-                          evidence.psi,
-                          0.0,
-                          0.0,
-                          1.0,
-                          false,
-                          target,
-                          "the library is too small to calibrate a verdict (it needs takes of at least two labels)"};
+        verdict.kind = VerdictKind::Uncertain;
+        verdict.matchThreshold = 0.0;
+        verdict.uncertainThreshold = 0.0;
+        verdict.falseAcceptRate = 1.0;
+        verdict.reason = "the library is too small to calibrate a verdict (it needs takes of at least two labels)";
     }
     verdict.labelThresholds = evidence.found && &t != &m_pooled;
     return verdict;
@@ -191,6 +211,10 @@ Verdict VerdictCalibration::judgeWith(const VerdictEvidence &evidence, const Thr
     verdict.label = evidence.label;
     verdict.psi = evidence.psi;
     verdict.score = score(evidence);
+    if (m_params.score == VerdictParams::Score::RatioDtw) {
+        verdict.psiRatio = psiRatio(evidence);
+        verdict.dtwRatio = evidence.dtwRatio;
+    }
     if (!evidence.found) {
         verdict.reason = target.empty() ? "the library has no take to compare with"
                                         : "the library has no take labelled \"" + target + "\"";
@@ -208,6 +232,12 @@ Verdict VerdictCalibration::judgeWith(const VerdictEvidence &evidence, const Thr
     } else {
         verdict.kind = VerdictKind::NoMatch;
         verdict.reason = "score below the uncertain threshold";
+    }
+    if (std::isfinite(verdict.dtwRatio)) {
+        char parts[96];
+        std::snprintf(parts, sizeof parts, " (the lesser of Ψ's ratio %.2f and DTW's %.2f)", verdict.psiRatio,
+                      verdict.dtwRatio);
+        verdict.reason += parts;
     }
     return verdict;
 }

@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace motiondex {
@@ -24,9 +26,18 @@ struct VerdictParams
     enum class Score {
         Psi,    // Ψ of the best match
         Margin, // Ψ of the best match minus Ψ of the best match of any other label
-        Ratio   // (1 − Ψ of the best other label) / (1 − Ψ of the best match): how many times closer
+        Ratio,  // (1 − Ψ of the best other label) / (1 − Ψ of the best match): how many times closer
+        // The lesser of the ratio and DTW's own: among Ψ's best kVerdictDtwMatches
+        // matches, the DTW distance of the nearest take of another label over the
+        // nearest of this one. Both must say the label is ahead. DTW's ratio
+        // needs the takes' frames (IndexParams::dtwRerank > 1) and a query given
+        // as frames; without them it is the ratio alone.
+        RatioDtw
     };
-    Score score = Score::Ratio;
+    // RatioDtw was chosen on the Auslan tuning splits (docs/verdict.md): it
+    // accepted more right answers than the ratio at every rate tried, on every
+    // split, for no more wrong labels.
+    Score score = Score::RatioDtw;
     // "match" at or above the score where this share of the calibration's wrong
     // answers remains; "uncertain" down to where `uncertainRate` remains. The
     // defaults were chosen on Auslan sessions 1–5 only (docs/verdict.md): at 5%
@@ -41,7 +52,17 @@ struct VerdictParams
     bool operator==(const VerdictParams &) const = default;
 };
 
-const char *verdictScoreName(VerdictParams::Score score); // "psi", "margin", "ratio"
+// How many of Ψ's best matches DTW's ratio compares (VerdictParams::Score::RatioDtw).
+// Ten: other labels are rarely among the first five (docs/verdict.md).
+inline constexpr int kVerdictDtwMatches = 10;
+// DTW's ratio is measured only when the query and those matches have at most
+// this many frames; longer takes are judged on Ψ's ratio alone. DTW's cost
+// grows with the square of the length: ten 6,000-frame walks cost seconds
+// per question, and the calibration asks two questions of every sample.
+// Signs (at most 96 frames in Auslan) and gait windows fit.
+inline constexpr long kVerdictDtwMaxFrames = 256;
+
+const char *verdictScoreName(VerdictParams::Score score); // "psi", "margin", "ratio", "ratio-dtw"
 bool parseVerdictScore(const std::string &name, VerdictParams::Score &score);
 
 enum class VerdictKind { NoMatch, Uncertain, Match };
@@ -54,13 +75,24 @@ struct VerdictEvidence
     double psi = 0.0;      // its Ψ
     double otherPsi = 0.0; // Ψ of the best match of any other label (0 when the library has one label)
     bool found = false;    // false: the library had nothing to compare with
+    // DTW's ratio for `label` (dtwRatioOf); infinite when it was not measured.
+    double dtwRatio = std::numeric_limits<double>::infinity();
 };
+
+// DTW's ratio for a label among the matches DTW measured (label, distance): the
+// nearest distance of another label over the label's nearest. Infinite when
+// the matches hold no take of the label or none of another: then DTW adds no
+// doubt, and the verdict is Ψ's.
+double dtwRatioOf(const std::vector<std::pair<std::string, double>> &measured, const std::string &label);
 
 struct Verdict
 {
     VerdictKind kind = VerdictKind::NoMatch;
-    std::string label;               // the label it matches, or looked most like
-    double score = 0.0;              // the verdict's score for that label
+    std::string label;  // the label it matches, or looked most like
+    double score = 0.0; // the verdict's score for that label
+    // The two parts of a RatioDtw score; DTW's is infinite when it was not measured.
+    double psiRatio = 0.0;
+    double dtwRatio = std::numeric_limits<double>::infinity();
     double psi = 0.0;                // Ψ of that label's best take
     double matchThreshold = 0.0;     // the score "match" needs
     double uncertainThreshold = 0.0; // the score "uncertain" needs

@@ -33,7 +33,7 @@ only, no label's own).
 Needs numpy (Debian: apt-get install python3-numpy; the project's build and
 tests do not). Usage:
     docs/dtw-study.py [--data ../shared/data/auslan-hq] [--splits 1,2,3,4,5,6] [--band 0.1]
-    docs/dtw-study.py --verdict [--rate 0.05] [--splits 1,2,3,4,5] [--exclude LABEL,...]
+    docs/dtw-study.py --verdict [--rate 0.05] [--splits 1,2,3,4,5] [--exclude LABEL,...] [--dtw-matches 10]
     docs/dtw-study.py --orders --splits 1,2,3,4,5
 """
 import argparse
@@ -149,7 +149,7 @@ def top1(takes, held_out, band):
     return {name: 100.0 * hits / len(queries) for name, hits in right.items()}
 
 
-def verdict(takes, held_out, band, rate, excluded=()):
+def verdict(takes, held_out, band, rate, excluded=(), dtw_matches=10):
     """Verdict scores, calibrated as the application does (simplified: pooled thresholds only).
 
     Every library take queries the rest with its session left out (a sample of a right or a
@@ -158,7 +158,10 @@ def verdict(takes, held_out, band, rate, excluded=()):
     - psi: the application's ratio, (1 − Ψ of the best other label) / (1 − Ψ of the best match);
     - rerank-psi: the same ratio for the label DTW picks among Ψ's best 5;
     - rerank-dtw: that label, scored by DTW: the nearest take of another label among Ψ's best
-      10 over its nearest take (10 when the 10 hold no other label).
+      10 over its nearest take (10 when the 10 hold no other label);
+    - rerank-min: that label, scored by the lesser of its rerank-psi and DTW's ratio over Ψ's
+      best 10 (DTW's ratio infinite when they hold no other label): the application's
+      `ratio-dtw` score (core/verdict.h); with --dtw-matches 5, DTW's ratio over the best 5.
     Labels in `excluded` are left out of the library; their queries count as unknown motions.
     """
     library, queries, normalise, frames, weights, vectors = prepare(takes, held_out, excluded)
@@ -180,9 +183,13 @@ def verdict(takes, held_out, band, rate, excluded=()):
         nearest = cost[labels[order] == picked].min()
         others = cost[labels[order] != picked]
         dtw_ratio = others.min() / max(nearest, 1e-12) if others.size else 10.0
+        few, few_cost = labels[order[:dtw_matches]], cost[:dtw_matches]
+        few_others = few_cost[few != picked]
+        dtw_min_ratio = few_others.min() / max(few_cost[few == picked].min(), 1e-6) if few_others.size else np.inf
         return {"psi": (labels[order[0]], psi_ratio(labels[order[0]])),
                 "rerank-psi": (picked, psi_ratio(picked)),
-                "rerank-dtw": (picked, dtw_ratio)}
+                "rerank-dtw": (picked, dtw_ratio),
+                "rerank-min": (picked, min(psi_ratio(picked), dtw_min_ratio))}
 
     wrong = {}
     for j, (session, label, _) in enumerate(library):
@@ -245,6 +252,7 @@ def main():
     parser.add_argument("--verdict", action="store_true", help="compare verdict scores instead of top-1")
     parser.add_argument("--rate", type=float, default=0.05, help="the verdict's false-accept rate")
     parser.add_argument("--exclude", default="", help="labels left out of the library (--verdict), comma-separated")
+    parser.add_argument("--dtw-matches", type=int, default=10, help="how many of Ψ's best DTW's ratio compares (--verdict)")
     parser.add_argument("--orders", action="store_true", help="compare ways of reordering Ψ's best instead")
     args = parser.parse_args()
     takes = load(args.data)
@@ -252,7 +260,7 @@ def main():
     excluded = set(filter(None, args.exclude.split(",")))
     for s in [int(v) for v in args.splits.split(",")]:
         study = orders if args.orders else top1
-        results[s] = verdict(takes, s, args.band, args.rate, excluded) if args.verdict else study(takes, s, args.band)
+        results[s] = verdict(takes, s, args.band, args.rate, excluded, args.dtw_matches) if args.verdict else study(takes, s, args.band)
         print(f"session {s} held out: " + ", ".join(f"{k} {v:.1f}" for k, v in results[s].items()), flush=True)
     tuning = [s for s in results if s != 6]
     if tuning:

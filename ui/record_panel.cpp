@@ -29,6 +29,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace motiondex {
 
 namespace {
@@ -72,11 +74,16 @@ QString describeVerdict(const Verdict &v)
     }
     if (v.matchThreshold <= 0.0)
         return head + QStringLiteral("<br>") + QString::fromStdString(v.reason).toHtmlEscaped();
+    const QString parts = std::isfinite(v.dtwRatio) ? QObject::tr("<br>the lesser of Ψ's ratio %1 and DTW's %2")
+                                                          .arg(v.psiRatio, 0, 'f', 2)
+                                                          .arg(v.dtwRatio, 0, 'f', 2)
+                                                    : QString();
     return head
            + QObject::tr("<br>score %1 (match needs %2; %3% of the library's wrong answers score this high)")
                  .arg(v.score, 0, 'f', 2)
                  .arg(v.matchThreshold, 0, 'f', 2)
-                 .arg(100.0 * v.falseAcceptRate, 0, 'f', 1);
+                 .arg(100.0 * v.falseAcceptRate, 0, 'f', 1)
+           + parts;
 }
 
 RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QAction *recordAction, QWidget *parent)

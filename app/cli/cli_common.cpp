@@ -11,6 +11,7 @@
 #include <QJsonDocument>
 #include <QTextStream>
 
+#include <cmath>
 #include <map>
 
 namespace motiondex::cli {
@@ -88,10 +89,11 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
                       "RATE", QString::number(defaults.verdict.uncertainRate)});
     parser.addOption({"verdict-score",
                       QStringLiteral("What the verdict scores: psi, margin (Psi minus the best other "
-                                     "label's) or ratio (how many times closer than the best other "
-                                     "label) [%1].")
+                                     "label's), ratio (how many times closer than the best other "
+                                     "label) or ratio-dtw (the lesser of that ratio and DTW's over "
+                                     "Psi's 10 best matches) [%1].")
                           .arg(verdictScoreName(defaults.verdict.score)),
-                      "psi|margin|ratio", verdictScoreName(defaults.verdict.score)});
+                      "psi|margin|ratio|ratio-dtw", verdictScoreName(defaults.verdict.score)});
 }
 
 void addLoadOptions(QCommandLineParser &parser)
@@ -256,7 +258,8 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
         return std::nullopt;
     }
     if (!parseVerdictScore(parser.value("verdict-score").toStdString(), params.verdict.score)) {
-        err() << "error: --verdict-score is psi, margin or ratio, got '" << parser.value("verdict-score") << "'\n";
+        err() << "error: --verdict-score is psi, margin, ratio or ratio-dtw, got '" << parser.value("verdict-score")
+              << "'\n";
         return std::nullopt;
     }
     for (const QString &item : parser.values("delta-override")) {
@@ -396,6 +399,21 @@ MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &
 QString dtwCell(const Match &match)
 {
     return match.dtw ? QString::number(*match.dtw, 'f', 4) : QStringLiteral("-");
+}
+
+QString verdictLine(const Verdict &v)
+{
+    QString line = "verdict: " + QString::fromUtf8(verdictKindName(v.kind))
+                   + (v.label.empty() ? QString() : " \"" + QString::fromStdString(v.label) + "\"")
+                   + QStringLiteral(" (score %1; match needs %2; false-accept rate at this score %3%")
+                         .arg(v.score, 0, 'f', 3)
+                         .arg(v.matchThreshold, 0, 'f', 3)
+                         .arg(100 * v.falseAcceptRate, 0, 'f', 1);
+    if (std::isfinite(v.dtwRatio))
+        line += QStringLiteral("; the lesser of Psi's ratio %1 and DTW's %2")
+                    .arg(v.psiRatio, 0, 'f', 3)
+                    .arg(v.dtwRatio, 0, 'f', 3);
+    return line + ")\n";
 }
 
 QString secondOpinionLine(const QueryResult &result)

@@ -59,6 +59,8 @@ MotionIndex buildFolderIndex(const std::vector<Take> &takes, const IndexParams &
 // (IndexParams::dtwRerank) measured one, "-" elsewhere.
 QString dtwCell(const Match &match);
 // What the second opinion did, on one line ending in a newline; empty when it did not run.
+// The verdict as `query` and `library query` print it, ending in a newline.
+QString verdictLine(const Verdict &verdict);
 QString secondOpinionLine(const QueryResult &result);
 
 bool writeFile(const QString &path, const QByteArray &bytes);

@@ -259,14 +259,8 @@ int query(const QCommandLineParser &parser, const QStringList &args)
     };
     out() << "query: " << args[1] << "\nlibrary: " << args[0] << ", " << result.search.libraryTakes << " takes, search "
           << searchModeName(result.search.mode) << ", " << result.search.psiEvaluated << " Psi-scored\n";
-    out() << "verdict: " << verdictKindName(v.kind)
-          << (v.label.empty() ? QString() : " \"" + QString::fromStdString(v.label) + "\"")
-          << QStringLiteral(" (score %1; match needs %2; false-accept rate at this score %3%)")
-                 .arg(v.score, 0, 'f', 3)
-                 .arg(v.matchThreshold, 0, 'f', 3)
-                 .arg(100 * v.falseAcceptRate, 0, 'f', 1)
-          << "\n"
-          << secondOpinionLine(result) << "\nrank  Psi       DTW       id     label                source\n";
+    out() << verdictLine(v) << secondOpinionLine(result)
+          << "\nrank  Psi       DTW       id     label                source\n";
     int rank = 1;
     for (const Match &m : result.matches)
         out() << QStringLiteral("%1  %2  %3  %4  %5 %6\n")

@@ -59,14 +59,7 @@ int runQuery(const QStringList &arguments)
               << normalisationName(params->normalisation) << ", search " << searchModeName(result.search.mode) << ": "
               << result.search.psiEvaluated << " Psi-scored\n";
         const Verdict &v = result.verdict;
-        out() << "verdict: " << verdictKindName(v.kind)
-              << (v.label.empty() ? "" : " \"" + QString::fromStdString(v.label) + "\"")
-              << QStringLiteral(" (score %1, match threshold %2, false-accept rate at this score %3%)")
-                     .arg(v.score, 0, 'f', 3)
-                     .arg(v.matchThreshold, 0, 'f', 3)
-                     .arg(100 * v.falseAcceptRate, 0, 'f', 1)
-              << "\n"
-              << secondOpinionLine(result) << "\n";
+        out() << verdictLine(v) << secondOpinionLine(result) << "\n";
         out() << "rank  Psi       DTW       label                file\n";
         int rank = 1;
         for (const Match &m : result.matches)

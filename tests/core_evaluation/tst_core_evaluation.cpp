@@ -264,6 +264,19 @@ void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
     QVERIFY(QString::fromUtf8(cli.readAllStandardError()).contains("top-k (10)"));
 }
 
+// DTW's ratio for a label among (label, distance) pairs, as docs/verdict.md
+// defines it: the nearest other label over the label's nearest, infinite when
+// either is missing.
+static double dtwRatioAmong(const std::vector<std::pair<std::string, double>> &measured, const std::string &label)
+{
+    double own = HUGE_VAL, other = HUGE_VAL;
+    for (const auto &[l, d] : measured) {
+        double &nearest = l == label ? own : other;
+        nearest = std::min(nearest, d);
+    }
+    return own == HUGE_VAL || other == HUGE_VAL ? HUGE_VAL : other / std::max(own, 1e-6);
+}
+
 // The application's query, from frames: Ψ's search, then its five best
 // reordered by DTW, and the verdict judged on the label that comes first.
 void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
@@ -275,7 +288,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     const std::vector<Take> &takes = library.takes;
     QVERIFY(takes.size() > 100 && attempts.takes.size() > 100);
     auto framesOf = [&](std::size_t i) { return framesForIndex(takes[i].frames); };
-    auto build = [&](std::size_t count, bool withFrames) {
+    auto build = [&](std::size_t count, bool withFrames, IndexParams params = {}) {
         DerivationInput input;
         input.count = count;
         input.moments = [&](std::size_t i) { return TakeMoments::of(takes[i].frames); };
@@ -283,16 +296,21 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
         input.label = [&](std::size_t i) { return takes[i].label; };
         if (withFrames)
             input.frames = framesOf;
-        return deriveIndex(input, IndexParams{}).index;
+        return deriveIndex(input, params).index;
     };
-    QCOMPARE(IndexParams{}.dtwRerank, 5); // the application's default
+    QCOMPARE(IndexParams{}.dtwRerank, 5); // the application's defaults
+    QCOMPARE(int(IndexParams{}.verdict.score), int(VerdictParams::Score::RatioDtw));
     const MotionIndex index = build(takes.size(), true);
+    IndexParams ratio;
+    ratio.verdict.score = VerdictParams::Score::Ratio;
+    const MotionIndex ratioOnly = build(takes.size(), true, ratio);
     const MotionIndex withoutFrames = build(takes.size(), false);
     QVERIFY(index.stats().framesBytes > 0);
     QCOMPARE(withoutFrames.stats().framesBytes, std::size_t(0));
     const InputNormalisation &input = index.normalisation();
 
     int changedFirst = 0;
+    int dtwDoubted = 0; // verdicts whose score is DTW's ratio, not Ψ's
     for (const Take &attempt : attempts.takes) {
         const QueryOptions options; // the top 10
         PsiProfile profile;
@@ -320,21 +338,35 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
                 QVERIFY(!m.dtw);
             }
         }
-        // The verdict: Ψ's, unless DTW put another label first; then Ψ's evidence for that label.
-        Verdict verdict = psi.verdict;
+        // The verdict: on Ψ's first label, or on DTW's when it put another first
+        // (Ψ's evidence for it, as a targeted question gets), scored by the lesser
+        // of Ψ's ratio and DTW's over Ψ's ten best, all computed here.
+        std::vector<std::pair<std::string, double>> ten;
+        for (std::size_t i = 0; i < std::min<std::size_t>(10, psi.matches.size()); ++i)
+            ten.emplace_back(psi.matches[i].label,
+                             dtwDistance(query, input.apply(framesOf(std::size_t(psi.matches[i].id))->cast<double>())));
+        const auto dtwRatio = [&](const std::string &label) { return dtwRatioAmong(ten, label); };
+        const auto expectedScore = [&](const VerdictEvidence &e) {
+            return std::min((1.0 - e.otherPsi) / std::max(1.0 - e.psi, 1e-6), dtwRatio(e.label));
+        };
+        QueryOptions judged = options;
         if (answer.matches.front().label != psi.matches.front().label) {
             ++changedFirst;
-            QueryOptions picked = options;
-            picked.targetLabel = answer.matches.front().label;
-            verdict = index.calibration().judge(index.evidence(profile, picked));
+            judged.targetLabel = answer.matches.front().label;
         }
-        QCOMPARE(int(answer.verdict.kind), int(verdict.kind));
-        QCOMPARE(answer.verdict.label, verdict.label);
-        QCOMPARE(answer.verdict.score, verdict.score);
+        VerdictEvidence evidence = index.evidence(profile, judged);
+        QCOMPARE(answer.verdict.label, evidence.label);
+        QCOMPARE(answer.verdict.score, expectedScore(evidence));
+        dtwDoubted += dtwRatio(evidence.label) < (1.0 - evidence.otherPsi) / std::max(1.0 - evidence.psi, 1e-6);
+        evidence.dtwRatio = dtwRatio(evidence.label);
+        QCOMPARE(int(answer.verdict.kind), int(index.calibration().judge(evidence).kind));
         // A targeted question is judged on its target, whatever comes first.
         QueryOptions targeted = options;
         targeted.targetLabel = attempt.label;
-        QCOMPARE(index.query(attempt.frames, targeted).verdict.score, index.query(profile, targeted).verdict.score);
+        QCOMPARE(index.query(attempt.frames, targeted).verdict.score, expectedScore(index.evidence(profile, targeted)));
+        // Scored by Ψ's ratio alone, the verdict does not read DTW.
+        QCOMPARE(ratioOnly.query(attempt.frames, options).verdict.score,
+                 ratioOnly.calibration().score(index.evidence(profile, judged)));
         // Asking for one match gives the same first match: the second opinion still looks at five.
         QueryOptions one = options;
         one.topK = 1;
@@ -351,6 +383,52 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
         }
     }
     QVERIFY2(changedFirst > 0, "the second opinion never changed an answer on this split");
+    QVERIFY2(dtwDoubted > 0, "DTW's ratio never lowered a verdict's score on this split");
+
+    // The calibration asks each library take what a query of its frames asks:
+    // Ψ's ten best without it, DTW's first of the five best, and the evidence
+    // for that label with DTW's ratio; and again with its label left out.
+    std::vector<VerdictSample> samples;
+    int picked = 0;
+    for (MotionIndex::Slot s = 0; s < MotionIndex::Slot(index.slotCount()); ++s) {
+        const PsiProfile profile = index.storedProfile(s); // the calibration's queries are the takes as stored
+        const auto id = std::size_t(index.idOf(s));
+        const Eigen::MatrixXd query = input.apply(framesOf(id)->cast<double>());
+        QueryOptions options;
+        options.topK = 10;
+        options.withTrace = false;
+        options.withVerdict = false;
+        options.excludeId = index.idOf(s);
+        VerdictSample sample;
+        sample.trueLabel = index.labelOf(s);
+        for (VerdictEvidence *e : {&sample.evidence, &sample.unknown}) {
+            if (e == &sample.unknown)
+                options.excludeLabels.push_back(index.labelIdOf(s));
+            const QueryResult psi = index.query(profile, options);
+            std::vector<std::pair<std::string, double>> ten;
+            std::size_t first = 0;
+            for (std::size_t i = 0; i < psi.matches.size(); ++i) {
+                const Match &m = psi.matches[i];
+                ten.emplace_back(m.label, dtwDistance(query, input.apply(framesOf(std::size_t(m.id))->cast<double>())));
+                if (i < 5 && ten[i].second < ten[first].second)
+                    first = i;
+            }
+            QueryOptions asked = options;
+            if (psi.matches[first].label != psi.matches.front().label) {
+                asked.targetLabel = psi.matches[first].label;
+                ++picked;
+            }
+            *e = index.evidence(profile, asked);
+            e->dtwRatio = dtwRatioAmong(ten, e->label);
+        }
+        samples.push_back(sample);
+    }
+    QVERIFY2(picked > 0, "DTW never picked another label for a calibration sample");
+    const VerdictCalibration want = VerdictCalibration::fit(samples, index.params().verdict);
+    QCOMPARE(index.calibration().samples(), want.samples());
+    QCOMPARE(index.calibration().pooled().wrong, want.pooled().wrong);
+    QCOMPARE(index.calibration().pooled().match, want.pooled().match);
+    QCOMPARE(index.calibration().perLabel().size(), want.perLabel().size());
 
     // Takes enrolled after the build bring their frames into the overlay: a
     // late take finds itself first at distance 0.

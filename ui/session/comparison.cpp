@@ -146,10 +146,13 @@ Comparison compareWithReferences(const MotionIndex &index, const Take &take, con
     for (const FrameSpan &span : spans) {
         ComparisonWindow w{int(span.first) + 1, int(span.first + span.count), {}};
         try {
-            const PsiProfile profile = index.describe(TakeMoments::of(take.frames.middleRows(span.first, span.count)));
-            w.verdict = pieceThresholds ? index.calibration().judgeWith(index.evidence(profile, options),
-                                                                        pieces->thresholds, *options.targetLabel)
-                                        : index.query(profile, options).verdict;
+            const Eigen::MatrixXd piece = take.frames.middleRows(span.first, span.count);
+            // Pieces judged by their own thresholds are judged on Ψ alone, as those were
+            // calibrated; the library's thresholds are asked as the Record tab asks.
+            w.verdict = pieceThresholds ? index.calibration().judgeWith(
+                            index.evidence(index.describe(TakeMoments::of(piece)), options), pieces->thresholds,
+                            *options.targetLabel)
+                                        : index.query(piece, options).verdict;
         } catch (const std::invalid_argument &error) {
             w.verdict.reason = error.what(); // a window in which nothing moves: no match, and why
         }

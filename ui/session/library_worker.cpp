@@ -1310,6 +1310,7 @@ void LibraryWorker::check(quint64 request)
         DerivationInput input;
         input.count = order.size();
         input.moments = [&](std::size_t i) { return *m_entries.at(std::get<3>(order[i])).moments; };
+        input.frames = [&](std::size_t i) { return m_entries.at(std::get<3>(order[i])).frames; }; // DTW's verdict
         input.id = [&](std::size_t i) { return std::int64_t(std::get<3>(order[i])); };
         input.label = [&](std::size_t i) { return std::get<1>(order[i]); };
         input.group = [&](std::size_t i) { return std::get<2>(order[i]); };

@@ -3,6 +3,8 @@
 
 #include "query_export.h"
 
+#include <cmath>
+
 #include <QJsonArray>
 #include <QStringList>
 
@@ -44,29 +46,31 @@ QJsonObject queryResultJson(const QueryResult &result, const TakeSource &sourceO
                                  {"reachable", qint64(s.reachable)}});
     const SearchStats &st = result.search;
     const Verdict &v = result.verdict;
-    return QJsonObject{{"matches", matches},
-                       {"dtw_reordered", qint64(result.dtwReordered)},
-                       {"psi_top_label", QString::fromStdString(result.psiTopLabel)},
-                       {"candidates", qint64(result.candidateCount)},
-                       {"trace", trace},
-                       {"search", QJsonObject{{"mode", searchModeName(st.mode)},
-                                              {"library_takes", qint64(st.libraryTakes)},
-                                              {"bounds_computed", qint64(st.considered)},
-                                              {"bounds_refined", qint64(st.refined)},
-                                              {"bounded", qint64(st.bounded)},
-                                              {"psi_evaluated", qint64(st.psiEvaluated)},
-                                              {"stopped_by_bound", st.stoppedByBound},
-                                              {"stop_bound", st.stopBound},
-                                              {"kth_best", st.kthBest}}},
-                       {"verdict", QJsonObject{{"kind", verdictKindName(v.kind)},
-                                               {"label", QString::fromStdString(v.label)},
-                                               {"target", QString::fromStdString(v.target)},
-                                               {"score", v.score},
-                                               {"psi", v.psi},
-                                               {"match_threshold", v.matchThreshold},
-                                               {"uncertain_threshold", v.uncertainThreshold},
-                                               {"false_accept_rate", v.falseAcceptRate},
-                                               {"reason", QString::fromStdString(v.reason)}}}};
+    return QJsonObject{
+        {"matches", matches},
+        {"dtw_reordered", qint64(result.dtwReordered)},
+        {"psi_top_label", QString::fromStdString(result.psiTopLabel)},
+        {"candidates", qint64(result.candidateCount)},
+        {"trace", trace},
+        {"search", QJsonObject{{"mode", searchModeName(st.mode)},
+                               {"library_takes", qint64(st.libraryTakes)},
+                               {"bounds_computed", qint64(st.considered)},
+                               {"bounds_refined", qint64(st.refined)},
+                               {"bounded", qint64(st.bounded)},
+                               {"psi_evaluated", qint64(st.psiEvaluated)},
+                               {"stopped_by_bound", st.stoppedByBound},
+                               {"stop_bound", st.stopBound},
+                               {"kth_best", st.kthBest}}},
+        {"verdict", QJsonObject{{"kind", verdictKindName(v.kind)},
+                                {"label", QString::fromStdString(v.label)},
+                                {"target", QString::fromStdString(v.target)},
+                                {"score", v.score},
+                                {"psi", v.psi},
+                                {"dtw_ratio", std::isfinite(v.dtwRatio) ? QJsonValue(v.dtwRatio) : QJsonValue()},
+                                {"match_threshold", v.matchThreshold},
+                                {"uncertain_threshold", v.uncertainThreshold},
+                                {"false_accept_rate", v.falseAcceptRate},
+                                {"reason", QString::fromStdString(v.reason)}}}};
 }
 
 QByteArray matchesCsv(const QueryResult &result, const TakeSource &sourceOf)
