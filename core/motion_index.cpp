@@ -1287,8 +1287,9 @@ bool MotionIndex::verdictReadsDtw() const
 
 std::size_t MotionIndex::secondOpinionMatches(const QueryOptions &options) const
 {
-    return std::size_t(std::max({options.dtwRerank.value_or(params().dtwRerank), 0,
-                                 verdictReadsDtw() && options.withVerdict ? kVerdictDtwMatches : 0}));
+    return std::size_t(
+        std::max({options.dtwRerank.value_or(params().dtwRerank), 0,
+                  verdictReadsDtw() && options.withVerdict && options.dtwInVerdict ? kVerdictDtwMatches : 0}));
 }
 
 QueryResult MotionIndex::query(const Eigen::MatrixXd &frames, const QueryOptions &options, PsiProfile *profileOut) const
@@ -1352,8 +1353,9 @@ void MotionIndex::reorderByDtw(QueryResult &result, const PsiProfile &profile, c
     const int wanted = options.dtwRerank.value_or(params().dtwRerank);
     const std::size_t reorder = std::min(result.matches.size(), std::size_t(std::max(wanted, 0)));
     const std::string psiTop = result.matches.empty() ? std::string() : result.matches.front().label;
+    const bool ratioWanted = verdictReadsDtw() && options.withVerdict && options.dtwInVerdict;
     const auto measured = secondOpinion(result.matches, frames, reorder,
-                                        verdictReadsDtw() ? std::size_t(kVerdictDtwMatches) : 0);
+                                        ratioWanted ? std::size_t(kVerdictDtwMatches) : 0);
     if (reorder >= 2 && result.matches.front().dtw) {
         result.psiTopLabel = psiTop;
         result.dtwReordered = reorder;
@@ -1367,8 +1369,10 @@ void MotionIndex::reorderByDtw(QueryResult &result, const PsiProfile &profile, c
     if (!options.targetLabel && !result.matches.empty() && result.matches.front().label != psiTop)
         asked.targetLabel = result.matches.front().label;
     VerdictEvidence e = evidence(profile, asked);
-    if (verdictReadsDtw() && !measured.empty())
+    if (ratioWanted && !measured.empty()) {
+        e.dtwMeasured = true;
         e.dtwRatio = dtwRatioOf(measured, e.label);
+    }
     result.verdict = calibration().judge(e, options.targetLabel.value_or(std::string()));
 }
 
@@ -1577,6 +1581,7 @@ void MotionIndex::addSecondOpinion(std::vector<VerdictSample> &samples, const st
                     e.psi = ownPsi;
                     e.otherPsi = otherPsi;
                 }
+                e.dtwMeasured = true;
                 e.dtwRatio = dtwRatioOf(measured, e.label);
             };
             judgeAsAQuery(samples[i].evidence, options[i]);

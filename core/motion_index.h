@@ -125,6 +125,11 @@ struct QueryOptions
     std::optional<std::string> targetLabel;
     // How many best matches the DTW second opinion reorders (unset: IndexParams::dtwRerank).
     std::optional<int> dtwRerank;
+    // false: the verdict does not read DTW's ratio (VerdictParams::Score::RatioDtw)
+    // and judges Ψ's alone, as for a window of a live stream, which is not
+    // aligned with the start of a motion: DTW's distance then mostly measures
+    // the misalignment, where Ψ compares the window's directions of motion.
+    bool dtwInVerdict = true;
 };
 
 struct QueryResult

@@ -105,7 +105,8 @@ double VerdictCalibration::score(const VerdictEvidence &evidence) const
     case VerdictParams::Score::Psi: return evidence.psi;
     case VerdictParams::Score::Margin: return evidence.psi - evidence.otherPsi;
     case VerdictParams::Score::Ratio: return psiRatio(evidence);
-    case VerdictParams::Score::RatioDtw: return std::min(psiRatio(evidence), evidence.dtwRatio);
+    case VerdictParams::Score::RatioDtw:
+        return evidence.dtwMeasured ? std::min(psiRatio(evidence), evidence.dtwRatio) : psiRatio(evidence);
     }
     return evidence.psi;
 }
@@ -147,6 +148,11 @@ VerdictCalibration VerdictCalibration::fit(const std::vector<VerdictSample> &sam
         own.match = std::max(own.match, calibration.m_pooled.match);
         own.uncertain = std::max(own.uncertain, calibration.m_pooled.uncertain);
         calibration.m_perLabel.push_back(std::move(own));
+    }
+    if (params.score == VerdictParams::Score::RatioDtw) {
+        VerdictParams ratio = params;
+        ratio.score = VerdictParams::Score::Ratio;
+        calibration.m_withoutDtw = std::make_shared<const VerdictCalibration>(fit(samples, ratio));
     }
     return calibration;
 }
@@ -190,6 +196,8 @@ double VerdictCalibration::falseAcceptRate(const Thresholds &t, double score)
 
 Verdict VerdictCalibration::judge(const VerdictEvidence &evidence, const std::string &target) const
 {
+    if (m_withoutDtw && !evidence.dtwMeasured)
+        return m_withoutDtw->judge(evidence, target);
     const Thresholds &t = thresholdsFor(evidence.label);
     Verdict verdict = judgeWith(evidence, t, target);
     if (evidence.found && !isCalibrated()) {
@@ -211,7 +219,7 @@ Verdict VerdictCalibration::judgeWith(const VerdictEvidence &evidence, const Thr
     verdict.label = evidence.label;
     verdict.psi = evidence.psi;
     verdict.score = score(evidence);
-    if (m_params.score == VerdictParams::Score::RatioDtw) {
+    if (m_params.score == VerdictParams::Score::RatioDtw && evidence.dtwMeasured) {
         verdict.psiRatio = psiRatio(evidence);
         verdict.dtwRatio = evidence.dtwRatio;
     }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -75,7 +76,9 @@ struct VerdictEvidence
     double psi = 0.0;      // its Ψ
     double otherPsi = 0.0; // Ψ of the best match of any other label (0 when the library has one label)
     bool found = false;    // false: the library had nothing to compare with
-    // DTW's ratio for `label` (dtwRatioOf); infinite when it was not measured.
+    // DTW's ratio for `label` (dtwRatioOf), when it was measured; infinite
+    // also when the matches DTW compared hold no other label.
+    bool dtwMeasured = false;
     double dtwRatio = std::numeric_limits<double>::infinity();
 };
 
@@ -124,6 +127,9 @@ public:
     // Share of the calibration queries that got the right label as their best match.
     double leaveOneOutAccuracy() const { return m_accuracy; }
 
+    // With the RatioDtw score, evidence without DTW's ratio is scored and judged
+    // by Ψ's ratio alone, against thresholds calibrated for Ψ's ratio on the
+    // same samples: a query DTW could not measure is not judged more leniently.
     double score(const VerdictEvidence &evidence) const;
     // The answer for a query's best match; `target` non-empty asks "was this an attempt at target?":
     // evidence then scores the target label (its Ψ against the best of the other labels).
@@ -159,6 +165,7 @@ private:
     std::vector<Thresholds> m_perLabel; // sorted by label
     std::size_t m_samples = 0;
     double m_accuracy = 0.0;
+    std::shared_ptr<const VerdictCalibration> m_withoutDtw; // RatioDtw: Ψ's ratio alone
 };
 
 } // namespace motiondex

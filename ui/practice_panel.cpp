@@ -461,8 +461,10 @@ void PracticePanel::showAttempt(const PracticeAttempt &a)
         return;
     }
     const Verdict &v = a.grade->targeted;
+    const QString parts = verdictScoreParts(v);
+    const QString score = QString::number(v.score, 'f', 3) + (parts.isEmpty() ? QString() : " (" + parts + ")");
     m_details->setText(tr("Score %1 against the threshold %2 of \"%3\" (%4); false-accept rate at this score %5%.")
-                           .arg(v.score, 0, 'f', 3)
+                           .arg(score)
                            .arg(v.matchThreshold, 0, 'f', 3)
                            .arg(a.target, verdictKindText(v.kind))
                            .arg(100.0 * v.falseAcceptRate, 0, 'f', 1));

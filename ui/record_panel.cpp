@@ -29,8 +29,6 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include <cmath>
-
 namespace motiondex {
 
 namespace {
@@ -74,16 +72,13 @@ QString describeVerdict(const Verdict &v)
     }
     if (v.matchThreshold <= 0.0)
         return head + QStringLiteral("<br>") + QString::fromStdString(v.reason).toHtmlEscaped();
-    const QString parts = std::isfinite(v.dtwRatio) ? QObject::tr("<br>the lesser of Ψ's ratio %1 and DTW's %2")
-                                                          .arg(v.psiRatio, 0, 'f', 2)
-                                                          .arg(v.dtwRatio, 0, 'f', 2)
-                                                    : QString();
+    const QString parts = verdictScoreParts(v);
     return head
            + QObject::tr("<br>score %1 (match needs %2; %3% of the library's wrong answers score this high)")
                  .arg(v.score, 0, 'f', 2)
                  .arg(v.matchThreshold, 0, 'f', 2)
                  .arg(100.0 * v.falseAcceptRate, 0, 'f', 1)
-           + parts;
+           + (parts.isEmpty() ? QString() : QStringLiteral("<br>") + parts.toHtmlEscaped());
 }
 
 RecordPanel::RecordPanel(CaptureController *capture, QAction *startAction, QAction *recordAction, QWidget *parent)
@@ -403,7 +398,9 @@ void RecordPanel::sendQuery(Take query, const QString &what, qint64 newestSample
 {
     if (!m_session)
         return;
-    m_session->query(query.frames, queryOptions(), newestSampleNs);
+    QueryOptions options = queryOptions();
+    options.dtwInVerdict = newestSampleNs == 0; // a live window is not aligned with a sign's start
+    m_session->query(query.frames, options, newestSampleNs);
     query.label = tr("query (%1)").arg(what).toStdString();
     m_sentQuery = std::move(query);
 }

@@ -208,10 +208,6 @@
         <source>&lt;br&gt;Memory: %1 (tree %2, exact search %3, Ψ %4, frames for DTW %5)</source>
         <translation>&lt;br&gt;Speicher: %1 (Baum %2, exakte Suche %3, Ψ %4, Bilder für DTW %5)</translation>
     </message>
-    <message>
-        <source>&lt;br&gt;the lesser of Ψ&apos;s ratio %1 and DTW&apos;s %2</source>
-        <translation>&lt;br&gt;das kleinere von Ψs Verhältnis %1 und dem von DTW %2</translation>
-    </message>
 </context>
 <context>
     <name>Undo</name>
@@ -2887,6 +2883,10 @@ Frame %2 von %3 · %n Punkte</numerusform>
     <message>
         <source>no match</source>
         <translation>kein Treffer</translation>
+    </message>
+    <message>
+        <source>the lesser of Ψ&apos;s ratio %1 and DTW&apos;s %2</source>
+        <translation>das kleinere von Ψs Verhältnis %1 und dem von DTW %2</translation>
     </message>
 </context>
 <context>

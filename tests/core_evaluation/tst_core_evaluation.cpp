@@ -310,7 +310,8 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     const InputNormalisation &input = index.normalisation();
 
     int changedFirst = 0;
-    int dtwDoubted = 0; // verdicts whose score is DTW's ratio, not Ψ's
+    int dtwDoubted = 0;         // verdicts whose score is DTW's ratio, not Ψ's
+    int psiThresholdHigher = 0; // Ψ's ratio alone needs more than the lesser of the two
     for (const Take &attempt : attempts.takes) {
         const QueryOptions options; // the top 10
         PsiProfile profile;
@@ -358,8 +359,19 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
         QCOMPARE(answer.verdict.label, evidence.label);
         QCOMPARE(answer.verdict.score, expectedScore(evidence));
         dtwDoubted += dtwRatio(evidence.label) < (1.0 - evidence.otherPsi) / std::max(1.0 - evidence.psi, 1e-6);
+        evidence.dtwMeasured = true;
         evidence.dtwRatio = dtwRatio(evidence.label);
         QCOMPARE(int(answer.verdict.kind), int(index.calibration().judge(evidence).kind));
+        // Without DTW's ratio (a live window), Ψ's ratio alone against the thresholds
+        // calibrated for it, not the lower ones of the lesser of the two.
+        QueryOptions live = options;
+        live.dtwInVerdict = false;
+        const Verdict psiAlone = index.query(attempt.frames, live).verdict;
+        evidence.dtwMeasured = false;
+        QCOMPARE(psiAlone.score, (1.0 - evidence.otherPsi) / std::max(1.0 - evidence.psi, 1e-6));
+        QVERIFY(!std::isfinite(psiAlone.dtwRatio));
+        QCOMPARE(psiAlone.matchThreshold, index.calibration().judge(evidence).matchThreshold);
+        psiThresholdHigher += psiAlone.matchThreshold > answer.verdict.matchThreshold;
         // A targeted question is judged on its target, whatever comes first.
         QueryOptions targeted = options;
         targeted.targetLabel = attempt.label;
@@ -384,6 +396,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     }
     QVERIFY2(changedFirst > 0, "the second opinion never changed an answer on this split");
     QVERIFY2(dtwDoubted > 0, "DTW's ratio never lowered a verdict's score on this split");
+    QVERIFY2(psiThresholdHigher > 0, "Ψ's ratio alone was never held to its own, higher threshold");
 
     // The calibration asks each library take what a query of its frames asks:
     // Ψ's ten best without it, DTW's first of the five best, and the evidence
@@ -419,6 +432,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
                 ++picked;
             }
             *e = index.evidence(profile, asked);
+            e->dtwMeasured = true;
             e->dtwRatio = dtwRatioAmong(ten, e->label);
         }
         samples.push_back(sample);

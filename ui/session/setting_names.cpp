@@ -5,6 +5,8 @@
 
 #include <QCoreApplication>
 
+#include <cmath>
+
 namespace motiondex {
 
 QString normalisationText(Normalisation kind)
@@ -35,6 +37,15 @@ QString verdictKindText(VerdictKind kind)
     case VerdictKind::NoMatch: break;
     }
     return QCoreApplication::translate("motiondex::SettingNames", "no match");
+}
+
+QString verdictScoreParts(const Verdict &verdict)
+{
+    if (!std::isfinite(verdict.dtwRatio))
+        return {};
+    return QCoreApplication::translate("motiondex::SettingNames", "the lesser of Ψ's ratio %1 and DTW's %2")
+        .arg(verdict.psiRatio, 0, 'f', 2)
+        .arg(verdict.dtwRatio, 0, 'f', 2);
 }
 
 } // namespace motiondex

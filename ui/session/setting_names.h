@@ -18,5 +18,8 @@ namespace motiondex {
 QString normalisationText(Normalisation kind); // "none", "channels", "centred"
 QString searchModeText(SearchMode mode);       // "exact", "tree", "scan"
 QString verdictKindText(VerdictKind kind);     // "match", "uncertain", "no match"
+// The two parts of a ratio-dtw score ("the lesser of Ψ's ratio 3.10 and DTW's
+// 2.61"), or nothing when DTW's was not measured.
+QString verdictScoreParts(const Verdict &verdict);
 
 } // namespace motiondex
