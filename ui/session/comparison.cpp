@@ -117,6 +117,7 @@ Comparison compareWithReferences(const MotionIndex &index, const Take &take, con
     options.withTrace = false;
     options.targetLabel = c.referenceLabel.toStdString();
     const bool cut = c.gaitCycles || c.window > 0;
+    options.dtwInVerdict = !cut; // a window or a stride does not start where a reference does
     const bool pieceThresholds = cut && pieces && pieces->isCalibrated();
     const QString what = c.gaitCycles ? QStringLiteral("gait cycles (strides)")
                                       : QStringLiteral("windows of %1 frames").arg(c.window);
@@ -147,8 +148,8 @@ Comparison compareWithReferences(const MotionIndex &index, const Take &take, con
         ComparisonWindow w{int(span.first) + 1, int(span.first + span.count), {}};
         try {
             const Eigen::MatrixXd piece = take.frames.middleRows(span.first, span.count);
-            // Pieces judged by their own thresholds are judged on Ψ alone, as those were
-            // calibrated; the library's thresholds are asked as the Record tab asks.
+            // Pieces are judged on Ψ alone: by their own thresholds, or by the
+            // library's for Ψ's ratio. A whole take is asked as the Record tab asks.
             w.verdict = pieceThresholds ? index.calibration().judgeWith(
                             index.evidence(index.describe(TakeMoments::of(piece)), options), pieces->thresholds,
                             *options.targetLabel)
