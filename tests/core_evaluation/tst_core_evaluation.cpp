@@ -35,6 +35,7 @@ private slots:
     void dtwWarpsWithinItsBand();
     void dtwRerankIsASecondOpinion();
     void queryFromFramesTakesTheSecondOpinion();
+    void longTakesAreJudgedByPsiAlone();
     void cliEvalWritesJson();
     void cliReportsSkippedFiles();
     void cliEvalCutsWalksIntoStrides();
@@ -454,6 +455,50 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     QCOMPARE(late.dtwReordered, std::size_t(5));
     QCOMPARE(late.matches.front().id, std::int64_t(takes.size() - 1));
     QVERIFY(*late.matches.front().dtw < 1e-9); // the index keeps frames in single precision
+}
+
+// Takes over kVerdictDtwMaxFrames: the verdict does not read DTW's ratio, in
+// the calibration or in a query, so it is exactly the ratio's verdict; shorter
+// takes of the same gestures do read it.
+void tst_CoreEvaluation::longTakesAreJudgedByPsiAlone()
+{
+    for (const int frames : {int(kVerdictDtwMaxFrames) + 20, 120}) {
+        SyntheticGestureOptions gestures;
+        gestures.classes = 6;
+        gestures.takesPerClass = 6;
+        gestures.minFrames = frames;
+        gestures.maxFrames = frames + 40;
+        const bool isLong = frames > kVerdictDtwMaxFrames;
+        const std::vector<Take> takes = makeSyntheticGestureLibrary(gestures);
+        auto build = [&](VerdictParams::Score score) {
+            DerivationInput input;
+            input.count = takes.size();
+            input.moments = [&](std::size_t i) { return TakeMoments::of(takes[i].frames); };
+            input.id = [](std::size_t i) { return std::int64_t(i); };
+            input.label = [&](std::size_t i) { return takes[i].label; };
+            input.frames = [&](std::size_t i) { return framesForIndex(takes[i].frames); };
+            IndexParams params;
+            params.verdict.score = score;
+            return deriveIndex(input, params).index;
+        };
+        const MotionIndex withDtw = build(VerdictParams::Score::RatioDtw);
+        const MotionIndex ratio = build(VerdictParams::Score::Ratio);
+        QVERIFY(withDtw.verdictReadsDtw());
+        QCOMPARE(withDtw.calibration().pooled().wrong == ratio.calibration().pooled().wrong, isLong);
+        int measured = 0;
+        for (int repetition = 6; repetition < 9; ++repetition) {
+            const Take attempt = makeSyntheticGesture(repetition % gestures.classes, repetition, gestures);
+            const Verdict v = withDtw.query(attempt.frames, QueryOptions{}).verdict;
+            measured += std::isfinite(v.dtwRatio);
+            if (isLong) {
+                const Verdict psiAlone = ratio.query(attempt.frames, QueryOptions{}).verdict;
+                QCOMPARE(v.score, psiAlone.score);
+                QCOMPARE(v.matchThreshold, psiAlone.matchThreshold);
+                QCOMPARE(int(v.kind), int(psiAlone.kind));
+            }
+        }
+        QCOMPARE(measured > 0, !isLong);
+    }
 }
 
 void tst_CoreEvaluation::cliEvalWritesJson()
