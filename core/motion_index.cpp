@@ -1285,11 +1285,14 @@ bool MotionIndex::verdictReadsDtw() const
     return params().verdict.score == VerdictParams::Score::RatioDtw && params().secondOpinionReadsFrames();
 }
 
+std::size_t MotionIndex::dtwRatioMatches(const QueryOptions &options) const
+{
+    return verdictReadsDtw() && options.withVerdict && options.dtwInVerdict ? std::size_t(kVerdictDtwMatches) : 0;
+}
+
 std::size_t MotionIndex::secondOpinionMatches(const QueryOptions &options) const
 {
-    return std::size_t(
-        std::max({options.dtwRerank.value_or(params().dtwRerank), 0,
-                  verdictReadsDtw() && options.withVerdict && options.dtwInVerdict ? kVerdictDtwMatches : 0}));
+    return std::max(std::size_t(std::max(options.dtwRerank.value_or(params().dtwRerank), 0)), dtwRatioMatches(options));
 }
 
 QueryResult MotionIndex::query(const Eigen::MatrixXd &frames, const QueryOptions &options, PsiProfile *profileOut) const
@@ -1353,9 +1356,8 @@ void MotionIndex::reorderByDtw(QueryResult &result, const PsiProfile &profile, c
     const int wanted = options.dtwRerank.value_or(params().dtwRerank);
     const std::size_t reorder = std::min(result.matches.size(), std::size_t(std::max(wanted, 0)));
     const std::string psiTop = result.matches.empty() ? std::string() : result.matches.front().label;
-    const bool ratioWanted = verdictReadsDtw() && options.withVerdict && options.dtwInVerdict;
-    const auto measured = secondOpinion(result.matches, frames, reorder,
-                                        ratioWanted ? std::size_t(kVerdictDtwMatches) : 0);
+    const std::size_t ratioMatches = dtwRatioMatches(options);
+    const auto measured = secondOpinion(result.matches, frames, reorder, ratioMatches);
     if (reorder >= 2 && result.matches.front().dtw) {
         result.psiTopLabel = psiTop;
         result.dtwReordered = reorder;
@@ -1369,7 +1371,7 @@ void MotionIndex::reorderByDtw(QueryResult &result, const PsiProfile &profile, c
     if (!options.targetLabel && !result.matches.empty() && result.matches.front().label != psiTop)
         asked.targetLabel = result.matches.front().label;
     VerdictEvidence e = evidence(profile, asked);
-    if (ratioWanted && !measured.empty()) {
+    if (ratioMatches > 0 && !measured.empty()) {
         e.dtwMeasured = true;
         e.dtwRatio = dtwRatioOf(measured, e.label);
     }

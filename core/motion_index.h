@@ -379,6 +379,9 @@ private:
     std::vector<std::pair<std::string, double>> secondOpinion(std::vector<Match> &matches,
                                                               const Eigen::MatrixXd &frames, std::size_t reorder,
                                                               std::size_t measure) const;
+    // How many matches DTW's ratio reads for this query's verdict: kVerdictDtwMatches, or 0 when
+    // the verdict does not read DTW (another score, no frames, no verdict, or a live window).
+    std::size_t dtwRatioMatches(const QueryOptions &options) const;
     void calibrate(unsigned threads);
     // The calibration's samples as the application's queries see them: DTW's label and ratio.
     void addSecondOpinion(std::vector<VerdictSample> &samples, const std::vector<Slot> &queries,

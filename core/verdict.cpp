@@ -157,22 +157,6 @@ VerdictCalibration VerdictCalibration::fit(const std::vector<VerdictSample> &sam
     return calibration;
 }
 
-VerdictCalibration VerdictCalibration::fromParts(VerdictParams params, Thresholds pooled,
-                                                 std::vector<Thresholds> perLabel, std::size_t samples, double accuracy)
-{
-    VerdictCalibration calibration;
-    calibration.m_params = params;
-    std::sort(pooled.wrong.begin(), pooled.wrong.end());
-    calibration.m_pooled = std::move(pooled);
-    for (auto &t : perLabel)
-        std::sort(t.wrong.begin(), t.wrong.end());
-    std::sort(perLabel.begin(), perLabel.end(), [](const auto &a, const auto &b) { return a.label < b.label; });
-    calibration.m_perLabel = std::move(perLabel);
-    calibration.m_samples = samples;
-    calibration.m_accuracy = accuracy;
-    return calibration;
-}
-
 const VerdictCalibration::Thresholds &VerdictCalibration::thresholdsFor(const std::string &label) const
 {
     const auto it = std::lower_bound(m_perLabel.begin(), m_perLabel.end(), label,

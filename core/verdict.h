@@ -154,8 +154,6 @@ public:
     // Thresholds at this calibration's rates from a set of wrong-answer scores.
     Thresholds thresholdsOf(std::string label, std::vector<double> wrongScores) const;
     static double falseAcceptRate(const Thresholds &t, double score);
-    static VerdictCalibration fromParts(VerdictParams params, Thresholds pooled, std::vector<Thresholds> perLabel,
-                                        std::size_t samples, double accuracy);
 
 private:
     const Thresholds &thresholdsFor(const std::string &label) const;

@@ -161,7 +161,7 @@ def verdict(takes, held_out, band, rate, excluded=(), dtw_matches=10):
       10 over its nearest take (10 when the 10 hold no other label);
     - rerank-min: that label, scored by the lesser of its rerank-psi and DTW's ratio over Ψ's
       best 10 (DTW's ratio infinite when they hold no other label): the application's
-      `ratio-dtw` score (core/verdict.h); with --dtw-matches 5, DTW's ratio over the best 5.
+      `ratio-dtw` score (core/verdict.h); with --dtw-matches N, DTW's ratio over the best N.
     Labels in `excluded` are left out of the library; their queries count as unknown motions.
     """
     library, queries, normalise, frames, weights, vectors = prepare(takes, held_out, excluded)
@@ -171,7 +171,7 @@ def verdict(takes, held_out, band, rate, excluded=(), dtw_matches=10):
 
     def evidence(q, visible):
         scores = np.where(visible, psi_all(signature(q), weights, vectors), -np.inf)
-        order = np.argsort(-scores, kind="stable")[:10]
+        order = np.argsort(-scores, kind="stable")[:max(10, dtw_matches)]
         order = order[np.isfinite(scores[order])]
         cost = Library([frames[i] for i in order], band).dtw(q) / (len(q) + lengths[order])
 
@@ -180,8 +180,9 @@ def verdict(takes, held_out, band, rate, excluded=(), dtw_matches=10):
             return (1.0 - (other.max() if other.size else 0.0)) / max(1e-12, 1.0 - own.max())
 
         picked = labels[order[int(np.argmin(cost[:5]))]]
-        nearest = cost[labels[order] == picked].min()
-        others = cost[labels[order] != picked]
+        ten, ten_cost = labels[order[:10]], cost[:10]
+        nearest = ten_cost[ten == picked].min()
+        others = ten_cost[ten != picked]
         dtw_ratio = others.min() / max(nearest, 1e-12) if others.size else 10.0
         few, few_cost = labels[order[:dtw_matches]], cost[:dtw_matches]
         few_others = few_cost[few != picked]

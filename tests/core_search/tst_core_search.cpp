@@ -1486,15 +1486,6 @@ void tst_CoreSearch::calibrationPerLabelAndRatio()
     QVERIFY(close.labelThresholds);
     QCOMPARE(close.matchThreshold, c.perLabel().front().match);
     QVERIFY(!c.judge({"far", 0.9, 0.6, true}).labelThresholds);
-    // Stored and restored, the calibration answers the same.
-    const VerdictCalibration restored = VerdictCalibration::fromParts(c.params(), c.pooled(), c.perLabel(), c.samples(),
-                                                                      c.leaveOneOutAccuracy());
-    for (double own : {0.5, 0.8, 0.9, 0.95, 0.99})
-        for (const char *label : {"close", "far", "x"}) {
-            const VerdictEvidence e{label, own, 0.55, true};
-            QCOMPARE(restored.judge(e).kind, c.judge(e).kind);
-            QCOMPARE(restored.judge(e).matchThreshold, c.judge(e).matchThreshold);
-        }
 }
 
 // ---- recall tuning --------------------------------------------------------------------------
