@@ -29,6 +29,7 @@ add_library(motiondex-core STATIC
     channel_difference.cpp
     delta_estimation.cpp
     dtw_distance.cpp
+    dtw_input.cpp
     evaluation.cpp
     feature_space.cpp
     gait_cycles.cpp

@@ -154,6 +154,7 @@ EvaluationRow Evaluation::run(const IndexParams &params, const EvaluationOptions
     IndexParams built = params;
     built.dtwRerank = options.dtwRerank;
     built.dtwBand = options.dtwBand;
+    built.dtwRateWeight = options.dtwRateWeight;
     const MotionIndex index = MotionIndex::build(std::move(library), built, prepared.normalisation);
 
     EvaluationRow row;

@@ -254,6 +254,8 @@ void checkIndexParams(const IndexParams &params)
         throw std::invalid_argument("the DTW second opinion reorders 0 to 100 matches");
     if (!(params.dtwBand >= 0.0 && params.dtwBand <= 1.0))
         throw std::invalid_argument("the DTW band must lie in [0, 1]");
+    if (!(params.dtwRateWeight >= 0.0 && params.dtwRateWeight <= 100.0))
+        throw std::invalid_argument("the weight of DTW's rates must lie in [0, 100]");
 }
 
 // What build() derives: immutable once built, shared by every copy.
@@ -290,6 +292,7 @@ struct MotionIndex::Core
     std::vector<double> psiWeights;                             // k per slot
     std::vector<double> weightSum;                              // Σᵢ≤k bᵢ per slot
     std::vector<std::shared_ptr<const Eigen::MatrixXf>> frames; // per slot, or none
+    DtwInput dtwInput;                                          // fitted on `frames` when there are any
     std::vector<std::string> labels;
     std::unordered_map<std::string, int> labelIndex;
     std::vector<std::vector<Slot>> slotsByLabel;
@@ -426,6 +429,12 @@ MotionIndex MotionIndex::build(IndexedTakes takes, const IndexParams &params, In
     // Frames the second opinion would never read are not kept.
     if (params.secondOpinionReadsFrames())
         core->frames = std::move(takes.frames);
+    if (!core->frames.empty() && params.dtwRateWeight > 0.0) {
+        DtwInput::Accumulator rates;
+        for (const auto &f : core->frames)
+            rates.add(core->normalisation.apply(f->cast<double>()));
+        core->dtwInput = rates.finish(params.dtwRateWeight);
+    }
     core->attributes = n;
     core->k = int(std::min<Eigen::Index>(takes.k, std::max(1, params.psiK)));
     if (core->k < takes.k) { // keep only the first k vectors of each take
@@ -702,6 +711,12 @@ const InputNormalisation &MotionIndex::normalisation() const
 {
     static const InputNormalisation none;
     return m_core ? m_core->normalisation : none;
+}
+
+const DtwInput &MotionIndex::dtwInput() const
+{
+    static const DtwInput valuesAlone;
+    return m_core ? m_core->dtwInput : valuesAlone;
 }
 
 const FeatureSpace &MotionIndex::featureSpace() const
@@ -1334,11 +1349,13 @@ std::vector<std::pair<std::string, double>> MotionIndex::secondOpinion(std::vect
     if (takes.empty())
         return {};
     const InputNormalisation &input = normalisation();
-    const Eigen::MatrixXd query = input.apply(frames);
+    const DtwInput &dtwInput = m_core->dtwInput;
+    const Eigen::MatrixXd query = dtwInput.apply(input.apply(frames));
     std::vector<std::pair<std::string, double>> measured;
     for (std::size_t i = 0; i < takes.size(); ++i)
-        measured.emplace_back(matches[i].label,
-                              dtwDistance(query, input.apply(takes[i]->cast<double>()), params().dtwBand));
+        measured.emplace_back(
+            matches[i].label,
+            dtwDistance(query, dtwInput.apply(input.apply(takes[i]->cast<double>())), params().dtwBand));
     if (reorder >= 2 && takes.size() >= reorder) {
         for (std::size_t i = 0; i < reorder; ++i)
             matches[i].dtw = measured[i].second;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "delta_estimation.h"
+#include "dtw_input.h"
 #include "feature_space.h"
 #include "input_normalisation.h"
 #include "interval_tree.h"
@@ -63,6 +64,10 @@ struct IndexParams
     // of five DTWs per query.
     int dtwRerank = 5;
     double dtwBand = 0.1;
+    // DTW compares each channel's rate of change beside its value, the rates
+    // scaled to the library's spread times this weight (core/dtw_input.h); 0
+    // compares the values alone. 1 was chosen on the Auslan tuning splits.
+    double dtwRateWeight = 1.0;
     // Reordering fewer than two matches changes nothing, so only then are frames kept.
     bool secondOpinionReadsFrames() const { return dtwRerank > 1; }
     // The paper's tree replicates a take into up to 3ʳ leaves. The index
@@ -276,6 +281,8 @@ public:
     std::size_t size() const { return m_alive; }
     const IndexParams &params() const;
     const InputNormalisation &normalisation() const;
+    // What the DTW second opinion compares (values and rates), fitted on the frames at build.
+    const DtwInput &dtwInput() const;
     const FeatureSpace &featureSpace() const;
     const std::vector<LevelPartition> &partitions() const;
     Eigen::Index attributes() const;

@@ -3,6 +3,7 @@
 
 #include "cli_common.h"
 
+#include "dtw_input.h"
 #include "input_error.h"
 #include "library_derivation.h"
 #include "pdf_report.h"
@@ -77,6 +78,11 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
                       QStringLiteral("The Sakoe-Chiba band of --dtw-rerank, as a share of the longer take [%1].")
                           .arg(defaults.dtwBand),
                       "B", QString::number(defaults.dtwBand)});
+    parser.addOption({"dtw-rates",
+                      QStringLiteral("The weight of each channel's rate of change beside its value in --dtw-rerank's "
+                                     "DTW, the rates scaled to the library's spread (0: the values alone) [%1].")
+                          .arg(defaults.dtwRateWeight),
+                      "W", QString::number(defaults.dtwRateWeight)});
     parser.addOption({"far",
                       QStringLiteral("The verdict's false-accept rate: the share of wrong answers a \"match\" "
                                      "may let through, calibrated on the library [%1].")
@@ -176,15 +182,16 @@ std::optional<std::vector<double>> doubleList(const QString &text, const char *w
     return values;
 }
 
-void chooseNormalisation(const QCommandLineParser &parser, IndexParams &params, const std::vector<Take> &takes)
+void chooseKindDefaults(const QCommandLineParser &parser, IndexParams &params, const std::vector<Take> &takes)
 {
-    if (parser.isSet("normalise"))
-        return;
     std::vector<std::string_view> sources;
     sources.reserve(takes.size());
     for (const Take &take : takes)
         sources.push_back(take.source);
-    params.normalisation = defaultNormalisationFor(sources);
+    if (!parser.isSet("normalise"))
+        params.normalisation = defaultNormalisationFor(sources);
+    if (!parser.isSet("dtw-rates"))
+        params.dtwRateWeight = defaultDtwRateWeightFor(sources);
 }
 
 std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
@@ -241,12 +248,15 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
         return std::nullopt;
     }
     params.search = *search;
-    bool rerankOk = false, bandOk = false;
+    bool rerankOk = false, bandOk = false, ratesOk = false;
     params.dtwRerank = parser.value("dtw-rerank").toInt(&rerankOk);
     params.dtwBand = parser.value("dtw-band").toDouble(&bandOk);
+    params.dtwRateWeight = parser.value("dtw-rates").toDouble(&ratesOk);
     if (!rerankOk || params.dtwRerank < 0 || params.dtwRerank > 100 || !bandOk
-        || !(params.dtwBand >= 0.0 && params.dtwBand <= 1.0)) {
-        err() << "error: --dtw-rerank wants a whole number from 0 to 100 and --dtw-band a share in [0, 1]\n";
+        || !(params.dtwBand >= 0.0 && params.dtwBand <= 1.0) || !ratesOk
+        || !(params.dtwRateWeight >= 0.0 && params.dtwRateWeight <= 100.0)) {
+        err() << "error: --dtw-rerank wants a whole number from 0 to 100, --dtw-band a share in [0, 1] and "
+                 "--dtw-rates a weight from 0 to 100\n";
         return std::nullopt;
     }
     bool farOk = false, uncertainOk = false;

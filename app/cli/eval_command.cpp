@@ -46,6 +46,8 @@ static QJsonObject toJson(const EvaluationRow &row, const IndexParams &params, d
     o["match_threshold"] = row.matchThreshold;
     if (row.dtwRerank > 0) {
         o["dtw_rerank"] = row.dtwRerank;
+        o["dtw_band"] = params.dtwBand;
+        o["dtw_rate_weight"] = params.dtwRateWeight;
         o["top1_label_accuracy_dtw_rerank"] = row.top1DtwRerank;
         o["verdict_accepted_correct_dtw_rerank"] = row.dtwVerdictAcceptedCorrect;
         o["verdict_accepted_wrong_dtw_rerank"] = row.dtwVerdictAcceptedWrong;
@@ -170,7 +172,7 @@ int runEval(const QStringList &arguments)
     }
 
     LoadedLibrary library = loadLibraryReporting(parser.positionalArguments().front(), *load);
-    chooseNormalisation(parser, *params, library.takes);
+    chooseKindDefaults(parser, *params, library.takes);
     auto folderOf = [](const Take &take) {
         const std::string source = take.source.substr(0, take.source.find(" [frames "));
         return std::filesystem::path(source).parent_path().string();
@@ -248,6 +250,7 @@ int runEval(const QStringList &arguments)
     runOptions.excludeLabels = excludeLabels;
     runOptions.dtwRerank = dtwRerank;
     runOptions.dtwBand = dtwBand;
+    runOptions.dtwRateWeight = params->dtwRateWeight;
     QFile dump(parser.value("dump-label-scores"));
     if (parser.isSet("dump-label-scores")) {
         if (!dump.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
@@ -380,19 +383,21 @@ int runEval(const QStringList &arguments)
                               6)
                          .arg(entries.join(','));
             if (row.dtwRerank > 0)
-                out() << QStringLiteral(
-                             "       the best %1 reordered by DTW (band %2): top-1 %3% (Ψ: %4%), match %5%, "
-                             "wrong %6%, unsure %9%, FA %7, %8 µs per query\n")
-                             .arg(row.dtwRerank)
-                             .arg(dtwBand)
-                             .arg(100 * row.top1DtwRerank, 0, 'f', 1)
-                             .arg(100 * row.top1LabelAccuracy, 0, 'f', 1)
-                             .arg(100 * row.dtwVerdictAcceptedCorrect, 0, 'f', 1)
-                             .arg(100 * row.dtwVerdictAcceptedWrong, 0, 'f', 2)
-                             .arg(row.unknownQueries ? QString::number(100 * row.dtwVerdictFalseAccept, 'f', 2) + '%'
-                                                     : QStringLiteral("–"))
-                             .arg(row.dtwRerankUs, 0, 'f', 1)
-                             .arg(100 * row.dtwVerdictUncertain, 0, 'f', 1);
+                out()
+                    << QStringLiteral(
+                           "       the best %1 reordered by DTW (band %2, rates ×%10): top-1 %3% (Ψ: %4%), match %5%, "
+                           "wrong %6%, unsure %9%, FA %7, %8 µs per query\n")
+                           .arg(row.dtwRerank)
+                           .arg(dtwBand)
+                           .arg(100 * row.top1DtwRerank, 0, 'f', 1)
+                           .arg(100 * row.top1LabelAccuracy, 0, 'f', 1)
+                           .arg(100 * row.dtwVerdictAcceptedCorrect, 0, 'f', 1)
+                           .arg(100 * row.dtwVerdictAcceptedWrong, 0, 'f', 2)
+                           .arg(row.unknownQueries ? QString::number(100 * row.dtwVerdictFalseAccept, 'f', 2) + '%'
+                                                   : QStringLiteral("–"))
+                           .arg(row.dtwRerankUs, 0, 'f', 1)
+                           .arg(100 * row.dtwVerdictUncertain, 0, 'f', 1)
+                           .arg(params->dtwRateWeight);
             out().flush();
             rows.append(
                 toJson(row, p, evaluation.momentsMicrosecondsPerTake(), labelCount, excluded, calibrationGroup));

@@ -202,6 +202,7 @@ std::optional<IndexParams> overriddenParams(const QCommandLineParser &parser, co
     take("bound-components", p.boundComponents, given->boundComponents);
     take("dtw-rerank", p.dtwRerank, given->dtwRerank);
     take("dtw-band", p.dtwBand, given->dtwBand);
+    take("dtw-rates", p.dtwRateWeight, given->dtwRateWeight);
     take("far", p.verdict.falseAcceptRate, given->verdict.falseAcceptRate);
     take("uncertain-far", p.verdict.uncertainRate, given->verdict.uncertainRate);
     take("verdict-score", p.verdict.score, given->verdict.score);

@@ -47,7 +47,7 @@ int runQuery(const QStringList &arguments)
         err() << "error: the library folder holds no readable takes\n";
         return 1;
     }
-    chooseNormalisation(parser, *params, library.takes);
+    chooseKindDefaults(parser, *params, library.takes);
     MotionIndex index;
     try {
         index = buildFolderIndex(library.takes, *params);

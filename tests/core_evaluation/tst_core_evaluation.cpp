@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 
 #include "dtw_distance.h"
+#include "dtw_input.h"
 #include "evaluation.h"
 #include "library_derivation.h"
 #include "shared_data.h"
@@ -33,6 +34,7 @@ private slots:
     void syntheticGesturesAreRecognised();
     void heldOutQueriesMeetTheLibrary();
     void dtwWarpsWithinItsBand();
+    void dtwInputPutsRatesBesideValues();
     void dtwRerankIsASecondOpinion();
     void queryFromFramesTakesTheSecondOpinion();
     void longTakesAreJudgedByPsiAlone();
@@ -205,6 +207,37 @@ void tst_CoreEvaluation::dtwWarpsWithinItsBand()
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, dtwDistance(a, b, std::nan("")));
 }
 
+void tst_CoreEvaluation::dtwInputPutsRatesBesideValues()
+{
+    // A ramp of slope 2 and a parabola: central differences inside, one-sided at the ends.
+    Eigen::MatrixXd x(5, 2);
+    x << 0, 0, 2, 1, 4, 4, 6, 9, 8, 16;
+    Eigen::MatrixXd rate(5, 2);
+    rate << 2, 1, 2, 2, 2, 4, 2, 6, 2, 7;
+    QCOMPARE(rateOfChange(x), rate);
+    QCOMPARE(rateOfChange(x.topRows(1)), Eigen::MatrixXd::Zero(1, 2));
+    QCOMPARE(rateOfChange(x.topRows(2)), (Eigen::MatrixXd(2, 2) << 2, 1, 2, 1).finished());
+
+    DtwInput::Accumulator rates;
+    rates.add(x);
+    // The ramp's rate never changes: its spread stays 1. The parabola's rates 1, 2, 4, 6, 7: mean 4, spread √5.2.
+    const DtwInput input = rates.finish(2.0);
+    QCOMPARE(input.rateSpread()(0), 1.0);
+    QVERIFY(std::abs(input.rateSpread()(1) - std::sqrt(5.2)) < 1e-12);
+    const Eigen::MatrixXd both = input.apply(x);
+    QCOMPARE(both.cols(), Eigen::Index(4));
+    QCOMPARE(Eigen::MatrixXd(both.leftCols(2)), x);
+    QVERIFY((both.col(2) - 2.0 * rate.col(0)).norm() < 1e-12);
+    QVERIFY((both.col(3) - 2.0 / std::sqrt(5.2) * rate.col(1)).norm() < 1e-12);
+    // Weight 0, or nothing fitted: the values alone.
+    QCOMPARE(rates.finish(0.0).apply(x), x);
+    QCOMPARE(DtwInput().apply(x), x);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, rates.finish(-1.0));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, rates.finish(std::nan("")));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, rates.add(Eigen::MatrixXd::Zero(4, 3)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, input.apply(Eigen::MatrixXd::Zero(4, 3)));
+}
+
 void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd4");
@@ -222,6 +255,9 @@ void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Evaluation(library.takes, {}, heldOut).run(params, options));
     const Evaluation evaluation(library.takes, {}, heldOut, true);
     const EvaluationRow five = evaluation.run(params, options);
+    options.dtwRateWeight = 0.0;
+    const EvaluationRow fiveOnValues = evaluation.run(params, options);
+    options.dtwRateWeight = 1.0;
     QCOMPARE(five.dtwRerank, 5);
     QVERIFY2(five.top1DtwRerank > 0.5 && five.top1DtwRerank <= 1.0, qPrintable(QString::number(five.top1DtwRerank)));
     QVERIFY(five.dtwRerankUs > 0.0);
@@ -235,7 +271,9 @@ void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
     QVERIFY(five.dtwVerdictAcceptedCorrect <= five.verdictAcceptedCorrect);
     QVERIFY(five.dtwVerdictAcceptedWrong <= five.verdictAcceptedWrong);
     QCOMPARE(five.top1LabelAccuracy, one.top1LabelAccuracy); // the search itself is untouched
-    QVERIFY(five.top1DtwRerank != five.top1LabelAccuracy);
+    // DTW on the values alone changes the top-1 here; with the rates beside them it changes it otherwise.
+    QVERIFY(fiveOnValues.top1DtwRerank != five.top1LabelAccuracy);
+    QVERIFY(five.top1DtwRerank != fiveOnValues.top1DtwRerank);
     options.dtwRerank = options.topK + 1;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, evaluation.run(params, options));
 
@@ -308,7 +346,43 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     const MotionIndex withoutFrames = build(takes.size(), false);
     QVERIFY(index.stats().framesBytes > 0);
     QCOMPARE(withoutFrames.stats().framesBytes, std::size_t(0));
-    const InputNormalisation &input = index.normalisation();
+    // DTW's input, computed here: each channel's rate of change (central
+    // differences, one-sided at the ends) beside its value, over the library's
+    // spread of that rate (IndexParams::dtwRateWeight = 1).
+    QCOMPARE(IndexParams{}.dtwRateWeight, 1.0);
+    const InputNormalisation &normalisation = index.normalisation();
+    const auto ratesOf = [](const Eigen::MatrixXd &x) {
+        Eigen::MatrixXd r(x.rows(), x.cols());
+        for (Eigen::Index t = 0; t < x.rows(); ++t) {
+            const Eigen::Index before = std::max<Eigen::Index>(t - 1, 0), after = std::min(t + 1, x.rows() - 1);
+            r.row(t) = (x.row(after) - x.row(before)) / double(after - before);
+        }
+        return r;
+    };
+    Eigen::VectorXd rateSum = Eigen::VectorXd::Zero(normalisation.channels());
+    double libraryFrames = 0.0;
+    for (std::size_t i = 0; i < takes.size(); ++i) {
+        rateSum += ratesOf(normalisation.apply(framesOf(i)->cast<double>())).colwise().sum().transpose();
+        libraryFrames += double(takes[i].frames.rows());
+    }
+    Eigen::VectorXd rateSquares = Eigen::VectorXd::Zero(normalisation.channels());
+    for (std::size_t i = 0; i < takes.size(); ++i)
+        rateSquares += (ratesOf(normalisation.apply(framesOf(i)->cast<double>())).rowwise()
+                        - (rateSum / libraryFrames).transpose())
+                           .colwise()
+                           .squaredNorm()
+                           .transpose();
+    const Eigen::VectorXd rateSpread = (rateSquares / libraryFrames).cwiseSqrt();
+    QVERIFY(((index.dtwInput().rateSpread() - rateSpread).array().abs() <= 1e-9 * rateSpread.array()).all());
+    // The index's own spread from here on, so that the calibration's scores
+    // below can be compared exactly (they sum in another order).
+    const Eigen::VectorXd &spread = index.dtwInput().rateSpread();
+    const auto input = [&](const Eigen::MatrixXd &frames) {
+        const Eigen::MatrixXd values = normalisation.apply(frames);
+        Eigen::MatrixXd both(values.rows(), 2 * values.cols());
+        both << values, ratesOf(values) * spread.cwiseInverse().asDiagonal();
+        return both;
+    };
 
     int changedFirst = 0;
     int dtwDoubted = 0;         // verdicts whose score is DTW's ratio, not Ψ's
@@ -322,11 +396,11 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
         QCOMPARE(answer.dtwReordered, std::size_t(5));
         QCOMPARE(answer.psiTopLabel, psi.matches.front().label);
         // Ψ's five best, in order of their DTW distance computed here; the rest as Ψ ranked them.
-        const Eigen::MatrixXd query = input.apply(attempt.frames);
+        const Eigen::MatrixXd query = input(attempt.frames);
         std::vector<std::pair<double, std::size_t>> expected;
         for (std::size_t i = 0; i < 5; ++i)
-            expected.emplace_back(
-                dtwDistance(query, input.apply(framesOf(std::size_t(psi.matches[i].id))->cast<double>())), i);
+            expected.emplace_back(dtwDistance(query, input(framesOf(std::size_t(psi.matches[i].id))->cast<double>())),
+                                  i);
         std::stable_sort(expected.begin(), expected.end(),
                          [](const auto &a, const auto &b) { return a.first < b.first; });
         for (std::size_t i = 0; i < answer.matches.size(); ++i) {
@@ -346,7 +420,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
         std::vector<std::pair<std::string, double>> ten;
         for (std::size_t i = 0; i < std::min<std::size_t>(10, psi.matches.size()); ++i)
             ten.emplace_back(psi.matches[i].label,
-                             dtwDistance(query, input.apply(framesOf(std::size_t(psi.matches[i].id))->cast<double>())));
+                             dtwDistance(query, input(framesOf(std::size_t(psi.matches[i].id))->cast<double>())));
         const auto dtwRatio = [&](const std::string &label) { return dtwRatioAmong(ten, label); };
         const auto expectedScore = [&](const VerdictEvidence &e) {
             return std::min((1.0 - e.otherPsi) / std::max(1.0 - e.psi, 1e-6), dtwRatio(e.label));
@@ -407,7 +481,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     for (MotionIndex::Slot s = 0; s < MotionIndex::Slot(index.slotCount()); ++s) {
         const PsiProfile profile = index.storedProfile(s); // the calibration's queries are the takes as stored
         const auto id = std::size_t(index.idOf(s));
-        const Eigen::MatrixXd query = input.apply(framesOf(id)->cast<double>());
+        const Eigen::MatrixXd query = input(framesOf(id)->cast<double>());
         QueryOptions options;
         options.topK = 10;
         options.withTrace = false;
@@ -423,7 +497,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
             std::size_t first = 0;
             for (std::size_t i = 0; i < psi.matches.size(); ++i) {
                 const Match &m = psi.matches[i];
-                ten.emplace_back(m.label, dtwDistance(query, input.apply(framesOf(std::size_t(m.id))->cast<double>())));
+                ten.emplace_back(m.label, dtwDistance(query, input(framesOf(std::size_t(m.id))->cast<double>())));
                 if (i < 5 && ten[i].second < ten[first].second)
                     first = i;
             }

@@ -885,6 +885,7 @@ void TestSessionLibrary::parametersBelongToTheLibrary()
     p.psiK = 4;
     p.dtwRerank = 3;
     p.dtwBand = 0.2;
+    p.dtwRateWeight = 0.5;
     QVERIFY(!(p == IndexParams{}));
 
     InputNormalisation normalisationA;
@@ -986,17 +987,21 @@ void TestSessionLibrary::bodyCaptureLibraryKeepsRawValues()
         Library a(pathA);
         QVERIFY2(a.waitOpened(), qPrintable(a->failure()));
         QVERIFY(a->params().normalisation == Normalisation::Centred);
+        QCOMPARE(a->params().dtwRateWeight, 1.0);
         const auto report = a.waitImport(a->importPaths(files, LoadOptions{}).id);
         QVERIFY(report);
         QCOMPARE(report->importedIds().size(), qsizetype(3));
         QVERIFY(a.waitUpToDate(3));
         QVERIFY(a->params().normalisation == Normalisation::None);
         QVERIFY(a->snapshot()->normalisation().kind() == Normalisation::None);
+        QCOMPARE(a->params().dtwRateWeight, 0.0); // and DTW compares the values alone
+        QCOMPARE(a->snapshot()->dtwInput().weight(), 0.0);
     }
     {
         Library reopened(pathA);
         QVERIFY2(reopened.waitOpened(), qPrintable(reopened->failure()));
         QVERIFY(reopened->params().normalisation == Normalisation::None);
+        QCOMPARE(reopened->params().dtwRateWeight, 0.0);
     }
     // Chosen by hand before the first import: kept.
     const QString pathB = location(dir, QStringLiteral("chosen.motiondex"));
@@ -1376,7 +1381,7 @@ void TestSessionLibrary::queryAnswerIsExported()
         QVERIFY(std::abs(f.value(4).toDouble() - m.psi) < 1e-9);
         // The library's default second opinion measured the five it reordered.
         QVERIFY(m.dtw.has_value());
-        QVERIFY(std::abs(f.value(5).toDouble() - *m.dtw) < 1e-9);
+        QVERIFY(std::abs(f.value(5).toDouble() - *m.dtw) < 1e-9 * std::max(1.0, *m.dtw)); // ten digits
         QCOMPARE(f.value(6), QString::fromLatin1(verdictKindName(result.verdict.kind)));
     }
 

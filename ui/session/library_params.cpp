@@ -151,6 +151,7 @@ QJsonObject toJson(const IndexParams &params)
     o[QStringLiteral("bound_components")] = params.boundComponents;
     o[QStringLiteral("dtw_rerank")] = params.dtwRerank;
     o[QStringLiteral("dtw_band")] = params.dtwBand;
+    o[QStringLiteral("dtw_rate_weight")] = params.dtwRateWeight;
     o[QStringLiteral("verdict")] = toJson(params.verdict);
     o[QStringLiteral("memory_per_take")] = double(params.memoryBudgetPerTake);
     o[QStringLiteral("memory_base")] = double(params.memoryBudgetBase);
@@ -169,6 +170,7 @@ std::optional<IndexParams> indexParamsFromJson(const QJsonObject &json, QString 
         || !readNumber(json, "bound_components", p.boundComponents, 1, 1000, error)
         || !readNumber(json, "dtw_rerank", p.dtwRerank, 0, 100, error)
         || !readNumber(json, "dtw_band", p.dtwBand, 0.0, 1.0, error)
+        || !readNumber(json, "dtw_rate_weight", p.dtwRateWeight, 0.0, 100.0, error)
         || !readNumber(json, "memory_per_take", p.memoryBudgetPerTake, 0, 1e15, error)
         || !readNumber(json, "memory_base", p.memoryBudgetBase, 0, 1e15, error)
         || !readNumber(json, "replication_cap", p.maxMeanReplication, 1, 1e300, error))
