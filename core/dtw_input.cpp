@@ -3,17 +3,10 @@
 
 #include "dtw_input.h"
 
-#include "input_normalisation.h"
-
 #include <stdexcept>
 #include <string>
 
 namespace motiondex {
-
-double defaultDtwRateWeightFor(const std::vector<std::string_view> &sourcePaths)
-{
-    return isMostlyBodyCapture(sourcePaths) ? 0.0 : 1.0;
-}
 
 Eigen::MatrixXd rateOfChange(const Eigen::MatrixXd &frames)
 {

@@ -5,9 +5,6 @@
 
 #include <Eigen/Core>
 
-#include <string_view>
-#include <vector>
-
 namespace motiondex {
 
 // What the DTW second opinion compares: a take's normalised frames, and beside
@@ -16,9 +13,8 @@ namespace motiondex {
 // weight. Two signs that pass through the same postures at different speeds or
 // in different directions differ in the rates where the values alone may not
 // (value-and-derivative DTW). A weight of 1 gives the rates the same spread as
-// the values; it gained 0.8 points of top-1 on the Auslan tuning splits, none
-// of them losing (docs/results.md, "DTW on values and rates"). Weight 0: the
-// values alone.
+// the values. Weight 0, the default (IndexParams::dtwRateWeight): the values
+// alone.
 class DtwInput
 {
 public:
@@ -50,12 +46,6 @@ private:
     double m_weight = 0.0;
     Eigen::VectorXd m_rateSpread;
 };
-
-// The default weight for a kind of data, chosen on tuning splits: 1 for glove
-// and sensor streams; 0 for body capture (isMostlyBodyCapture), where the
-// rates changed no answer's label, cost three times the DTW, and turned 2 of
-// 21 Bandai-Namco matches into "uncertain".
-double defaultDtwRateWeightFor(const std::vector<std::string_view> &sourcePaths);
 
 // The rate of change of every channel: (x[t+1] − x[t−1]) / 2 inside, the
 // difference to the neighbour at either end, zero for a single frame.

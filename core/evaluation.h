@@ -89,7 +89,7 @@ struct EvaluationOptions
     // takes' frames.
     int dtwRerank = 0;
     double dtwBand = 0.1;
-    double dtwRateWeight = 1.0; // IndexParams::dtwRateWeight
+    double dtwRateWeight = 0.0; // IndexParams::dtwRateWeight
     // For analysing verdicts: called for every query, and for every library take
     // querying the rest (its group left out, as the calibration does), with the
     // best Ψ of each label, best first (`best`), and its three best (`top3`, same order).

@@ -60,17 +60,12 @@ bool isBodyCaptureSource(std::string_view sourcePath)
            || extension == "mvnx";
 }
 
-bool isMostlyBodyCapture(const std::vector<std::string_view> &sourcePaths)
+Normalisation defaultNormalisationFor(const std::vector<std::string_view> &sourcePaths)
 {
     std::size_t body = 0;
     for (std::string_view path : sourcePaths)
         body += isBodyCaptureSource(path) ? 1 : 0;
-    return 2 * body > sourcePaths.size();
-}
-
-Normalisation defaultNormalisationFor(const std::vector<std::string_view> &sourcePaths)
-{
-    return isMostlyBodyCapture(sourcePaths) ? Normalisation::None : Normalisation::Centred;
+    return 2 * body > sourcePaths.size() ? Normalisation::None : Normalisation::Centred;
 }
 
 void InputNormalisation::Accumulator::add(const TakeMoments &take)

@@ -39,7 +39,6 @@ std::optional<Normalisation> parseNormalisation(std::string_view name);
 // devices) are centred, which gained 21 points on the glove data. A set of
 // sources gets the default of the majority (ties: centred).
 bool isBodyCaptureSource(std::string_view sourcePath);
-bool isMostlyBodyCapture(const std::vector<std::string_view> &sourcePaths); // ties: not
 Normalisation defaultNormalisationFor(const std::vector<std::string_view> &sourcePaths);
 
 class InputNormalisation

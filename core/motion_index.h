@@ -64,10 +64,12 @@ struct IndexParams
     // of five DTWs per query.
     int dtwRerank = 5;
     double dtwBand = 0.1;
-    // DTW compares each channel's rate of change beside its value, the rates
-    // scaled to the library's spread times this weight (core/dtw_input.h); 0
-    // compares the values alone. 1 was chosen on the Auslan tuning splits.
-    double dtwRateWeight = 1.0;
+    // With a weight above 0, DTW compares each channel's rate of change beside
+    // its value, the rates scaled to the library's spread times the weight
+    // (core/dtw_input.h). Off by default: on the Auslan tuning splits weight 1
+    // gained 0.8 points of top-1 but cost the Practice tab's grades 22 of 285
+    // cut attempts (docs/results.md, "DTW on values and rates").
+    double dtwRateWeight = 0.0;
     // Reordering fewer than two matches changes nothing, so only then are frames kept.
     bool secondOpinionReadsFrames() const { return dtwRerank > 1; }
     // The paper's tree replicates a take into up to 3ʳ leaves. The index

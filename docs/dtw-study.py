@@ -245,6 +245,32 @@ def orders(takes, held_out, band):
     return {name: 100.0 * hits / len(queries) for name, hits in right.items()}
 
 
+def rates(takes, held_out, band):
+    """Ψ's best 5 (10) reordered by DTW on the values and, beside them, each channel's rate of change
+    (central differences, np.gradient) over the library's spread of it, times a weight
+    (core/dtw_input.h; weight 0 is the application's default), or on the rates alone."""
+    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out)
+    labels = [label for _, label, _ in library]
+    spread = np.vstack([np.gradient(x, axis=0) for x in frames]).std(0)
+    spread[spread < 1e-9] = 1.0
+
+    def dtw_input(x, weight):
+        r = np.gradient(x, axis=0) / spread
+        return r if weight == "alone" else np.hstack([x, weight * r]) if weight else x
+
+    right = {}
+    for _, label, x in queries:
+        q = normalise(x)
+        best = np.argsort(-psi_all(signature(q), weights, vectors), kind="stable")[:10]
+        for weight in (0, 0.5, 1, 2, "alone"):
+            nearest = Library([dtw_input(frames[j], weight) for j in best], band)
+            cost = nearest.dtw(dtw_input(q, weight)) / (len(q) + nearest.lengths)
+            for n in (5, 10):
+                name = f"rates-{weight}-{n}"
+                right[name] = right.get(name, 0) + (labels[best[int(np.argmin(cost[:n]))]] == label)
+    return {name: 100.0 * hits / len(queries) for name, hits in right.items()}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.path.join(os.path.dirname(__file__), "../../shared/data/auslan-hq"))
@@ -255,12 +281,13 @@ def main():
     parser.add_argument("--exclude", default="", help="labels left out of the library (--verdict), comma-separated")
     parser.add_argument("--dtw-matches", type=int, default=10, help="how many of Ψ's best DTW's ratio compares (--verdict)")
     parser.add_argument("--orders", action="store_true", help="compare ways of reordering Ψ's best instead")
+    parser.add_argument("--rates", action="store_true", help="compare DTW with rates of change beside the values")
     args = parser.parse_args()
     takes = load(args.data)
     results = {}
     excluded = set(filter(None, args.exclude.split(",")))
     for s in [int(v) for v in args.splits.split(",")]:
-        study = orders if args.orders else top1
+        study = orders if args.orders else rates if args.rates else top1
         results[s] = verdict(takes, s, args.band, args.rate, excluded, args.dtw_matches) if args.verdict else study(takes, s, args.band)
         print(f"session {s} held out: " + ", ".join(f"{k} {v:.1f}" for k, v in results[s].items()), flush=True)
     tuning = [s for s in results if s != 6]
@@ -268,7 +295,7 @@ def main():
         means = {k: sum(results[s][k] for s in tuning) / len(tuning) for k in results[tuning[0]]}
         print("tuning mean (" + ",".join(map(str, tuning)) + "): " +
               ", ".join(f"{k} {v:.2f}" for k, v in means.items()))
-        if args.verdict or args.orders:
+        if args.verdict or args.orders or args.rates:
             return
         chosen = max((k for k in means if k.startswith("rerank")), key=lambda k: means[k])
         print(f"chosen on the tuning splits: {chosen} ({means[chosen]:.2f})")

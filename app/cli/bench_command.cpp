@@ -531,7 +531,7 @@ int runBench(const QStringList &arguments)
             if (window > 0)
                 name += QStringLiteral("-w%1h%2").arg(window).arg(hop);
             IndexParams realParams = *params;
-            chooseKindDefaults(parser, realParams, loaded.takes);
+            chooseNormalisation(parser, realParams, loaded.takes);
             report(realLibrary(name, std::move(loaded.takes), window, hop, realParams, std::size_t(queries->front())));
         } else if (parser.value("auslan") != "none") {
             const QString auslan = parser.value("auslan");

@@ -3,7 +3,6 @@
 
 #include "cli_common.h"
 
-#include "dtw_input.h"
 #include "input_error.h"
 #include "library_derivation.h"
 #include "pdf_report.h"
@@ -182,16 +181,15 @@ std::optional<std::vector<double>> doubleList(const QString &text, const char *w
     return values;
 }
 
-void chooseKindDefaults(const QCommandLineParser &parser, IndexParams &params, const std::vector<Take> &takes)
+void chooseNormalisation(const QCommandLineParser &parser, IndexParams &params, const std::vector<Take> &takes)
 {
+    if (parser.isSet("normalise"))
+        return;
     std::vector<std::string_view> sources;
     sources.reserve(takes.size());
     for (const Take &take : takes)
         sources.push_back(take.source);
-    if (!parser.isSet("normalise"))
-        params.normalisation = defaultNormalisationFor(sources);
-    if (!parser.isSet("dtw-rates"))
-        params.dtwRateWeight = defaultDtwRateWeightFor(sources);
+    params.normalisation = defaultNormalisationFor(sources);
 }
 
 std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)

@@ -26,9 +26,8 @@ void addLoadOptions(QCommandLineParser &parser);
 
 // Parses what addIndexOptions added; on a bad value prints why and returns nullopt.
 std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser);
-// Unless --normalise or --dtw-rates was given: the default for the kind of the
-// takes (defaultNormalisationFor, defaultDtwRateWeightFor).
-void chooseKindDefaults(const QCommandLineParser &parser, IndexParams &params, const std::vector<Take> &takes);
+// Unless --normalise was given: the default for the kind of the takes (defaultNormalisationFor).
+void chooseNormalisation(const QCommandLineParser &parser, IndexParams &params, const std::vector<Take> &takes);
 std::optional<LoadOptions> loadOptionsFrom(const QCommandLineParser &parser);
 std::optional<std::vector<int>> intList(const QString &text, const char *what);
 

@@ -172,7 +172,7 @@ int runEval(const QStringList &arguments)
     }
 
     LoadedLibrary library = loadLibraryReporting(parser.positionalArguments().front(), *load);
-    chooseKindDefaults(parser, *params, library.takes);
+    chooseNormalisation(parser, *params, library.takes);
     auto folderOf = [](const Take &take) {
         const std::string source = take.source.substr(0, take.source.find(" [frames "));
         return std::filesystem::path(source).parent_path().string();

@@ -47,7 +47,7 @@ int runQuery(const QStringList &arguments)
         err() << "error: the library folder holds no readable takes\n";
         return 1;
     }
-    chooseKindDefaults(parser, *params, library.takes);
+    chooseNormalisation(parser, *params, library.takes);
     MotionIndex index;
     try {
         index = buildFolderIndex(library.takes, *params);

@@ -401,7 +401,7 @@ void TestCliPractice::usageErrors()
 // motiondex-cli segment: session 6 performed sign after sign with pauses (held
 // out: the segmenter's speeds were chosen on sessions 1-5), cut in the
 // library's channel scale, and each cut graded beside its whole file.
-// Measured: 285 of 285 found, none spurious; cut 177 match, whole files 197
+// Measured: 285 of 285 found, none spurious; cut 188 match, whole files 206
 // (docs/results.md, "Cutting attempts from a stream").
 void TestCliPractice::streamIsCutIntoAttempts()
 {

@@ -36,6 +36,7 @@ private slots:
     void dtwWarpsWithinItsBand();
     void dtwInputPutsRatesBesideValues();
     void dtwRerankIsASecondOpinion();
+    void queryFromFramesTakesTheSecondOpinion_data();
     void queryFromFramesTakesTheSecondOpinion();
     void longTakesAreJudgedByPsiAlone();
     void cliEvalWritesJson();
@@ -255,9 +256,9 @@ void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Evaluation(library.takes, {}, heldOut).run(params, options));
     const Evaluation evaluation(library.takes, {}, heldOut, true);
     const EvaluationRow five = evaluation.run(params, options);
-    options.dtwRateWeight = 0.0;
-    const EvaluationRow fiveOnValues = evaluation.run(params, options);
     options.dtwRateWeight = 1.0;
+    const EvaluationRow fiveWithRates = evaluation.run(params, options);
+    options.dtwRateWeight = 0.0;
     QCOMPARE(five.dtwRerank, 5);
     QVERIFY2(five.top1DtwRerank > 0.5 && five.top1DtwRerank <= 1.0, qPrintable(QString::number(five.top1DtwRerank)));
     QVERIFY(five.dtwRerankUs > 0.0);
@@ -271,9 +272,9 @@ void tst_CoreEvaluation::dtwRerankIsASecondOpinion()
     QVERIFY(five.dtwVerdictAcceptedCorrect <= five.verdictAcceptedCorrect);
     QVERIFY(five.dtwVerdictAcceptedWrong <= five.verdictAcceptedWrong);
     QCOMPARE(five.top1LabelAccuracy, one.top1LabelAccuracy); // the search itself is untouched
-    // DTW on the values alone changes the top-1 here; with the rates beside them it changes it otherwise.
-    QVERIFY(fiveOnValues.top1DtwRerank != five.top1LabelAccuracy);
-    QVERIFY(five.top1DtwRerank != fiveOnValues.top1DtwRerank);
+    QVERIFY(five.top1DtwRerank != five.top1LabelAccuracy);
+    // With the rates beside the values (IndexParams::dtwRateWeight), DTW changes it otherwise.
+    QVERIFY(fiveWithRates.top1DtwRerank != five.top1DtwRerank);
     options.dtwRerank = options.topK + 1;
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, evaluation.run(params, options));
 
@@ -318,6 +319,13 @@ static double dtwRatioAmong(const std::vector<std::pair<std::string, double>> &m
 
 // The application's query, from frames: Ψ's search, then its five best
 // reordered by DTW, and the verdict judged on the label that comes first.
+void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion_data()
+{
+    QTest::addColumn<double>("rateWeight");
+    QTest::newRow("values (the default)") << 0.0;
+    QTest::newRow("values and rates") << 1.0;
+}
+
 void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd4");
@@ -339,17 +347,20 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
     };
     QCOMPARE(IndexParams{}.dtwRerank, 5); // the application's defaults
     QCOMPARE(int(IndexParams{}.verdict.score), int(VerdictParams::Score::RatioDtw));
-    const MotionIndex index = build(takes.size(), true);
-    IndexParams ratio;
+    QCOMPARE(IndexParams{}.dtwRateWeight, 0.0);
+    QFETCH(double, rateWeight);
+    IndexParams defaults;
+    defaults.dtwRateWeight = rateWeight;
+    const MotionIndex index = build(takes.size(), true, defaults);
+    IndexParams ratio = defaults;
     ratio.verdict.score = VerdictParams::Score::Ratio;
     const MotionIndex ratioOnly = build(takes.size(), true, ratio);
-    const MotionIndex withoutFrames = build(takes.size(), false);
+    const MotionIndex withoutFrames = build(takes.size(), false, defaults);
     QVERIFY(index.stats().framesBytes > 0);
     QCOMPARE(withoutFrames.stats().framesBytes, std::size_t(0));
-    // DTW's input, computed here: each channel's rate of change (central
-    // differences, one-sided at the ends) beside its value, over the library's
-    // spread of that rate (IndexParams::dtwRateWeight = 1).
-    QCOMPARE(IndexParams{}.dtwRateWeight, 1.0);
+    // DTW's input, computed here: the normalised values and, with a rate weight,
+    // each channel's rate of change (central differences, one-sided at the ends)
+    // beside them, over the library's spread of that rate, times the weight.
     const InputNormalisation &normalisation = index.normalisation();
     const auto ratesOf = [](const Eigen::MatrixXd &x) {
         Eigen::MatrixXd r(x.rows(), x.cols());
@@ -373,14 +384,18 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
                            .squaredNorm()
                            .transpose();
     const Eigen::VectorXd rateSpread = (rateSquares / libraryFrames).cwiseSqrt();
-    QVERIFY(((index.dtwInput().rateSpread() - rateSpread).array().abs() <= 1e-9 * rateSpread.array()).all());
+    QCOMPARE(index.dtwInput().weight(), rateWeight);
+    if (rateWeight > 0.0)
+        QVERIFY(((index.dtwInput().rateSpread() - rateSpread).array().abs() <= 1e-9 * rateSpread.array()).all());
     // The index's own spread from here on, so that the calibration's scores
     // below can be compared exactly (they sum in another order).
     const Eigen::VectorXd &spread = index.dtwInput().rateSpread();
     const auto input = [&](const Eigen::MatrixXd &frames) {
         const Eigen::MatrixXd values = normalisation.apply(frames);
+        if (rateWeight == 0.0)
+            return values;
         Eigen::MatrixXd both(values.rows(), 2 * values.cols());
-        both << values, ratesOf(values) * spread.cwiseInverse().asDiagonal();
+        both << values, ratesOf(values) * (rateWeight * spread.cwiseInverse()).asDiagonal();
         return both;
     };
 
@@ -521,7 +536,7 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
 
     // Takes enrolled after the build bring their frames into the overlay: a
     // late take finds itself first at distance 0.
-    MotionIndex grown = build(takes.size() - 20, true);
+    MotionIndex grown = build(takes.size() - 20, true, defaults);
     for (std::size_t i = takes.size() - 20; i < takes.size(); ++i)
         grown.insert(
             {std::int64_t(i), takes[i].label, {}, grown.describe(TakeMoments::of(takes[i].frames)), framesOf(i)});

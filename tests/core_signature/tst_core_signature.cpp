@@ -1,7 +1,6 @@
 // SPDX-FileCopyrightText: 2026 MotionDex developers
 // SPDX-License-Identifier: MIT
 
-#include "dtw_input.h"
 #include "feature_space.h"
 #include "input_normalisation.h"
 #include "motion_signature.h"
@@ -258,11 +257,6 @@ void tst_CoreSignature::defaultNormalisationFollowsTheKindOfData()
     QVERIFY(defaultNormalisationFor({"x.bvh", "y.bvh", "z.tsd"}) == Normalisation::None);
     QVERIFY(defaultNormalisationFor({"x.bvh", "z.tsd"}) == Normalisation::Centred);
     QVERIFY(defaultNormalisationFor({}) == Normalisation::Centred);
-    // DTW's rates beside the values, for the same kinds (core/dtw_input.h).
-    QCOMPARE(defaultDtwRateWeightFor({"x.bvh", "y.bvh", "z.tsd"}), 0.0);
-    QCOMPARE(defaultDtwRateWeightFor({"x.bvh", "z.tsd"}), 1.0);
-    QCOMPARE(defaultDtwRateWeightFor({"HuGaDB_v1_walking_01_00.txt [frames 1–128]"}), 1.0);
-    QCOMPARE(defaultDtwRateWeightFor({}), 1.0);
 }
 
 QTEST_APPLESS_MAIN(tst_CoreSignature)

@@ -68,7 +68,7 @@ for type in $declared; do
 done
 # Every type our XML defines is one the desktop entry opens.
 for type in $(sed -n 's/.*<mime-type type="\([^"]*\)".*/\1/p' "$mime"); do
-    echo "$declared" | grep -qxF "$type" || fail "$type (motiondex-mime.xml) is missing from motiondex.desktop's MimeType"
+    grep -qxF "$type" <<<"$declared" || fail "$type (motiondex-mime.xml) is missing from motiondex.desktop's MimeType"
 done
 # Each reader's extensions map to a declared type. Not .txt (text/plain: every
 # text file would offer MotionDex), .tsd (the Auslan data set's own suffix) or
@@ -80,7 +80,7 @@ for ext in $exts; do
     type=$(awk -F: -v p="*.$ext" '$3 == p { print $2; exit }' "$globs")
     if [ -z "$type" ]; then
         fail ".$ext (core/readers) has no MIME type"
-    elif ! echo "$declared" | grep -qxF "$type"; then
+    elif ! grep -qxF "$type" <<<"$declared"; then
         fail ".$ext is $type, which motiondex.desktop does not declare"
     fi
 done

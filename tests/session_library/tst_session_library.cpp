@@ -987,21 +987,17 @@ void TestSessionLibrary::bodyCaptureLibraryKeepsRawValues()
         Library a(pathA);
         QVERIFY2(a.waitOpened(), qPrintable(a->failure()));
         QVERIFY(a->params().normalisation == Normalisation::Centred);
-        QCOMPARE(a->params().dtwRateWeight, 1.0);
         const auto report = a.waitImport(a->importPaths(files, LoadOptions{}).id);
         QVERIFY(report);
         QCOMPARE(report->importedIds().size(), qsizetype(3));
         QVERIFY(a.waitUpToDate(3));
         QVERIFY(a->params().normalisation == Normalisation::None);
         QVERIFY(a->snapshot()->normalisation().kind() == Normalisation::None);
-        QCOMPARE(a->params().dtwRateWeight, 0.0); // and DTW compares the values alone
-        QCOMPARE(a->snapshot()->dtwInput().weight(), 0.0);
     }
     {
         Library reopened(pathA);
         QVERIFY2(reopened.waitOpened(), qPrintable(reopened->failure()));
         QVERIFY(reopened->params().normalisation == Normalisation::None);
-        QCOMPARE(reopened->params().dtwRateWeight, 0.0);
     }
     // Chosen by hand before the first import: kept.
     const QString pathB = location(dir, QStringLiteral("chosen.motiondex"));

@@ -353,10 +353,9 @@ std::optional<std::vector<TakeInfo>> LibraryWorker::storeBatch(const std::vector
     return added;
 }
 
-// A new library's input normalisation and DTW's input follow the kind of its
-// first takes (defaultNormalisationFor, defaultDtwRateWeightFor: body capture
-// keeps raw values and DTW compares them alone; glove and sensor streams are
-// centred and DTW compares their rates too), unless the user has set the parameters.
+// A new library's input normalisation follows the kind of its first takes
+// (defaultNormalisationFor: body capture keeps raw values, glove and sensor
+// streams are centred), unless the user has set the parameters.
 void LibraryWorker::chooseDefaultsFor(const std::vector<Take> &takes)
 {
     if (m_paramsChosen || !m_entries.empty() || takes.empty())
@@ -366,20 +365,16 @@ void LibraryWorker::chooseDefaultsFor(const std::vector<Take> &takes)
     for (const Take &take : takes)
         sources.push_back(take.source);
     const Normalisation chosen = defaultNormalisationFor(sources);
-    const double rates = defaultDtwRateWeightFor(sources);
-    if (chosen == m_params.normalisation && rates == m_params.dtwRateWeight)
+    if (chosen == m_params.normalisation)
         return;
     m_params.normalisation = chosen;
-    m_params.dtwRateWeight = rates;
     QString error;
     if (!m_store->isReadOnly() && !m_transientParams)
         m_store->setMeta(QStringLiteral("index_params"), toJson(m_params), &error);
     emit paramsChanged(m_params);
     emit notify({Notification::Severity::Info,
-                 tr("These takes are body capture: the library's input normalisation is set to \"%1\" and its DTW "
-                    "second opinion compares values alone, which measured best for body capture (docs/results.md). "
-                    "Change the normalisation on the Tuning tab, DTW's input with motiondex-cli library configure "
-                    "--dtw-rates.")
+                 tr("These takes are body capture: the library's input normalisation is set to \"%1\", which measured "
+                    "best for body capture (docs/results.md). Change it on the Tuning tab.")
                      .arg(normalisationText(chosen))});
 }
 
