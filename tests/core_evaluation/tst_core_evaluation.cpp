@@ -317,8 +317,6 @@ static double dtwRatioAmong(const std::vector<std::pair<std::string, double>> &m
     return own == HUGE_VAL || other == HUGE_VAL ? HUGE_VAL : other / std::max(own, 1e-6);
 }
 
-// The application's query, from frames: Ψ's search, then its five best
-// reordered by DTW, and the verdict judged on the label that comes first.
 void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion_data()
 {
     QTest::addColumn<double>("rateWeight");
@@ -326,6 +324,8 @@ void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion_data()
     QTest::newRow("values and rates") << 1.0;
 }
 
+// The application's query, from frames: Ψ's search, then its five best
+// reordered by DTW, and the verdict judged on the label that comes first.
 void tst_CoreEvaluation::queryFromFramesTakesTheSecondOpinion()
 {
     MOTIONDEX_REQUIRE_SHARED_DATA("auslan-hq/tctodd4");
