@@ -54,7 +54,7 @@ DtwInput DtwInput::Accumulator::finish(double weight) const
     return input;
 }
 
-Eigen::MatrixXd DtwInput::apply(const Eigen::MatrixXd &normalised) const
+Eigen::MatrixXd DtwInput::apply(Eigen::MatrixXd normalised) const
 {
     if (m_weight == 0.0 || m_rateSpread.size() == 0)
         return normalised;

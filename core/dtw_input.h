@@ -38,9 +38,10 @@ public:
 
     double weight() const { return m_weight; }
     const Eigen::VectorXd &rateSpread() const { return m_rateSpread; }
-    // frames × 2·channels, or the frames themselves for weight 0. Throws
-    // std::invalid_argument when the channel count is not the library's.
-    Eigen::MatrixXd apply(const Eigen::MatrixXd &normalised) const;
+    // frames × 2·channels, or the frames themselves for weight 0 (taken by
+    // value, so that a temporary moves through: the default costs no copy).
+    // Throws std::invalid_argument when the channel count is not the library's.
+    Eigen::MatrixXd apply(Eigen::MatrixXd normalised) const;
 
 private:
     double m_weight = 0.0;

@@ -250,12 +250,14 @@ void checkIndexParams(const IndexParams &params)
         throw std::invalid_argument("the exact search bounds 1 to 8 singular vectors");
     if (params.boundComponents < 1)
         throw std::invalid_argument("the exact search needs at least one component per bounded vector");
-    if (params.dtwRerank < 0 || params.dtwRerank > 100)
-        throw std::invalid_argument("the DTW second opinion reorders 0 to 100 matches");
+    if (params.dtwRerank < 0 || params.dtwRerank > IndexParams::kMaxDtwRerank)
+        throw std::invalid_argument("the DTW second opinion reorders 0 to " + std::to_string(IndexParams::kMaxDtwRerank)
+                                    + " matches");
     if (!(params.dtwBand >= 0.0 && params.dtwBand <= 1.0))
         throw std::invalid_argument("the DTW band must lie in [0, 1]");
-    if (!(params.dtwRateWeight >= 0.0 && params.dtwRateWeight <= 100.0))
-        throw std::invalid_argument("the weight of DTW's rates must lie in [0, 100]");
+    if (!(params.dtwRateWeight >= 0.0 && params.dtwRateWeight <= IndexParams::kMaxDtwRateWeight))
+        throw std::invalid_argument("the weight of DTW's rates must lie in [0, "
+                                    + std::to_string(int(IndexParams::kMaxDtwRateWeight)) + "]");
 }
 
 // What build() derives: immutable once built, shared by every copy.

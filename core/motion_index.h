@@ -70,6 +70,10 @@ struct IndexParams
     // gained 0.8 points of top-1 but cost the Practice tab's grades 22 of 285
     // cut attempts (docs/results.md, "DTW on values and rates").
     double dtwRateWeight = 0.0;
+    // The limits of the two: one place for the index, the CLI, the library
+    // file and the Tuning panel (the band is a share, so at most 1).
+    static constexpr int kMaxDtwRerank = 100;
+    static constexpr double kMaxDtwRateWeight = 100.0;
     // Reordering fewer than two matches changes nothing, so only then are frames kept.
     bool secondOpinionReadsFrames() const { return dtwRerank > 1; }
     // The paper's tree replicates a take into up to 3ʳ leaves. The index

@@ -137,8 +137,8 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
     connect(m_record, &RecordPanel::viewWithQueryRequested, this,
             [this](const Take &query, qint64 matchId) { viewTakes({matchId}, query); });
     connect(m_tuning, &TuningPanel::applyRequested, this, [this](const IndexParams &params) {
-        if (session()) {
-            session()->applyParams(params);
+        if (session() && !session()->isReadOnly()) {
+            undoStack()->push(new ChangeParamsCommand(session(), session()->params(), params));
             say(tr("Parameters stored in the library; rebuilding its index."));
         }
     });

@@ -138,6 +138,16 @@ void plotHistograms(QChart *chart, const std::vector<std::vector<double>> &sampl
     y->setLabelFormat(QStringLiteral("%d"));
 }
 
+// A field shows `applied` × `scale` rounded to its decimals (QDoubleSpinBox
+// rounds this way). While it still shows that, the value is the applied one:
+// a library set more finely (the CLI's `--epsilon 0.123`) is neither marked
+// edited nor rounded by an Apply of another field.
+double fieldValue(const QDoubleSpinBox *field, double applied, double scale = 1.0)
+{
+    const double shown = QString::number(applied * scale, 'f', field->decimals()).toDouble();
+    return field->value() == shown ? applied : field->value() / scale;
+}
+
 } // namespace
 
 TuningPanel::TuningPanel(QWidget *parent)
@@ -169,7 +179,7 @@ TuningPanel::TuningPanel(QWidget *parent)
     form->addRow(tr("Search"), m_search);
     m_dtwRerank = new QSpinBox;
     m_dtwRerank->setObjectName(QStringLiteral("dtwRerankSpin"));
-    m_dtwRerank->setRange(0, 100); // as the library file allows
+    m_dtwRerank->setRange(0, IndexParams::kMaxDtwRerank);
     m_dtwRerank->setSpecialValueText(tr("off (Ψ's order)"));
     m_dtwRerank->setPrefix(tr("best "));
     describeControl(m_dtwRerank, tr("Second opinion by DTW"),
@@ -180,6 +190,39 @@ TuningPanel::TuningPanel(QWidget *parent)
                        "well under a millisecond per query for gloves, a few milliseconds for long body-capture "
                        "takes."));
     form->addRow(tr("Second opinion"), m_dtwRerank);
+    m_dtwBand = new QDoubleSpinBox;
+    m_dtwBand->setObjectName(QStringLiteral("dtwBandSpin"));
+    m_dtwBand->setRange(0.0, 100.0); // a share of the longer take
+    m_dtwBand->setDecimals(0);
+    m_dtwBand->setSingleStep(5.0);
+    m_dtwBand->setSuffix(tr(" % of the longer take"));
+    describeControl(m_dtwBand, tr("DTW band"),
+                    tr("How far DTW may shift one take's frames against the other's (a Sakoe–Chiba band; it always "
+                       "reaches the difference of their lengths). 10% was chosen on a signer's earlier sessions: "
+                       "5% lost right answers, 20% and 30% gained none and cost more time (docs/results.md)."));
+    form->addRow(tr("DTW band"), m_dtwBand);
+    m_dtwRates = new QDoubleSpinBox;
+    m_dtwRates->setObjectName(QStringLiteral("dtwRatesSpin"));
+    m_dtwRates->setRange(0.0, IndexParams::kMaxDtwRateWeight);
+    m_dtwRates->setDecimals(2);
+    m_dtwRates->setSingleStep(0.5);
+    m_dtwRates->setSpecialValueText(tr("off (values alone)"));
+    m_dtwRates->setPrefix(tr("rates × "));
+    describeControl(m_dtwRates, tr("DTW on rates of change"),
+                    tr("With a weight above 0, DTW also compares how fast each channel changes, the rates scaled to "
+                       "the library's spread of them times this weight. Off by default: on a signer's earlier "
+                       "sessions weight 1 gained under a point of right answers but cost the Practice tab's grades "
+                       "of cut attempts (docs/results.md, \"DTW on values and rates\"); DTW takes about twice as "
+                       "long."));
+    form->addRow(tr("DTW rates"), m_dtwRates);
+    // Band and rates shape the DTW of the second opinion; off, there is none.
+    connect(m_dtwRerank, &QSpinBox::valueChanged, this, [this](int n) {
+        IndexParams edited;
+        edited.dtwRerank = n;
+        const bool dtw = edited.secondOpinionReadsFrames();
+        m_dtwBand->setEnabled(dtw);
+        m_dtwRates->setEnabled(dtw);
+    });
     m_far = new QDoubleSpinBox;
     m_far->setObjectName(QStringLiteral("farSpin"));
     m_far->setRange(0.0, 50.0);
@@ -323,7 +366,8 @@ TuningPanel::TuningPanel(QWidget *parent)
     for (QComboBox *combo : {m_estimator, m_normalisation, m_search})
         connect(combo, &QComboBox::currentIndexChanged, this, &TuningPanel::updateState);
     connect(m_quantile, &QDoubleSpinBox::valueChanged, this, &TuningPanel::updateState);
-    connect(m_far, &QDoubleSpinBox::valueChanged, this, &TuningPanel::updateState);
+    for (QDoubleSpinBox *spin : {m_far, m_dtwBand, m_dtwRates})
+        connect(spin, &QDoubleSpinBox::valueChanged, this, &TuningPanel::updateState);
     connect(m_deltaTable, &QTableWidget::itemChanged, this, &TuningPanel::updateState);
 
     m_epsilonChart = makeChart(tr("Pruning and recall against ε (Fig. 7)"));
@@ -363,14 +407,16 @@ IndexParams TuningPanel::params() const
     p.normalisation = Normalisation(m_normalisation->currentData().toInt());
     p.search = SearchMode(m_search->currentData().toInt());
     p.dtwRerank = m_dtwRerank->value();
-    p.verdict.falseAcceptRate = m_far->value() / 100.0;
+    p.dtwBand = fieldValue(m_dtwBand, m_applied.dtwBand, 100.0);
+    p.dtwRateWeight = fieldValue(m_dtwRates, m_applied.dtwRateWeight);
+    p.verdict.falseAcceptRate = fieldValue(m_far, m_applied.verdict.falseAcceptRate, 100.0);
     p.verdict.uncertainRate = std::max(p.verdict.uncertainRate, p.verdict.falseAcceptRate);
-    p.epsilon = m_epsilon->value();
+    p.epsilon = fieldValue(m_epsilon, m_applied.epsilon);
     p.levels = m_levels->value();
     p.maxEntriesPerNode = m_maxEntries->value();
     p.psiK = m_psiK->value();
     p.delta.estimator = m_estimator->currentIndex() == 1 ? DeltaEstimator::Quantile : DeltaEstimator::LargestSpread;
-    p.delta.quantile = m_quantile->value();
+    p.delta.quantile = fieldValue(m_quantile, m_applied.delta.quantile);
     for (int row = 0; row < m_deltaTable->rowCount(); ++row) {
         const QTableWidgetItem *item = m_deltaTable->item(row, 2);
         bool ok = false;
@@ -386,6 +432,8 @@ void TuningPanel::setParams(const IndexParams &p)
     m_normalisation->setCurrentIndex(std::max(0, m_normalisation->findData(int(p.normalisation))));
     m_search->setCurrentIndex(std::max(0, m_search->findData(int(p.search))));
     m_dtwRerank->setValue(p.dtwRerank);
+    m_dtwBand->setValue(100.0 * p.dtwBand);
+    m_dtwRates->setValue(p.dtwRateWeight);
     m_far->setValue(100.0 * p.verdict.falseAcceptRate);
     m_epsilon->setValue(p.epsilon);
     m_levels->setValue(p.levels);

@@ -21,9 +21,10 @@ namespace motiondex {
 
 class LibrarySession;
 
-// The current library's index parameters: normalisation, search mode, ε,
-// levels, entries, k, the δ estimator and per-level overrides, and the
-// verdict's false-accept rate. The fields start at the parameters the library
+// The current library's index parameters: normalisation, search mode, the DTW
+// second opinion (how many matches, its band and its rates), ε, levels,
+// entries, k, the δ estimator and per-level overrides, and the verdict's
+// false-accept rate. The fields start at the parameters the library
 // applies; editing them shows "edited, not applied" until Apply sends them to
 // the session, which stores them in the library and rebuilds. Below, the sweep
 // charts (the paper's Figures 2, 4, 6, 7) with the applied setting marked.
@@ -63,6 +64,8 @@ private:
     QComboBox *m_normalisation = nullptr;
     QComboBox *m_search = nullptr;
     QSpinBox *m_dtwRerank = nullptr;
+    QDoubleSpinBox *m_dtwBand = nullptr;
+    QDoubleSpinBox *m_dtwRates = nullptr;
     QDoubleSpinBox *m_far = nullptr;
     QDoubleSpinBox *m_targetRecall = nullptr;
     QPushButton *m_apply = nullptr;

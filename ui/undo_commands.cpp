@@ -92,4 +92,22 @@ void ImportCommand::undo()
     m_session->removeTakes(m_ids, m_payload);
 }
 
+ChangeParamsCommand::ChangeParamsCommand(LibrarySession *session, IndexParams oldParams, IndexParams newParams)
+    : m_session(session)
+    , m_old(std::move(oldParams))
+    , m_new(std::move(newParams))
+{
+    setText(QCoreApplication::translate("Undo", "Change the index parameters"));
+}
+
+void ChangeParamsCommand::redo()
+{
+    m_session->applyParams(m_new);
+}
+
+void ChangeParamsCommand::undo()
+{
+    m_session->applyParams(m_old);
+}
+
 } // namespace motiondex

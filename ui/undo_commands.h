@@ -77,4 +77,19 @@ private:
     bool m_done = true;
 };
 
+// Applies index parameters (the Tuning tab's Apply); undo applies the ones
+// that were applied before. Either way the library stores them and rebuilds.
+class ChangeParamsCommand : public QUndoCommand
+{
+public:
+    ChangeParamsCommand(LibrarySession *session, IndexParams oldParams, IndexParams newParams);
+    void redo() override;
+    void undo() override;
+
+private:
+    LibrarySession *m_session;
+    IndexParams m_old;
+    IndexParams m_new;
+};
+
 } // namespace motiondex

@@ -250,11 +250,12 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
     params.dtwRerank = parser.value("dtw-rerank").toInt(&rerankOk);
     params.dtwBand = parser.value("dtw-band").toDouble(&bandOk);
     params.dtwRateWeight = parser.value("dtw-rates").toDouble(&ratesOk);
-    if (!rerankOk || params.dtwRerank < 0 || params.dtwRerank > 100 || !bandOk
+    if (!rerankOk || params.dtwRerank < 0 || params.dtwRerank > IndexParams::kMaxDtwRerank || !bandOk
         || !(params.dtwBand >= 0.0 && params.dtwBand <= 1.0) || !ratesOk
-        || !(params.dtwRateWeight >= 0.0 && params.dtwRateWeight <= 100.0)) {
-        err() << "error: --dtw-rerank wants a whole number from 0 to 100, --dtw-band a share in [0, 1] and "
-                 "--dtw-rates a weight from 0 to 100\n";
+        || !(params.dtwRateWeight >= 0.0 && params.dtwRateWeight <= IndexParams::kMaxDtwRateWeight)) {
+        err() << "error: --dtw-rerank wants a whole number from 0 to " << IndexParams::kMaxDtwRerank
+              << ", --dtw-band a share in [0, 1] and --dtw-rates a weight from 0 to " << IndexParams::kMaxDtwRateWeight
+              << "\n";
         return std::nullopt;
     }
     bool farOk = false, uncertainOk = false;

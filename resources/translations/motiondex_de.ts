@@ -229,6 +229,10 @@
             <numerusform>%n Aufnahmen löschen</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Change the index parameters</source>
+        <translation>Die Indexparameter ändern</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::BackgroundWriter</name>
@@ -3371,6 +3375,38 @@ Frame %2 von %3 · %n Punkte</numerusform>
     <message>
         <source>Compare this many of Ψ&apos;s best matches with the motion frame by frame (dynamic time warping) and put the nearest first; the verdict then judges that label with Ψ&apos;s own thresholds. Five was chosen on a signer&apos;s earlier sessions, where it gained about a point of right answers, and gained about three on a later session (docs/results.md). Five DTWs cost well under a millisecond per query for gloves, a few milliseconds for long body-capture takes.</source>
         <translation>So viele der besten Treffer nach Ψ Bild für Bild mit der Bewegung vergleichen (Dynamic Time Warping) und den nächsten zuerst zeigen; das Urteil bewertet dann diese Bezeichnung mit den eigenen Schwellen von Ψ. Fünf wurde an früheren Sitzungen eines Gebärdenden gewählt, wo es etwa einen Punkt richtiger Antworten brachte, und brachte etwa drei an einer späteren Sitzung (docs/results.md). Fünf DTW-Vergleiche kosten bei Handschuhen weit unter einer Millisekunde je Abfrage, bei langen Körperaufnahmen einige Millisekunden.</translation>
+    </message>
+    <message>
+        <source> % of the longer take</source>
+        <translation> % der längeren Aufnahme</translation>
+    </message>
+    <message>
+        <source>DTW band</source>
+        <translation>DTW-Band</translation>
+    </message>
+    <message>
+        <source>How far DTW may shift one take&apos;s frames against the other&apos;s (a Sakoe–Chiba band; it always reaches the difference of their lengths). 10% was chosen on a signer&apos;s earlier sessions: 5% lost right answers, 20% and 30% gained none and cost more time (docs/results.md).</source>
+        <translation>Wie weit DTW die Frames einer Aufnahme gegen die der anderen verschieben darf (ein Sakoe–Chiba-Band; es reicht immer bis zum Unterschied ihrer Längen). 10 % wurden auf früheren Sitzungen eines Gebärdenden gewählt: 5 % verloren richtige Antworten, 20 % und 30 % gewannen keine und kosteten mehr Zeit (docs/results.md).</translation>
+    </message>
+    <message>
+        <source>off (values alone)</source>
+        <translation>aus (nur die Werte)</translation>
+    </message>
+    <message>
+        <source>rates × </source>
+        <translation>Raten × </translation>
+    </message>
+    <message>
+        <source>DTW on rates of change</source>
+        <translation>DTW auf Änderungsraten</translation>
+    </message>
+    <message>
+        <source>With a weight above 0, DTW also compares how fast each channel changes, the rates scaled to the library&apos;s spread of them times this weight. Off by default: on a signer&apos;s earlier sessions weight 1 gained under a point of right answers but cost the Practice tab&apos;s grades of cut attempts (docs/results.md, &quot;DTW on values and rates&quot;); DTW takes about twice as long.</source>
+        <translation>Mit einem Gewicht über 0 vergleicht DTW auch, wie schnell sich jeder Kanal ändert; die Raten werden auf ihre Streuung in der Bibliothek mal dieses Gewicht skaliert. Standardmäßig aus: auf früheren Sitzungen eines Gebärdenden gewann Gewicht 1 weniger als einen Punkt richtiger Antworten, kostete aber auf dem Tab „Übung“ Bewertungen geschnittener Versuche (docs/results.md, &quot;DTW on values and rates&quot;); DTW dauert etwa doppelt so lange.</translation>
+    </message>
+    <message>
+        <source>DTW rates</source>
+        <translation>DTW-Raten</translation>
     </message>
 </context>
 <context>

@@ -198,6 +198,46 @@ void TestUiMainWindow::importLabelEnrollReplayTune()
     // Selecting the queried take itself: it survives its own query.
     takeView->setCurrentIndex(takeView->model()->index(0, 0));
     QTRY_VERIFY(window.tracePanel()->explanationLabel()->text().contains(QStringLiteral("survived")));
+
+    // Values finer than the fields show (as the CLI may set them) are not an edit, and an Apply of
+    // another field keeps them; the DTW band and rates reach the library through the panel.
+    IndexParams fine = window.session()->params();
+    fine.epsilon = 0.123;
+    fine.verdict.falseAcceptRate = 0.0512;
+    fine.dtwBand = 0.125;
+    fine.dtwRateWeight = 0.333;
+    window.session()->applyParams(fine);
+    QTRY_VERIFY_WITH_TIMEOUT(upToDate(window) && window.session()->summary().params == fine, 10000);
+    window.showTab(MainWindow::TuningTab);
+    QVERIFY(!window.tuningPanel()->isEdited());
+    QVERIFY(window.tuningPanel()->params() == fine);
+    auto *band = window.findChild<QDoubleSpinBox *>(QStringLiteral("dtwBandSpin"));
+    auto *rates = window.findChild<QDoubleSpinBox *>(QStringLiteral("dtwRatesSpin"));
+    QVERIFY(band && rates);
+    QCOMPARE(band->value(), 13.0); // 12.5% shown to the whole percent
+    band->setValue(20.0);
+    QVERIFY(window.tuningPanel()->isEdited());
+    QTest::mouseClick(window.findChild<QPushButton *>(QStringLiteral("applyParams")), Qt::LeftButton);
+    QTRY_COMPARE_WITH_TIMEOUT(window.session()->summary().params.dtwBand, 0.2, 10000);
+    QCOMPARE(window.session()->params().dtwRateWeight, 0.333);
+    QCOMPARE(window.session()->params().epsilon, 0.123);
+    QCOMPARE(window.session()->params().verdict.falseAcceptRate, 0.0512);
+    QTRY_VERIFY(!window.tuningPanel()->isEdited());
+    // An Apply is an edit to undo and redo like any other.
+    window.undoStack()->undo();
+    QTRY_VERIFY_WITH_TIMEOUT(window.session()->summary().params == fine, 10000);
+    QTRY_COMPARE(band->value(), 13.0);
+    window.undoStack()->redo();
+    QTRY_COMPARE_WITH_TIMEOUT(window.session()->summary().params.dtwBand, 0.2, 10000);
+    QTRY_COMPARE(band->value(), 20.0);
+    QTRY_VERIFY(!window.tuningPanel()->isEdited());
+    // With the second opinion off there is no DTW, so its band and rates cannot be edited.
+    auto *rerank = window.findChild<QSpinBox *>(QStringLiteral("dtwRerankSpin"));
+    QVERIFY(band->isEnabled() && rates->isEnabled());
+    rerank->setValue(0);
+    QVERIFY(!band->isEnabled() && !rates->isEnabled());
+    rerank->setValue(IndexParams{}.dtwRerank);
+    QVERIFY(band->isEnabled() && !window.tuningPanel()->isEdited());
 }
 
 void TestUiMainWindow::switchingLibrariesShowsOnlyTheNewOne()
