@@ -31,13 +31,15 @@ const char *normalisationName(Normalisation kind)
     case Normalisation::None: return "none";
     case Normalisation::Channels: return "channels";
     case Normalisation::Centred: return "centred";
+    case Normalisation::CentredScaled: return "centred-scaled";
     }
     return "none";
 }
 
 std::optional<Normalisation> parseNormalisation(std::string_view name)
 {
-    for (Normalisation kind : {Normalisation::None, Normalisation::Channels, Normalisation::Centred})
+    for (Normalisation kind :
+         {Normalisation::None, Normalisation::Channels, Normalisation::Centred, Normalisation::CentredScaled})
         if (name == normalisationName(kind))
             return kind;
     if (name == "centered")
@@ -159,9 +161,23 @@ Eigen::VectorXd InputNormalisation::shift(const TakeMoments &take) const
     switch (m_kind) {
     case Normalisation::None: return take.mean;
     case Normalisation::Channels: return take.mean - m_offset;
-    case Normalisation::Centred: break;
+    case Normalisation::Centred:
+    case Normalisation::CentredScaled: break;
     }
     return {};
+}
+
+Eigen::VectorXd InputNormalisation::channelFactors(const Eigen::VectorXd &withinSquares, double frames) const
+{
+    if (m_kind != Normalisation::CentredScaled)
+        return m_scale;
+    constexpr double f2 = kTakeScaleFloor * kTakeScaleFloor;
+    Eigen::VectorXd factors(m_scale.size());
+    for (Eigen::Index c = 0; c < factors.size(); ++c) {
+        const double spread2 = withinSquares(c) / frames * m_scale(c) * m_scale(c);
+        factors(c) = m_scale(c) * std::sqrt((1.0 + f2) / (spread2 + f2));
+    }
+    return factors;
 }
 
 Eigen::MatrixXd InputNormalisation::gram(const TakeMoments &take) const
@@ -170,7 +186,10 @@ Eigen::MatrixXd InputNormalisation::gram(const TakeMoments &take) const
     Eigen::MatrixXd g = take.fullCentredGram();
     if (const Eigen::VectorXd s = shift(take); s.size() > 0)
         g.noalias() += double(take.frames) * s * s.transpose();
-    return m_kind == Normalisation::None ? g : Eigen::MatrixXd(m_scale.asDiagonal() * g * m_scale.asDiagonal());
+    if (m_kind == Normalisation::None)
+        return g;
+    const Eigen::VectorXd d = channelFactors(take.centredSquares(), double(take.frames));
+    return d.asDiagonal() * g * d.asDiagonal();
 }
 
 Eigen::MatrixXd InputNormalisation::factor(const TakeMoments &take) const
@@ -183,7 +202,9 @@ Eigen::MatrixXd InputNormalisation::factor(const TakeMoments &take) const
     f.topRows(take.centredFrames.rows()) = take.centredFrames;
     if (s.size() > 0)
         f.bottomRows(1) = std::sqrt(double(take.frames)) * s.transpose();
-    return m_kind == Normalisation::None ? f : Eigen::MatrixXd(f * m_scale.asDiagonal());
+    return m_kind == Normalisation::None
+               ? f
+               : Eigen::MatrixXd(f * channelFactors(take.centredSquares(), double(take.frames)).asDiagonal());
 }
 
 Eigen::MatrixXd InputNormalisation::apply(const Eigen::MatrixXd &frames) const
@@ -193,6 +214,11 @@ Eigen::MatrixXd InputNormalisation::apply(const Eigen::MatrixXd &frames) const
     case Normalisation::None: return frames;
     case Normalisation::Channels: return (frames.rowwise() - m_offset.transpose()) * m_scale.asDiagonal();
     case Normalisation::Centred: return (frames.rowwise() - frames.colwise().mean()) * m_scale.asDiagonal();
+    case Normalisation::CentredScaled: {
+        const Eigen::MatrixXd centred = frames.rowwise() - frames.colwise().mean();
+        return centred
+               * channelFactors(centred.colwise().squaredNorm().transpose(), double(frames.rows())).asDiagonal();
+    }
     }
     return frames;
 }
@@ -205,7 +231,7 @@ MotionSignature InputNormalisation::signature(const TakeMoments &take) const
     const Eigen::MatrixXd square = take.isThin() ? factor(take) : gram(take);
     const double energy = take.isThin() ? square.squaredNorm() : square.trace();
     if (!(energy > 0.0))
-        throw std::invalid_argument(m_kind == Normalisation::Centred
+        throw std::invalid_argument(m_kind == Normalisation::Centred || m_kind == Normalisation::CentredScaled
                                         ? "the take does not move: every channel is constant"
                                         : "the motion matrix is all zeros");
     return take.isThin() ? signatureFromFactor(square) : signatureFromGram(square);

@@ -27,9 +27,18 @@ namespace motiondex {
 //   divided by the library's pooled within-take spread. What is left is how
 //   the take moves, each channel in proportion to how much channels usually
 //   move; a still take has no signature at all.
-enum class Normalisation { None, Channels, Centred };
+// - CentredScaled: Centred, then each channel of the take divided by how much
+//   it moves in this take, softened by a floor of kTakeScaleFloor library
+//   spreads: × √((1 + f²) / (s² + f²)), s the channel's spread in the take
+//   (in library spreads). A sign made with larger or smaller movements of some
+//   fingers than the references (a new session, a new glove fit) moves less
+//   far from them; a channel that barely moves is raised by at most √(1 + f²)/f.
+enum class Normalisation { None, Channels, Centred, CentredScaled };
 
-const char *normalisationName(Normalisation kind); // "none", "channels", "centred"
+// f of CentredScaled, in library spreads (docs/results.md, "Each take's own scale").
+inline constexpr double kTakeScaleFloor = 2.0;
+
+const char *normalisationName(Normalisation kind); // "none", "channels", "centred", "centred-scaled"
 std::optional<Normalisation> parseNormalisation(std::string_view name);
 
 // The default for a kind of data, chosen on tuning splits (docs/results.md):
@@ -71,7 +80,7 @@ public:
 
     Normalisation kind() const { return m_kind; }
     const Eigen::VectorXd &offset() const { return m_offset; } // c (Channels), else empty
-    const Eigen::VectorXd &scale() const { return m_scale; }   // diagonal of D (Channels, Centred), else empty
+    const Eigen::VectorXd &scale() const { return m_scale; }   // diagonal of D (all but None), else empty
     Eigen::Index channels() const { return m_scale.size(); }   // 0 for None (any channel count)
 
     // MᵀM of the normalised take. Throws std::invalid_argument when the
@@ -84,7 +93,7 @@ public:
     // The normalised frames themselves (plots, tests); the index needs only gram() or factor().
     Eigen::MatrixXd apply(const Eigen::MatrixXd &frames) const;
     // The take's SVD facts after normalisation. Throws std::invalid_argument
-    // when nothing is left to decompose: all zeros, or (Centred) a take in which
+    // when nothing is left to decompose: all zeros, or (centring) a take in which
     // no channel moves.
     MotionSignature signature(const TakeMoments &take) const;
 
@@ -93,8 +102,11 @@ public:
 private:
     void checkChannels(Eigen::Index channels) const;
     // μ − c: the take mean's offset from the normalisation's (the mean itself
-    // for None); empty for Centred, which removes each take's own mean.
+    // for None); empty for the centring kinds, which remove each take's own mean.
     Eigen::VectorXd shift(const TakeMoments &take) const;
+    // What multiplies each channel after the shift: D, or for CentredScaled D
+    // times the take's own factor, from its Σ (x − take mean)² over `frames`.
+    Eigen::VectorXd channelFactors(const Eigen::VectorXd &withinSquares, double frames) const;
 
     Normalisation m_kind = Normalisation::None;
     Eigen::VectorXd m_offset;

@@ -35,6 +35,8 @@ tests do not). Usage:
     docs/dtw-study.py [--data ../shared/data/auslan-hq] [--splits 1,2,3,4,5,6] [--band 0.1]
     docs/dtw-study.py --verdict [--rate 0.05] [--splits 1,2,3,4,5] [--exclude LABEL,...] [--dtw-matches 10]
     docs/dtw-study.py --orders --splits 1,2,3,4,5
+    docs/dtw-study.py --rates --splits 1,2,3,4,5
+    docs/dtw-study.py --take-scale --splits 1,2,3,4,5
 """
 import argparse
 import os
@@ -271,6 +273,32 @@ def rates(takes, held_out, band):
     return {name: 100.0 * hits / len(queries) for name, hits in right.items()}
 
 
+def take_scale(takes, held_out, band):
+    """Each channel of a take also scaled by its own spread in the take, softened by a floor of f
+    library spreads, × √((1 + f²)/(s² + f²)) (`--normalise centred-scaled`, core/input_normalisation.h),
+    for Ψ and for DTW on Ψ's best 5; f = None is `centred` alone."""
+    library, queries, normalise, frames, _, _ = prepare(takes, held_out)
+    labels = [label for _, label, _ in library]
+
+    def scaled(x, f):
+        return x if f is None else x * np.sqrt((1 + f * f) / (x.std(0) ** 2 + f * f))
+
+    right = {}
+    for f in (None, 1.0, 1.5, 2.0, 3.0, 4.0):
+        inputs = [scaled(x, f) for x in frames]
+        signatures = [signature(x) for x in inputs]
+        weights = np.array([w for w, _ in signatures])
+        vectors = np.array([v for _, v in signatures])
+        for _, label, x in queries:
+            q = scaled(normalise(x), f)
+            best = np.argsort(-psi_all(signature(q), weights, vectors), kind="stable")[:5]
+            nearest = Library([inputs[j] for j in best], band)
+            cost = nearest.dtw(q) / (len(q) + nearest.lengths)
+            for name, take in ((f"psi-f{f}", best[0]), (f"rerank-5-f{f}", best[int(np.argmin(cost))])):
+                right[name] = right.get(name, 0) + (labels[take] == label)
+    return {name: 100.0 * hits / len(queries) for name, hits in right.items()}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.path.join(os.path.dirname(__file__), "../../shared/data/auslan-hq"))
@@ -282,12 +310,13 @@ def main():
     parser.add_argument("--dtw-matches", type=int, default=10, help="how many of Ψ's best DTW's ratio compares (--verdict)")
     parser.add_argument("--orders", action="store_true", help="compare ways of reordering Ψ's best instead")
     parser.add_argument("--rates", action="store_true", help="compare DTW with rates of change beside the values")
+    parser.add_argument("--take-scale", action="store_true", help="compare floors of each take's own channel scale")
     args = parser.parse_args()
     takes = load(args.data)
     results = {}
     excluded = set(filter(None, args.exclude.split(",")))
     for s in [int(v) for v in args.splits.split(",")]:
-        study = orders if args.orders else rates if args.rates else top1
+        study = orders if args.orders else rates if args.rates else take_scale if args.take_scale else top1
         results[s] = verdict(takes, s, args.band, args.rate, excluded, args.dtw_matches) if args.verdict else study(takes, s, args.band)
         print(f"session {s} held out: " + ", ".join(f"{k} {v:.1f}" for k, v in results[s].items()), flush=True)
     tuning = [s for s in results if s != 6]
@@ -295,7 +324,7 @@ def main():
         means = {k: sum(results[s][k] for s in tuning) / len(tuning) for k in results[tuning[0]]}
         print("tuning mean (" + ",".join(map(str, tuning)) + "): " +
               ", ".join(f"{k} {v:.2f}" for k, v in means.items()))
-        if args.verdict or args.orders or args.rates:
+        if args.verdict or args.orders or args.rates or args.take_scale:
             return
         chosen = max((k for k in means if k.startswith("rerank")), key=lambda k: means[k])
         print(f"chosen on the tuning splits: {chosen} ({means[chosen]:.2f})")

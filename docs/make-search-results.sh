@@ -33,7 +33,7 @@ bandai=("$data/bandai-namco-ds2" --holdout-match '_005\.bvh$')
 hdm05=("$data/hdm05" --label-from folder --holdout-match '/HDM_dg_')
 
 # 1. Input normalisation: top-1 of each setting (exact search = the full scan's top-1).
-for norm in none channels centred; do
+for norm in none channels centred centred-scaled; do
     for s in 1 2 3 4 5; do
         run "norm-tune-auslan$s-$norm" "${auslan[@]}" --subset 'tctodd[1-5]/' --holdout "tctodd$s" --normalise $norm
     done

@@ -9,7 +9,7 @@ import json
 import os
 import sys
 
-NORMS = ("none", "channels", "centred")
+NORMS = ("none", "channels", "centred", "centred-scaled")
 SETS = (("auslan", "Auslan (glove, 22 channels)"), ("hugadb", "HuGaDB (gait sensors, 38 channels, 128-frame windows)"),
         ("bandai", "Bandai-Namco (body capture, BVH positions)"), ("hdm05", "HDM05 (body capture, ASF/AMC positions)"))
 
@@ -40,8 +40,8 @@ def mean_top1(rows):
 
 
 def normalisation(d):
-    print("| data set | split | queries | none | channels | centred |")
-    print("|---|---|---:|---:|---:|---:|")
+    print("| data set | split | queries | " + " | ".join(NORMS) + " |")
+    print("|---|---|---:|" + "---:|" * len(NORMS))
     for key, title in SETS:
         for split in ("tune", "report"):
             if split == "tune":

@@ -160,6 +160,8 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_normalisation->setObjectName(QStringLiteral("normalisationCombo"));
     m_normalisation->addItem(tr("Centred on each take, library scale (default for gloves and sensors)"),
                              int(Normalisation::Centred));
+    m_normalisation->addItem(tr("Centred, and each channel scaled by how much it moves in the take"),
+                             int(Normalisation::CentredScaled));
     m_normalisation->addItem(tr("Channels standardised over the library"), int(Normalisation::Channels));
     m_normalisation->addItem(tr("None: raw values (the paper; default for body capture)"), int(Normalisation::None));
     describeControl(

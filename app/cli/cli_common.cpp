@@ -50,10 +50,13 @@ void addIndexOptions(QCommandLineParser &parser, bool listsAllowed)
         {"normalise",
          QStringLiteral("Input normalisation: none (the paper: raw values), channels (each channel "
                         "standardised with the library's mean and spread) or centred (each take centred on "
-                        "its own means, channels scaled by the library's within-take spread) [%1; none when "
-                        "most takes are body capture: BVH, ASF/AMC, C3D, TRC, MVNX].")
-             .arg(normalisationName(defaults.normalisation)),
-         "none|channels|centred", normalisationName(defaults.normalisation)});
+                        "its own means, channels scaled by the library's within-take spread) or centred-scaled "
+                        "(centred, then each channel also scaled by its spread in the take, floored at %2 "
+                        "library spreads) [%1; none when most takes are body capture: BVH, ASF/AMC, C3D, TRC, "
+                        "MVNX].")
+             .arg(normalisationName(defaults.normalisation))
+             .arg(kTakeScaleFloor),
+         "none|channels|centred|centred-scaled", normalisationName(defaults.normalisation)});
     parser.addOption({"search",
                       QStringLiteral("exact (the full scan's top-k, found through a proven bound), tree (the paper's "
                                      "one-path tree search) or scan (Psi against every take) [%1].")
@@ -230,7 +233,8 @@ std::optional<IndexParams> indexParamsFrom(const QCommandLineParser &parser)
     }
     const auto normalisation = parseNormalisation(parser.value("normalise").toStdString());
     if (!normalisation) {
-        err() << "error: --normalise is none, channels or centred, got '" << parser.value("normalise") << "'\n";
+        err() << "error: --normalise is none, channels, centred or centred-scaled, got '" << parser.value("normalise")
+              << "'\n";
         return std::nullopt;
     }
     params.normalisation = *normalisation;

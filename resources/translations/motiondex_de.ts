@@ -2892,6 +2892,10 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <source>the lesser of Ψ&apos;s ratio %1 and DTW&apos;s %2</source>
         <translation>das kleinere von Ψs Verhältnis %1 und dem von DTW %2</translation>
     </message>
+    <message>
+        <source>centred, scaled per take</source>
+        <translation>zentriert, je Aufnahme skaliert</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::TakeTableModel</name>
@@ -3407,6 +3411,10 @@ Frame %2 von %3 · %n Punkte</numerusform>
     <message>
         <source>DTW rates</source>
         <translation>DTW-Raten</translation>
+    </message>
+    <message>
+        <source>Centred, and each channel scaled by how much it moves in the take</source>
+        <translation>Zentriert, und jeder Kanal nach seiner Bewegung in der Aufnahme skaliert</translation>
     </message>
 </context>
 <context>

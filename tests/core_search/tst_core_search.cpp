@@ -853,7 +853,8 @@ void tst_CoreSearch::gramEqualsNormalisedFrames()
     InputNormalisation::Accumulator accumulator;
     for (const Take *take : takes)
         accumulator.add(TakeMoments::of(take->frames));
-    for (Normalisation kind : {Normalisation::None, Normalisation::Channels, Normalisation::Centred}) {
+    for (Normalisation kind :
+         {Normalisation::None, Normalisation::Channels, Normalisation::Centred, Normalisation::CentredScaled}) {
         const InputNormalisation normalisation = accumulator.finish(kind);
         QCOMPARE(normalisation.kind(), kind);
         for (const Take *take : takes) {
@@ -884,8 +885,22 @@ void tst_CoreSearch::gramEqualsNormalisedFrames()
                          qPrintable(where));
         }
         // Centred takes have zero channel means; Channels zero library means.
-        if (kind == Normalisation::Centred)
+        if (kind == Normalisation::Centred || kind == Normalisation::CentredScaled)
             QVERIFY(normalisation.apply(takes.front()->frames).colwise().mean().cwiseAbs().maxCoeff() < 1e-9);
+        // CentredScaled: each channel is Centred's times √((1 + f²)/(s² + f²)), s its spread in Centred's take.
+        if (kind == Normalisation::CentredScaled) {
+            const InputNormalisation centred = accumulator.finish(Normalisation::Centred);
+            for (const Take *take : takes) {
+                const Eigen::MatrixXd plain = centred.apply(take->frames);
+                const Eigen::MatrixXd scaled = normalisation.apply(take->frames);
+                for (Eigen::Index c = 0; c < plain.cols(); ++c) {
+                    const double s2 = plain.col(c).squaredNorm() / double(plain.rows());
+                    const double f2 = kTakeScaleFloor * kTakeScaleFloor;
+                    QVERIFY((scaled.col(c) - plain.col(c) * std::sqrt((1 + f2) / (s2 + f2))).norm()
+                            <= 1e-12 * (1.0 + plain.col(c).norm()));
+                }
+            }
+        }
     }
 }
 
@@ -958,7 +973,7 @@ void tst_CoreSearch::accumulatorStatistics()
             centredScale(c) = double(1.0L / std::sqrt(within[std::size_t(c)] / frames));
         }
 
-        for (Normalisation kind : {Normalisation::Channels, Normalisation::Centred}) {
+        for (Normalisation kind : {Normalisation::Channels, Normalisation::Centred, Normalisation::CentredScaled}) {
             const InputNormalisation a = once.finish(kind);
             QVERIFY(a == again.finish(kind)); // the same takes in the same order: bit-identical
             QVERIFY(a == fromEmpty.finish(kind));
@@ -1007,7 +1022,8 @@ void tst_CoreSearch::fromPartsRejectsMalformedParts()
     for (int t = 0; t < 10; ++t)
         accumulator.add(TakeMoments::of(randomTake(random, 30, 5)));
     // Every kind round-trips through its parts.
-    for (Normalisation kind : {Normalisation::None, Normalisation::Channels, Normalisation::Centred}) {
+    for (Normalisation kind :
+         {Normalisation::None, Normalisation::Channels, Normalisation::Centred, Normalisation::CentredScaled}) {
         const InputNormalisation n = accumulator.finish(kind);
         QCOMPARE(InputNormalisation::fromParts(kind, n.offset(), n.scale()), n);
     }

@@ -14,6 +14,8 @@ QString normalisationText(Normalisation kind)
     switch (kind) {
     case Normalisation::None: return QCoreApplication::translate("motiondex::SettingNames", "none");
     case Normalisation::Channels: return QCoreApplication::translate("motiondex::SettingNames", "channels");
+    case Normalisation::CentredScaled:
+        return QCoreApplication::translate("motiondex::SettingNames", "centred, scaled per take");
     case Normalisation::Centred: break;
     }
     return QCoreApplication::translate("motiondex::SettingNames", "centred");

@@ -15,7 +15,7 @@ namespace motiondex {
 // user's language. The files, the CLI and the printed reports keep the names of
 // core (normalisationName, searchModeName, verdictKindName), which do not change
 // with the language.
-QString normalisationText(Normalisation kind); // "none", "channels", "centred"
+QString normalisationText(Normalisation kind); // "none", "channels", "centred", "centred, scaled per take"
 QString searchModeText(SearchMode mode);       // "exact", "tree", "scan"
 QString verdictKindText(VerdictKind kind);     // "match", "uncertain", "no match"
 // The two parts of a ratio-dtw score ("the lesser of Ψ's ratio 3.10 and DTW's
