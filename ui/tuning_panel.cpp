@@ -218,13 +218,15 @@ TuningPanel::TuningPanel(QWidget *parent)
                        "long."));
     form->addRow(tr("DTW rates"), m_dtwRates);
     // Band and rates shape the DTW of the second opinion; off, there is none.
-    connect(m_dtwRerank, &QSpinBox::valueChanged, this, [this](int n) {
+    const auto enableDtwFields = [this](int n) {
         IndexParams edited;
         edited.dtwRerank = n;
         const bool dtw = edited.secondOpinionReadsFrames();
         m_dtwBand->setEnabled(dtw);
         m_dtwRates->setEnabled(dtw);
-    });
+    };
+    connect(m_dtwRerank, &QSpinBox::valueChanged, this, enableDtwFields);
+    enableDtwFields(m_dtwRerank->value());
     m_far = new QDoubleSpinBox;
     m_far->setObjectName(QStringLiteral("farSpin"));
     m_far->setRange(0.0, 50.0);
