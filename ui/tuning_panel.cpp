@@ -184,13 +184,13 @@ TuningPanel::TuningPanel(QWidget *parent)
     m_dtwRerank->setRange(0, IndexParams::kMaxDtwRerank);
     m_dtwRerank->setSpecialValueText(tr("off (Ψ's order)"));
     m_dtwRerank->setPrefix(tr("best "));
-    describeControl(m_dtwRerank, tr("Second opinion by DTW"),
-                    tr("Compare this many of Ψ's best matches with the motion frame by frame (dynamic time "
-                       "warping) and put the nearest first; the verdict then judges that label with Ψ's own "
-                       "thresholds. Five was chosen on a signer's earlier sessions, where it gained about a point of "
-                       "right answers, and gained about three on a later session (docs/results.md). Five DTWs cost "
-                       "well under a millisecond per query for gloves, a few milliseconds for long body-capture "
-                       "takes."));
+    describeControl(
+        m_dtwRerank, tr("Second opinion by DTW"),
+        tr("Compare this many of Ψ's best matches with the motion frame by frame (dynamic time warping) and put "
+           "the nearest first. The verdict then judges that label, and its score also reads DTW over Ψ's ten best "
+           "(docs/verdict.md). Five was chosen on a signer's earlier sessions, where it gained about a point of "
+           "right answers, and gained about three on a later session (docs/results.md). Five DTWs cost well under "
+           "a millisecond per query for gloves, a few milliseconds for long body-capture takes."));
     form->addRow(tr("Second opinion"), m_dtwRerank);
     m_dtwBand = new QDoubleSpinBox;
     m_dtwBand->setObjectName(QStringLiteral("dtwBandSpin"));
