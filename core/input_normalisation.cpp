@@ -167,10 +167,14 @@ Eigen::VectorXd InputNormalisation::shift(const TakeMoments &take) const
     return {};
 }
 
-Eigen::VectorXd InputNormalisation::channelFactors(const Eigen::VectorXd &withinSquares, double frames) const
+Eigen::VectorXd InputNormalisation::channelFactors(const TakeMoments &take) const
 {
-    if (m_kind != Normalisation::CentredScaled)
-        return m_scale;
+    return m_kind == Normalisation::CentredScaled ? takeScaledFactors(take.centredSquares(), double(take.frames))
+                                                  : m_scale;
+}
+
+Eigen::VectorXd InputNormalisation::takeScaledFactors(const Eigen::VectorXd &withinSquares, double frames) const
+{
     constexpr double f2 = kTakeScaleFloor * kTakeScaleFloor;
     Eigen::VectorXd factors(m_scale.size());
     for (Eigen::Index c = 0; c < factors.size(); ++c) {
@@ -188,7 +192,7 @@ Eigen::MatrixXd InputNormalisation::gram(const TakeMoments &take) const
         g.noalias() += double(take.frames) * s * s.transpose();
     if (m_kind == Normalisation::None)
         return g;
-    const Eigen::VectorXd d = channelFactors(take.centredSquares(), double(take.frames));
+    const Eigen::VectorXd d = channelFactors(take);
     return d.asDiagonal() * g * d.asDiagonal();
 }
 
@@ -202,9 +206,7 @@ Eigen::MatrixXd InputNormalisation::factor(const TakeMoments &take) const
     f.topRows(take.centredFrames.rows()) = take.centredFrames;
     if (s.size() > 0)
         f.bottomRows(1) = std::sqrt(double(take.frames)) * s.transpose();
-    return m_kind == Normalisation::None
-               ? f
-               : Eigen::MatrixXd(f * channelFactors(take.centredSquares(), double(take.frames)).asDiagonal());
+    return m_kind == Normalisation::None ? f : Eigen::MatrixXd(f * channelFactors(take).asDiagonal());
 }
 
 Eigen::MatrixXd InputNormalisation::apply(const Eigen::MatrixXd &frames) const
@@ -217,7 +219,7 @@ Eigen::MatrixXd InputNormalisation::apply(const Eigen::MatrixXd &frames) const
     case Normalisation::CentredScaled: {
         const Eigen::MatrixXd centred = frames.rowwise() - frames.colwise().mean();
         return centred
-               * channelFactors(centred.colwise().squaredNorm().transpose(), double(frames.rows())).asDiagonal();
+               * takeScaledFactors(centred.colwise().squaredNorm().transpose(), double(frames.rows())).asDiagonal();
     }
     }
     return frames;
@@ -231,9 +233,8 @@ MotionSignature InputNormalisation::signature(const TakeMoments &take) const
     const Eigen::MatrixXd square = take.isThin() ? factor(take) : gram(take);
     const double energy = take.isThin() ? square.squaredNorm() : square.trace();
     if (!(energy > 0.0))
-        throw std::invalid_argument(m_kind == Normalisation::Centred || m_kind == Normalisation::CentredScaled
-                                        ? "the take does not move: every channel is constant"
-                                        : "the motion matrix is all zeros");
+        throw std::invalid_argument(centresEachTake() ? "the take does not move: every channel is constant"
+                                                      : "the motion matrix is all zeros");
     return take.isThin() ? signatureFromFactor(square) : signatureFromGram(square);
 }
 

@@ -79,6 +79,8 @@ public:
     static InputNormalisation fromParts(Normalisation kind, Eigen::VectorXd offset, Eigen::VectorXd scale);
 
     Normalisation kind() const { return m_kind; }
+    // Whether each take is centred on its own mean (Centred, CentredScaled).
+    bool centresEachTake() const { return m_kind == Normalisation::Centred || m_kind == Normalisation::CentredScaled; }
     const Eigen::VectorXd &offset() const { return m_offset; } // c (Channels), else empty
     const Eigen::VectorXd &scale() const { return m_scale; }   // diagonal of D (all but None), else empty
     Eigen::Index channels() const { return m_scale.size(); }   // 0 for None (any channel count)
@@ -105,8 +107,10 @@ private:
     // for None); empty for the centring kinds, which remove each take's own mean.
     Eigen::VectorXd shift(const TakeMoments &take) const;
     // What multiplies each channel after the shift: D, or for CentredScaled D
-    // times the take's own factor, from its Σ (x − take mean)² over `frames`.
-    Eigen::VectorXd channelFactors(const Eigen::VectorXd &withinSquares, double frames) const;
+    // times the take's own factor (only that kind reads the take's spread).
+    Eigen::VectorXd channelFactors(const TakeMoments &take) const;
+    // CentredScaled's factors, from the take's Σ (x − take mean)² over `frames`.
+    Eigen::VectorXd takeScaledFactors(const Eigen::VectorXd &withinSquares, double frames) const;
 
     Normalisation m_kind = Normalisation::None;
     Eigen::VectorXd m_offset;

@@ -884,9 +884,9 @@ void tst_CoreSearch::gramEqualsNormalisedFrames()
                 QVERIFY2(std::abs(std::abs(fromMoments.firstVector().dot(fromFrames.firstVector())) - 1.0) < 1e-9,
                          qPrintable(where));
         }
-        // Centred takes have zero channel means; Channels zero library means.
-        if (kind == Normalisation::Centred || kind == Normalisation::CentredScaled)
-            QVERIFY(normalisation.apply(takes.front()->frames).colwise().mean().cwiseAbs().maxCoeff() < 1e-9);
+        // Centred takes have zero channel means, and only they (Channels has zero library means).
+        QCOMPARE(normalisation.apply(takes.front()->frames).colwise().mean().cwiseAbs().maxCoeff() < 1e-9,
+                 normalisation.centresEachTake());
         // CentredScaled: each channel is Centred's times √((1 + f²)/(s² + f²)), s its spread in Centred's take.
         if (kind == Normalisation::CentredScaled) {
             const InputNormalisation centred = accumulator.finish(Normalisation::Centred);
