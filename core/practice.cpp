@@ -13,6 +13,7 @@ const char *practiceOutcomeName(PracticeOutcome outcome)
     switch (outcome) {
     case PracticeOutcome::Match: return "match";
     case PracticeOutcome::Wrong: return "wrong";
+    case PracticeOutcome::Uncertain: return "uncertain";
     case PracticeOutcome::NoMatch: return "no-match";
     }
     return "no-match";
@@ -42,6 +43,8 @@ PracticeGrade gradeAttempt(const MotionIndex &index, const Eigen::MatrixXd &atte
     } else if (grade.best.kind == VerdictKind::Match && grade.best.label != target) {
         grade.outcome = PracticeOutcome::Wrong;
         grade.matchedLabel = grade.best.label;
+    } else if (grade.targeted.kind == VerdictKind::Uncertain) {
+        grade.outcome = PracticeOutcome::Uncertain;
     }
     return grade;
 }

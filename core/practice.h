@@ -18,12 +18,16 @@ namespace motiondex {
 // which channels were off (channel_difference.h). Used by `motiondex-cli practice`; the GUI's
 // practice mode is to call the same functions from its worker.
 
+// In this order (the CLI's tallies index by it). A confident other sign wins
+// over an uncertain target: "it looked like Y" tells the student more.
 enum class PracticeOutcome {
-    Match,  // the calibrated verdict accepts the attempt as the target
-    Wrong,  // it confidently matches another label instead
-    NoMatch // neither: not recognised (the targeted verdict may be "uncertain")
+    Match,     // the calibrated verdict accepts the attempt as the target
+    Wrong,     // it confidently matches another label instead
+    Uncertain, // neither, and the targeted verdict is "uncertain": close to the target, not sure
+    NoMatch    // none of these: not recognised as the target
 };
-const char *practiceOutcomeName(PracticeOutcome outcome); // "match", "wrong", "no-match"
+constexpr int kPracticeOutcomes = 4;
+const char *practiceOutcomeName(PracticeOutcome outcome); // "match", "wrong", "uncertain", "no-match"
 
 struct PracticeGrade
 {

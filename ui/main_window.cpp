@@ -109,8 +109,8 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
         tr("The takes of the open library: import, label, select, match and replay them (Alt+L)"),
         tr("A live source (a glove or a replay), the live match list and verdict; record, trim and enroll "
            "takes (Alt+R)"),
-        tr("A practice session: a target sign, the student's attempts graded against it (correct, wrong sign, not "
-           "recognised) with the channels that were off, and the session's report (Alt+P)"),
+        tr("A practice session: a target sign, the student's attempts graded against it (correct, wrong sign, close "
+           "but not sure, not recognised) with the channels that were off, and the session's report (Alt+P)"),
         tr("A new recording against one label's reference takes (a patient's reference walks): the verdict over "
            "time and how far each channel lies from the references, and the report (Alt+M)"),
         tr("How the last query went down the index tree: candidates per level and why a take was pruned (Alt+T)"),

@@ -44,6 +44,8 @@ QString verdictWords(const QString &outcome)
         return PracticePanel::tr("correct");
     if (outcome == QLatin1String("wrong"))
         return PracticePanel::tr("wrong sign");
+    if (outcome == QLatin1String("uncertain"))
+        return PracticePanel::tr("close, not sure");
     if (outcome == QLatin1String("no-match"))
         return PracticePanel::tr("not recognised");
     return PracticePanel::tr("not graded");
@@ -55,6 +57,8 @@ QColor verdictColour(const QString &outcome)
         return QColor(0x1e, 0x7a, 0x34);
     if (outcome == QLatin1String("wrong"))
         return QColor(0xb0, 0x2a, 0x1e);
+    if (outcome == QLatin1String("uncertain"))
+        return QColor(0xa1, 0x62, 0x07); // the Record tab's "uncertain"
     return QColor(0x55, 0x55, 0x55);
 }
 
@@ -183,9 +187,13 @@ PracticePanel::PracticePanel(QWidget *parent)
     big.setPointSizeF(big.pointSizeF() * 1.6);
     big.setBold(true);
     m_verdict->setFont(big);
-    describeControl(m_verdict, tr("Verdict of the last attempt"),
-                    tr("Correct, wrong sign (and the sign it looked like) or not recognised"), verdictExplanation());
+    m_verdict->setWordWrap(true); // a long sign name must not widen the window
+    describeControl(m_verdict, tr("Verdict of the attempt"),
+                    tr("Correct, wrong sign (and the sign it looked like), close but not sure (the score reaches "
+                       "the target's \"uncertain\" threshold, not its match threshold) or not recognised"),
+                    verdictExplanation());
     m_details = new QLabel;
+    m_details->setObjectName(QStringLiteral("practiceDetails"));
     m_details->setWordWrap(true);
     m_details->setTextInteractionFlags(Qt::TextSelectableByMouse);
     describeControl(m_details, tr("Score against the threshold"),
@@ -199,8 +207,9 @@ PracticePanel::PracticePanel(QWidget *parent)
     describeControl(m_channels, tr("Channels that differed most"),
                     tr("How far each channel lay from the target's references, in their usual spread (1 = as far as "
                        "a reference usually lies)"));
-    auto *lastBox = new QGroupBox(tr("Last attempt"));
-    auto *lastLayout = new QVBoxLayout(lastBox);
+    m_shownBox = new QGroupBox(tr("Last attempt"));
+    m_shownBox->setObjectName(QStringLiteral("practiceShown"));
+    auto *lastLayout = new QVBoxLayout(m_shownBox);
     lastLayout->addWidget(m_verdict);
     lastLayout->addWidget(m_details);
     lastLayout->addWidget(m_nearest);
@@ -210,10 +219,16 @@ PracticePanel::PracticePanel(QWidget *parent)
     m_table = makeResultTable(
         {tr("#"), tr("Attempt"), tr("Target"), tr("Verdict"), tr("Score"), tr("Threshold"), tr("Most different")},
         QStringLiteral("practiceAttempts"));
-    describeControl(m_table, tr("Attempts of this session"), tr("Every attempt graded since the session began"));
+    describeControl(m_table, tr("Attempts of this session"),
+                    tr("Every attempt graded since the session began; choose one to see its verdict and channels"));
+    connect(m_table, &QTableWidget::currentCellChanged, this, [this](int row) {
+        if (row >= 0 && row < int(m_attempts.size()))
+            showAttempt(m_attempts[std::size_t(row)], row);
+    });
     m_summary = new QLabel;
     m_summary->setObjectName(QStringLiteral("practiceSummary"));
-    describeControl(m_summary, tr("Session summary"), tr("Attempts, correct, wrong sign, not recognised"));
+    describeControl(m_summary, tr("Session summary"),
+                    tr("Attempts, correct, wrong sign, close but not sure, not recognised"));
     m_exportCsv = new QPushButton(tr("E&xport CSV…"));
     describeControl(m_exportCsv, tr("Export CSV"), tr("One row per attempt, as motiondex-cli practice writes it"));
     m_saveReport = new QPushButton(tr("Save rep&ort (PDF)…"));
@@ -242,7 +257,7 @@ PracticePanel::PracticePanel(QWidget *parent)
     layout->addLayout(targetRow);
     layout->addLayout(attemptRow);
     auto *panes = new QHBoxLayout;
-    panes->addWidget(lastBox, 2);
+    panes->addWidget(m_shownBox, 2);
     panes->addWidget(sessionBox, 3);
     layout->addLayout(panes, 1);
 
@@ -414,6 +429,7 @@ void PracticePanel::onGraded(quint64 request, const PracticeAttempt &attempt)
         return; // another panel's, or a session's before a New session
     m_attempts.push_back(attempt);
     appendRow(attempt);
+    m_table->setCurrentCell(-1, -1); // so that choosing the attempt shown before shows it again
     showAttempt(attempt);
     updateSummary();
     keepSession();
@@ -437,14 +453,17 @@ void PracticePanel::keepSession()
         practiceSessionRecord(m_attempts, m_performer->text().trimmed(), m_started, now, lessonName()));
 }
 
-void PracticePanel::showAttempt(const PracticeAttempt &a)
+void PracticePanel::showAttempt(const PracticeAttempt &a, int row)
 {
+    m_shownBox->setTitle(row < 0 ? tr("Last attempt") : tr("Attempt %1").arg(row + 1));
     const QString outcome = a.outcome();
     QString headline;
     if (outcome == QLatin1String("match"))
         headline = tr("Correct: %1").arg(a.target);
     else if (outcome == QLatin1String("wrong"))
         headline = tr("Wrong sign: it looked like %1").arg(QString::fromStdString(a.grade->matchedLabel));
+    else if (outcome == QLatin1String("uncertain"))
+        headline = tr("Close to %1, but not sure").arg(a.target);
     else if (outcome == QLatin1String("no-match"))
         headline = tr("Not recognised as %1").arg(a.target);
     else
@@ -463,11 +482,15 @@ void PracticePanel::showAttempt(const PracticeAttempt &a)
     const Verdict &v = a.grade->targeted;
     const QString parts = verdictScoreParts(v);
     const QString score = QString::number(v.score, 'f', 3) + (parts.isEmpty() ? QString() : " (" + parts + ")");
-    m_details->setText(tr("Score %1 against the threshold %2 of \"%3\" (%4); false-accept rate at this score %5%.")
-                           .arg(score)
-                           .arg(v.matchThreshold, 0, 'f', 3)
-                           .arg(a.target, verdictKindText(v.kind))
-                           .arg(100.0 * v.falseAcceptRate, 0, 'f', 1));
+    m_details->setText(
+        tr("Score %1 against the threshold %2 of \"%3\" (%4); false-accept rate at this score %5%.")
+            .arg(score)
+            .arg(v.matchThreshold, 0, 'f', 3)
+            .arg(a.target, verdictKindText(v.kind))
+            .arg(100.0 * v.falseAcceptRate, 0, 'f', 1)
+        + (v.kind == VerdictKind::Uncertain
+               ? QLatin1Char(' ') + tr("\"Uncertain\" begins at %1.").arg(v.uncertainThreshold, 0, 'f', 3)
+               : QString()));
     QStringList nearest;
     for (const Match &m : a.grade->nearest)
         nearest << (m.dtw ? tr("%1 (Ψ %2, DTW %3)")
@@ -515,20 +538,23 @@ void PracticePanel::appendRow(const PracticeAttempt &a)
 
 void PracticePanel::updateSummary()
 {
-    int correct = 0, wrong = 0, unknown = 0, failed = 0;
+    int correct = 0, wrong = 0, close = 0, unknown = 0, failed = 0;
     for (const PracticeAttempt &a : m_attempts) {
         const QString o = a.outcome();
-        (o == QLatin1String("match")      ? correct
-         : o == QLatin1String("wrong")    ? wrong
-         : o == QLatin1String("no-match") ? unknown
-                                          : failed)++;
+        (o == QLatin1String("match")       ? correct
+         : o == QLatin1String("wrong")     ? wrong
+         : o == QLatin1String("uncertain") ? close
+         : o == QLatin1String("no-match")  ? unknown
+                                           : failed)++;
     }
-    m_summary->setText(tr("%n attempt(s): %1 correct, %2 wrong sign, %3 not recognised, %4 not graded", nullptr,
-                          int(m_attempts.size()))
-                           .arg(correct)
-                           .arg(wrong)
-                           .arg(unknown)
-                           .arg(failed));
+    m_summary->setText(
+        tr("%n attempt(s): %1 correct, %2 wrong sign, %3 close but not sure, %4 not recognised, %5 not graded", nullptr,
+           int(m_attempts.size()))
+            .arg(correct)
+            .arg(wrong)
+            .arg(close)
+            .arg(unknown)
+            .arg(failed));
     const bool idle = !m_writer->isRunning();
     m_exportCsv->setEnabled(idle && !m_attempts.empty());
     m_saveReport->setEnabled(idle && !m_attempts.empty());
@@ -543,6 +569,7 @@ void PracticePanel::clearAttempts()
     m_keepRequest = 0;
     m_kept->clear();
     m_table->setRowCount(0);
+    m_shownBox->setTitle(tr("Last attempt"));
     m_channels->setRowCount(0);
     m_verdict->setText(tr("No attempt yet."));
     m_verdict->setPalette(QPalette());

@@ -16,6 +16,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -87,7 +88,9 @@ private:
     void applyLesson();
     void listLessons();
     void onGraded(quint64 request, const PracticeAttempt &attempt);
-    void showAttempt(const PracticeAttempt &attempt);
+    // The verdict, details, nearest references and channels of one attempt; `row`
+    // is its row in the session's table, -1 for the attempt just graded.
+    void showAttempt(const PracticeAttempt &attempt, int row = -1);
     void appendRow(const PracticeAttempt &attempt);
     void updateSummary();
     void keepSession();
@@ -108,6 +111,7 @@ private:
     QDoubleSpinBox *m_onsetSpeed = nullptr;
     QDoubleSpinBox *m_pauseSeconds = nullptr;
     QPushButton *m_gradeFile = nullptr;
+    QGroupBox *m_shownBox = nullptr; // "Last attempt", or the attempt chosen in the table
     QLabel *m_verdict = nullptr;
     QLabel *m_details = nullptr;
     QLabel *m_nearest = nullptr;

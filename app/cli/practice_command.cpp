@@ -114,10 +114,11 @@ int runPractice(const QStringList &arguments)
         out() << "\n";
         attempts.push_back(a);
     }
-    out() << QStringLiteral("%1 attempts: %2 match, %3 wrong, %4 no-match, %5 not graded")
+    out() << QStringLiteral("%1 attempts: %2 match, %3 wrong, %4 uncertain, %5 no-match, %6 not graded")
                  .arg(attempts.size())
                  .arg(outcomes.value("match"))
                  .arg(outcomes.value("wrong"))
+                 .arg(outcomes.value("uncertain"))
                  .arg(outcomes.value("no-match"))
                  .arg(outcomes.value("error"));
     if (lesson)

@@ -156,7 +156,7 @@ int runSegment(const QStringList &arguments)
     QJsonObject result{{"takes", qint64(takes.size())}, {"gap_seconds", *gap}, {"rate", rate}, {"runs", rows}};
     if (index) {
         // Each attempt graded as the Practice tab grades it: cut from the stream, and as its whole file.
-        int cut[3] = {}, whole[3] = {}, missed = 0;
+        int cut[kPracticeOutcomes] = {}, whole[kPracticeOutcomes] = {}, missed = 0;
         for (std::size_t a = 0; a < takes.size(); ++a) {
             const auto [first, last] = stream.attempts[a];
             const auto found = std::find_if(segments.begin(), segments.end(), [&](const auto &s) {
@@ -174,12 +174,17 @@ int runSegment(const QStringList &arguments)
                 ++cut[int(PracticeOutcome::NoMatch)];
             }
         }
-        out() << "graded against " << parser.value("library") << " (match / wrong / no-match):\n"
-              << "  attempts cut from the stream: " << cut[0] << " / " << cut[1] << " / " << cut[2] << " (" << missed
-              << " not found)\n"
-              << "  the same attempts' whole files: " << whole[0] << " / " << whole[1] << " / " << whole[2] << "\n";
-        const auto counts = [](const int(&c)[3]) {
-            return QJsonObject{{"match", c[0]}, {"wrong", c[1]}, {"no_match", c[2]}};
+        const auto tally = [](const int(&c)[kPracticeOutcomes]) {
+            return QStringLiteral("%1 / %2 / %3 / %4").arg(c[0]).arg(c[1]).arg(c[2]).arg(c[3]);
+        };
+        out() << "graded against " << parser.value("library") << " (match / wrong / uncertain / no-match):\n"
+              << "  attempts cut from the stream: " << tally(cut) << " (" << missed << " not found)\n"
+              << "  the same attempts' whole files: " << tally(whole) << "\n";
+        const auto counts = [](const int(&c)[kPracticeOutcomes]) {
+            QJsonObject o;
+            for (int k = 0; k < kPracticeOutcomes; ++k)
+                o[QString::fromLatin1(practiceOutcomeName(PracticeOutcome(k))).replace('-', '_')] = c[k];
+            return o;
         };
         result["graded_cut"] = counts(cut);
         result["graded_cut_not_found"] = missed;

@@ -1738,10 +1738,6 @@
         <translation>&amp;Vergleich</translation>
     </message>
     <message>
-        <source>A practice session: a target sign, the student&apos;s attempts graded against it (correct, wrong sign, not recognised) with the channels that were off, and the session&apos;s report (Alt+P)</source>
-        <translation>Eine Übungssitzung: eine Zielgebärde, die daran gemessenen Versuche der lernenden Person (richtig, falsche Gebärde, nicht erkannt) mit den abweichenden Kanälen und der Bericht der Sitzung (Alt+U)</translation>
-    </message>
-    <message>
         <source>A new recording against one label&apos;s reference takes (a patient&apos;s reference walks): the verdict over time and how far each channel lies from the references, and the report (Alt+M)</source>
         <translation>Eine neue Aufzeichnung gegenüber den Referenzaufnahmen einer Bezeichnung (den Referenzgängen eines Patienten): das Urteil im Zeitverlauf, wie weit jeder Kanal von den Referenzen entfernt liegt, und der Bericht (Alt+V)</translation>
     </message>
@@ -1898,6 +1894,10 @@
     <message>
         <source>%1 takes are selected; the first %2 are shown side by side.</source>
         <translation>%1 Aufnahmen sind ausgewählt; die ersten %2 werden nebeneinander gezeigt.</translation>
+    </message>
+    <message>
+        <source>A practice session: a target sign, the student&apos;s attempts graded against it (correct, wrong sign, close but not sure, not recognised) with the channels that were off, and the session&apos;s report (Alt+P)</source>
+        <translation>Eine Übungssitzung: eine Zielgebärde, die daran gemessenen Versuche der lernenden Person (richtig, falsche Gebärde, nah, aber nicht sicher, nicht erkannt) mit den abweichenden Kanälen und der Bericht der Sitzung (Alt+U)</translation>
     </message>
 </context>
 <context>
@@ -2186,14 +2186,6 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <translation>Noch kein Versuch.</translation>
     </message>
     <message>
-        <source>Verdict of the last attempt</source>
-        <translation>Urteil zum letzten Versuch</translation>
-    </message>
-    <message>
-        <source>Correct, wrong sign (and the sign it looked like) or not recognised</source>
-        <translation>Richtig, falsche Gebärde (und die Gebärde, der er ähnelte) oder nicht erkannt</translation>
-    </message>
-    <message>
         <source>Score against the threshold</source>
         <translation>Wert gegenüber der Schwelle</translation>
     </message>
@@ -2270,16 +2262,8 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <translation>Versuche dieser Sitzung</translation>
     </message>
     <message>
-        <source>Every attempt graded since the session began</source>
-        <translation>Jeder seit Beginn der Sitzung bewertete Versuch</translation>
-    </message>
-    <message>
         <source>Session summary</source>
         <translation>Sitzungszusammenfassung</translation>
-    </message>
-    <message>
-        <source>Attempts, correct, wrong sign, not recognised</source>
-        <translation>Versuche, richtig, falsche Gebärde, nicht erkannt</translation>
     </message>
     <message>
         <source>E&amp;xport CSV…</source>
@@ -2420,13 +2404,6 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <source>Nearest references: %1</source>
         <translation>Nächste Referenzen: %1</translation>
     </message>
-    <message numerus="yes">
-        <source>%n attempt(s): %1 correct, %2 wrong sign, %3 not recognised, %4 not graded</source>
-        <translation>
-            <numerusform>%n Versuch: %1 richtig, %2 falsche Gebärde, %3 nicht erkannt, %4 nicht bewertet</numerusform>
-            <numerusform>%n Versuche: %1 richtig, %2 falsche Gebärde, %3 nicht erkannt, %4 nicht bewertet</numerusform>
-        </translation>
-    </message>
     <message>
         <source>%1: another export is still being written</source>
         <translation>%1: Ein anderer Export wird noch geschrieben</translation>
@@ -2438,6 +2415,45 @@ Frame %2 von %3 · %n Punkte</numerusform>
     <message>
         <source>%1 (Ψ %2, DTW %3)</source>
         <translation>%1 (Ψ %2, DTW %3)</translation>
+    </message>
+    <message>
+        <source>close, not sure</source>
+        <translation>nah, nicht sicher</translation>
+    </message>
+    <message>
+        <source>Verdict of the attempt</source>
+        <translation>Urteil über den Versuch</translation>
+    </message>
+    <message>
+        <source>Correct, wrong sign (and the sign it looked like), close but not sure (the score reaches the target&apos;s &quot;uncertain&quot; threshold, not its match threshold) or not recognised</source>
+        <translation>Richtig, falsche Gebärde (und die Gebärde, der er glich), nah, aber nicht sicher (der Wert erreicht die Schwelle des Ziels für „unsicher“, nicht seine Trefferschwelle) oder nicht erkannt</translation>
+    </message>
+    <message>
+        <source>Every attempt graded since the session began; choose one to see its verdict and channels</source>
+        <translation>Jeder seit Beginn der Sitzung bewertete Versuch; wählen Sie einen aus, um sein Urteil und seine Kanäle zu sehen</translation>
+    </message>
+    <message>
+        <source>Attempts, correct, wrong sign, close but not sure, not recognised</source>
+        <translation>Versuche, richtig, falsche Gebärde, nah, aber nicht sicher, nicht erkannt</translation>
+    </message>
+    <message>
+        <source>Attempt %1</source>
+        <translation>Versuch %1</translation>
+    </message>
+    <message>
+        <source>Close to %1, but not sure</source>
+        <translation>Nah an %1, aber nicht sicher</translation>
+    </message>
+    <message>
+        <source>&quot;Uncertain&quot; begins at %1.</source>
+        <translation>„Unsicher“ beginnt bei %1.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n attempt(s): %1 correct, %2 wrong sign, %3 close but not sure, %4 not recognised, %5 not graded</source>
+        <translation>
+            <numerusform>%n Versuch: %1 richtig, %2 falsche Gebärde, %3 nah, aber nicht sicher, %4 nicht erkannt, %5 nicht bewertet</numerusform>
+            <numerusform>%n Versuche: %1 richtig, %2 falsche Gebärde, %3 nah, aber nicht sicher, %4 nicht erkannt, %5 nicht bewertet</numerusform>
+        </translation>
     </message>
 </context>
 <context>

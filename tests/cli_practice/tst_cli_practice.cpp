@@ -158,13 +158,18 @@ void TestCliPractice::heldOutSessionIsGraded()
                  QString::fromStdString(motiondex::labelFromFileName(m_session6[int(i)].toStdString())));
         const QString verdict = r.at("verdict");
         ++counts[verdict];
-        QVERIFY2(verdict == "match" || verdict == "wrong" || verdict == "no-match", qPrintable(context));
+        QVERIFY2(verdict == "match" || verdict == "wrong" || verdict == "uncertain" || verdict == "no-match",
+                 qPrintable(context));
         if (verdict == "match")
             QCOMPARE(r.at("matched_label"), r.at("target"));
         if (verdict == "wrong")
             QVERIFY2(!r.at("matched_label").isEmpty() && r.at("matched_label") != r.at("target"), qPrintable(context));
-        if (verdict == "no-match")
+        if (verdict == "uncertain" || verdict == "no-match")
             QVERIFY2(r.at("matched_label").isEmpty(), qPrintable(context));
+        // Not the target and not confidently another sign: "uncertain" exactly when
+        // the targeted verdict is.
+        if (verdict == "uncertain" || verdict == "no-match")
+            QCOMPARE(r.at("target_verdict") == "uncertain", verdict == "uncertain");
         // A match is a score at or above the threshold, and only then.
         bool ok = false;
         const double score = r.at("score").toDouble(&ok);
@@ -186,11 +191,14 @@ void TestCliPractice::heldOutSessionIsGraded()
     // small changes of the calibration but not for a broken one.
     QVERIFY2(counts["match"] >= 0.6 * 285, qPrintable(QStringLiteral("%1 matches").arg(counts["match"])));
     QVERIFY2(counts["wrong"] <= 0.02 * 285, qPrintable(QStringLiteral("%1 wrong").arg(counts["wrong"])));
-    QVERIFY2(run.out.contains(QStringLiteral("285 attempts: %1 match, %2 wrong, %3 no-match, 0 not graded")
-                                  .arg(counts["match"])
-                                  .arg(counts["wrong"])
-                                  .arg(counts["no-match"])),
-             qPrintable(run.out.right(400)));
+    QVERIFY2(counts["uncertain"] > 0, "no attempt close to its sign but below its threshold");
+    QVERIFY2(
+        run.out.contains(QStringLiteral("285 attempts: %1 match, %2 wrong, %3 uncertain, %4 no-match, 0 not graded")
+                             .arg(counts["match"])
+                             .arg(counts["wrong"])
+                             .arg(counts["uncertain"])
+                             .arg(counts["no-match"])),
+        qPrintable(run.out.right(400)));
 }
 
 // `practice --lesson`: a teacher grades a whole session's files, and only the
@@ -360,10 +368,12 @@ void TestCliPractice::sessionReportIsPrinted()
     };
     QVERIFY2(hasRow(text, {QStringLiteral("Correct"), share("match")}), qPrintable(text.left(1500)));
     QVERIFY(hasRow(text, {QStringLiteral("Wrong sign"), share("wrong")}));
+    QVERIFY(hasRow(text, {QStringLiteral("Close, not sure"), share("uncertain")}));
     QVERIFY(hasRow(text, {QStringLiteral("Not recognised"), share("no-match")}));
     for (auto &[sign, counts] : bySign)
         QVERIFY2(hasRow(text, {sign, QString::number(counts["all"]), QString::number(counts["match"]),
-                               QString::number(counts["wrong"]), QString::number(counts["no-match"])}),
+                               QString::number(counts["wrong"]), QString::number(counts["uncertain"]),
+                               QString::number(counts["no-match"])}),
                  qPrintable(sign));
     // One row per attempt, numbered, with its file's name and target.
     for (std::size_t i = 0; i < records.size(); ++i)
@@ -418,7 +428,8 @@ void TestCliPractice::streamIsCutIntoAttempts()
     QVERIFY2(cut.value("matched").toInt() >= 280, qPrintable(run.out));
     QVERIFY2(cut.value("spurious").toInt() <= 5, qPrintable(run.out));
     const auto total = [](const QJsonObject &o) {
-        return o.value("match").toInt() + o.value("wrong").toInt() + o.value("no_match").toInt();
+        return o.value("match").toInt() + o.value("wrong").toInt() + o.value("uncertain").toInt()
+               + o.value("no_match").toInt();
     };
     const QJsonObject graded = result.value("graded_cut").toObject(), whole = result.value("graded_whole").toObject();
     QCOMPARE(total(graded) + result.value("graded_cut_not_found").toInt(), 285);

@@ -32,6 +32,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QGroupBox>
 #include <QInputDialog>
 #include <QJsonArray>
 #include <QLabel>
@@ -303,8 +304,10 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     // Held out and in a library of 20 signs: most attempts are recognised, few
     // taken for another sign (measured: printed below; the bounds leave room
     // for calibration changes, not for a broken verdict).
-    qInfo("held-out session 6 in the window: %d correct, %d wrong sign, %d not recognised of %d", verdicts["match"],
-          verdicts["wrong"], verdicts["no-match"], asked);
+    qInfo(
+        "held-out session 6 in the window: %d correct, %d wrong sign, %d close but not sure, %d not recognised "
+        "of %d",
+        verdicts["match"], verdicts["wrong"], verdicts["uncertain"], verdicts["no-match"], asked);
     QVERIFY2(verdicts["match"] >= asked / 2, qPrintable(QString::number(verdicts["match"])));
     QVERIFY2(verdicts["wrong"] <= asked / 20, qPrintable(QString::number(verdicts["wrong"])));
 
@@ -313,17 +316,41 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     QVERIFY(table);
     QCOMPARE(table->rowCount(), asked);
     auto *summary = panel->findChild<QLabel *>(QStringLiteral("practiceSummary"));
-    QVERIFY2(summary->text().contains(QStringLiteral("%1 correct, %2 wrong sign, %3 not recognised")
-                                          .arg(verdicts["match"])
-                                          .arg(verdicts["wrong"])
-                                          .arg(verdicts["no-match"])),
-             qPrintable(summary->text()));
+    QVERIFY2(
+        summary->text().contains(QStringLiteral("%1 correct, %2 wrong sign, %3 close but not sure, %4 not recognised")
+                                     .arg(verdicts["match"])
+                                     .arg(verdicts["wrong"])
+                                     .arg(verdicts["uncertain"])
+                                     .arg(verdicts["no-match"])),
+        qPrintable(summary->text()));
     const PracticeAttempt &last = panel->attempts().back();
     auto *verdict = panel->findChild<QLabel *>(QStringLiteral("practiceVerdict"));
-    QVERIFY2(verdict->text().contains(last.outcome() == QLatin1String("wrong")
-                                          ? QString::fromStdString(last.grade->matchedLabel)
-                                          : last.target),
-             qPrintable(verdict->text()));
+    const auto headlineFits = [&](const PracticeAttempt &a) {
+        const QString text = verdict->text();
+        if (a.outcome() == QLatin1String("wrong"))
+            return text.contains(QString::fromStdString(a.grade->matchedLabel));
+        const char *opening = a.outcome() == QLatin1String("match")       ? "Correct: "
+                              : a.outcome() == QLatin1String("uncertain") ? "Close to "
+                                                                          : "Not recognised as ";
+        return text.startsWith(QLatin1String(opening)) && text.contains(a.target);
+    };
+    QVERIFY2(headlineFits(last), qPrintable(verdict->text()));
+    // Choosing an earlier attempt in the table shows its verdict; the attempt
+    // graded next is shown again as the last. An attempt close to its sign but
+    // below its threshold says where "uncertain" begins.
+    auto *shown = panel->findChild<QGroupBox *>(QStringLiteral("practiceShown"));
+    auto *details = panel->findChild<QLabel *>(QStringLiteral("practiceDetails"));
+    QVERIFY(shown && details);
+    for (int row = 0; row < asked - 1; ++row) {
+        const PracticeAttempt &a = panel->attempts()[std::size_t(row)];
+        if (row > 0 && a.outcome() == last.outcome() && a.outcome() != QLatin1String("uncertain"))
+            continue;
+        table->setCurrentCell(row, 0);
+        QVERIFY2(headlineFits(a), qPrintable(QString::number(row) + ": " + verdict->text()));
+        QCOMPARE(shown->title(), QStringLiteral("Attempt %1").arg(row + 1));
+        QCOMPARE(details->text().contains(QLatin1String("\"Uncertain\" begins at ")),
+                 a.outcome() == QLatin1String("uncertain"));
+    }
 
     // Asked for another sign than the one performed: never "correct".
     const int before = int(panel->attempts().size());
@@ -335,6 +362,8 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     QTRY_COMPARE_WITH_TIMEOUT(int(panel->attempts().size()), before + int(all.size()), kWaitMs);
     for (std::size_t i = std::size_t(before); i < panel->attempts().size(); ++i)
         QVERIFY2(panel->attempts()[i].outcome() != QLatin1String("match"), qPrintable(panel->attempts()[i].file));
+    QCOMPARE(shown->title(), QStringLiteral("Last attempt"));
+    QVERIFY2(headlineFits(panel->attempts().back()), qPrintable(verdict->text()));
 
     // A file that cannot be read is a row that says why, naming it.
     const QString missing = m_dir.filePath(QStringLiteral("absent-1.tsd"));

@@ -22,9 +22,11 @@ QColor verdictColor(const QString &verdict)
         return QColor(0x2e, 0x8b, 0x3e);
     if (verdict == QLatin1String("wrong"))
         return QColor(0xc0, 0x39, 0x2b);
+    if (verdict == QLatin1String("uncertain"))
+        return QColor(0xa1, 0x62, 0x07);
     if (verdict == QLatin1String("no-match"))
         return QColor(0x8a, 0x8a, 0x8a);
-    return QColor(0xe0, 0x9a, 0x1a); // not graded
+    return QColor(0x6a, 0x5a, 0xcd); // not graded
 }
 
 QString verdictText(const QString &verdict)
@@ -33,6 +35,8 @@ QString verdictText(const QString &verdict)
         return QStringLiteral("correct");
     if (verdict == QLatin1String("wrong"))
         return QStringLiteral("wrong sign");
+    if (verdict == QLatin1String("uncertain"))
+        return QStringLiteral("close, not sure");
     if (verdict == QLatin1String("no-match"))
         return QStringLiteral("not recognised");
     return QStringLiteral("not graded");
@@ -86,12 +90,15 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
     page.facts({{QStringLiteral("Attempts"), QStringLiteral("%1 at %2 sign(s)").arg(n).arg(signs.size())},
                 {QStringLiteral("Correct"), share(verdicts.value(QStringLiteral("match")), n)},
                 {QStringLiteral("Wrong sign"), share(verdicts.value(QStringLiteral("wrong")), n)},
+                {QStringLiteral("Close, not sure"), share(verdicts.value(QStringLiteral("uncertain")), n)},
                 {QStringLiteral("Not recognised"), share(verdicts.value(QStringLiteral("no-match")), n)},
                 {QStringLiteral("Not graded"), share(verdicts.value(QStringLiteral("error")), n)}});
     page.paragraph(QStringLiteral(
         "Correct: the library's calibrated verdict accepts the attempt as the target sign (its score against the "
         "target's references reaches the threshold calibrated on the library). Wrong sign: it confidently matches "
-        "another sign, named below. Not recognised: neither. A channel's deviation is how far it lay from the "
+        "another sign, named below. Close, not sure: neither, but the score against the target reaches the "
+        "library's \"uncertain\" threshold. Not recognised: none of these. A channel's deviation is how far it lay "
+        "from the "
         "target's references, in the references' own usual spread (1 = as far as a reference usually lies)."));
 
     // Each attempt's score against its target's threshold (thresholds differ per sign: the margin is plotted).
@@ -99,7 +106,7 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
                       QStringLiteral("attempt"),
                       QStringLiteral("score − threshold"),
                       {}};
-    for (const char *verdict : {"match", "wrong", "no-match"}) {
+    for (const char *verdict : {"match", "wrong", "uncertain", "no-match"}) {
         PlotSeries dots{verdictText(QString::fromLatin1(verdict)),
                         verdictColor(QString::fromLatin1(verdict)),
                         {},
@@ -161,13 +168,16 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
         signRows.push_back({sign, QString::number(tally.attempts),
                             QString::number(tally.verdicts.value(QStringLiteral("match"))),
                             QString::number(tally.verdicts.value(QStringLiteral("wrong"))),
+                            QString::number(tally.verdicts.value(QStringLiteral("uncertain"))),
                             QString::number(tally.verdicts.value(QStringLiteral("no-match"))), lookedLike});
         signMarks.push_back(tally.verdicts.value(QStringLiteral("match")) == tally.attempts
                                 ? verdictColor(QStringLiteral("match"))
                                 : verdictColor(QStringLiteral("no-match")));
     }
-    page.table({QStringLiteral("Sign"), QStringLiteral("Attempts"), QStringLiteral("Correct"),
-                QStringLiteral("Wrong sign"), QStringLiteral("Not recognised"), QStringLiteral("Most often taken for")},
+    // Short headers: the summary above says what each outcome means, and the
+    // signs' names need the width.
+    page.table({QStringLiteral("Sign"), QStringLiteral("Attempts"), QStringLiteral("Correct"), QStringLiteral("Wrong"),
+                QStringLiteral("Close"), QStringLiteral("Not recognised"), QStringLiteral("Most often taken for")},
                signRows, signMarks);
 
     page.heading(QStringLiteral("Attempts"));

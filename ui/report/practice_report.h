@@ -19,7 +19,7 @@ struct PracticeAttemptLine
 {
     QString file;
     QString target;
-    QString verdict;                                         // "match", "wrong", "no-match", or "error" (not graded)
+    QString verdict;                                         // "match", "wrong", "uncertain", "no-match", or "error"
     QString matchedLabel;                                    // wrong: the sign it was taken for
     double score = std::numeric_limits<double>::quiet_NaN(); // against the target's references
     double threshold = std::numeric_limits<double>::quiet_NaN();

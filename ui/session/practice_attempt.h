@@ -30,7 +30,7 @@ struct PracticeAttempt
     QStringList channelNames;                // the channels' names, in the order of `channels`
     QString reason; // the verdict's reason, or why the attempt could not be graded (naming the file)
 
-    // "match", "wrong", "no-match", or "error" when not graded.
+    // "match", "wrong", "uncertain", "no-match", or "error" when not graded.
     QString outcome() const;
 };
 

@@ -91,7 +91,7 @@ std::optional<Lesson> lessonFromRecord(const QString &key, const QJsonObject &re
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
                                   const QDateTime &started, const QDateTime &updated, const QString &lesson)
 {
-    QJsonObject counts{{"match", 0}, {"wrong", 0}, {"no-match", 0}, {"error", 0}};
+    QJsonObject counts{{"match", 0}, {"wrong", 0}, {"uncertain", 0}, {"no-match", 0}, {"error", 0}};
     for (const PracticeAttempt &a : attempts)
         counts[a.outcome()] = counts.value(a.outcome()).toInt() + 1;
     QJsonObject record{{"started", stamp(started)}, {"updated", stamp(updated)},
