@@ -138,7 +138,7 @@ MainWindow::MainWindow(const MainWindowOptions &options, QWidget *parent)
             [this](const Take &query, qint64 matchId) { viewTakes({matchId}, query); });
     connect(m_tuning, &TuningPanel::applyRequested, this, [this](const IndexParams &params) {
         if (session() && !session()->isReadOnly()) {
-            undoStack()->push(new ChangeParamsCommand(session(), session()->params(), params));
+            undoStack()->push(new ChangeParamsCommand(session(), session()->intendedParams(), params));
             say(tr("Parameters stored in the library; rebuilding its index."));
         }
     });

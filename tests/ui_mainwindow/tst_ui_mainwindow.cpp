@@ -231,6 +231,21 @@ void TestUiMainWindow::importLabelEnrollReplayTune()
     QTRY_COMPARE_WITH_TIMEOUT(window.session()->summary().params.dtwBand, 0.2, 10000);
     QTRY_COMPARE(band->value(), 20.0);
     QTRY_VERIFY(!window.tuningPanel()->isEdited());
+    // Two Applies before the library has answered the first: each is undone on its own, the
+    // second back to the first's value (not to what the library had before both).
+    auto *apply = window.findChild<QPushButton *>(QStringLiteral("applyParams"));
+    band->setValue(30.0);
+    QTest::mouseClick(apply, Qt::LeftButton);
+    band->setValue(40.0);
+    QVERIFY(apply->isEnabled());
+    QTest::mouseClick(apply, Qt::LeftButton);
+    QCOMPARE(window.session()->params().dtwBand, 0.2); // neither answered yet
+    QTRY_COMPARE_WITH_TIMEOUT(window.session()->summary().params.dtwBand, 0.4, 10000);
+    window.undoStack()->undo();
+    QTRY_COMPARE_WITH_TIMEOUT(window.session()->summary().params.dtwBand, 0.3, 10000);
+    window.undoStack()->undo();
+    QTRY_COMPARE_WITH_TIMEOUT(window.session()->summary().params.dtwBand, 0.2, 10000);
+    QTRY_COMPARE(band->value(), 20.0);
     // With the second opinion off there is no DTW, so its band and rates cannot be edited.
     auto *rerank = window.findChild<QSpinBox *>(QStringLiteral("dtwRerankSpin"));
     QVERIFY(band->isEnabled() && rates->isEnabled());

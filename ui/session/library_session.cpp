@@ -207,7 +207,10 @@ void LibrarySession::connectWorker()
     });
     in->relay(m_worker, &LibraryWorker::importProgress, reemit(&LibrarySession::importProgress));
     in->relay(m_worker, &LibraryWorker::importFinished, reemit(&LibrarySession::importFinished));
-    in->relay(m_worker, &LibraryWorker::requestFinished, reemit(&LibrarySession::requestFinished));
+    in->relay(m_worker, &LibraryWorker::requestFinished, [this](quint64 request, bool ok, const QString &error) {
+        m_paramsInFlight.erase(request);
+        emit requestFinished(request, ok, error);
+    });
     in->relay(m_worker, &LibraryWorker::takeFetched, reemit(&LibrarySession::takeFetched));
     in->relay(m_worker, &LibraryWorker::checkFinished, reemit(&LibrarySession::checkFinished));
     in->relay(m_worker, &LibraryWorker::attemptGraded, reemit(&LibrarySession::attemptGraded));
@@ -270,8 +273,14 @@ quint64 LibrarySession::relabel(const QList<qint64> &ids, const QStringList &lab
 quint64 LibrarySession::applyParams(const IndexParams &params, bool persist)
 {
     const quint64 id = m_nextRequest++;
+    m_paramsInFlight.emplace(id, params);
     post([w = m_worker, id, params, persist] { w->setParams(id, params, persist); });
     return id;
+}
+
+const IndexParams &LibrarySession::intendedParams() const
+{
+    return m_paramsInFlight.empty() ? m_params : m_paramsInFlight.rbegin()->second;
 }
 
 void LibrarySession::rebuild()

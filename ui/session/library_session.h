@@ -18,6 +18,7 @@
 #include <QObject>
 #include <QThreadPool>
 
+#include <map>
 #include <memory>
 
 class QThread;
@@ -73,6 +74,10 @@ public:
 
     // The parameters the library stores and its index was (or is being) built with.
     const IndexParams &params() const { return m_params; }
+    // What the library will use once the worker has the requests in flight:
+    // the latest applyParams() not yet answered, else params(). An undoable edit
+    // records this as its "before", so that two quick Applies undo one at a time.
+    const IndexParams &intendedParams() const;
     const IndexSummary &summary() const { return m_summary; }
     std::shared_ptr<const MotionIndex> snapshot() const;
     const QueryOutcome &lastOutcome() const { return m_lastOutcome; }
@@ -158,6 +163,7 @@ private:
     LibraryLayout m_layout;
     QList<Lesson> m_lessons;
     IndexParams m_params;
+    std::map<quint64, IndexParams> m_paramsInFlight; // applyParams() requests not yet answered, by request
     IndexSummary m_summary;
     QueryOutcome m_lastOutcome;
     SweepResult m_lastSweep;
