@@ -846,6 +846,12 @@ void MainWindow::onImportFinished(quint64 request, const ImportReport &report)
     if (problems && isImport) {
         auto *box = new QMessageBox(QMessageBox::Warning, tr("Import report"), lines.first(), QMessageBox::Ok, this);
         box->setObjectName(QStringLiteral("importReport"));
+        // The first file's reason in the box itself (one refused file is the common case); all of them below.
+        const QStringList reasons = lines.mid(1);
+        box->setInformativeText(
+            reasons.size() > 1
+                ? tr("%1\n… and %n more (Show Details).", nullptr, int(reasons.size()) - 1).arg(reasons.first())
+                : reasons.value(0));
         box->setDetailedText(m_lastImportReport);
         box->setAttribute(Qt::WA_DeleteOnClose);
         box->open();

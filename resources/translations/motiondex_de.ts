@@ -1899,6 +1899,16 @@
         <source>A practice session: a target sign, the student&apos;s attempts graded against it (correct, wrong sign, close but not sure, not recognised) with the channels that were off, and the session&apos;s report (Alt+P)</source>
         <translation>Eine Übungssitzung: eine Zielgebärde, die daran gemessenen Versuche der lernenden Person (richtig, falsche Gebärde, nah, aber nicht sicher, nicht erkannt) mit den abweichenden Kanälen und der Bericht der Sitzung (Alt+U)</translation>
     </message>
+    <message numerus="yes">
+        <source>%1
+… and %n more (Show Details).</source>
+        <translation>
+            <numerusform>%1
+… und %n weitere (Details einblenden).</numerusform>
+            <numerusform>%1
+… und %n weitere (Details einblenden).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>motiondex::MatchModel</name>

@@ -24,6 +24,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -339,7 +340,12 @@ void TestUiMainWindow::takeOfAnotherLayoutIsRefused()
     QCOMPARE(window.session()->takes()->totalCount(), 48); // nothing in the library that cannot be searched
     QCOMPARE(window.session()->summary().unindexed, std::size_t(0));
     QVERIFY(window.messages()->texts().join(QLatin1Char('\n')).contains(QStringLiteral("refused")));
-    QVERIFY(window.findChild<QWidget *>(QStringLiteral("importReport")));
+    // The box says why without Show Details: the file and its reason.
+    auto *box = window.findChild<QMessageBox *>(QStringLiteral("importReport"));
+    QVERIFY(box);
+    QVERIFY2(box->informativeText().contains(QStringLiteral("HuGaDB_v1_walking_01_00.txt"))
+                 && box->informativeText().contains(reason),
+             qPrintable(box->informativeText()));
 
     // Matching a stream of another layout says why there is no ranking.
     Take walk = loadTake(sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_01_00.txt")).toStdString());
