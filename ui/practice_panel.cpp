@@ -91,7 +91,10 @@ PracticePanel::PracticePanel(QWidget *parent)
     m_performer = new QLineEdit;
     m_performer->setObjectName(QStringLiteral("practicePerformer"));
     m_performer->setPlaceholderText(tr("student's name"));
-    describeControl(m_performer, tr("Performer"), tr("Who performs the attempts; printed on the session report"));
+    describeControl(m_performer, tr("Performer"),
+                    tr("Who performs the attempts; printed on the session report, with their earlier sessions kept "
+                       "in the library"));
+    connect(m_performer, &QLineEdit::editingFinished, this, &PracticePanel::readHistory);
     auto *targetRow = new QHBoxLayout;
     auto *targetLabel = new QLabel(tr("T&arget:"));
     targetLabel->setBuddy(m_target);
@@ -234,6 +237,12 @@ PracticePanel::PracticePanel(QWidget *parent)
     m_saveReport = new QPushButton(tr("Save rep&ort (PDF)…"));
     describeControl(m_saveReport, tr("Save report"),
                     tr("The printable session report: summary, plots, a table per sign and per attempt"));
+    m_history = new QLabel;
+    m_history->setObjectName(QStringLiteral("practiceHistory"));
+    m_history->setWordWrap(true);
+    describeControl(m_history, tr("Earlier sessions"),
+                    tr("The performer's earlier sessions kept in this library, the latest last; the session report "
+                       "lists them all beside this one"));
     m_kept = new QLabel;
     m_kept->setObjectName(QStringLiteral("practiceKept"));
     m_kept->setWordWrap(true); // a long reason (a read-only server library) must not widen the window
@@ -250,6 +259,7 @@ PracticePanel::PracticePanel(QWidget *parent)
     auto *sessionBox = new QGroupBox(tr("This session"));
     auto *sessionLayout = new QVBoxLayout(sessionBox);
     sessionLayout->addWidget(m_table, 1);
+    sessionLayout->addWidget(m_history);
     sessionLayout->addWidget(m_kept);
     sessionLayout->addLayout(buttons);
 
@@ -309,9 +319,47 @@ void PracticePanel::setSession(LibrarySession *session)
                                        : tr("Not saved in the library: %1").arg(error));
             });
         connect(session, &LibrarySession::lessonsChanged, this, &PracticePanel::listLessons);
+        connect(session, &LibrarySession::practiceHistoryRead, this,
+                [this](quint64 request, const PracticeHistory &history) {
+                    if (request == m_historyRequest)
+                        showHistory(history);
+                });
     }
     m_target->setSession(session);
     listLessons();
+}
+
+void PracticePanel::readHistory()
+{
+    m_earlier.clear();
+    m_history->clear();
+    const QString performer = m_performer->text().trimmed();
+    m_historyRequest = m_session && !performer.isEmpty() ? m_session->readPracticeHistory(performer, m_started) : 0;
+}
+
+void PracticePanel::showHistory(const PracticeHistory &history)
+{
+    m_earlier = history.sessions;
+    const QString who = history.performer.trimmed();
+    if (!history.error.isEmpty()) {
+        m_history->setText(tr("The earlier sessions of %1 could not be read: %2").arg(who, history.error));
+        return;
+    }
+    if (m_earlier.empty()) {
+        m_history->setText(tr("No earlier session of %1 in this library.").arg(who));
+        return;
+    }
+    constexpr std::size_t kShown = 3;
+    QStringList latest;
+    for (std::size_t i = m_earlier.size() > kShown ? m_earlier.size() - kShown : 0; i < m_earlier.size(); ++i) {
+        const PracticeSessionSummary &s = m_earlier[i];
+        latest << tr("%1: %2 of %3 correct")
+                      .arg(s.started.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")))
+                      .arg(s.outcomes.value(QStringLiteral("match")))
+                      .arg(s.attempts);
+    }
+    m_history->setText(tr("%n earlier session(s) of %1 in this library: %2", nullptr, int(m_earlier.size()))
+                           .arg(who, latest.join(QStringLiteral("; "))));
 }
 
 void PracticePanel::listLessons()
@@ -576,6 +624,7 @@ void PracticePanel::clearAttempts()
     m_details->clear();
     m_nearest->clear();
     updateSummary();
+    readHistory(); // the session just ended is now an earlier one
 }
 
 void PracticePanel::writeInBackground(const QString &file, std::function<QString()> write)
@@ -596,7 +645,7 @@ void PracticePanel::exportCsv(const QString &file)
 void PracticePanel::saveReport(const QString &file)
 {
     const report::PracticeReport printed = practiceReport(m_attempts, m_session ? m_session->displayName() : QString(),
-                                                          m_performer->text().trimmed(), lessonName());
+                                                          m_performer->text().trimmed(), lessonName(), m_earlier);
     writeInBackground(file, [file, printed] {
         return report::writePdf(file, tr("Practice session"),
                                 [&](QPagedPaintDevice &device) { report::paintPracticeReport(device, printed); });

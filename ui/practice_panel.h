@@ -5,6 +5,7 @@
 
 #include "motion_segmenter.h"
 #include "practice_attempt.h"
+#include "session_records.h"
 #include "take.h"
 
 #include <QDateTime>
@@ -94,13 +95,19 @@ private:
     void appendRow(const PracticeAttempt &attempt);
     void updateSummary();
     void keepSession();
+    // The performer's earlier sessions kept in the library (not this one), asked
+    // of the library's worker; shown under the session's table and printed in the report.
+    void readHistory();
+    void showHistory(const PracticeHistory &history);
     void writeInBackground(const QString &file, std::function<QString()> write);
 
     LibrarySession *m_session = nullptr;
     std::set<quint64> m_pending; // requests of this panel, answered in order
     std::vector<PracticeAttempt> m_attempts;
-    QDateTime m_started;       // of the session kept in the library (UTC); invalid before its first attempt
-    quint64 m_keepRequest = 0; // the latest save of it
+    QDateTime m_started;          // of the session kept in the library (UTC); invalid before its first attempt
+    quint64 m_keepRequest = 0;    // the latest save of it
+    quint64 m_historyRequest = 0; // the latest readHistory()
+    std::vector<PracticeSessionSummary> m_earlier; // its answer: the performer's earlier sessions
     LabelCombo *m_target = nullptr;
     QPushButton *m_random = nullptr;
     QComboBox *m_lesson = nullptr; // a saved lesson's name, or a label prefix
@@ -119,6 +126,7 @@ private:
     QTableWidget *m_table = nullptr;
     QLabel *m_summary = nullptr;
     QLabel *m_kept = nullptr;
+    QLabel *m_history = nullptr;
     QPushButton *m_exportCsv = nullptr;
     QPushButton *m_saveReport = nullptr;
     QPushButton *m_clear = nullptr;

@@ -35,13 +35,17 @@ int runPractice(const QStringList &arguments)
         {"json", "Also write the attempts, their verdicts and channel differences as JSON to OUT.", "OUT"});
     parser.addOption(
         {"pdf", "Also write the printable session report (summary, plots, per sign, per attempt) to OUT.", "OUT"});
-    parser.addOption({"performer", "The student's name, printed on the report and kept with the session.", "NAME"});
+    parser.addOption({"performer",
+                      "The student's name, printed on the report and kept with the session; the student's earlier "
+                      "sessions kept in the library are listed and reported.",
+                      "NAME"});
     parser.addOption({"keep",
                       "Save the session in the library (with its date and performer), as the window's "
                       "Practice tab saves each of its sessions."});
     if (!parseSubcommand(parser, arguments,
                          "Grades each attempt file against its target with the library's calibrated verdict: match "
-                         "(it was the target), wrong (it was confidently another label) or no-match (not recognised), "
+                         "(it was the target), wrong (it was confidently another label), uncertain (close to the "
+                         "target, below its threshold) or no-match (not recognised), "
                          "and names the channels that differed most from the target's references, in the references' "
                          "own spreads."))
         return parser.isSet("help") ? 0 : kExitUsage;
@@ -124,13 +128,38 @@ int runPractice(const QStringList &arguments)
     if (lesson)
         out() << QStringLiteral("; %1 skipped (not in the lesson \"%2\")").arg(skipped).arg(lesson->name);
     out() << "\n";
+    // The performer's earlier sessions kept in the library, on stdout and in the report.
+    std::vector<PracticeSessionSummary> earlier;
+    if (!parser.value("performer").trimmed().isEmpty()) {
+        const std::optional<PracticeHistory> history = library.answer(&LibrarySession::practiceHistoryRead, [&] {
+            return session.readPracticeHistory(parser.value("performer"));
+        });
+        if (history && !history->error.isEmpty())
+            err() << "warning: the earlier sessions could not be read: " << history->error << "\n";
+        if (history)
+            earlier = history->sessions;
+        out() << QStringLiteral("earlier sessions of %1 kept in the library: %2")
+                     .arg(parser.value("performer").trimmed())
+                     .arg(earlier.size());
+        out() << (earlier.empty() ? "\n" : " (match / wrong / uncertain / no-match of attempts)\n");
+        for (const PracticeSessionSummary &s : earlier)
+            out() << QStringLiteral("  %1%2: %3 / %4 / %5 / %6 of %7\n")
+                         .arg(s.started.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
+                              s.lesson.isEmpty() ? QString() : QStringLiteral(", lesson %1").arg(s.lesson))
+                         .arg(s.outcomes.value("match"))
+                         .arg(s.outcomes.value("wrong"))
+                         .arg(s.outcomes.value("uncertain"))
+                         .arg(s.outcomes.value("no-match"))
+                         .arg(s.attempts);
+    }
     if (!writeFile(parser.value("csv"), practiceCsv(attempts)))
         return kExitInput;
     if (parser.isSet("json") && !writeJson(parser.value("json"), practiceJson(attempts)))
         return kExitInput;
     if (parser.isSet("pdf")) {
-        const report::PracticeReport printed = practiceReport(
-            attempts, locationDisplayName(libraryPath), parser.value("performer"), lesson ? lesson->name : QString());
+        const report::PracticeReport printed = practiceReport(attempts, locationDisplayName(libraryPath),
+                                                              parser.value("performer"),
+                                                              lesson ? lesson->name : QString(), earlier);
         if (!writePdf(parser.value("pdf"), QStringLiteral("Practice session"),
                       [&](QPagedPaintDevice &device) { report::paintPracticeReport(device, printed); }))
             return kExitInput;

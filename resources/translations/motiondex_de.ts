@@ -2100,10 +2100,6 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <translation>Person</translation>
     </message>
     <message>
-        <source>Who performs the attempts; printed on the session report</source>
-        <translation>Wer die Versuche ausführt; erscheint im Sitzungsbericht</translation>
-    </message>
-    <message>
         <source>T&amp;arget:</source>
         <translation>Zi&amp;el:</translation>
     </message>
@@ -2463,6 +2459,37 @@ Frame %2 von %3 · %n Punkte</numerusform>
         <translation>
             <numerusform>%n Versuch: %1 richtig, %2 falsche Gebärde, %3 nah, aber nicht sicher, %4 nicht erkannt, %5 nicht bewertet</numerusform>
             <numerusform>%n Versuche: %1 richtig, %2 falsche Gebärde, %3 nah, aber nicht sicher, %4 nicht erkannt, %5 nicht bewertet</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Who performs the attempts; printed on the session report, with their earlier sessions kept in the library</source>
+        <translation>Wer die Versuche ausführt; erscheint im Sitzungsbericht, mit den früheren in der Bibliothek gespeicherten Sitzungen dieser Person</translation>
+    </message>
+    <message>
+        <source>Earlier sessions</source>
+        <translation>Frühere Sitzungen</translation>
+    </message>
+    <message>
+        <source>The performer&apos;s earlier sessions kept in this library, the latest last; the session report lists them all beside this one</source>
+        <translation>Die früheren in dieser Bibliothek gespeicherten Sitzungen der Person, die jüngste zuletzt; der Sitzungsbericht führt sie alle neben dieser auf</translation>
+    </message>
+    <message>
+        <source>The earlier sessions of %1 could not be read: %2</source>
+        <translation>Die früheren Sitzungen von %1 konnten nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <source>No earlier session of %1 in this library.</source>
+        <translation>Keine frühere Sitzung von %1 in dieser Bibliothek.</translation>
+    </message>
+    <message>
+        <source>%1: %2 of %3 correct</source>
+        <translation>%1: %2 von %3 richtig</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n earlier session(s) of %1 in this library: %2</source>
+        <translation>
+            <numerusform>%n frühere Sitzung von %1 in dieser Bibliothek: %2</numerusform>
+            <numerusform>%n frühere Sitzungen von %1 in dieser Bibliothek: %2</numerusform>
         </translation>
     </message>
 </context>

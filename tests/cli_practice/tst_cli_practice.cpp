@@ -63,6 +63,7 @@ private slots:
     void heldOutSessionIsGraded();
     void attemptsAtAnotherSignAreNotAccepted();
     void lessonKeepsToItsSigns();
+    void earlierSessionsOfAPerformerAreListed();
     void unreadableAttemptIsAnErrorRow();
     void sessionReportIsPrinted();
     void usageErrors();
@@ -253,6 +254,59 @@ void TestCliPractice::lessonKeepsToItsSigns()
     const Run removed = command({QStringLiteral("library"), QStringLiteral("lesson"), m_library,
                                  QStringLiteral("lesson 1"), QStringLiteral("--remove")});
     QVERIFY2(removed.code == 0, qPrintable(removed.text()));
+}
+
+// A teacher's second and third session with the same student: the sessions
+// kept before are listed (the same name, whatever its case and spaces), with
+// their counts, and printed in the report beside this one; another student's
+// are not.
+void TestCliPractice::earlierSessionsOfAPerformerAreListed()
+{
+    MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
+    QVERIFY(!m_library.isEmpty());
+    const auto practise = [&](const QStringList &files, const QString &performer, const QStringList &extra) {
+        return command(QStringList{QStringLiteral("practice"), m_library} + files
+                       + QStringList{QStringLiteral("--csv"), path(QStringLiteral("ben.csv")),
+                                     QStringLiteral("--performer"), performer}
+                       + extra);
+    };
+    // "N attempts: a match, b wrong, c uncertain, d no-match" as the history lists it: "a / b / c / d of N".
+    const auto counts = [](const QString &out) {
+        static const QRegularExpression summary(
+            QStringLiteral("(\\d+) attempts: (\\d+) match, (\\d+) wrong, (\\d+) uncertain, (\\d+) no-match"));
+        const QRegularExpressionMatch m = summary.match(out);
+        return m.hasMatch() ? QStringLiteral("%1 / %2 / %3 / %4 of %5")
+                                  .arg(m.captured(2), m.captured(3), m.captured(4), m.captured(5), m.captured(1))
+                            : QString();
+    };
+    const Run first = practise(m_session6.mid(0, 3), QStringLiteral("Ben"), {QStringLiteral("--keep")});
+    QVERIFY2(first.code == 0, qPrintable(first.text()));
+    QVERIFY2(first.out.contains(QLatin1String("earlier sessions of Ben kept in the library: 0")),
+             qPrintable(first.out));
+    const Run second = practise(m_session6.mid(3, 6), QStringLiteral(" ben "), {QStringLiteral("--keep")});
+    QVERIFY2(second.code == 0, qPrintable(second.text()));
+    QVERIFY2(second.out.contains(QLatin1String("earlier sessions of ben kept in the library: 1")),
+             qPrintable(second.out));
+    const QString pdf = path(QStringLiteral("ben.pdf"));
+    const Run third = practise(m_session6.mid(9, 3), QStringLiteral("BEN"), {QStringLiteral("--pdf"), pdf});
+    QVERIFY2(third.code == 0, qPrintable(third.text()));
+    QVERIFY2(third.out.contains(QLatin1String("earlier sessions of BEN kept in the library: 2")),
+             qPrintable(third.out));
+    const int atFirst = int(third.out.indexOf(QLatin1String(": ") + counts(first.out) + QLatin1Char('\n')));
+    const int atSecond = int(third.out.indexOf(QLatin1String(": ") + counts(second.out) + QLatin1Char('\n')));
+    QVERIFY2(!counts(first.out).isEmpty() && atFirst >= 0 && atSecond > atFirst, qPrintable(third.out)); // oldest first
+    const PdfText printed = readPdf(pdf);
+    QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
+    QVERIFY2(printed.text.contains(QLatin1String("Earlier sessions of BEN")), qPrintable(printed.text.left(2000)));
+    QVERIFY2(hasRow(printed.text, {QStringLiteral("this session"), QStringLiteral("—"), QStringLiteral("3")}),
+             qPrintable(printed.text.left(2000)));
+    QCOMPARE(
+        int(printed.text.count(QRegularExpression(QStringLiteral("^\\s*\\d{4}-\\d\\d-\\d\\d \\d\\d:\\d\\d\\s+—\\s+"),
+                                                  QRegularExpression::MultilineOption))),
+        2);
+    const Run other = practise(m_session6.mid(0, 1), QStringLiteral("Cleo"), {});
+    QVERIFY2(other.out.contains(QLatin1String("earlier sessions of Cleo kept in the library: 0")),
+             qPrintable(other.out));
 }
 
 void TestCliPractice::attemptsAtAnotherSignAreNotAccepted()

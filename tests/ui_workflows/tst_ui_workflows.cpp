@@ -429,12 +429,30 @@ void TestUiWorkflows::heldOutAttemptsAreGradedAndReported()
     QVERIFY(QDateTime::fromString(record.value("started").toString(), Qt::ISODateWithMs).isValid());
     panel->clearAttempts();
     QVERIFY(kept->text().isEmpty());
+    // The new session names the one just ended as Kim's earlier session, with its counts.
+    auto *history = panel->findChild<QLabel *>(QStringLiteral("practiceHistory"));
+    QVERIFY(history);
+    const QString earlier = QStringLiteral("1 earlier session(s) of Kim in this library: %1: %2 of %3 correct")
+                                .arg(QDateTime::fromString(record.value("started").toString(), Qt::ISODateWithMs)
+                                         .toLocalTime()
+                                         .toString(QStringLiteral("yyyy-MM-dd HH:mm")))
+                                .arg(record.value("outcomes").toObject().value("match").toInt())
+                                .arg(record.value("attempts").toInt());
+    QTRY_COMPARE_WITH_TIMEOUT(history->text(), earlier, kWaitMs);
     panel->gradeFiles({attemptFile(QStringLiteral("tctodd6"), all[0], 1)}, LoadOptions{});
     QTRY_VERIFY_WITH_TIMEOUT(kept->text().startsWith(QLatin1String("Saved in the library")), kWaitMs);
     records = sessions();
     QCOMPARE(records.size(), std::size_t(2));
     QCOMPARE(records.front().second, record);
     QCOMPARE(records.back().second.value("attempts").toInt(), 1);
+    // The session under way is not an earlier one, whatever the name's case; another student has none.
+    performer->setText(QStringLiteral(" kim"));
+    emit performer->editingFinished();
+    QTRY_COMPARE_WITH_TIMEOUT(history->text(),
+                              QString(earlier).replace(QLatin1String("of Kim"), QLatin1String("of kim")), kWaitMs);
+    performer->setText(QStringLiteral("Lee"));
+    emit performer->editingFinished();
+    QTRY_COMPARE_WITH_TIMEOUT(history->text(), QStringLiteral("No earlier session of Lee in this library."), kWaitMs);
 }
 
 void TestUiWorkflows::aRecordingOnThePracticeTabIsAnAttempt()

@@ -60,6 +60,40 @@ struct SignTally
     QMap<QString, int> lookedLike;
 };
 
+// The performer's sessions so far, this one last: a table of their counts and
+// the share correct per session (what a teacher hands over as progress).
+void paintEarlierSessions(ReportPainter &page, const PracticeReport &report, const QMap<QString, int> &now)
+{
+    page.heading(QStringLiteral("Earlier sessions of %1").arg(report.performer));
+    std::vector<EarlierSessionLine> sessions = report.earlier;
+    sessions.push_back({report.when, report.lesson, int(report.attempts.size()), now});
+    std::vector<QStringList> rows;
+    PlotSeries correct{QStringLiteral("correct"), verdictColor(QStringLiteral("match")), {}, PlotSeries::Line};
+    for (std::size_t i = 0; i < sessions.size(); ++i) {
+        const EarlierSessionLine &s = sessions[i];
+        const bool current = i + 1 == sessions.size();
+        const int n = s.attempts;
+        rows.push_back({current ? QStringLiteral("this session")
+                                : s.started.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
+                        s.lesson.isEmpty() ? QStringLiteral("—") : s.lesson, QString::number(n),
+                        share(s.outcomes.value(QStringLiteral("match")), n),
+                        QString::number(s.outcomes.value(QStringLiteral("wrong"))),
+                        QString::number(s.outcomes.value(QStringLiteral("uncertain"))),
+                        QString::number(s.outcomes.value(QStringLiteral("no-match")))});
+        if (n > 0)
+            correct.points.emplace_back(double(i + 1), 100.0 * s.outcomes.value(QStringLiteral("match")) / n);
+    }
+    page.table({QStringLiteral("Session"), QStringLiteral("Lesson"), QStringLiteral("Attempts"),
+                QStringLiteral("Correct"), QStringLiteral("Wrong"), QStringLiteral("Close"),
+                QStringLiteral("Not recognised")},
+               rows, {});
+    if (correct.points.size() >= 2)
+        page.lineChart({QStringLiteral("Share of the attempts correct, per session (this one last)"),
+                        QStringLiteral("session"),
+                        QStringLiteral("% correct"),
+                        {std::move(correct)}});
+}
+
 } // namespace
 
 void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report)
@@ -100,6 +134,9 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
         "library's \"uncertain\" threshold. Not recognised: none of these. A channel's deviation is how far it lay "
         "from the "
         "target's references, in the references' own usual spread (1 = as far as a reference usually lies)."));
+
+    if (!report.earlier.empty())
+        paintEarlierSessions(page, report, verdicts);
 
     // Each attempt's score against its target's threshold (thresholds differ per sign: the margin is plotted).
     LineChart margins{QStringLiteral("Score minus the target's threshold, per attempt"),

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QDateTime>
+#include <QMap>
 #include <QString>
 #include <QStringList>
 
@@ -28,6 +29,15 @@ struct PracticeAttemptLine
     QString reason;                 // why it could not be graded
 };
 
+// One of the performer's earlier sessions, as the library kept it.
+struct EarlierSessionLine
+{
+    QDateTime started;
+    QString lesson;
+    int attempts = 0;
+    QMap<QString, int> outcomes; // by verdict, as PracticeAttemptLine names them
+};
+
 struct PracticeReport
 {
     QString library;   // as the user named it (a file or a server address without password)
@@ -35,9 +45,11 @@ struct PracticeReport
     QString lesson;    // the lesson practised; may be empty
     QDateTime when;
     std::vector<PracticeAttemptLine> attempts;
+    std::vector<EarlierSessionLine> earlier; // the performer's kept sessions before this one, oldest first
 };
 
-// The practice session on A4 pages: the summary, each attempt's score against
+// The practice session on A4 pages: the summary, the performer's earlier
+// sessions beside this one (when there are any), each attempt's score against
 // its target's threshold, the channels most often off, a table per sign and one
 // per attempt.
 void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report);

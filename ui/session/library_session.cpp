@@ -30,6 +30,7 @@ LibrarySession::LibrarySession(const QString &path, QObject *parent)
 {
     qRegisterMetaType<motiondex::SweepResult>();
     qRegisterMetaType<motiondex::RecallChoice>();
+    qRegisterMetaType<motiondex::PracticeHistory>();
     m_takes = new TakeTableModel(this);
     m_filter = new TakeFilterModel(this);
     m_filter->setSourceModel(m_takes);
@@ -215,6 +216,7 @@ void LibrarySession::connectWorker()
     in->relay(m_worker, &LibraryWorker::checkFinished, reemit(&LibrarySession::checkFinished));
     in->relay(m_worker, &LibraryWorker::attemptGraded, reemit(&LibrarySession::attemptGraded));
     in->relay(m_worker, &LibraryWorker::compared, reemit(&LibrarySession::compared));
+    in->relay(m_worker, &LibraryWorker::practiceHistoryRead, reemit(&LibrarySession::practiceHistoryRead));
     in->relay(m_worker, &LibraryWorker::notify, reemit(&LibrarySession::notify));
 }
 
@@ -334,6 +336,13 @@ quint64 LibrarySession::saveRecord(const QString &key, const QJsonObject &record
 {
     const quint64 id = m_nextRequest++;
     post([w = m_worker, id, key, record] { w->saveRecord(id, key, record); });
+    return id;
+}
+
+quint64 LibrarySession::readPracticeHistory(const QString &performer, const QDateTime &except)
+{
+    const quint64 id = m_nextRequest++;
+    post([w = m_worker, id, performer, except] { w->readPracticeHistory(id, performer, except); });
     return id;
 }
 

@@ -116,6 +116,9 @@ public:
     quint64 compareRecording(Take take, const QString &name, const ComparisonQuestion &question);
     // Writes a record of the library's history (session_records.h); answered by requestFinished.
     quint64 saveRecord(const QString &key, const QJsonObject &record);
+    // The kept practice sessions of `performer` (session_records.h), without the
+    // one that started at `except`; answered by practiceHistoryRead.
+    quint64 readPracticeHistory(const QString &performer, const QDateTime &except = {});
     // Makes `name` the lesson of `labels` (sorted and made unique), or removes
     // it when `labels` is empty; answered by requestFinished, then lessonsChanged.
     quint64 setLesson(const QString &name, const QStringList &labels);
@@ -144,6 +147,7 @@ signals:
     void checkFinished(quint64 request, const QStringList &problems, const QString &derivation, bool derivationOk);
     void attemptGraded(quint64 request, const motiondex::PracticeAttempt &attempt);
     void compared(quint64 request, const motiondex::Comparison &comparison);
+    void practiceHistoryRead(quint64 request, const motiondex::PracticeHistory &history);
     void queryFinished(const motiondex::QueryOutcome &outcome);
     void sweepProgress(int done, int total);
     void sweepFinished(const motiondex::SweepResult &result);

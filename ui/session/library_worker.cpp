@@ -1126,6 +1126,17 @@ void LibraryWorker::saveRecord(quint64 request, const QString &key, const QJsonO
     emit requestFinished(request, ok, ok ? QString() : why);
 }
 
+void LibraryWorker::readPracticeHistory(quint64 request, const QString &performer, const QDateTime &except)
+{
+    PracticeHistory history{performer, {}, {}};
+    if (!m_store) {
+        history.error = tr("No library is open.");
+    } else if (const auto records = m_store->metaWithPrefix(QLatin1String(kPracticeSessionPrefix), &history.error)) {
+        history.sessions = practiceHistoryOf(*records, performer, except);
+    }
+    emit practiceHistoryRead(request, history);
+}
+
 void LibraryWorker::setLesson(quint64 request, const QString &name, const QStringList &labels)
 {
     if (!requireOpen(request))

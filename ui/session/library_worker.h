@@ -95,6 +95,9 @@ public slots:
     // Writes one record of the library's history (session_records.h), replacing
     // one of the same key; answers requestFinished.
     void saveRecord(quint64 request, const QString &key, const QJsonObject &record);
+    // The kept practice sessions of `performer`, oldest first, without the one
+    // that started at `except`; always answers practiceHistoryRead.
+    void readPracticeHistory(quint64 request, const QString &performer, const QDateTime &except);
     // Makes `name` the lesson of `labels`, or removes it when `labels` is
     // empty; answers requestFinished, and lessonsChanged when the lessons did.
     void setLesson(quint64 request, const QString &name, const QStringList &labels);
@@ -122,6 +125,7 @@ signals:
     void checkFinished(quint64 request, const QStringList &problems, const QString &derivation, bool derivationOk);
     void attemptGraded(quint64 request, const motiondex::PracticeAttempt &attempt);
     void compared(quint64 request, const motiondex::Comparison &comparison);
+    void practiceHistoryRead(quint64 request, const motiondex::PracticeHistory &history);
     void notify(const motiondex::Notification &notification);
     // Every lesson of the library, in name order: after opening (when there is
     // one), and whenever a lesson is set here or on another workstation.

@@ -3,6 +3,8 @@
 
 #include "practice_attempt.h"
 
+#include "session_records.h"
+
 #include "query_export.h"
 
 #include <QDateTime>
@@ -122,9 +124,12 @@ QJsonArray practiceJson(const std::vector<PracticeAttempt> &attempts)
 }
 
 report::PracticeReport practiceReport(const std::vector<PracticeAttempt> &attempts, const QString &library,
-                                      const QString &performer, const QString &lesson)
+                                      const QString &performer, const QString &lesson,
+                                      const std::vector<PracticeSessionSummary> &earlier)
 {
-    report::PracticeReport r{library, performer, lesson, QDateTime::currentDateTime(), {}};
+    report::PracticeReport r{library, performer, lesson, QDateTime::currentDateTime(), {}, {}};
+    for (const PracticeSessionSummary &s : earlier)
+        r.earlier.push_back({s.started, s.lesson, s.attempts, s.outcomes});
     for (const PracticeAttempt &a : attempts) {
         report::PracticeAttemptLine line;
         line.file = a.file;

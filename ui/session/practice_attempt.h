@@ -17,6 +17,8 @@
 
 namespace motiondex {
 
+struct PracticeSessionSummary;
+
 // One graded attempt of a practice session: what `motiondex-cli practice`
 // writes as a CSV row and the window's practice panel shows. Graded on the
 // library's worker thread (LibrarySession::gradeAttempt), so the GUI and the
@@ -48,8 +50,10 @@ PracticeAttempt gradePracticeAttempt(const MotionIndex &index, const Take &attem
 // printed report's lines (`lesson`: the lesson practised, empty for none).
 QByteArray practiceCsv(const std::vector<PracticeAttempt> &attempts);
 QJsonArray practiceJson(const std::vector<PracticeAttempt> &attempts);
+// `earlier`: the performer's kept sessions before this one (session_records.h), oldest first.
 report::PracticeReport practiceReport(const std::vector<PracticeAttempt> &attempts, const QString &library,
-                                      const QString &performer, const QString &lesson = {});
+                                      const QString &performer, const QString &lesson = {},
+                                      const std::vector<PracticeSessionSummary> &earlier = {});
 
 } // namespace motiondex
 

@@ -102,6 +102,42 @@ QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, 
     return record;
 }
 
+std::optional<PracticeSessionSummary> practiceSessionFromRecord(const QString &key, const QJsonObject &record)
+{
+    if (!key.startsWith(QLatin1String(kPracticeSessionPrefix)) || !record.value("outcomes").isObject())
+        return std::nullopt;
+    PracticeSessionSummary s;
+    s.started = QDateTime::fromString(record.value("started").toString(), Qt::ISODateWithMs);
+    s.updated = QDateTime::fromString(record.value("updated").toString(), Qt::ISODateWithMs);
+    if (!s.started.isValid())
+        return std::nullopt;
+    s.performer = record.value("performer").toString();
+    s.lesson = record.value("lesson").toString();
+    s.attempts = record.value("attempts").toInt();
+    const QJsonObject outcomes = record.value("outcomes").toObject();
+    for (auto it = outcomes.begin(); it != outcomes.end(); ++it)
+        s.outcomes[it.key()] = it.value().toInt();
+    return s;
+}
+
+std::vector<PracticeSessionSummary> practiceHistoryOf(const std::vector<std::pair<QString, QJsonObject>> &records,
+                                                      const QString &performer, const QDateTime &except)
+{
+    std::vector<PracticeSessionSummary> history;
+    const QString who = performer.trimmed();
+    if (who.isEmpty())
+        return history;
+    for (const auto &[key, record] : records) {
+        std::optional<PracticeSessionSummary> s = practiceSessionFromRecord(key, record);
+        if (s && s->performer.trimmed().compare(who, Qt::CaseInsensitive) == 0
+            && !(except.isValid() && s->started == except))
+            history.push_back(std::move(*s));
+    }
+    std::stable_sort(history.begin(), history.end(),
+                     [](const auto &a, const auto &b) { return a.started < b.started; });
+    return history;
+}
+
 QJsonObject comparisonRecord(const ComparisonSummary &s, const QString &referenceLabel)
 {
     return QJsonObject{{"when", stamp(s.when)},

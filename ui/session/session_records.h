@@ -8,10 +8,13 @@
 
 #include <QDateTime>
 #include <QJsonObject>
+#include <QMap>
+#include <QMetaType>
 #include <QString>
 #include <QStringList>
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace motiondex {
@@ -38,6 +41,35 @@ QString comparisonKey(const QString &referenceLabel, const QDateTime &when);
 // practiceJson gives it.
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
                                   const QDateTime &started, const QDateTime &updated, const QString &lesson = {});
+
+// What a kept practice session says at a glance, for a student's earlier
+// sessions: its times, performer, lesson and the count of each outcome
+// ("match", "wrong", "uncertain", "no-match", "error"; a session kept before
+// "uncertain" was an outcome of its own counts it in "no-match").
+struct PracticeSessionSummary
+{
+    QDateTime started;
+    QDateTime updated;
+    QString performer;
+    QString lesson;
+    int attempts = 0;
+    QMap<QString, int> outcomes;
+};
+// Nothing when the record is not a practice session this version can read.
+std::optional<PracticeSessionSummary> practiceSessionFromRecord(const QString &key, const QJsonObject &record);
+// The kept sessions of `performer` (the same name, ignoring case and the
+// spaces around it), oldest first, leaving out the one that started at
+// `except` (the session under way). None for an empty name.
+std::vector<PracticeSessionSummary> practiceHistoryOf(const std::vector<std::pair<QString, QJsonObject>> &records,
+                                                      const QString &performer, const QDateTime &except = {});
+
+// A performer's earlier sessions as the library answered (or why it could not).
+struct PracticeHistory
+{
+    QString performer;
+    std::vector<PracticeSessionSummary> sessions;
+    QString error; // empty when the records were read
+};
 
 struct Lesson
 {
@@ -66,3 +98,5 @@ QJsonObject comparisonRecord(const ComparisonSummary &summary, const QString &re
 std::optional<ComparisonSummary> comparisonFromRecord(const QJsonObject &record, const QString &referenceLabel);
 
 } // namespace motiondex
+
+Q_DECLARE_METATYPE(motiondex::PracticeHistory)
