@@ -297,7 +297,7 @@ void TestCliPractice::earlierSessionsOfAPerformerAreListed()
     QVERIFY2(!counts(first.out).isEmpty() && atFirst >= 0 && atSecond > atFirst, qPrintable(third.out)); // oldest first
     const PdfText printed = readPdf(pdf);
     QVERIFY2(printed.error.isEmpty(), qPrintable(printed.error));
-    QVERIFY2(printed.text.contains(QLatin1String("Earlier sessions of BEN")), qPrintable(printed.text.left(2000)));
+    QVERIFY2(printed.text.contains(QLatin1String("Sessions of BEN so far")), qPrintable(printed.text.left(2000)));
     QVERIFY2(hasRow(printed.text, {QStringLiteral("this session"), QStringLiteral("—"), QStringLiteral("3")}),
              qPrintable(printed.text.left(2000)));
     QCOMPARE(

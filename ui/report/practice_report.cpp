@@ -64,7 +64,7 @@ struct SignTally
 // the share correct per session (what a teacher hands over as progress).
 void paintEarlierSessions(ReportPainter &page, const PracticeReport &report, const QMap<QString, int> &now)
 {
-    page.heading(QStringLiteral("Earlier sessions of %1").arg(report.performer));
+    page.heading(QStringLiteral("Sessions of %1 so far").arg(report.performer));
     std::vector<EarlierSessionLine> sessions = report.earlier;
     sessions.push_back({report.when, report.lesson, int(report.attempts.size()), now});
     std::vector<QStringList> rows;
@@ -132,8 +132,8 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
         "target's references reaches the threshold calibrated on the library). Wrong sign: it confidently matches "
         "another sign, named below. Close, not sure: neither, but the score against the target reaches the "
         "library's \"uncertain\" threshold. Not recognised: none of these. A channel's deviation is how far it lay "
-        "from the "
-        "target's references, in the references' own usual spread (1 = as far as a reference usually lies)."));
+        "from the target's references, in the references' own usual spread (1 = as far as a reference usually "
+        "lies)."));
 
     if (!report.earlier.empty())
         paintEarlierSessions(page, report, verdicts);

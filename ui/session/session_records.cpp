@@ -108,7 +108,6 @@ std::optional<PracticeSessionSummary> practiceSessionFromRecord(const QString &k
         return std::nullopt;
     PracticeSessionSummary s;
     s.started = QDateTime::fromString(record.value("started").toString(), Qt::ISODateWithMs);
-    s.updated = QDateTime::fromString(record.value("updated").toString(), Qt::ISODateWithMs);
     if (!s.started.isValid())
         return std::nullopt;
     s.performer = record.value("performer").toString();

@@ -43,13 +43,12 @@ QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, 
                                   const QDateTime &started, const QDateTime &updated, const QString &lesson = {});
 
 // What a kept practice session says at a glance, for a student's earlier
-// sessions: its times, performer, lesson and the count of each outcome
+// sessions: when it started, its performer, lesson and the count of each outcome
 // ("match", "wrong", "uncertain", "no-match", "error"; a session kept before
 // "uncertain" was an outcome of its own counts it in "no-match").
 struct PracticeSessionSummary
 {
     QDateTime started;
-    QDateTime updated;
     QString performer;
     QString lesson;
     int attempts = 0;
