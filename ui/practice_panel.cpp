@@ -586,23 +586,15 @@ void PracticePanel::appendRow(const PracticeAttempt &a)
 
 void PracticePanel::updateSummary()
 {
-    int correct = 0, wrong = 0, close = 0, unknown = 0, failed = 0;
-    for (const PracticeAttempt &a : m_attempts) {
-        const QString o = a.outcome();
-        (o == QLatin1String("match")       ? correct
-         : o == QLatin1String("wrong")     ? wrong
-         : o == QLatin1String("uncertain") ? close
-         : o == QLatin1String("no-match")  ? unknown
-                                           : failed)++;
-    }
+    const QMap<QString, int> n = outcomeCounts(m_attempts);
     m_summary->setText(
         tr("%n attempt(s): %1 correct, %2 wrong sign, %3 close but not sure, %4 not recognised, %5 not graded", nullptr,
            int(m_attempts.size()))
-            .arg(correct)
-            .arg(wrong)
-            .arg(close)
-            .arg(unknown)
-            .arg(failed));
+            .arg(n.value("match"))
+            .arg(n.value("wrong"))
+            .arg(n.value("uncertain"))
+            .arg(n.value("no-match"))
+            .arg(n.value("error")));
     const bool idle = !m_writer->isRunning();
     m_exportCsv->setEnabled(idle && !m_attempts.empty());
     m_saveReport->setEnabled(idle && !m_attempts.empty());

@@ -87,7 +87,6 @@ int runPractice(const QStringList &arguments)
     const QDateTime started = QDateTime::currentDateTimeUtc();
     std::vector<PracticeAttempt> attempts;
     int failures = 0;
-    QMap<QString, int> outcomes;
     int skipped = 0;
     for (const QString &file : args) {
         const QString target = parser.isSet("target") ? parser.value("target")
@@ -109,7 +108,6 @@ int runPractice(const QStringList &arguments)
             ++failures;
             err() << "error: " << a.reason << "\n";
         }
-        ++outcomes[a.outcome()];
         out() << QStringLiteral("%1  target %2: %3").arg(file, target, a.outcome());
         if (a.grade && a.grade->outcome == PracticeOutcome::Wrong)
             out() << " (looked like " << QString::fromStdString(a.grade->matchedLabel) << ")";
@@ -118,6 +116,7 @@ int runPractice(const QStringList &arguments)
         out() << "\n";
         attempts.push_back(a);
     }
+    const QMap<QString, int> outcomes = outcomeCounts(attempts);
     out() << QStringLiteral("%1 attempts: %2 match, %3 wrong, %4 uncertain, %5 no-match, %6 not graded")
                  .arg(attempts.size())
                  .arg(outcomes.value("match"))
@@ -130,17 +129,14 @@ int runPractice(const QStringList &arguments)
     out() << "\n";
     // The performer's earlier sessions kept in the library, on stdout and in the report.
     std::vector<PracticeSessionSummary> earlier;
-    if (!parser.value("performer").trimmed().isEmpty()) {
-        const std::optional<PracticeHistory> history = library.answer(&LibrarySession::practiceHistoryRead, [&] {
-            return session.readPracticeHistory(parser.value("performer"));
-        });
+    if (const QString performer = parser.value("performer").trimmed(); !performer.isEmpty()) {
+        const std::optional<PracticeHistory> history = library.answer(
+            &LibrarySession::practiceHistoryRead, [&] { return session.readPracticeHistory(performer); });
         if (history && !history->error.isEmpty())
             err() << "warning: the earlier sessions could not be read: " << history->error << "\n";
         if (history)
             earlier = history->sessions;
-        out() << QStringLiteral("earlier sessions of %1 kept in the library: %2")
-                     .arg(parser.value("performer").trimmed())
-                     .arg(earlier.size());
+        out() << QStringLiteral("earlier sessions of %1 kept in the library: %2").arg(performer).arg(earlier.size());
         out() << (earlier.empty() ? "\n" : " (match / wrong / uncertain / no-match of attempts)\n");
         for (const PracticeSessionSummary &s : earlier)
             out() << QStringLiteral("  %1%2: %3 / %4 / %5 / %6 of %7\n")

@@ -65,12 +65,12 @@ struct SignTally
 void paintEarlierSessions(ReportPainter &page, const PracticeReport &report, const QMap<QString, int> &now)
 {
     page.heading(QStringLiteral("Sessions of %1 so far").arg(report.performer));
-    std::vector<EarlierSessionLine> sessions = report.earlier;
-    sessions.push_back({report.when, report.lesson, int(report.attempts.size()), now});
+    std::vector<PracticeSessionSummary> sessions = report.earlier;
+    sessions.push_back({report.when, report.performer, report.lesson, int(report.attempts.size()), now});
     std::vector<QStringList> rows;
     PlotSeries correct{QStringLiteral("correct"), verdictColor(QStringLiteral("match")), {}, PlotSeries::Line};
     for (std::size_t i = 0; i < sessions.size(); ++i) {
-        const EarlierSessionLine &s = sessions[i];
+        const PracticeSessionSummary &s = sessions[i];
         const bool current = i + 1 == sessions.size();
         const int n = s.attempts;
         rows.push_back({current ? QStringLiteral("this session")

@@ -29,13 +29,18 @@ struct PracticeAttemptLine
     QString reason;                 // why it could not be graded
 };
 
-// One of the performer's earlier sessions, as the library kept it.
-struct EarlierSessionLine
+// A kept practice session at a glance, for a performer's earlier sessions: when
+// it started, its performer, lesson and the count of each outcome ("match",
+// "wrong", "uncertain", "no-match", "error", as PracticeAttemptLine names them; a
+// session kept before "uncertain" was an outcome of its own counts it in
+// "no-match"). The library's records are read into it (ui/session/session_records.h).
+struct PracticeSessionSummary
 {
     QDateTime started;
+    QString performer;
     QString lesson;
     int attempts = 0;
-    QMap<QString, int> outcomes; // by verdict, as PracticeAttemptLine names them
+    QMap<QString, int> outcomes;
 };
 
 struct PracticeReport
@@ -45,7 +50,7 @@ struct PracticeReport
     QString lesson;    // the lesson practised; may be empty
     QDateTime when;
     std::vector<PracticeAttemptLine> attempts;
-    std::vector<EarlierSessionLine> earlier; // the performer's kept sessions before this one, oldest first
+    std::vector<PracticeSessionSummary> earlier; // the performer's kept sessions before this one, oldest first
 };
 
 // The practice session on A4 pages: the summary, the performer's earlier

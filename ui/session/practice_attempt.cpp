@@ -30,6 +30,16 @@ QString PracticeAttempt::outcome() const
     return grade ? QString::fromLatin1(practiceOutcomeName(grade->outcome)) : QStringLiteral("error");
 }
 
+QMap<QString, int> outcomeCounts(const std::vector<PracticeAttempt> &attempts)
+{
+    QMap<QString, int> counts{{QStringLiteral("error"), 0}};
+    for (int k = 0; k < kPracticeOutcomes; ++k)
+        counts[QString::fromLatin1(practiceOutcomeName(PracticeOutcome(k)))] = 0;
+    for (const PracticeAttempt &a : attempts)
+        ++counts[a.outcome()];
+    return counts;
+}
+
 PracticeAttempt gradePracticeAttempt(const MotionIndex &index, const Take &attempt, const QString &file,
                                      const QString &target, const std::vector<Eigen::MatrixXd> &references,
                                      const LibraryLayout &layout)
@@ -125,11 +135,9 @@ QJsonArray practiceJson(const std::vector<PracticeAttempt> &attempts)
 
 report::PracticeReport practiceReport(const std::vector<PracticeAttempt> &attempts, const QString &library,
                                       const QString &performer, const QString &lesson,
-                                      const std::vector<PracticeSessionSummary> &earlier)
+                                      const std::vector<report::PracticeSessionSummary> &earlier)
 {
-    report::PracticeReport r{library, performer, lesson, QDateTime::currentDateTime(), {}, {}};
-    for (const PracticeSessionSummary &s : earlier)
-        r.earlier.push_back({s.started, s.lesson, s.attempts, s.outcomes});
+    report::PracticeReport r{library, performer, lesson, QDateTime::currentDateTime(), {}, earlier};
     for (const PracticeAttempt &a : attempts) {
         report::PracticeAttemptLine line;
         line.file = a.file;

@@ -9,6 +9,7 @@
 
 #include <QByteArray>
 #include <QJsonArray>
+#include <QMap>
 #include <QMetaType>
 #include <QString>
 
@@ -16,8 +17,6 @@
 #include <vector>
 
 namespace motiondex {
-
-struct PracticeSessionSummary;
 
 // One graded attempt of a practice session: what `motiondex-cli practice`
 // writes as a CSV row and the window's practice panel shows. Graded on the
@@ -36,6 +35,9 @@ struct PracticeAttempt
     QString outcome() const;
 };
 
+// How many of `attempts` had each outcome; every outcome is present, 0 when none had it.
+QMap<QString, int> outcomeCounts(const std::vector<PracticeAttempt> &attempts);
+
 // Grades `attempt` against `target` with the index's calibrated verdict
 // (core/practice.h) and compares it channel by channel with the target's
 // `references` (their frames). Never throws: an attempt that cannot be graded
@@ -53,7 +55,7 @@ QJsonArray practiceJson(const std::vector<PracticeAttempt> &attempts);
 // `earlier`: the performer's kept sessions before this one (session_records.h), oldest first.
 report::PracticeReport practiceReport(const std::vector<PracticeAttempt> &attempts, const QString &library,
                                       const QString &performer, const QString &lesson = {},
-                                      const std::vector<PracticeSessionSummary> &earlier = {});
+                                      const std::vector<report::PracticeSessionSummary> &earlier = {});
 
 } // namespace motiondex
 

@@ -91,9 +91,10 @@ std::optional<Lesson> lessonFromRecord(const QString &key, const QJsonObject &re
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
                                   const QDateTime &started, const QDateTime &updated, const QString &lesson)
 {
-    QJsonObject counts{{"match", 0}, {"wrong", 0}, {"uncertain", 0}, {"no-match", 0}, {"error", 0}};
-    for (const PracticeAttempt &a : attempts)
-        counts[a.outcome()] = counts.value(a.outcome()).toInt() + 1;
+    QJsonObject counts;
+    const QMap<QString, int> outcomes = outcomeCounts(attempts);
+    for (auto it = outcomes.begin(); it != outcomes.end(); ++it)
+        counts[it.key()] = it.value();
     QJsonObject record{{"started", stamp(started)}, {"updated", stamp(updated)},
                        {"performer", performer},    {"attempts", int(attempts.size())},
                        {"outcomes", counts},        {"graded", practiceJson(attempts)}};

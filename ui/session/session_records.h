@@ -42,18 +42,8 @@ QString comparisonKey(const QString &referenceLabel, const QDateTime &when);
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
                                   const QDateTime &started, const QDateTime &updated, const QString &lesson = {});
 
-// What a kept practice session says at a glance, for a student's earlier
-// sessions: when it started, its performer, lesson and the count of each outcome
-// ("match", "wrong", "uncertain", "no-match", "error"; a session kept before
-// "uncertain" was an outcome of its own counts it in "no-match").
-struct PracticeSessionSummary
-{
-    QDateTime started;
-    QString performer;
-    QString lesson;
-    int attempts = 0;
-    QMap<QString, int> outcomes;
-};
+// A kept practice session at a glance; the printed report shows them as they are.
+using report::PracticeSessionSummary;
 // Nothing when the record is not a practice session this version can read.
 std::optional<PracticeSessionSummary> practiceSessionFromRecord(const QString &key, const QJsonObject &record);
 // The kept sessions of `performer` (the same name, ignoring case and the
