@@ -151,6 +151,53 @@ def top1(takes, held_out, band):
     return {name: 100.0 * hits / len(queries) for name, hits in right.items()}
 
 
+class Evidence:
+    """What a query's verdict reads from a split's library, as the application's calibration
+    and a query read it: Ψ against every visible take, DTW over Ψ's best `dtw_matches` (at
+    least 10), the label DTW picks among Ψ's best 5, and, for a label, Ψ's ratio, DTW's ratio
+    over the best 10 and over the best `dtw_matches`, and DTW's cost to its nearest take there."""
+
+    def __init__(self, split, band, dtw_matches=10):
+        self.library, self.queries, self.normalise, self.frames, self.weights, self.vectors = split
+        self.labels = np.array([label for _, label, _ in self.library])
+        self.sessions = np.array([session for session, _, _ in self.library])
+        self.lengths = np.array([len(x) for x in self.frames])
+        self.band, self.dtw_matches = band, dtw_matches
+
+    def __call__(self, q, visible):
+        labels = self.labels
+        scores = np.where(visible, psi_all(signature(q), self.weights, self.vectors), -np.inf)
+        order = np.argsort(-scores, kind="stable")[:max(10, self.dtw_matches)]
+        order = order[np.isfinite(scores[order])]
+        cost = Library([self.frames[i] for i in order], self.band).dtw(q) / (len(q) + self.lengths[order])
+
+        def psi_ratio(label):
+            own, other = scores[visible & (labels == label)], scores[visible & (labels != label)]
+            return (1.0 - (other.max() if other.size else 0.0)) / max(1e-12, 1.0 - own.max())
+
+        picked = labels[order[int(np.argmin(cost[:5]))]]
+        ten, ten_cost = labels[order[:10]], cost[:10]
+        others = ten_cost[ten != picked]
+        few, few_cost = labels[order[:self.dtw_matches]], cost[:self.dtw_matches]
+        few_others = few_cost[few != picked]
+        nearest = few_cost[few == picked].min()
+        return {"psi-label": labels[order[0]], "psi-ratio": psi_ratio(labels[order[0]]), "picked": picked,
+                "picked-psi-ratio": psi_ratio(picked),
+                "dtw-ratio": others.min() / max(ten_cost[ten == picked].min(), 1e-12) if others.size else 10.0,
+                "dtw-min-ratio": few_others.min() / max(nearest, 1e-6) if few_others.size else np.inf,
+                "nearest": nearest}
+
+    def calibration(self):
+        """Every library take asked of the rest with its session left out, then with its label
+        left out as well (an unknown motion): (the take's label, its evidence) pairs of each kind."""
+        known, unknown = [], []
+        for j, (session, label, _) in enumerate(self.library):
+            other_sessions = self.sessions != session
+            known.append((label, self(self.frames[j], other_sessions)))
+            unknown.append((label, self(self.frames[j], other_sessions & (self.labels != label))))
+        return known, unknown
+
+
 def verdict(takes, held_out, band, rate, excluded=(), dtw_matches=10):
     """Verdict scores, calibrated as the application does (simplified: pooled thresholds only).
 
@@ -166,62 +213,117 @@ def verdict(takes, held_out, band, rate, excluded=(), dtw_matches=10):
       `ratio-dtw` score (core/verdict.h); with --dtw-matches N, DTW's ratio over the best N.
     Labels in `excluded` are left out of the library; their queries count as unknown motions.
     """
-    library, queries, normalise, frames, weights, vectors = prepare(takes, held_out, excluded)
-    labels = np.array([label for _, label, _ in library])
-    sessions = np.array([session for session, _, _ in library])
-    lengths = np.array([len(x) for x in frames])
+    evidence = Evidence(prepare(takes, held_out, excluded), band, dtw_matches)
 
-    def evidence(q, visible):
-        scores = np.where(visible, psi_all(signature(q), weights, vectors), -np.inf)
-        order = np.argsort(-scores, kind="stable")[:max(10, dtw_matches)]
-        order = order[np.isfinite(scores[order])]
-        cost = Library([frames[i] for i in order], band).dtw(q) / (len(q) + lengths[order])
-
-        def psi_ratio(label):
-            own, other = scores[visible & (labels == label)], scores[visible & (labels != label)]
-            return (1.0 - (other.max() if other.size else 0.0)) / max(1e-12, 1.0 - own.max())
-
-        picked = labels[order[int(np.argmin(cost[:5]))]]
-        ten, ten_cost = labels[order[:10]], cost[:10]
-        nearest = ten_cost[ten == picked].min()
-        others = ten_cost[ten != picked]
-        dtw_ratio = others.min() / max(nearest, 1e-12) if others.size else 10.0
-        few, few_cost = labels[order[:dtw_matches]], cost[:dtw_matches]
-        few_others = few_cost[few != picked]
-        dtw_min_ratio = few_others.min() / max(few_cost[few == picked].min(), 1e-6) if few_others.size else np.inf
-        return {"psi": (labels[order[0]], psi_ratio(labels[order[0]])),
-                "rerank-psi": (picked, psi_ratio(picked)),
-                "rerank-dtw": (picked, dtw_ratio),
-                "rerank-min": (picked, min(psi_ratio(picked), dtw_min_ratio))}
+    def answers(e):
+        return {"psi": (e["psi-label"], e["psi-ratio"]), "rerank-psi": (e["picked"], e["picked-psi-ratio"]),
+                "rerank-dtw": (e["picked"], e["dtw-ratio"]),
+                "rerank-min": (e["picked"], min(e["picked-psi-ratio"], e["dtw-min-ratio"]))}
 
     wrong = {}
-    for j, (session, label, _) in enumerate(library):
-        other_sessions = sessions != session
-        for answer in (evidence(frames[j], other_sessions), evidence(frames[j], other_sessions & (labels != label))):
-            for name, (picked, score) in answer.items():
-                if picked != label:
-                    wrong.setdefault(name, []).append(score)
+    known, unknown = evidence.calibration()
+    for label, e in known + unknown:
+        for name, (picked, score) in answers(e).items():
+            if picked != label:
+                wrong.setdefault(name, []).append(score)
     thresholds = {name: np.quantile(values, 1.0 - rate) for name, values in wrong.items()}
-    counts = {name: [0, 0, 0, 0] for name in wrong}
-    enrolled = [(label, x) for _, label, x in queries if label not in excluded]
-    unknown = [(label, x) for _, label, x in queries if label in excluded]
-    for label, x in enrolled + unknown:
-        for name, (picked, score) in evidence(normalise(x), np.ones(len(library), bool)).items():
-            accepted = score >= thresholds[name]
+    queries = [(label, answers(evidence(evidence.normalise(x), np.ones(len(evidence.library), bool))))
+               for _, label, x in evidence.queries]
+    return tally(queries, excluded, lambda name, score: score >= thresholds[name])
+
+
+def tally(queries, excluded, accepts):
+    """Top-1 and the verdict's shares (%) over a split's queries: (label, {name: (picked, score)})."""
+    counts = {}
+    enrolled = sum(label not in excluded for label, _ in queries)
+    for label, answer in queries:
+        for name, (picked, score) in answer.items():
+            c = counts.setdefault(name, [0, 0, 0, 0])
+            accepted = accepts(name, score)
             if label in excluded:
-                counts[name][3] += accepted
+                c[3] += accepted
             else:
-                counts[name][0] += picked == label
-                counts[name][1] += picked == label and accepted
-                counts[name][2] += picked != label and accepted
+                c[0] += picked == label
+                c[1] += picked == label and accepted
+                c[2] += picked != label and accepted
     result = {}
     for name, (top, right, wrong_accepted, unknown_accepted) in counts.items():
-        result[f"{name} top-1"] = 100.0 * top / len(enrolled)
-        result[f"{name} match-right"] = 100.0 * right / len(enrolled)
-        result[f"{name} match-wrong"] = 100.0 * wrong_accepted / len(enrolled)
-        if unknown:
-            result[f"{name} unknown-accepted"] = 100.0 * unknown_accepted / len(unknown)
+        result[f"{name} top-1"] = 100.0 * top / enrolled
+        result[f"{name} match-right"] = 100.0 * right / enrolled
+        result[f"{name} match-wrong"] = 100.0 * wrong_accepted / enrolled
+        if enrolled < len(queries):
+            result[f"{name} unknown-accepted"] = 100.0 * unknown_accepted / (len(queries) - enrolled)
     return result
+
+
+def regions(takes, held_out, band, rate, excluded=(), dtw_matches=10):
+    """The verdict as two or three tests instead of one score (2026-12-25), for the label DTW
+    picks among Ψ's best 5: Ψ's ratio ≥ t₁, DTW's ratio over the best N ≥ t₂, and how near the
+    nearest take of that label is against that label's usual nearest distance (its median over
+    the library's right answers, pooled below 3) ≥ t₃. The thresholds are chosen on the
+    calibration samples alone: the most right answers among them for at most `rate` of the
+    wrong and unknown ones, on a grid of the wrong samples' quantiles (every 2%).
+    - min: one threshold on the lesser of the two ratios (t₁ = t₂, no t₃): rerank-min of verdict();
+    - pair: t₁ and t₂ chosen apart;
+    - min+near: the lesser of the ratios and the nearness;
+    - three: all three apart."""
+    evidence = Evidence(prepare(takes, held_out, excluded), band, dtw_matches)
+    known, unknown = evidence.calibration()
+    right_nearest = {}
+    for label, e in known:
+        if e["picked"] == label:
+            right_nearest.setdefault(label, []).append(e["nearest"])
+    pooled = np.median(np.concatenate([v for v in right_nearest.values()]))
+    usual = {label: np.median(v) if len(v) >= 3 else pooled for label, v in right_nearest.items()}
+
+    def features(e):
+        near = usual.get(e["picked"], pooled) / max(e["nearest"], 1e-12)
+        return np.array([e["picked-psi-ratio"], e["dtw-min-ratio"], near])
+
+    wrong = np.array([features(e) for label, e in known + unknown if e["picked"] != label])
+    right = np.array([features(e) for label, e in known if e["picked"] == label])
+    wrong_min, right_min = np.minimum(wrong[:, 0], wrong[:, 1]), np.minimum(right[:, 0], right[:, 1])
+    levels = np.unique(np.concatenate([np.linspace(0.0, 0.8, 17), np.linspace(0.8, 1.0, 81)]))
+
+    def grid(w, r):
+        """Per feature, candidate thresholds and which samples they accept (rows: thresholds)."""
+        t = np.concatenate([[-np.inf], np.quantile(w[np.isfinite(w)], levels)])
+        return t, w[None, :] >= t[:, None], r[None, :] >= t[:, None]
+
+    def best(columns):
+        """The thresholds (one per column) accepting the most right samples for ≤ rate of the wrong."""
+        grids = [grid(w, r) for w, r in columns]
+        chosen, most = None, -1
+        for index in np.ndindex(*[len(g[0]) for g in grids[:-1]]):
+            w, r = np.ones(len(wrong), bool), np.ones(len(right), bool)
+            for g, i in zip(grids, index):
+                w, r = w & g[1][i], r & g[2][i]
+            last = grids[-1]
+            ok = (last[1] & w).mean(1) <= rate
+            if ok.any():
+                counts = np.where(ok, (last[2] & r).sum(1), -1)
+                j = int(np.argmax(counts))
+                if counts[j] > most:
+                    most, chosen = counts[j], [g[0][i] for g, i in zip(grids, index)] + [last[0][j]]
+        return chosen
+
+    tests = {"min": [(wrong_min, right_min)], "pair": [(wrong[:, 0], right[:, 0]), (wrong[:, 1], right[:, 1])],
+             "min+near": [(wrong_min, right_min), (wrong[:, 2], right[:, 2])],
+             "three": [(wrong[:, c], right[:, c]) for c in range(3)]}
+    chosen = {name: best(columns) for name, columns in tests.items()}
+    print(f"  session {held_out}: thresholds " + "; ".join(
+        f"{name} " + ", ".join(f"{t:.3g}" for t in ts) for name, ts in chosen.items()), flush=True)
+
+    def values(name, f):
+        return [min(f[0], f[1])] + ([f[2]] if name == "min+near" else []) if name.startswith("min") else \
+            list(f[:2]) if name == "pair" else list(f)
+
+    queries = []
+    for _, label, x in evidence.queries:
+        e = evidence(evidence.normalise(x), np.ones(len(evidence.library), bool))
+        f = features(e)
+        queries.append((label, {name: (e["picked"], values(name, f)) for name in tests}))
+    return tally(queries, excluded, lambda name, v: all(a >= t for a, t in zip(v, chosen[name])))
 
 
 def orders(takes, held_out, band):
@@ -308,6 +410,7 @@ def main():
     parser.add_argument("--rate", type=float, default=0.05, help="the verdict's false-accept rate")
     parser.add_argument("--exclude", default="", help="labels left out of the library (--verdict), comma-separated")
     parser.add_argument("--dtw-matches", type=int, default=10, help="how many of Ψ's best DTW's ratio compares (--verdict)")
+    parser.add_argument("--regions", action="store_true", help="compare the verdict as two or three tests (with --rate, --exclude)")
     parser.add_argument("--orders", action="store_true", help="compare ways of reordering Ψ's best instead")
     parser.add_argument("--rates", action="store_true", help="compare DTW with rates of change beside the values")
     parser.add_argument("--take-scale", action="store_true", help="compare floors of each take's own channel scale")
@@ -317,14 +420,17 @@ def main():
     excluded = set(filter(None, args.exclude.split(",")))
     for s in [int(v) for v in args.splits.split(",")]:
         study = orders if args.orders else rates if args.rates else take_scale if args.take_scale else top1
-        results[s] = verdict(takes, s, args.band, args.rate, excluded, args.dtw_matches) if args.verdict else study(takes, s, args.band)
+        if args.verdict or args.regions:
+            results[s] = (regions if args.regions else verdict)(takes, s, args.band, args.rate, excluded, args.dtw_matches)
+        else:
+            results[s] = study(takes, s, args.band)
         print(f"session {s} held out: " + ", ".join(f"{k} {v:.1f}" for k, v in results[s].items()), flush=True)
     tuning = [s for s in results if s != 6]
     if tuning:
         means = {k: sum(results[s][k] for s in tuning) / len(tuning) for k in results[tuning[0]]}
         print("tuning mean (" + ",".join(map(str, tuning)) + "): " +
               ", ".join(f"{k} {v:.2f}" for k, v in means.items()))
-        if args.verdict or args.orders or args.rates or args.take_scale:
+        if args.verdict or args.regions or args.orders or args.rates or args.take_scale:
             return
         chosen = max((k for k in means if k.startswith("rerank")), key=lambda k: means[k])
         print(f"chosen on the tuning splits: {chosen} ({means[chosen]:.2f})")
