@@ -25,6 +25,7 @@
 #include <QLineSeries>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QSplitter>
 #include <QTableWidget>
 #include <QValueAxis>
 #include <QVBoxLayout>
@@ -145,6 +146,8 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
 
     m_trend = makeResultTable({tr("When"), tr("Matched"), tr("Median deviations"), tr("Recording")},
                               QStringLiteral("comparisonTrend"));
+    // The recording's name is elided (its tooltip has the path): the counts and deviations stay in view.
+    m_trend->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
     describeControl(m_trend, tr("Trend"),
                     tr("The earlier comparisons with these references, kept in the library, oldest first, and this "
                        "one last: how many windows moved like the references, and the profile's median deviations"));
@@ -177,13 +180,18 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     profileLayout->addWidget(trendTitle);
     profileLayout->addWidget(m_trend, 1);
     profileLayout->addWidget(m_history);
-    auto *panes = new QHBoxLayout;
-    panes->addWidget(chartBox, 3);
-    panes->addWidget(profileBox, 2);
+    // Half and half at first: the trend's four columns need the room; the user can move the split.
+    auto *panes = new QSplitter(Qt::Horizontal);
+    panes->setChildrenCollapsible(false);
+    panes->addWidget(chartBox);
+    panes->addWidget(profileBox);
+    panes->setStretchFactor(0, 1);
+    panes->setStretchFactor(1, 1);
+    panes->setSizes({600, 600});
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(top);
     layout->addLayout(second);
-    layout->addLayout(panes, 1);
+    layout->addWidget(panes, 1);
     layout->addLayout(buttons);
 
     connect(m_label, &LabelCombo::labelsChanged, this, [this](int count) { m_compareFile->setEnabled(count > 0); });

@@ -160,6 +160,7 @@ void LibraryPanel::setSession(LibrarySession *session)
     }
     auto *header = m_view->horizontalHeader();
     // Fixed widths: ResizeToContents measures every row, which stalls the GUI on a 10,000-take library.
+    header->resizeSection(TakeTableModel::Label, 170); // wide enough for a file-derived label such as a walk's
     header->resizeSection(TakeTableModel::Performer, 110);
     header->resizeSection(TakeTableModel::Created, 130);
     header->resizeSection(TakeTableModel::Frames, 65);

@@ -381,14 +381,19 @@ void TestCliCompare::keptComparisonsMakeTheTrend()
     QVERIFY2(printed.text.contains(QLatin1String("Trend over the earlier comparisons with these references")),
              qPrintable(printed.text.right(2000)));
     QVERIFY2(hasRow(printed.text, {QString::number(before + 2), QStringLiteral("*"), QStringLiteral("*"),
-                                   QStringLiteral("%1 of %2").arg(matched).arg(kept.value("windows").toInt()),
+                                   QStringLiteral("%1 of %2 windows").arg(matched).arg(kept.value("windows").toInt()),
                                    QString::number(kept.value("median_deviations").toDouble(), 'f', 2),
                                    QStringLiteral("HuGaDB_v1_walking_04_04.txt")}),
              qPrintable(printed.text.right(2000)));
-    QVERIFY2(hasRow(printed.text, {QString::number(before + 3), QStringLiteral("this"), QStringLiteral("recording"),
-                                   QStringLiteral("*"), QStringLiteral("of"), QStringLiteral("*"), QStringLiteral("*"),
-                                   QStringLiteral("HuGaDB_v1_walking_12_06.txt")}),
-             qPrintable(printed.text.right(2000)));
+    QVERIFY2(
+        hasRow(printed.text, {QString::number(before + 3), QStringLiteral("this"), QStringLiteral("recording"),
+                              QStringLiteral("*"), QStringLiteral("of"), QStringLiteral("*"), QStringLiteral("windows"),
+                              QStringLiteral("*"), QStringLiteral("HuGaDB_v1_walking_12_06.txt")}),
+        qPrintable(printed.text.right(2000)));
+    // A share and deviations on two charts, each on its own scale.
+    for (const char *title : {"Share of the windows or strides that matched, comparison by comparison",
+                              "Median deviations of the channels, comparison by comparison"})
+        QVERIFY2(printed.text.contains(QLatin1String(title)), title);
 }
 
 void TestCliCompare::refusals()

@@ -121,28 +121,43 @@ void paintComparisonReport(QPagedPaintDevice &device, const ComparisonReport &re
     if (report.trend.size() < 2)
         return;
     // The trend over the patient's sessions: this comparison after the earlier ones.
+    // Two charts: a share (0-100%) and deviations (0 to beyond 10) on one axis would flatten the share.
     page.heading(QStringLiteral("Trend over the earlier comparisons with these references"));
-    LineChart trend{QStringLiteral("Windows matched and median deviations, comparison by comparison"),
-                    QStringLiteral("comparison (oldest first)"),
-                    QStringLiteral("share matched / deviations"),
-                    {}};
-    PlotSeries matched{QStringLiteral("share of windows matched"), QColor(0x3b, 0x6e, 0xa8), {}, PlotSeries::Line};
+    PlotSeries matched{QStringLiteral("matched"), QColor(0x3b, 0x6e, 0xa8), {}, PlotSeries::Line};
     PlotSeries deviations{QStringLiteral("median deviations"), QColor(0xb0, 0x70, 0x20), {}, PlotSeries::Line};
     std::vector<QStringList> sessions;
     for (std::size_t i = 0; i < report.trend.size(); ++i) {
         const ComparisonTrendLine &t = report.trend[i];
-        const double share = t.windows ? double(t.matched) / double(t.windows) : 0.0;
+        const double share = t.windows ? 100.0 * double(t.matched) / double(t.windows) : 0.0;
         matched.points.emplace_back(double(i + 1), share);
         deviations.points.emplace_back(double(i + 1), t.medianDeviations);
         sessions.push_back({QString::number(i + 1),
                             t.current ? QStringLiteral("this recording")
                                       : t.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
-                            QStringLiteral("%1 of %2").arg(t.matched).arg(t.windows),
+                            QStringLiteral("%1 of %2 %3")
+                                .arg(t.matched)
+                                .arg(t.windows)
+                                .arg(t.strides ? QStringLiteral("strides") : QStringLiteral("windows")),
                             QString::number(t.medianDeviations, 'f', 2), QFileInfo(t.take).fileName()});
     }
-    trend.series = {matched, deviations};
-    page.lineChart(trend);
-    page.table({QStringLiteral("#"), QStringLiteral("When"), QStringLiteral("Windows matched"),
+    const double last = double(report.trend.size());
+    PlotSeries usualSpread{QStringLiteral("usual spread"),
+                           QColor(0xb0, 0x30, 0x30),
+                           {QPointF(1, 1.0), QPointF(last, 1.0)},
+                           PlotSeries::DashedLine};
+    page.lineChart({QStringLiteral("Share of the windows or strides that matched, comparison by comparison"),
+                    QStringLiteral("comparison (oldest first)"),
+                    QStringLiteral("% matched"),
+                    {matched},
+                    true,
+                    std::pair(0.0, 100.0)});
+    page.lineChart({QStringLiteral("Median deviations of the channels, comparison by comparison"),
+                    QStringLiteral("comparison (oldest first)"),
+                    QStringLiteral("deviations"),
+                    {deviations, usualSpread},
+                    true,
+                    std::pair(0.0, 1.0)});
+    page.table({QStringLiteral("#"), QStringLiteral("When"), QStringLiteral("Matched"),
                 QStringLiteral("Median deviations"), QStringLiteral("Recording")},
                sessions);
 }

@@ -38,10 +38,11 @@ struct ComparisonTrendLine
 {
     QDateTime when;
     QString take;
-    int windows = 0;
+    int windows = 0; // or strides
     int matched = 0;
     double medianDeviations = 0.0;
     bool current = false;
+    bool strides = false; // judged stride by stride, not in windows
 };
 
 struct ComparisonReport

@@ -91,7 +91,9 @@ void paintEarlierSessions(ReportPainter &page, const PracticeReport &report, con
         page.lineChart({QStringLiteral("Share of the attempts correct, per session (this one last)"),
                         QStringLiteral("session"),
                         QStringLiteral("% correct"),
-                        {std::move(correct)}});
+                        {std::move(correct)},
+                        true,
+                        std::pair(0.0, 100.0)});
 }
 
 } // namespace
@@ -142,7 +144,8 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
     LineChart margins{QStringLiteral("Score minus the target's threshold, per attempt"),
                       QStringLiteral("attempt"),
                       QStringLiteral("score − threshold"),
-                      {}};
+                      {},
+                      true};
     for (const char *verdict : {"match", "wrong", "uncertain", "no-match"}) {
         PlotSeries dots{verdictText(QString::fromLatin1(verdict)),
                         verdictColor(QString::fromLatin1(verdict)),

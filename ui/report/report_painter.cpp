@@ -325,10 +325,17 @@ void ReportPainter::lineChart(const LineChart &chart)
         xLow -= 1.0;
         xHigh += 1.0;
     }
+    if (chart.ySpan) {
+        yLow = std::min(yLow, chart.ySpan->first);
+        yHigh = std::max(yHigh, chart.ySpan->second);
+    }
     const double yPad = std::max(1e-6, 0.06 * (yHigh - yLow));
     yLow -= yPad;
     yHigh += yPad;
-    const std::vector<double> xTicks = niceTicks(xLow, xHigh, 7), yTicks = niceTicks(yLow, yHigh, 5);
+    std::vector<double> xTicks = niceTicks(xLow, xHigh, 7);
+    if (chart.wholeX)
+        std::erase_if(xTicks, [](double t) { return std::abs(t - std::round(t)) > 1e-9; });
+    const std::vector<double> yTicks = niceTicks(yLow, yHigh, 5);
     const double left = 40.0, right = m_width - 4.0;
     const double top = m_y + lineHeight() + 4.0; // the legend's line
     const double bottom = m_y + kLineChartPoints - 2.6 * lineHeight();

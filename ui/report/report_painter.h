@@ -10,6 +10,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -44,6 +45,8 @@ struct LineChart
     QString xAxis;
     QString yAxis;
     std::vector<PlotSeries> series;
+    bool wholeX = false;                                 // x counts (sessions, attempts): no tick between two
+    std::optional<std::pair<double, double>> ySpan = {}; // the y axis spans at least this (a share: 0–100)
 };
 
 // Lays a report out from top to bottom on the pages of a paged device (A4,
