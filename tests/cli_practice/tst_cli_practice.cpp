@@ -26,6 +26,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 
 namespace {
 
@@ -429,6 +430,28 @@ void TestCliPractice::sessionReportIsPrinted()
                                QString::number(counts["wrong"]), QString::number(counts["uncertain"]),
                                QString::number(counts["no-match"])}),
                  qPrintable(sign));
+    // The channels chart counts the attempts not correct: each of their channels has its bar with
+    // its count, and a channel among the most different only of correct attempts has none.
+    std::map<QString, int> off;
+    std::set<QString> onlyInCorrect;
+    for (const auto &r : records)
+        for (const char *column : {"channel_1", "channel_2", "channel_3"})
+            if (r.at(column).isEmpty())
+                continue;
+            else if (r.at("verdict") == QLatin1String("match"))
+                onlyInCorrect.insert(r.at(column));
+            else
+                ++off[r.at(column)];
+    for (const auto &[channel, count] : off)
+        onlyInCorrect.erase(channel);
+    const qsizetype chartStart = text.indexOf(QLatin1String("Channels most often among the most different"));
+    QVERIFY2(chartStart >= 0 && !off.empty(), qPrintable(text.left(3000)));
+    const QString chart = text.mid(chartStart, text.indexOf(QLatin1String("Per sign"), chartStart) - chartStart);
+    for (const auto &[channel, count] : off)
+        QVERIFY2(hasRow(chart, {channel, QString::number(count)}), qPrintable(channel + QLatin1Char('\n') + chart));
+    QVERIFY(!onlyInCorrect.empty());
+    for (const QString &channel : onlyInCorrect)
+        QVERIFY2(!hasRow(chart, {channel}), qPrintable(channel + QLatin1Char('\n') + chart));
     // One row per attempt, numbered, with its file's name and target.
     for (std::size_t i = 0; i < records.size(); ++i)
         QVERIFY2(hasRow(text,

@@ -167,26 +167,31 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
     // What was off: how often each channel was among an attempt's most different
     // ones, over the attempts that were not correct (all of them when every one was).
     const bool allCorrect = verdicts.value(QStringLiteral("match")) == n;
+    // Only the channels counted: a channel off only in correct attempts says nothing here.
     QMap<QString, int> offCounts;
     QStringList channelOrder;
-    for (const PracticeAttemptLine &a : report.attempts)
+    qsizetype reported = 0; // channels per attempt (none for an attempt that was not graded)
+    for (const PracticeAttemptLine &a : report.attempts) {
+        reported = std::max(reported, a.channels.size());
+        if (!allCorrect && a.verdict == QLatin1String("match"))
+            continue;
         for (const QString &channel : a.channels) {
             if (!channelOrder.contains(channel))
                 channelOrder << channel;
-            if (allCorrect || a.verdict != QLatin1String("match"))
-                ++offCounts[channel];
+            ++offCounts[channel];
         }
+    }
     std::stable_sort(channelOrder.begin(), channelOrder.end(),
                      [&](const QString &a, const QString &b) { return offCounts.value(a) > offCounts.value(b); });
     if (!channelOrder.isEmpty()) {
         BarChart off{allCorrect ? QStringLiteral("Channels most often among the most different (all attempts)")
                                 : QStringLiteral("Channels most often among the most different (attempts not correct)"),
-                     QStringLiteral("attempts in which the channel was among the %1 most different")
-                         .arg(report.attempts.front().channels.size()),
+                     QStringLiteral("attempts in which the channel was among the %1 most different").arg(reported),
                      {},
                      {},
                      {},
-                     {}};
+                     {},
+                     true};
         for (const QString &channel : channelOrder) {
             off.labels << channel;
             off.values.push_back(offCounts.value(channel));

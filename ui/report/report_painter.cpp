@@ -29,6 +29,13 @@ QString tickText(double value)
     return QString::number(std::abs(value) < 1e-12 ? 0.0 : value, 'g', 4);
 }
 
+// Ticks of an axis that counts things, without the ones between two whole numbers.
+std::vector<double> wholeTicks(std::vector<double> ticks)
+{
+    std::erase_if(ticks, [](double t) { return std::abs(t - std::round(t)) > 1e-9; });
+    return ticks;
+}
+
 } // namespace
 
 std::vector<double> niceTicks(double low, double high, int count)
@@ -248,7 +255,9 @@ void ReportPainter::barChart(const BarChart &chart)
         top = std::max(top, v);
     for (const auto &guide : chart.guides)
         top = std::max(top, guide.first);
-    const std::vector<double> ticks = niceTicks(0.0, top > 0.0 ? top : 1.0, 6);
+    std::vector<double> ticks = niceTicks(0.0, top > 0.0 ? top : 1.0, 6);
+    if (chart.wholeValues)
+        ticks = wholeTicks(std::move(ticks));
     const double axisMax = std::max(ticks.back(), top > 0.0 ? top : 1.0);
     const auto xOf = [&](double v) { return left + (right - left) * std::clamp(v / axisMax, 0.0, 1.0); };
     const double axisHeight = 2.2 * lineHeight();
@@ -325,6 +334,10 @@ void ReportPainter::lineChart(const LineChart &chart)
         xLow -= 1.0;
         xHigh += 1.0;
     }
+    if (chart.wholeX) { // half a step either side: the first and last point are not cut by the frame
+        xLow -= 0.5;
+        xHigh += 0.5;
+    }
     if (chart.ySpan) {
         yLow = std::min(yLow, chart.ySpan->first);
         yHigh = std::max(yHigh, chart.ySpan->second);
@@ -334,7 +347,7 @@ void ReportPainter::lineChart(const LineChart &chart)
     yHigh += yPad;
     std::vector<double> xTicks = niceTicks(xLow, xHigh, 7);
     if (chart.wholeX)
-        std::erase_if(xTicks, [](double t) { return std::abs(t - std::round(t)) > 1e-9; });
+        xTicks = wholeTicks(std::move(xTicks));
     const std::vector<double> yTicks = niceTicks(yLow, yHigh, 5);
     const double left = 40.0, right = m_width - 4.0;
     const double top = m_y + lineHeight() + 4.0; // the legend's line

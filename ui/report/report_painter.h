@@ -28,6 +28,7 @@ struct BarChart
     std::vector<double> values;                     // ≥ 0
     std::vector<QColor> colors;                     // one per bar, or empty for one colour
     std::vector<std::pair<double, QString>> guides; // value, its name
+    bool wholeValues = false;                       // counts: no tick between two
 };
 
 // Points over x: lines (a score over time) or dots (one per attempt).
