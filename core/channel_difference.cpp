@@ -58,7 +58,8 @@ std::vector<ChannelDifference> rows(const Eigen::VectorXd &difference, const Eig
     const double floor = spreadFloor(spread);
     std::vector<ChannelDifference> result(static_cast<std::size_t>(difference.size()));
     for (Eigen::Index c = 0; c < difference.size(); ++c)
-        result[std::size_t(c)] = {c, difference(c), spread(c), difference(c) / std::max(spread(c), floor)};
+        result[std::size_t(c)] = {c, difference(c), spread(c), difference(c) / std::max(spread(c), floor),
+                                  spread(c) < floor};
     return result;
 }
 

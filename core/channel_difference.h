@@ -27,6 +27,9 @@ struct ChannelDifference
     // spread): how many of the references' usual deviations the attempt is
     // away. What the channels are ranked by.
     double deviations = 0.0;
+    // The references hold the channel (nearly) still: its spread is below the
+    // floor, and the deviations are counted against the floor instead.
+    bool stillInReferences = false;
 };
 
 // Every channel, most different first (ties by channel). Throws

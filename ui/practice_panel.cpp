@@ -552,9 +552,18 @@ void PracticePanel::showAttempt(const PracticeAttempt &a, int row)
     for (int r = 0; r < shown; ++r) {
         const ChannelDifference &c = a.channels[std::size_t(r)];
         m_channels->setItem(r, 0, resultCell(a.channelNames.value(r)));
-        m_channels->setItem(r, 1, resultCell(QString::number(c.deviations, 'f', 2)));
+        QTableWidgetItem *deviations = resultCell(QString::number(c.deviations, 'f', 2));
+        QTableWidgetItem *spread = resultCell(QString::number(c.spread, 'g', 4));
+        if (c.stillInReferences) {
+            spread->setText(tr("%1 (still)").arg(QString::number(c.spread, 'g', 4)));
+            for (QTableWidgetItem *item : {deviations, spread})
+                item->setToolTip(
+                    tr("The references hold this channel (nearly) still, so its deviations are "
+                       "counted against a tenth of the median channel's spread instead"));
+        }
+        m_channels->setItem(r, 1, deviations);
         m_channels->setItem(r, 2, resultCell(QString::number(c.difference, 'g', 4)));
-        m_channels->setItem(r, 3, resultCell(QString::number(c.spread, 'g', 4)));
+        m_channels->setItem(r, 3, spread);
     }
 }
 

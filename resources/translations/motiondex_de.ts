@@ -2492,6 +2492,14 @@ Frame %2 von %3 · %n Punkte</numerusform>
             <numerusform>%n frühere Sitzungen von %1 in dieser Bibliothek: %2</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%1 (still)</source>
+        <translation>%1 (ruhig)</translation>
+    </message>
+    <message>
+        <source>The references hold this channel (nearly) still, so its deviations are counted against a tenth of the median channel&apos;s spread instead</source>
+        <translation>Die Referenzen halten diesen Kanal (fast) ruhig, daher werden seine Abweichungen stattdessen an einem Zehntel der Streuung des mittleren Kanals gemessen</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::RecordPanel</name>
