@@ -26,6 +26,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QRandomGenerator>
+#include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -230,6 +231,7 @@ PracticePanel::PracticePanel(QWidget *parent)
     });
     m_summary = new QLabel;
     m_summary->setObjectName(QStringLiteral("practiceSummary"));
+    m_summary->setWordWrap(true); // so that the attempt's pane beside can be widened
     describeControl(m_summary, tr("Session summary"),
                     tr("Attempts, correct, wrong sign, close but not sure, not recognised"));
     m_exportCsv = new QPushButton(tr("E&xport CSV…"));
@@ -266,10 +268,15 @@ PracticePanel::PracticePanel(QWidget *parent)
     auto *layout = new QVBoxLayout(this);
     layout->addLayout(targetRow);
     layout->addLayout(attemptRow);
-    auto *panes = new QHBoxLayout;
-    panes->addWidget(m_shownBox, 2);
-    panes->addWidget(sessionBox, 3);
-    layout->addLayout(panes, 1);
+    // The attempt's channel table needs its four columns; the user can move the split.
+    auto *panes = new QSplitter(Qt::Horizontal);
+    panes->setChildrenCollapsible(false);
+    panes->addWidget(m_shownBox);
+    panes->addWidget(sessionBox);
+    panes->setStretchFactor(0, 2);
+    panes->setStretchFactor(1, 3);
+    panes->setSizes({500, 750});
+    layout->addWidget(panes, 1);
 
     connect(m_random, &QPushButton::clicked, this, &PracticePanel::chooseRandomTarget);
     connect(m_lesson, &QComboBox::currentTextChanged, this, &PracticePanel::applyLesson);
