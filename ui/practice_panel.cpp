@@ -503,9 +503,8 @@ void PracticePanel::keepSession()
     if (!m_started.isValid())
         m_started = now;
     m_kept->setText(tr("Saving in the library…"));
-    m_keepRequest = m_session->saveRecord(
-        practiceSessionKey(m_started),
-        practiceSessionRecord(m_attempts, m_performer->text().trimmed(), m_started, now, lessonName()));
+    m_keepRequest = m_session->saveRecords(
+        practiceSessionRecords(m_attempts, m_performer->text().trimmed(), m_started, now, lessonName()));
 }
 
 void PracticePanel::showAttempt(const PracticeAttempt &a, int row)

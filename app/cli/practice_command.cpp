@@ -163,9 +163,9 @@ int runPractice(const QStringList &arguments)
     if (parser.isSet("keep")) {
         const QString key = practiceSessionKey(started);
         if (!library.request([&] {
-                return session.saveRecord(key, practiceSessionRecord(attempts, parser.value("performer"), started,
-                                                                     QDateTime::currentDateTimeUtc(),
-                                                                     lesson ? lesson->name : QString()));
+                return session.saveRecords(practiceSessionRecords(attempts, parser.value("performer"), started,
+                                                                  QDateTime::currentDateTimeUtc(),
+                                                                  lesson ? lesson->name : QString()));
             }))
             return kExitInput; // the CSV and the reports are written: only the keeping failed
         out() << "saved in the library as " << key << "\n";

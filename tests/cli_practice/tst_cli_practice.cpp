@@ -288,6 +288,37 @@ void TestCliPractice::earlierSessionsOfAPerformerAreListed()
     QVERIFY2(second.code == 0, qPrintable(second.text()));
     QVERIFY2(second.out.contains(QLatin1String("earlier sessions of ben kept in the library: 1")),
              qPrintable(second.out));
+    // Each kept session has its summary beside it, without the attempts: the history reads those.
+    // The first session's summary removed, as in a library kept before summaries were written:
+    // its whole record is read instead, and the history is the same.
+    static const QRegularExpression savedAs(QStringLiteral("saved in the library as practice_session/(\\S+)"));
+    const QString firstStamp = savedAs.match(first.out).captured(1);
+    QVERIFY2(!firstStamp.isEmpty(), qPrintable(first.out));
+    int summaries = -1, sessions = -2, removed = 0;
+    qint64 largestSummary = -1, smallestSession = -1;
+    QVERIFY(withDatabase(m_library, [&](QSqlDatabase &db) {
+        QSqlQuery q(db);
+        if (!q.exec(QStringLiteral("SELECT count(*), max(length(value)) FROM meta WHERE key LIKE 'practice_summary/%'"))
+            || !q.next())
+            return false;
+        summaries = q.value(0).toInt();
+        largestSummary = q.value(1).toLongLong();
+        if (!q.exec(QStringLiteral("SELECT count(*), min(length(value)) FROM meta WHERE key LIKE "
+                                   "'practice_session/%'"))
+            || !q.next())
+            return false;
+        sessions = q.value(0).toInt();
+        smallestSession = q.value(1).toLongLong();
+        if (!q.exec(QStringLiteral("DELETE FROM meta WHERE key = 'practice_summary/%1'").arg(firstStamp)))
+            return false;
+        removed = q.numRowsAffected();
+        return true;
+    }));
+    QCOMPARE(removed, 1);
+    QCOMPARE(summaries, sessions); // Ben's two, and those other tests kept
+    QVERIFY(summaries >= 2);
+    QVERIFY2(largestSummary > 0 && largestSummary * 4 < smallestSession,
+             qPrintable(QStringLiteral("%1 %2").arg(largestSummary).arg(smallestSession)));
     const QString pdf = path(QStringLiteral("ben.pdf"));
     const Run third = practise(m_session6.mid(9, 3), QStringLiteral("BEN"), {QStringLiteral("--pdf"), pdf});
     QVERIFY2(third.code == 0, qPrintable(third.text()));

@@ -332,10 +332,10 @@ quint64 LibrarySession::compareRecording(Take take, const QString &name, const C
     return id;
 }
 
-quint64 LibrarySession::saveRecord(const QString &key, const QJsonObject &record)
+quint64 LibrarySession::saveRecords(const std::vector<std::pair<QString, QJsonObject>> &records)
 {
     const quint64 id = m_nextRequest++;
-    post([w = m_worker, id, key, record] { w->saveRecord(id, key, record); });
+    post([w = m_worker, id, records] { w->saveRecords(id, records); });
     return id;
 }
 

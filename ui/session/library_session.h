@@ -114,8 +114,9 @@ public:
     // (0: whole); answered by compared.
     quint64 compareRecording(const QString &file, const LoadOptions &options, const ComparisonQuestion &question);
     quint64 compareRecording(Take take, const QString &name, const ComparisonQuestion &question);
-    // Writes a record of the library's history (session_records.h); answered by requestFinished.
-    quint64 saveRecord(const QString &key, const QJsonObject &record);
+    // Writes records of the library's history (session_records.h) in one
+    // transaction, each replacing one of the same key; answered by requestFinished.
+    quint64 saveRecords(const std::vector<std::pair<QString, QJsonObject>> &records);
     // The kept practice sessions of `performer` (session_records.h), without the
     // one that started at `except`; answered by practiceHistoryRead.
     quint64 readPracticeHistory(const QString &performer, const QDateTime &except = {});

@@ -967,6 +967,45 @@ std::optional<std::vector<std::pair<QString, QJsonObject>>> LibraryStore::metaWi
     return values;
 }
 
+std::optional<QStringList> LibraryStore::metaKeysWithPrefix(const QString &prefix, QString *error) const
+{
+    QStringList keys;
+    const bool asked = read(
+        [&](QSqlDatabase &db, QString *failure) {
+            keys.clear();
+            QSqlQuery q(db);
+            q.prepare(QStringLiteral("SELECT key FROM meta WHERE substr(key, 1, ?) = ? ORDER BY key"));
+            q.addBindValue(int(prefix.size()));
+            q.addBindValue(prefix);
+            if (!q.exec()) {
+                *failure = explain(q.lastError(), m_path);
+                return false;
+            }
+            while (q.next())
+                keys << q.value(0).toString();
+            return true;
+        },
+        error);
+    if (!asked)
+        return std::nullopt;
+    return keys;
+}
+
+bool LibraryStore::setMeta(const std::vector<std::pair<QString, QJsonObject>> &records, QString *error)
+{
+    if (!requireWritable(error))
+        return false;
+    return transact(
+        [&](QSqlDatabase &db, QString *failure) {
+            for (const auto &[key, value] : records)
+                if (!upsertMeta(db, key, QString::fromUtf8(QJsonDocument(value).toJson(QJsonDocument::Compact)),
+                                failure))
+                    return false;
+            return true;
+        },
+        error);
+}
+
 bool LibraryStore::setMeta(const QString &key, const QJsonObject &value, QString *error, const QStringList &replacing)
 {
     if (!requireWritable(error))

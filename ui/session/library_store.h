@@ -95,8 +95,12 @@ public:
     // session_records.h); nothing, with why, when a value is unreadable.
     std::optional<std::vector<std::pair<QString, QJsonObject>>> metaWithPrefix(const QString &prefix,
                                                                                QString *error = nullptr) const;
+    // Only their keys, in key order: nothing of the values is read.
+    std::optional<QStringList> metaKeysWithPrefix(const QString &prefix, QString *error = nullptr) const;
     // Writes `value` under `key` and removes the settings `replacing` in the same transaction.
     bool setMeta(const QString &key, const QJsonObject &value, QString *error, const QStringList &replacing = {});
+    // Writes every (key, value) of `records` in one transaction.
+    bool setMeta(const std::vector<std::pair<QString, QJsonObject>> &records, QString *error);
     bool removeMeta(const QString &key, QString *error);
 
     // SQLite's integrity check and every row's size and checksum: one line per problem.

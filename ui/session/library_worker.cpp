@@ -1117,12 +1117,12 @@ void LibraryWorker::keepInHistory(Comparison &c, bool keep)
                             nullptr, int(c.history.size()));
 }
 
-void LibraryWorker::saveRecord(quint64 request, const QString &key, const QJsonObject &record)
+void LibraryWorker::saveRecords(quint64 request, const std::vector<std::pair<QString, QJsonObject>> &records)
 {
     if (!requireOpen(request))
         return;
     QString why;
-    const bool ok = m_store->setMeta(key, record, &why);
+    const bool ok = m_store->setMeta(records, &why);
     emit requestFinished(request, ok, ok ? QString() : why);
 }
 
@@ -1131,8 +1131,25 @@ void LibraryWorker::readPracticeHistory(quint64 request, const QString &performe
     PracticeHistory history{performer, {}, {}};
     if (!m_store) {
         history.error = tr("No library is open.");
-    } else if (const auto records = m_store->metaWithPrefix(QLatin1String(kPracticeSessionPrefix), &history.error)) {
-        history.sessions = practiceHistoryOf(*records, performer, except);
+    } else {
+        // The summaries, and the whole sessions only where one was kept before summaries were.
+        auto records = m_store->metaWithPrefix(QLatin1String(kPracticeSummaryPrefix), &history.error);
+        const auto summaries = m_store->metaKeysWithPrefix(QLatin1String(kPracticeSummaryPrefix), &history.error);
+        const auto sessions = m_store->metaKeysWithPrefix(QLatin1String(kPracticeSessionPrefix), &history.error);
+        if (records && summaries && sessions) {
+            for (const QString &key : practiceSessionsWithoutSummary(*sessions, *summaries)) {
+                const std::optional<QJsonObject> old = m_store->meta(key, &history.error);
+                if (!old) {
+                    records.reset();
+                    break;
+                }
+                records->emplace_back(key, *old);
+            }
+        } else {
+            records.reset();
+        }
+        if (records)
+            history.sessions = practiceHistoryOf(*records, performer, except);
     }
     emit practiceHistoryRead(request, history);
 }

@@ -92,9 +92,9 @@ public slots:
     // question.keep. Always answers compared.
     void compareRecording(quint64 request, const QString &file, const motiondex::LoadOptions &options,
                           const std::optional<motiondex::Take> &take, const motiondex::ComparisonQuestion &question);
-    // Writes one record of the library's history (session_records.h), replacing
-    // one of the same key; answers requestFinished.
-    void saveRecord(quint64 request, const QString &key, const QJsonObject &record);
+    // Writes records of the library's history (session_records.h) in one
+    // transaction, each replacing one of the same key; answers requestFinished.
+    void saveRecords(quint64 request, const std::vector<std::pair<QString, QJsonObject>> &records);
     // The kept practice sessions of `performer`, oldest first, without the one
     // that started at `except`; always answers practiceHistoryRead.
     void readPracticeHistory(quint64 request, const QString &performer, const QDateTime &except);

@@ -5,8 +5,10 @@
 
 #include <QJsonArray>
 #include <QObject>
+#include <QSet>
 
 #include <algorithm>
+#include <cstring>
 
 namespace motiondex {
 
@@ -103,9 +105,34 @@ QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, 
     return record;
 }
 
+std::vector<std::pair<QString, QJsonObject>> practiceSessionRecords(const std::vector<PracticeAttempt> &attempts,
+                                                                    const QString &performer, const QDateTime &started,
+                                                                    const QDateTime &updated, const QString &lesson)
+{
+    QJsonObject record = practiceSessionRecord(attempts, performer, started, updated, lesson);
+    QJsonObject summary = record;
+    summary.remove(QStringLiteral("graded"));
+    return {{practiceSessionKey(started), std::move(record)},
+            {QLatin1String(kPracticeSummaryPrefix) + stamp(started), std::move(summary)}};
+}
+
+QStringList practiceSessionsWithoutSummary(const QStringList &sessionKeys, const QStringList &summaryKeys)
+{
+    QSet<QString> summarised;
+    for (const QString &key : summaryKeys)
+        summarised.insert(key.mid(qsizetype(std::strlen(kPracticeSummaryPrefix))));
+    QStringList missing;
+    for (const QString &key : sessionKeys)
+        if (!summarised.contains(key.mid(qsizetype(std::strlen(kPracticeSessionPrefix)))))
+            missing << key;
+    return missing;
+}
+
 std::optional<PracticeSessionSummary> practiceSessionFromRecord(const QString &key, const QJsonObject &record)
 {
-    if (!key.startsWith(QLatin1String(kPracticeSessionPrefix)) || !record.value("outcomes").isObject())
+    if (!(key.startsWith(QLatin1String(kPracticeSessionPrefix))
+          || key.startsWith(QLatin1String(kPracticeSummaryPrefix)))
+        || !record.value("outcomes").isObject())
         return std::nullopt;
     PracticeSessionSummary s;
     s.started = QDateTime::fromString(record.value("started").toString(), Qt::ISODateWithMs);

@@ -26,6 +26,10 @@ namespace motiondex {
 // within their kind: "practice_session/<started>",
 // "comparison/<reference label>/<when>" (times in UTC, ISO 8601 with ms).
 inline constexpr char kPracticeSessionPrefix[] = "practice_session/";
+// Beside each practice session since 2026-12-25, its counts alone under
+// "practice_summary/<started>": a performer's history reads those, not the whole
+// sessions (about 3.5 KB per attempt).
+inline constexpr char kPracticeSummaryPrefix[] = "practice_summary/";
 inline constexpr char kComparisonPrefix[] = "comparison/";
 // A lesson: the signs a teacher practises together, named ("lesson/<name>" ->
 // {"labels": [...]}). A tag on signs rather than on takes: a sign's every
@@ -41,10 +45,20 @@ QString comparisonKey(const QString &referenceLabel, const QDateTime &when);
 // practiceJson gives it.
 QJsonObject practiceSessionRecord(const std::vector<PracticeAttempt> &attempts, const QString &performer,
                                   const QDateTime &started, const QDateTime &updated, const QString &lesson = {});
+// What a practice session keeps, written together in one transaction: the
+// session record under practiceSessionKey and its summary (the record without
+// the attempts) under the summary prefix.
+std::vector<std::pair<QString, QJsonObject>> practiceSessionRecords(const std::vector<PracticeAttempt> &attempts,
+                                                                    const QString &performer, const QDateTime &started,
+                                                                    const QDateTime &updated,
+                                                                    const QString &lesson = {});
+// The keys a performer's history must read: every summary, and the sessions
+// kept before summaries were written (those of `sessionKeys` without one).
+QStringList practiceSessionsWithoutSummary(const QStringList &sessionKeys, const QStringList &summaryKeys);
 
 // A kept practice session at a glance; the printed report shows them as they are.
 using report::PracticeSessionSummary;
-// Nothing when the record is not a practice session this version can read.
+// Nothing when the record is not a practice session (or its summary) this version can read.
 std::optional<PracticeSessionSummary> practiceSessionFromRecord(const QString &key, const QJsonObject &record);
 // The kept sessions of `performer` (the same name, ignoring case and the
 // spaces around it), oldest first, leaving out the one that started at
