@@ -1134,10 +1134,12 @@ void LibraryWorker::readPracticeHistory(quint64 request, const QString &performe
     } else {
         // The summaries, and the whole sessions only where one was kept before summaries were.
         auto records = m_store->metaWithPrefix(QLatin1String(kPracticeSummaryPrefix), &history.error);
-        const auto summaries = m_store->metaKeysWithPrefix(QLatin1String(kPracticeSummaryPrefix), &history.error);
         const auto sessions = m_store->metaKeysWithPrefix(QLatin1String(kPracticeSessionPrefix), &history.error);
-        if (records && summaries && sessions) {
-            for (const QString &key : practiceSessionsWithoutSummary(*sessions, *summaries)) {
+        if (records && sessions) {
+            QStringList summaries;
+            for (const auto &[key, summary] : *records)
+                summaries << key;
+            for (const QString &key : practiceSessionsWithoutSummary(*sessions, summaries)) {
                 const std::optional<QJsonObject> old = m_store->meta(key, &history.error);
                 if (!old) {
                     records.reset();

@@ -52,8 +52,8 @@ std::vector<std::pair<QString, QJsonObject>> practiceSessionRecords(const std::v
                                                                     const QString &performer, const QDateTime &started,
                                                                     const QDateTime &updated,
                                                                     const QString &lesson = {});
-// The keys a performer's history must read: every summary, and the sessions
-// kept before summaries were written (those of `sessionKeys` without one).
+// Of `sessionKeys`, the sessions kept before summaries were written (none of
+// `summaryKeys` for them): a performer's history reads those whole.
 QStringList practiceSessionsWithoutSummary(const QStringList &sessionKeys, const QStringList &summaryKeys);
 
 // A kept practice session at a glance; the printed report shows them as they are.
