@@ -262,7 +262,8 @@ def regions(takes, held_out, band, rate, excluded=(), dtw_matches=10):
     nearest take of that label is against that label's usual nearest distance (its median over
     the library's right answers, pooled below 3) ≥ t₃. The thresholds are chosen on the
     calibration samples alone: the most right answers among them for at most `rate` of the
-    wrong and unknown ones, on a grid of the wrong samples' quantiles (every 2%).
+    wrong and unknown ones, on a grid of the wrong samples' quantiles (every 5% up to 80%, then
+    every 0.25%).
     - min: one threshold on the lesser of the two ratios (t₁ = t₂, no t₃): rerank-min of verdict();
     - pair: t₁ and t₂ chosen apart;
     - min+near: the lesser of the ratios and the nearness;
@@ -277,12 +278,13 @@ def regions(takes, held_out, band, rate, excluded=(), dtw_matches=10):
     usual = {label: np.median(v) if len(v) >= 3 else pooled for label, v in right_nearest.items()}
 
     def features(e):
+        """Ψ's ratio, DTW's ratio, the nearness, and the lesser of the two ratios."""
         near = usual.get(e["picked"], pooled) / max(e["nearest"], 1e-12)
-        return np.array([e["picked-psi-ratio"], e["dtw-min-ratio"], near])
+        psi, dtw = e["picked-psi-ratio"], e["dtw-min-ratio"]
+        return np.array([psi, dtw, near, min(psi, dtw)])
 
     wrong = np.array([features(e) for label, e in known + unknown if e["picked"] != label])
     right = np.array([features(e) for label, e in known if e["picked"] == label])
-    wrong_min, right_min = np.minimum(wrong[:, 0], wrong[:, 1]), np.minimum(right[:, 0], right[:, 1])
     levels = np.unique(np.concatenate([np.linspace(0.0, 0.8, 17), np.linspace(0.8, 1.0, 81)]))
 
     def grid(w, r):
@@ -307,22 +309,16 @@ def regions(takes, held_out, band, rate, excluded=(), dtw_matches=10):
                     most, chosen = counts[j], [g[0][i] for g, i in zip(grids, index)] + [last[0][j]]
         return chosen
 
-    tests = {"min": [(wrong_min, right_min)], "pair": [(wrong[:, 0], right[:, 0]), (wrong[:, 1], right[:, 1])],
-             "min+near": [(wrong_min, right_min), (wrong[:, 2], right[:, 2])],
-             "three": [(wrong[:, c], right[:, c]) for c in range(3)]}
-    chosen = {name: best(columns) for name, columns in tests.items()}
+    tests = {"min": [3], "pair": [0, 1], "min+near": [3, 2], "three": [0, 1, 2]}  # columns of features()
+    chosen = {name: best([(wrong[:, c], right[:, c]) for c in columns]) for name, columns in tests.items()}
     print(f"  session {held_out}: thresholds " + "; ".join(
         f"{name} " + ", ".join(f"{t:.3g}" for t in ts) for name, ts in chosen.items()), flush=True)
-
-    def values(name, f):
-        return [min(f[0], f[1])] + ([f[2]] if name == "min+near" else []) if name.startswith("min") else \
-            list(f[:2]) if name == "pair" else list(f)
 
     queries = []
     for _, label, x in evidence.queries:
         e = evidence(evidence.normalise(x), np.ones(len(evidence.library), bool))
         f = features(e)
-        queries.append((label, {name: (e["picked"], values(name, f)) for name in tests}))
+        queries.append((label, {name: (e["picked"], f[columns]) for name, columns in tests.items()}))
     return tally(queries, excluded, lambda name, v: all(a >= t for a, t in zip(v, chosen[name])))
 
 
