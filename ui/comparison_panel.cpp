@@ -376,23 +376,30 @@ void ComparisonPanel::display(const Comparison &c)
     }
 }
 
+QString ComparisonPanel::matchedText(const ComparisonSummary &s)
+{
+    if (s.isWholeRecording())
+        return s.matched ? tr("whole recording: match") : tr("whole recording: not a match");
+    return (s.gaitCycles ? tr("%1 of %2 strides (%3%)") : tr("%1 of %2 windows (%3%)"))
+        .arg(s.matched)
+        .arg(s.windows)
+        .arg(100.0 * s.matchedShare(), 0, 'f', 0);
+}
+
+// The earlier comparisons with these references, then this one ("now"); a
+// refused comparison adds no row, but the earlier ones stay listed.
 void ComparisonPanel::showTrend(const Comparison &c)
 {
+    const bool refused = !c.error.isEmpty();
+    const std::vector<ComparisonSummary> trend = refused ? c.history : c.trend(QDateTime::currentDateTimeUtc());
     m_trend->setRowCount(0);
-    if (!c.error.isEmpty())
-        return;
-    const std::vector<ComparisonSummary> trend = c.trend(QDateTime::currentDateTimeUtc());
     m_trend->setRowCount(int(trend.size()));
     for (int r = 0; r < int(trend.size()); ++r) {
         const ComparisonSummary &s = trend[std::size_t(r)];
-        const bool current = r + 1 == int(trend.size());
+        const bool current = !refused && r + 1 == int(trend.size());
         m_trend->setItem(
             r, 0, resultCell(current ? tr("now") : s.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm"))));
-        m_trend->setItem(r, 1,
-                         resultCell((s.gaitCycles ? tr("%1 of %2 strides (%3%)") : tr("%1 of %2 windows (%3%)"))
-                                        .arg(s.matched)
-                                        .arg(s.windows)
-                                        .arg(100.0 * s.matchedShare(), 0, 'f', 0)));
+        m_trend->setItem(r, 1, resultCell(matchedText(s)));
         QTableWidgetItem *deviations = resultCell(QString::number(s.medianDeviations, 'f', 2));
         deviations->setForeground(deviationColour(s.medianDeviations));
         m_trend->setItem(r, 2, deviations);

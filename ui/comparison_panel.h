@@ -62,6 +62,7 @@ private:
     void onCompared(quint64 request, const Comparison &comparison);
     void display(const Comparison &comparison);
     void showTrend(const Comparison &comparison);
+    static QString matchedText(const ComparisonSummary &summary); // the trend's "Matched" cell
     ComparisonQuestion question() const;
     void writeInBackground(const QString &file, std::function<QString()> write);
     void updateButtons();

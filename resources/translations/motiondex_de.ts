@@ -603,6 +603,14 @@
         <source>Comparison with the references</source>
         <translation>Vergleich mit den Referenzen</translation>
     </message>
+    <message>
+        <source>whole recording: match</source>
+        <translation>ganze Aufzeichnung: Treffer</translation>
+    </message>
+    <message>
+        <source>whole recording: not a match</source>
+        <translation>ganze Aufzeichnung: kein Treffer</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::HelpBrowser</name>

@@ -394,6 +394,22 @@ void TestCliCompare::keptComparisonsMakeTheTrend()
     for (const char *title : {"Share of the windows or strides that matched, comparison by comparison",
                               "Median deviations of the channels, comparison by comparison"})
         QVERIFY2(printed.text.contains(QLatin1String(title)), title);
+
+    // A comparison of the whole recording is one verdict: its row says so, not "1 of 1 windows".
+    const Comparison whole = compare(walk(QStringLiteral("06_06")), {QStringLiteral("--keep")});
+    QVERIFY2(whole.run.code == 0, qPrintable(whole.run.text()));
+    const QJsonArray verdict = whole.json.value("windows").toArray();
+    QCOMPARE(verdict.size(), 1);
+    const QString wholeCell = verdict.at(0).toObject().value("verdict").toString() == QLatin1String("match")
+                                  ? QStringLiteral("whole recording: match")
+                                  : QStringLiteral("whole recording: not a match");
+    const QString wholePdf = m_dir.filePath(QStringLiteral("trend-whole.pdf"));
+    QVERIFY(compare(walk(QStringLiteral("12_06")), windows + QStringList{QStringLiteral("--pdf"), wholePdf}).run.code
+            == 0);
+    const PdfText withWhole = readPdf(wholePdf);
+    QVERIFY2(withWhole.error.isEmpty(), qPrintable(withWhole.error));
+    QVERIFY2(withWhole.text.contains(wholeCell), qPrintable(withWhole.text.right(2000)));
+    QVERIFY(!withWhole.text.contains(QLatin1String("1 of 1 windows")));
 }
 
 void TestCliCompare::refusals()

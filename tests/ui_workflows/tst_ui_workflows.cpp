@@ -688,6 +688,10 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     QVERIFY(glove);
     QVERIFY2(glove->error.contains(QLatin1String("hello-1.tsd")) && glove->error.contains(QLatin1String("22 channels")),
              qPrintable(glove->error));
+    // The refusal adds nothing to the trend, and the earlier comparisons stay listed.
+    QCOMPARE(trend->rowCount(), 4); // 04_04, 06_06, 12_06 and the recording
+    QCOMPARE(trend->item(0, 3)->text(), QStringLiteral("HuGaDB_v1_walking_04_04.txt"));
+    QVERIFY(trend->item(3, 0)->text() != QStringLiteral("now"));
 
     // Stride by stride (Alt+Y: "By gait cycle"): the walk cut into its gait cycles,
     // judged by thresholds calibrated on the library's strides; pressed twice, back to windows.
@@ -713,6 +717,16 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
              qPrintable(QString::number(strides->count(VerdictKind::Match))));
     QTest::keyClick(&window, Qt::Key_Y, Qt::AltModifier);
     QTRY_VERIFY(!byCycle->isChecked());
+
+    // As a whole recording: one verdict, and the trend says so rather than "1 of 1 windows".
+    panel->setWindow(0, 0);
+    const auto whole = compare(walk("04_04"));
+    QVERIFY(whole && whole->error.isEmpty());
+    QCOMPARE(int(whole->windows.size()), 1);
+    QCOMPARE(trend->item(trend->rowCount() - 1, 1)->text(), whole->count(VerdictKind::Match)
+                                                                ? QStringLiteral("whole recording: match")
+                                                                : QStringLiteral("whole recording: not a match"));
+    panel->setWindow(128, 64);
 
     // The report and the CSV of the last comparison that succeeded.
     QVERIFY(compare(walk("04_04")));

@@ -134,10 +134,12 @@ void paintComparisonReport(QPagedPaintDevice &device, const ComparisonReport &re
         sessions.push_back({QString::number(i + 1),
                             t.current ? QStringLiteral("this recording")
                                       : t.when.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm")),
-                            QStringLiteral("%1 of %2 %3")
-                                .arg(t.matched)
-                                .arg(t.windows)
-                                .arg(t.strides ? QStringLiteral("strides") : QStringLiteral("windows")),
+                            t.whole ? (t.matched ? QStringLiteral("whole recording: match")
+                                                 : QStringLiteral("whole recording: not a match"))
+                                    : QStringLiteral("%1 of %2 %3")
+                                          .arg(t.matched)
+                                          .arg(t.windows)
+                                          .arg(t.strides ? QStringLiteral("strides") : QStringLiteral("windows")),
                             QString::number(t.medianDeviations, 'f', 2), QFileInfo(t.take).fileName()});
     }
     const double last = double(report.trend.size());

@@ -43,6 +43,7 @@ struct ComparisonTrendLine
     double medianDeviations = 0.0;
     bool current = false;
     bool strides = false; // judged stride by stride, not in windows
+    bool whole = false;   // judged as a whole recording: one verdict
 };
 
 struct ComparisonReport

@@ -245,7 +245,8 @@ report::ComparisonReport comparisonReport(const Comparison &c, const QString &li
         const std::vector<ComparisonSummary> trend = c.trend(r.when.toUTC());
         for (std::size_t i = 0; i < trend.size(); ++i)
             r.trend.push_back({trend[i].when, trend[i].take, trend[i].windows, trend[i].matched,
-                               trend[i].medianDeviations, i + 1 == trend.size(), trend[i].gaitCycles});
+                               trend[i].medianDeviations, i + 1 == trend.size(), trend[i].gaitCycles,
+                               trend[i].isWholeRecording()});
     }
     return r;
 }

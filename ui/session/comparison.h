@@ -64,6 +64,7 @@ struct ComparisonSummary
     int channels = 0;
 
     double matchedShare() const { return windows ? double(matched) / double(windows) : 0.0; }
+    bool isWholeRecording() const { return !gaitCycles && window == 0; } // one verdict, not windows
 };
 
 struct Comparison

@@ -1045,18 +1045,19 @@ void LibraryWorker::compareRecording(quint64 request, const QString &file, const
     refused.referenceLabel = label;
     const auto j = prepareJudgement(file, options, take, label, &refused.error);
     if (!j) {
+        if (m_store)
+            joinHistory(refused, false); // the earlier comparisons stay in view
         emit compared(request, refused);
         return;
     }
     const bool cut = question.gaitCycles || question.window > 0;
     const WindowCalibration *pieces = cut ? &pieceCalibration(*j, question) : nullptr;
     Comparison c = compareWithReferences(*j->index, j->take, file, question, j->references, pieces, m_layout);
-    if (c.error.isEmpty())
-        keepInHistory(c, question.keep);
+    joinHistory(c, question.keep && c.error.isEmpty());
     emit compared(request, c);
 }
 
-void LibraryWorker::keepInHistory(Comparison &c, bool keep)
+void LibraryWorker::joinHistory(Comparison &c, bool keep)
 {
     QString why;
     const auto earlier = m_store->metaWithPrefix(comparisonKeyPrefix(c.referenceLabel), &why);

@@ -169,7 +169,7 @@ private:
     // recording on the Compare tab calibrates once.
     const WindowCalibration &pieceCalibration(const Judgement &judgement, const ComparisonQuestion &question);
     // Adds the earlier comparisons with c's references to c, and c to them when `keep`.
-    void keepInHistory(Comparison &c, bool keep);
+    void joinHistory(Comparison &c, bool keep);
     struct WindowCalibrationCache
     {
         std::weak_ptr<const MotionIndex> index;
