@@ -246,6 +246,23 @@ LibrarySession *MainWindow::session() const
     return m_sessions->current();
 }
 
+// The library is as it was before a refused edit, so the edit leaves the undo
+// stack: now if it is the last one done (an obsolete command is removed without
+// its undo), else as soon as an undo or redo reaches it. (An edit inside a
+// macro, a rename with its lessons, stays: the stack lists only the macro.)
+void MainWindow::dropRefusedEdit(QUndoStack *stack, quint64 request)
+{
+    for (int i = stack->count() - 1; i >= 0; --i) {
+        // The stack hands out its commands as const; they are ours, made non-const.
+        auto *edit = dynamic_cast<LibraryEdit *>(const_cast<QUndoCommand *>(stack->command(i)));
+        if (!edit || !edit->dropIfRefused(request))
+            continue;
+        if (i == stack->index() - 1)
+            stack->undo();
+        return;
+    }
+}
+
 QUndoStack *MainWindow::undoStack() const
 {
     return m_undo->activeStack();
@@ -602,9 +619,11 @@ void MainWindow::bindSession(LibrarySession *s)
             progress->setLabelText(file.isEmpty() ? tr("Storing…") : tr("Reading %1").arg(QFileInfo(file).fileName()));
         });
     connect(s, &LibrarySession::importFinished, this, &MainWindow::onImportFinished);
-    connect(s, &LibrarySession::requestFinished, this, [this](quint64, bool ok, const QString &error) {
-        if (!ok)
-            say(error, Notification::Severity::Error);
+    connect(s, &LibrarySession::requestFinished, this, [this, stack](quint64 request, bool ok, const QString &error) {
+        if (ok)
+            return;
+        say(error, Notification::Severity::Error);
+        dropRefusedEdit(stack, request);
     });
     connect(s, &LibrarySession::takeFetched, this, [this](quint64 request, qint64, const Take &take) {
         if (!m_fetches.contains(request))

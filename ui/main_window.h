@@ -129,6 +129,7 @@ private:
     void createActions();
     void createMenus();
     void bindSession(LibrarySession *session);
+    void dropRefusedEdit(QUndoStack *stack, quint64 request);
     void onOpened();
     void onOpenFailed(const QString &message);
     void onQueryFinished(const QueryOutcome &outcome);

@@ -9,9 +9,17 @@
 
 namespace motiondex {
 
+bool LibraryEdit::dropIfRefused(quint64 request)
+{
+    if (request == 0 || request != m_applied)
+        return false;
+    setObsolete(true);
+    return true;
+}
+
 RelabelCommand::RelabelCommand(LibrarySession *session, QList<qint64> ids, QStringList oldLabels, QString newLabel,
                                QString text)
-    : m_session(session)
+    : LibraryEdit(session)
     , m_ids(std::move(ids))
     , m_old(std::move(oldLabels))
     , m_new(std::move(newLabel))
@@ -23,19 +31,19 @@ RelabelCommand::RelabelCommand(LibrarySession *session, QList<qint64> ids, QStri
                       .arg(m_new));
 }
 
-void RelabelCommand::redo()
+quint64 RelabelCommand::apply()
 {
-    m_session->relabel(m_ids, QStringList(QList<QString>(m_ids.size(), m_new)));
+    return m_session->relabel(m_ids, QStringList(QList<QString>(m_ids.size(), m_new)));
 }
 
-void RelabelCommand::undo()
+void RelabelCommand::revert()
 {
     m_session->relabel(m_ids, m_old);
 }
 
 SetLessonCommand::SetLessonCommand(LibrarySession *session, QString name, QStringList oldLabels, QStringList newLabels,
                                    QString text)
-    : m_session(session)
+    : LibraryEdit(session)
     , m_name(std::move(name))
     , m_old(std::move(oldLabels))
     , m_new(std::move(newLabels))
@@ -43,69 +51,69 @@ SetLessonCommand::SetLessonCommand(LibrarySession *session, QString name, QStrin
     setText(text);
 }
 
-void SetLessonCommand::redo()
+quint64 SetLessonCommand::apply()
 {
-    m_session->setLesson(m_name, m_new);
+    return m_session->setLesson(m_name, m_new);
 }
 
-void SetLessonCommand::undo()
+void SetLessonCommand::revert()
 {
     m_session->setLesson(m_name, m_old);
 }
 
 DeleteTakesCommand::DeleteTakesCommand(LibrarySession *session, QList<qint64> ids)
-    : m_session(session)
+    : LibraryEdit(session)
     , m_ids(std::move(ids))
     , m_payload(std::make_shared<StoredTakes>())
 {
     setText(QCoreApplication::translate("Undo", "Delete %n take(s)", nullptr, int(m_ids.size())));
 }
 
-void DeleteTakesCommand::redo()
+quint64 DeleteTakesCommand::apply()
 {
-    m_session->removeTakes(m_ids, m_payload);
+    return m_session->removeTakes(m_ids, m_payload);
 }
 
-void DeleteTakesCommand::undo()
+void DeleteTakesCommand::revert()
 {
     // The payload was filled by the removal, which the worker ran before this request.
     m_session->restoreTakes(m_payload);
 }
 
 ImportCommand::ImportCommand(LibrarySession *session, QList<qint64> ids, QString text)
-    : m_session(session)
+    : LibraryEdit(session)
     , m_ids(std::move(ids))
     , m_payload(std::make_shared<StoredTakes>())
 {
     setText(text);
 }
 
-void ImportCommand::redo()
+quint64 ImportCommand::apply()
 {
     if (std::exchange(m_done, false))
-        return; // the import itself did it
-    m_session->restoreTakes(m_payload);
+        return 0; // the import itself did it
+    return m_session->restoreTakes(m_payload);
 }
 
-void ImportCommand::undo()
+void ImportCommand::revert()
 {
     m_session->removeTakes(m_ids, m_payload);
 }
 
 ChangeParamsCommand::ChangeParamsCommand(LibrarySession *session, IndexParams oldParams, IndexParams newParams)
-    : m_session(session)
+    : LibraryEdit(session)
     , m_old(std::move(oldParams))
     , m_new(std::move(newParams))
 {
     setText(QCoreApplication::translate("Undo", "Change the index parameters"));
 }
 
-void ChangeParamsCommand::redo()
+quint64 ChangeParamsCommand::apply()
 {
-    m_session->applyParams(m_new);
+    return m_session->applyParams(m_new);
 }
 
-void ChangeParamsCommand::undo()
+void ChangeParamsCommand::revert()
 {
     m_session->applyParams(m_old);
 }

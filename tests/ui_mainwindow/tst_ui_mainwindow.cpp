@@ -247,6 +247,23 @@ void TestUiMainWindow::importLabelEnrollReplayTune()
     window.undoStack()->undo();
     QTRY_COMPARE_WITH_TIMEOUT(window.session()->summary().params.dtwBand, 0.2, 10000);
     QTRY_COMPARE(band->value(), 20.0);
+    // An Apply the library refuses (a band out of range, as only a bad caller could send)
+    // changes nothing, and leaves nothing on the undo stack to undo.
+    const int done = window.undoStack()->index(); // two Applies undone above: both are dropped by the push
+    const QString lastEdit = window.undoStack()->undoText();
+    IndexParams outOfRange = window.session()->params();
+    outOfRange.dtwBand = 5.0;
+    QSignalSpy refused(window.session(), &LibrarySession::requestFinished);
+    emit window.tuningPanel()->applyRequested(outOfRange);
+    QCOMPARE(window.undoStack()->count(), done + 1); // pushed at once, as every edit
+    QTRY_VERIFY_WITH_TIMEOUT(!refused.isEmpty(), 10000);
+    QVERIFY(!refused.at(0).at(1).toBool());
+    QVERIFY2(refused.at(0).at(2).toString().contains(QLatin1String("DTW band")),
+             qPrintable(refused.at(0).at(2).toString()));
+    QCOMPARE(window.undoStack()->index(), done);
+    QCOMPARE(window.undoStack()->count(), done);
+    QCOMPARE(window.undoStack()->undoText(), lastEdit);
+    QCOMPARE(window.session()->params().dtwBand, 0.2);
     // With the second opinion off there is no DTW, so its band and rates cannot be edited.
     auto *rerank = window.findChild<QSpinBox *>(QStringLiteral("dtwRerankSpin"));
     QVERIFY(band->isEnabled() && rates->isEnabled());
