@@ -30,6 +30,7 @@
 
 namespace {
 
+using motiondex::ChannelDifference;
 using motiondex::channelDifferences;
 using motiondex::InputNormalisation;
 
@@ -60,6 +61,7 @@ class TestCliPractice : public QObject
 private slots:
     void initTestCase();
     void channelDifferencesFindTheChannelThatDiffers();
+    void channelHeldStillIsCountedAgainstTheFloor();
     void channelDifferencesRefuseWhatCannotBeCompared();
     void heldOutSessionIsGraded();
     void attemptsAtAnotherSignAreNotAccepted();
@@ -123,6 +125,34 @@ void TestCliPractice::channelDifferencesFindTheChannelThatDiffers()
     QVERIFY(off[1].deviations < 3.0);
     for (std::size_t i = 1; i < off.size(); ++i)
         QVERIFY(off[i - 1].deviations >= off[i].deviations);
+}
+
+void TestCliPractice::channelHeldStillIsCountedAgainstTheFloor()
+{
+    // Channel 0 held still in every reference: its spread is 0, and the attempt's
+    // difference there is counted against the floor, not divided by zero.
+    std::vector<Eigen::MatrixXd> references;
+    for (int i = 0; i < 3; ++i) {
+        references.push_back(course(40, 0.05, 1 + i));
+        references.back().col(0).setConstant(0.5);
+    }
+    Eigen::MatrixXd attempt = references[1];
+    attempt.col(0).array() += 0.2;
+    attempt.col(1).array() += 0.3;
+    const std::vector<ChannelDifference> rows = channelDifferences(attempt, references, InputNormalisation{}, 32);
+    QCOMPARE(rows.size(), std::size_t(5));
+    for (const ChannelDifference &c : rows) {
+        QVERIFY(std::isfinite(c.deviations));
+        if (c.channel == 0) {
+            QVERIFY(c.stillInReferences);
+            QCOMPARE(c.spread, 0.0);
+            QVERIFY(c.difference > 0.19 && c.difference < 0.21);
+            QVERIFY(c.deviations < c.difference / 1e-6); // against the floor, not the zero spread
+        } else {
+            QVERIFY2(!c.stillInReferences, qPrintable(QString::number(c.channel)));
+            QCOMPARE(c.deviations, c.difference / c.spread);
+        }
+    }
 }
 
 void TestCliPractice::channelDifferencesRefuseWhatCannotBeCompared()

@@ -1,7 +1,6 @@
 // SPDX-FileCopyrightText: 2026 MotionDex developers
 // SPDX-License-Identifier: MIT
 
-#include "channel_difference.h"
 #include "feature_space.h"
 #include "input_normalisation.h"
 #include "motion_signature.h"
@@ -31,7 +30,6 @@ private slots:
     void psiOfIdenticalTakesIsOne();
     void psiHandComputedPair();
     void psiIgnoresVectorSigns();
-    void channelHeldStillIsCountedAgainstTheFloor();
 };
 
 void tst_CoreSignature::signatureMatchesJacobiSvd_data()
@@ -264,38 +262,5 @@ void tst_CoreSignature::defaultNormalisationFollowsTheKindOfData()
 // A channel the references hold still: its deviations are counted against a
 // tenth of the median channel's spread, and the row says so (the Practice tab
 // marks it); the channels that move are counted against their own spread.
-void tst_CoreSignature::channelHeldStillIsCountedAgainstTheFloor()
-{
-    const int frames = 40;
-    std::vector<Eigen::MatrixXd> references;
-    for (int r = 0; r < 3; ++r) {
-        Eigen::MatrixXd take(frames, 3);
-        for (int f = 0; f < frames; ++f) {
-            const double t = double(f) / (frames - 1);
-            take(f, 0) = 0.5;                          // still in every reference
-            take(f, 1) = std::sin(6.0 * t) + 0.05 * r; // moves, a little apart
-            take(f, 2) = std::cos(4.0 * t) * (1.0 + 0.1 * r);
-        }
-        references.push_back(take);
-    }
-    Eigen::MatrixXd attempt = references[1];
-    attempt.col(0).array() += 0.2;
-    attempt.col(1).array() += 0.3;
-    const std::vector<ChannelDifference> rows = channelDifferences(attempt, references, InputNormalisation{}, 32);
-    QCOMPARE(rows.size(), std::size_t(3));
-    for (const ChannelDifference &c : rows) {
-        QVERIFY(std::isfinite(c.deviations));
-        if (c.channel == 0) {
-            QVERIFY(c.stillInReferences);
-            QCOMPARE(c.spread, 0.0);
-            QVERIFY(c.difference > 0.19 && c.difference < 0.21);
-            QVERIFY(c.deviations < c.difference / 1e-6); // against the floor, not the zero spread
-        } else {
-            QVERIFY2(!c.stillInReferences, qPrintable(QString::number(c.channel)));
-            QCOMPARE(c.deviations, c.difference / c.spread);
-        }
-    }
-}
-
 QTEST_APPLESS_MAIN(tst_CoreSignature)
 #include "tst_core_signature.moc"

@@ -929,8 +929,10 @@ std::optional<QJsonObject> LibraryStore::meta(const QString &key, QString *error
     return doc.object();
 }
 
-std::optional<std::vector<std::pair<QString, QJsonObject>>> LibraryStore::metaWithPrefix(const QString &prefix,
-                                                                                         QString *error) const
+// The meta rows whose key starts with `prefix`, in key order; their values
+// only when `withValues` (a listing of keys reads no records).
+std::optional<std::vector<std::pair<QString, QString>>>
+LibraryStore::metaRowsWithPrefix(const QString &prefix, bool withValues, QString *error) const
 {
     std::vector<std::pair<QString, QString>> rows;
     const bool asked = read(
@@ -938,7 +940,9 @@ std::optional<std::vector<std::pair<QString, QJsonObject>>> LibraryStore::metaWi
             rows.clear();
             QSqlQuery q(db);
             // substr rather than LIKE: a label may hold % or _.
-            q.prepare(QStringLiteral("SELECT key, value FROM meta WHERE substr(key, 1, ?) = ? ORDER BY key"));
+            q.prepare(withValues
+                          ? QStringLiteral("SELECT key, value FROM meta WHERE substr(key, 1, ?) = ? ORDER BY key")
+                          : QStringLiteral("SELECT key FROM meta WHERE substr(key, 1, ?) = ? ORDER BY key"));
             q.addBindValue(int(prefix.size()));
             q.addBindValue(prefix);
             if (!q.exec()) {
@@ -946,14 +950,23 @@ std::optional<std::vector<std::pair<QString, QJsonObject>>> LibraryStore::metaWi
                 return false;
             }
             while (q.next())
-                rows.emplace_back(q.value(0).toString(), q.value(1).toString());
+                rows.emplace_back(q.value(0).toString(), withValues ? q.value(1).toString() : QString());
             return true;
         },
         error);
     if (!asked)
         return std::nullopt;
+    return rows;
+}
+
+std::optional<std::vector<std::pair<QString, QJsonObject>>> LibraryStore::metaWithPrefix(const QString &prefix,
+                                                                                         QString *error) const
+{
+    const auto rows = metaRowsWithPrefix(prefix, true, error);
+    if (!rows)
+        return std::nullopt;
     std::vector<std::pair<QString, QJsonObject>> values;
-    for (const auto &[key, text] : rows) {
+    for (const auto &[key, text] : *rows) {
         QJsonParseError parse;
         const QJsonDocument doc = QJsonDocument::fromJson(text.toUtf8(), &parse);
         if (!doc.isObject()) {
@@ -969,25 +982,12 @@ std::optional<std::vector<std::pair<QString, QJsonObject>>> LibraryStore::metaWi
 
 std::optional<QStringList> LibraryStore::metaKeysWithPrefix(const QString &prefix, QString *error) const
 {
-    QStringList keys;
-    const bool asked = read(
-        [&](QSqlDatabase &db, QString *failure) {
-            keys.clear();
-            QSqlQuery q(db);
-            q.prepare(QStringLiteral("SELECT key FROM meta WHERE substr(key, 1, ?) = ? ORDER BY key"));
-            q.addBindValue(int(prefix.size()));
-            q.addBindValue(prefix);
-            if (!q.exec()) {
-                *failure = explain(q.lastError(), m_path);
-                return false;
-            }
-            while (q.next())
-                keys << q.value(0).toString();
-            return true;
-        },
-        error);
-    if (!asked)
+    const auto rows = metaRowsWithPrefix(prefix, false, error);
+    if (!rows)
         return std::nullopt;
+    QStringList keys;
+    for (const auto &row : *rows)
+        keys << row.first;
     return keys;
 }
 

@@ -129,6 +129,8 @@ private:
     bool upgrade(int version, QString *error);
     bool migrate(QString *error);
     bool upsertMeta(QSqlDatabase &db, const QString &key, const QString &value, QString *error) const;
+    std::optional<std::vector<std::pair<QString, QString>>> metaRowsWithPrefix(const QString &prefix, bool withValues,
+                                                                               QString *error) const;
     bool connectionLost(QSqlDatabase &db) const;
     bool reconnect(QString *error) const;
     // Runs `body`, once more after making a lost server connection again.

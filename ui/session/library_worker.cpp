@@ -1142,6 +1142,8 @@ void LibraryWorker::readPracticeHistory(quint64 request, const QString &performe
                 summaries << key;
             for (const QString &key : practiceSessionsWithoutSummary(*sessions, summaries)) {
                 const std::optional<QJsonObject> old = m_store->meta(key, &history.error);
+                if (!old && history.error.isEmpty())
+                    continue; // removed since it was listed (another client): not a session any more
                 if (!old) {
                     records.reset();
                     break;
