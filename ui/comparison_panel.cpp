@@ -70,6 +70,7 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
         m_window, tr("Window"),
         tr("The recording is judged in windows of this many frames (0: as a whole), as the CLI's --window"));
     m_hop = new QSpinBox;
+    m_hop->setObjectName(QStringLiteral("comparisonHop"));
     m_hop->setRange(1, 100000);
     m_hop->setValue(64);
     m_hop->setSuffix(tr(" frames"));
@@ -79,10 +80,13 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     describeControl(m_cycles, tr("By gait cycle"),
                     tr("The recording is cut into its strides, where it repeats like a walk, and judged stride by "
                        "stride instead of in windows, as the CLI's --cycles"));
-    connect(m_cycles, &QCheckBox::toggled, this, [this](bool cycles) {
-        m_window->setEnabled(!cycles);
-        m_hop->setEnabled(!cycles);
-    });
+    // A hop means something only between windows: not for strides or a whole recording.
+    auto enableCut = [this] {
+        m_window->setEnabled(!m_cycles->isChecked());
+        m_hop->setEnabled(!m_cycles->isChecked() && m_window->value() > 0);
+    };
+    connect(m_cycles, &QCheckBox::toggled, this, enableCut);
+    connect(m_window, &QSpinBox::valueChanged, this, enableCut);
     auto *labelText = new QLabel(tr("Refere&nces:"));
     labelText->setBuddy(m_label);
     auto *windowText = new QLabel(tr("&Window:"));

@@ -720,6 +720,8 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
 
     // As a whole recording: one verdict, and the trend says so rather than "1 of 1 windows".
     panel->setWindow(0, 0);
+    auto *hop = panel->findChild<QSpinBox *>(QStringLiteral("comparisonHop"));
+    QVERIFY(hop && !hop->isEnabled()); // no windows, so no hop between them
     const auto whole = compare(walk("04_04"));
     QVERIFY(whole && whole->error.isEmpty());
     QCOMPARE(int(whole->windows.size()), 1);
@@ -727,6 +729,7 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
                                                                 ? QStringLiteral("whole recording: match")
                                                                 : QStringLiteral("whole recording: not a match"));
     panel->setWindow(128, 64);
+    QVERIFY(hop->isEnabled());
 
     // The report and the CSV of the last comparison that succeeded.
     QVERIFY(compare(walk("04_04")));
