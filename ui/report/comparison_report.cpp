@@ -142,11 +142,8 @@ void paintComparisonReport(QPagedPaintDevice &device, const ComparisonReport &re
                                           .arg(t.strides ? QStringLiteral("strides") : QStringLiteral("windows")),
                             QString::number(t.medianDeviations, 'f', 2), QFileInfo(t.take).fileName()});
     }
-    const double last = double(report.trend.size());
-    PlotSeries usualSpread{QStringLiteral("usual spread"),
-                           QColor(0xb0, 0x30, 0x30),
-                           {QPointF(1, 1.0), QPointF(last, 1.0)},
-                           PlotSeries::DashedLine};
+    PlotSeries usualSpread{
+        QStringLiteral("usual spread"), QColor(0xb0, 0x30, 0x30), {QPointF(0, 1.0)}, PlotSeries::Level};
     page.lineChart({QStringLiteral("Share of the windows or strides that matched, comparison by comparison"),
                     QStringLiteral("comparison (oldest first)"),
                     QStringLiteral("% matched"),

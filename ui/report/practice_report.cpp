@@ -158,10 +158,8 @@ void paintPracticeReport(QPagedPaintDevice &device, const PracticeReport &report
         }
         margins.series.push_back(std::move(dots));
     }
-    margins.series.push_back({QStringLiteral("threshold"),
-                              QColor(0xb0, 0x30, 0x30),
-                              {QPointF(1, 0.0), QPointF(std::max(2, n), 0.0)},
-                              PlotSeries::DashedLine});
+    margins.series.push_back(
+        {QStringLiteral("threshold"), QColor(0xb0, 0x30, 0x30), {QPointF(0, 0.0)}, PlotSeries::Level});
     page.lineChart(margins);
 
     // What was off: how often each channel was among an attempt's most different

@@ -321,8 +321,10 @@ void ReportPainter::lineChart(const LineChart &chart)
     for (const PlotSeries &s : chart.series)
         for (const QPointF &p : s.points)
             if (std::isfinite(p.x()) && std::isfinite(p.y())) {
-                xLow = std::min(xLow, p.x());
-                xHigh = std::max(xHigh, p.x());
+                if (s.style != PlotSeries::Level) {
+                    xLow = std::min(xLow, p.x());
+                    xHigh = std::max(xHigh, p.x());
+                }
                 yLow = std::min(yLow, p.y());
                 yHigh = std::max(yHigh, p.y());
             }
@@ -373,10 +375,14 @@ void ReportPainter::lineChart(const LineChart &chart)
     for (const PlotSeries &s : chart.series) {
         QPen pen(s.color);
         pen.setWidthF(u(s.style == PlotSeries::Dots ? 0.6 : 1.1));
-        if (s.style == PlotSeries::DashedLine)
+        if (s.style == PlotSeries::DashedLine || s.style == PlotSeries::Level)
             pen.setStyle(Qt::DashLine);
         m_painter.setPen(pen);
-        if (s.style == PlotSeries::Dots) {
+        if (s.style == PlotSeries::Level) {
+            if (!s.points.empty() && std::isfinite(s.points.front().y()))
+                m_painter.drawLine(QPointF(u(left), py(s.points.front().y())),
+                                   QPointF(u(right), py(s.points.front().y())));
+        } else if (s.style == PlotSeries::Dots) {
             m_painter.setBrush(s.color);
             for (const QPointF &p : s.points)
                 m_painter.drawEllipse(QPointF(px(p.x()), py(p.y())), u(1.7), u(1.7));

@@ -31,13 +31,15 @@ struct BarChart
     bool wholeValues = false;                       // counts: no tick between two
 };
 
-// Points over x: lines (a score over time) or dots (one per attempt).
+// Points over x: lines (a score over time) or dots (one per attempt), or a
+// level (a threshold): dashed at its first point's y across the whole plot,
+// its x ignored.
 struct PlotSeries
 {
     QString name;
     QColor color;
     std::vector<QPointF> points;
-    enum Style { Line, DashedLine, Dots } style = Line;
+    enum Style { Line, DashedLine, Dots, Level } style = Line;
 };
 
 struct LineChart
