@@ -129,8 +129,10 @@ void TestCliPractice::channelDifferencesFindTheChannelThatDiffers()
 
 void TestCliPractice::channelHeldStillIsCountedAgainstTheFloor()
 {
-    // Channel 0 held still in every reference: its spread is 0, and the attempt's
-    // difference there is counted against the floor, not divided by zero.
+    // Channel 0 held still in every reference: its spread is 0, so the attempt's
+    // difference there is counted against the floor (a tenth of the median
+    // channel's spread), not divided by zero, and the row says so (the Practice
+    // tab marks it); the channels that move are counted against their own spread.
     std::vector<Eigen::MatrixXd> references;
     for (int i = 0; i < 3; ++i) {
         references.push_back(course(40, 0.05, 1 + i));

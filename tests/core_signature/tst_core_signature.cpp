@@ -259,8 +259,5 @@ void tst_CoreSignature::defaultNormalisationFollowsTheKindOfData()
     QVERIFY(defaultNormalisationFor({}) == Normalisation::Centred);
 }
 
-// A channel the references hold still: its deviations are counted against a
-// tenth of the median channel's spread, and the row says so (the Practice tab
-// marks it); the channels that move are counted against their own spread.
 QTEST_APPLESS_MAIN(tst_CoreSignature)
 #include "tst_core_signature.moc"
