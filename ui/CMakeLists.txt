@@ -20,6 +20,7 @@ add_library(motiondex-ui STATIC
     live_plot.cpp
     main_window.cpp
     message_log.cpp
+    motion_file_dialog.cpp
     motion_player.cpp
     motion_view.cpp
     practice_panel.cpp

@@ -9,6 +9,7 @@
 #include "chart_format.h"
 #include "label_combo.h"
 #include "library_session.h"
+#include "motion_file_dialog.h"
 #include "pdf_report.h"
 #include "setting_names.h"
 #include "widget_help.h"
@@ -62,8 +63,9 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
         m_label, tr("References"),
         tr("The label of the reference takes the recording is compared with (a patient's reference walks)"));
     m_window = new QSpinBox;
+    m_window->setObjectName(QStringLiteral("comparisonWindow"));
     m_window->setRange(0, 100000);
-    m_window->setValue(128);
+    m_window->setValue(kLibraryWindow);
     m_window->setSpecialValueText(tr("whole recording"));
     m_window->setSuffix(tr(" frames"));
     describeControl(
@@ -72,7 +74,7 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     m_hop = new QSpinBox;
     m_hop->setObjectName(QStringLiteral("comparisonHop"));
     m_hop->setRange(1, 100000);
-    m_hop->setValue(64);
+    m_hop->setValue(kLibraryWindow / 2);
     m_hop->setSuffix(tr(" frames"));
     describeControl(m_hop, tr("Hop"), tr("Frames between the starts of two windows"));
     m_cycles = new QCheckBox(tr("By gait c&ycle"));
@@ -87,6 +89,8 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
     };
     connect(m_cycles, &QCheckBox::toggled, this, enableCut);
     connect(m_window, &QSpinBox::valueChanged, this, enableCut);
+    for (QSpinBox *box : {m_window, m_hop})
+        connect(box, &QSpinBox::editingFinished, this, [this] { m_windowFromLibrary = false; });
     auto *labelText = new QLabel(tr("Refere&nces:"));
     labelText->setBuddy(m_label);
     auto *windowText = new QLabel(tr("&Window:"));
@@ -200,7 +204,7 @@ ComparisonPanel::ComparisonPanel(QWidget *parent)
 
     connect(m_label, &LabelCombo::labelsChanged, this, [this](int count) { m_compareFile->setEnabled(count > 0); });
     connect(m_compareFile, &QPushButton::clicked, this, [this] {
-        const QString file = QFileDialog::getOpenFileName(this, tr("Compare a recording"));
+        const QString file = chooseMotionFile(this, tr("Compare a recording"));
         if (!file.isEmpty())
             compareFile(file, LoadOptions{});
     });
@@ -236,8 +240,10 @@ void ComparisonPanel::setSession(LibrarySession *session)
     m_trend->setRowCount(0);
     clearChart(m_chart);
     m_channels->setRowCount(0);
-    if (session)
+    if (session) {
         connect(session, &LibrarySession::compared, this, &ComparisonPanel::onCompared);
+        connect(session, &LibrarySession::indexChanged, this, &ComparisonPanel::followLibrary);
+    }
     m_label->setSession(session);
     updateButtons();
 }
@@ -252,8 +258,20 @@ bool ComparisonPanel::setReferenceLabel(const QString &label)
     return m_label->select(label);
 }
 
+void ComparisonPanel::followLibrary()
+{
+    // A sign library's takes (about 55 frames) are shorter than one window: a
+    // student's attempt is compared whole. A walk of thousands of frames is cut.
+    const int typical = m_session ? m_session->takes()->typicalFrames() : 0;
+    if (!m_windowFromLibrary || typical <= 0)
+        return;
+    m_window->setValue(typical >= 2 * kLibraryWindow ? kLibraryWindow : 0);
+    m_hop->setValue(kLibraryWindow / 2);
+}
+
 void ComparisonPanel::setWindow(int window, int hop)
 {
+    m_windowFromLibrary = false;
     m_cycles->setChecked(false);
     m_window->setValue(window);
     m_hop->setValue(hop);

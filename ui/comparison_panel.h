@@ -42,7 +42,8 @@ public:
 
     QString referenceLabel() const;
     bool setReferenceLabel(const QString &label);
-    // Windows of `window` frames every `hop` (0: the whole recording).
+    // Windows of `window` frames every `hop` (0: the whole recording), from now
+    // on for every library, as when the user sets them.
     void setWindow(int window, int hop);
     // The last answer, if any.
     const std::optional<Comparison> &comparison() const { return m_comparison; }
@@ -66,7 +67,12 @@ private:
     ComparisonQuestion question() const;
     void writeInBackground(const QString &file, std::function<QString()> write);
     void updateButtons();
+    void followLibrary();
 
+    // Until the user sets a window: recordings of at least two windows are
+    // cut into windows of this many frames, shorter ones compared whole.
+    static constexpr int kLibraryWindow = 128;
+    bool m_windowFromLibrary = true;
     LibrarySession *m_session = nullptr;
     quint64 m_request = 0; // the newest request; an older answer is dropped
     std::optional<Comparison> m_comparison;

@@ -13,6 +13,7 @@
 #include "library_panel.h"
 #include "library_session.h"
 #include "message_log.h"
+#include "motion_file_dialog.h"
 #include "motion_player.h"
 #include "practice_panel.h"
 #include "record_panel.h"
@@ -24,7 +25,6 @@
 #include "welcome_dialog.h"
 #include "widget_help.h"
 
-#include "readers/reader_registry.h"
 #include "timed_frame.h"
 
 #include <QAction>
@@ -58,16 +58,6 @@
 namespace motiondex {
 
 namespace {
-
-QString importFilter()
-{
-    QStringList patterns;
-    for (const auto &reader : ReaderRegistry::instance().readers())
-        for (const std::string &ext : reader->extensions())
-            patterns << QStringLiteral("*") + QString::fromStdString(ext);
-    patterns.removeDuplicates();
-    return QObject::tr("Motion takes (%1);;All files (*)").arg(patterns.join(QLatin1Char(' ')));
-}
 
 constexpr int kRecentLibraries = 8;
 
@@ -789,11 +779,11 @@ void MainWindow::importDialog(bool folder)
 {
     QStringList paths;
     if (folder) {
-        const QString dir = QFileDialog::getExistingDirectory(this, tr("Import folder"));
+        const QString dir = chooseMotionFolder(this, tr("Import folder"));
         if (!dir.isEmpty())
             paths << dir;
     } else {
-        paths = QFileDialog::getOpenFileNames(this, tr("Import takes"), QString(), importFilter());
+        paths = chooseMotionFiles(this, tr("Import takes"));
     }
     if (!paths.isEmpty())
         importPaths(paths);
@@ -1045,7 +1035,7 @@ void MainWindow::toggleSource()
     }
     const QString key = m_record->selectedSourceKey();
     if (key == QLatin1String("file")) {
-        const QString file = QFileDialog::getOpenFileName(this, tr("Replay a take"), QString(), importFilter());
+        const QString file = chooseMotionFile(this, tr("Replay a take"));
         if (!file.isEmpty())
             m_capture->startFile(file, m_loadOptions.read);
     } else {

@@ -10,6 +10,7 @@
 #include "background_writer.h"
 #include "label_combo.h"
 #include "library_session.h"
+#include "motion_file_dialog.h"
 #include "pdf_report.h"
 #include "setting_names.h"
 #include "widget_help.h"
@@ -285,7 +286,7 @@ PracticePanel::PracticePanel(QWidget *parent)
         m_gradeFile->setEnabled(count > 0);
     });
     connect(m_gradeFile, &QPushButton::clicked, this, [this] {
-        const QStringList files = QFileDialog::getOpenFileNames(this, tr("Grade attempt files"));
+        const QStringList files = chooseMotionFiles(this, tr("Grade attempt files"));
         if (!files.isEmpty())
             gradeFiles(files, LoadOptions{});
     });

@@ -429,8 +429,14 @@ void RecordPanel::onQueryFinished(const QueryOutcome &outcome)
     const QString time = QTime::currentTime().toString(QStringLiteral("HH:mm:ss.zzz"));
     if (!outcome.hasResult()) {
         m_viewMatch->setEnabled(false);
-        m_verdict->setText(tr("<b>No ranking</b>"));
-        showStatus(outcome.error);
+        if (outcome.motionRefused) {
+            m_verdict->setText(
+                tr("<font color='#b91c1c'><b>No match</b></font><br>%1").arg(outcome.error.toHtmlEscaped()));
+            showStatus(tr("Updated %1 · not ranked").arg(time));
+        } else {
+            m_verdict->setText(tr("<b>No ranking</b>"));
+            showStatus(outcome.error);
+        }
         return;
     }
     // Live queries may be coalesced, so this is the newest query sent: for a live

@@ -208,6 +208,10 @@
         <source>&lt;br&gt;Memory: %1 (tree %2, exact search %3, Ψ %4, frames for DTW %5)</source>
         <translation>&lt;br&gt;Speicher: %1 (Baum %2, exakte Suche %3, Ψ %4, Bilder für DTW %5)</translation>
     </message>
+    <message>
+        <source>This motion cannot be matched: %1.</source>
+        <translation>Diese Bewegung kann nicht zugeordnet werden: %1.</translation>
+    </message>
 </context>
 <context>
     <name>Undo</name>
@@ -2794,6 +2798,14 @@ Frame %2 von %3 · %n Punkte</numerusform>
     <message>
         <source> · DTW put &quot;%1&quot; before Ψ&apos;s &quot;%2&quot;</source>
         <translation> · DTW stellte „%1“ vor „%2“ von Ψ</translation>
+    </message>
+    <message>
+        <source>&lt;font color=&apos;#b91c1c&apos;&gt;&lt;b&gt;No match&lt;/b&gt;&lt;/font&gt;&lt;br&gt;%1</source>
+        <translation>&lt;font color=&apos;#b91c1c&apos;&gt;&lt;b&gt;Kein Treffer&lt;/b&gt;&lt;/font&gt;&lt;br&gt;%1</translation>
+    </message>
+    <message>
+        <source>Updated %1 · not ranked</source>
+        <translation>Aktualisiert %1 · nicht eingeordnet</translation>
     </message>
 </context>
 <context>

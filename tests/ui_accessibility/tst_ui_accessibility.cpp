@@ -14,6 +14,7 @@
 #include "library_session.h"
 #include "live_plot.h"
 #include "main_window.h"
+#include "motion_file_dialog.h"
 #include "motion_segmenter.h"
 #include "practice_panel.h"
 #include "server_library_dialog.h"
@@ -32,6 +33,7 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QGraphicsView>
 #include <QHeaderView>
 #include <QLineEdit>
@@ -52,6 +54,7 @@
 #include <QTextBrowser>
 #include <QTextDocument>
 #include <QTextFormat>
+#include <QTimer>
 #include <QTranslator>
 
 using namespace motiondex;
@@ -166,6 +169,7 @@ private slots:
     void userGuideOpensOnceOnF1();
     void welcomeOnlyOnFirstStartWithSettings();
     void cutSettingsAreRemembered();
+    void motionDialogsOpenWhereTheLastLeftOff();
     void germanWindowIsTranslatedWithDistinctKeys();
     void aboutStatesTheLicences();
 };
@@ -434,6 +438,71 @@ void TestUiAccessibility::cutSettingsAreRemembered()
         QCOMPARE(cut.onsetSpeed, tuned.onsetSpeed);
         QCOMPARE(cut.quietSeconds, 3.0);
     }
+    QSettings().clear();
+}
+
+namespace {
+
+// Answers the file dialog that `open` shows: chooses `choice`, or cancels when
+// it is empty. Returns the folder the dialog opened in.
+QString answerFileDialog(const QString &choice, const std::function<void()> &open)
+{
+    QString openedIn;
+    QTimer poll;
+    poll.setInterval(20);
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        auto *dialog = qobject_cast<QFileDialog *>(QApplication::activeModalWidget());
+        if (!dialog)
+            return;
+        poll.stop();
+        openedIn = dialog->directory().absolutePath();
+        if (choice.isEmpty()) {
+            dialog->reject();
+        } else {
+            // Typed, as a user may: selectFile() waits for the folder to be listed.
+            auto *name = dialog->findChild<QLineEdit *>(QStringLiteral("fileNameEdit"));
+            if (!name) { // then nothing is chosen, which the caller sees
+                dialog->reject();
+                return;
+            }
+            name->setText(choice);
+            QMetaObject::invokeMethod(dialog, "accept"); // protected in QFileDialog, a slot of QDialog
+        }
+    });
+    poll.start();
+    open();
+    return openedIn;
+}
+
+} // namespace
+
+void TestUiAccessibility::motionDialogsOpenWhereTheLastLeftOff()
+{
+    QSettings().clear();
+    QTemporaryDir dir;
+    const QString root = QFileInfo(dir.path()).canonicalFilePath();
+    QVERIFY(QDir(root).mkpath(QStringLiteral("tctodd1")) && QDir(root).mkpath(QStringLiteral("tctodd2")));
+    const QString session = root + QStringLiteral("/tctodd1");
+    const QString attempt = session + QStringLiteral("/alive-1.tsd");
+    QFile file(attempt);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.close();
+
+    // Nothing chosen yet: the working directory. A cancelled dialog changes nothing.
+    QCOMPARE(answerFileDialog({}, [] { chooseMotionFile(nullptr, QStringLiteral("Replay a take")); }),
+             QDir::currentPath());
+    QVERIFY(lastMotionFolder().isEmpty());
+    // A file chosen in one dialog: the others open in its folder.
+    QString chosen;
+    answerFileDialog(attempt, [&] { chosen = chooseMotionFile(nullptr, QStringLiteral("Compare a recording")); });
+    QCOMPARE(chosen, attempt);
+    QCOMPARE(answerFileDialog({}, [] { chooseMotionFiles(nullptr, QStringLiteral("Grade attempt files")); }), session);
+    QCOMPARE(answerFileDialog({}, [] { chooseMotionFolder(nullptr, QStringLiteral("Import folder")); }), session);
+    // A folder imported: the next dialog opens beside it, where its siblings are.
+    answerFileDialog(session, [&] { chosen = chooseMotionFolder(nullptr, QStringLiteral("Import folder")); });
+    QCOMPARE(chosen, session);
+    QCOMPARE(answerFileDialog({}, [] { chooseMotionFiles(nullptr, QStringLiteral("Import takes")); }), root);
+    QCOMPARE(lastMotionFolder(), root); // in the settings: the next run opens there too
     QSettings().clear();
 }
 

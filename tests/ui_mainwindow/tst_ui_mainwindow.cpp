@@ -364,14 +364,15 @@ void TestUiMainWindow::takeOfAnotherLayoutIsRefused()
                  && box->informativeText().contains(reason),
              qPrintable(box->informativeText()));
 
-    // Matching a stream of another layout says why there is no ranking.
+    // A stream of another layout is no match, and the verdict says why.
     Take walk = loadTake(sharedDataPath(QStringLiteral("hugadb/HuGaDB_v1_walking_01_00.txt")).toStdString());
     walk.frames.conservativeResize(300, walk.frames.cols());
     window.startReplay(walk, false);
-    QTRY_VERIFY_WITH_TIMEOUT(window.findChild<QLabel *>(QStringLiteral("matchStatus"))
-                                 ->text()
-                                 .contains(QStringLiteral("No take of this layout")),
-                             10000);
+    auto *verdict = window.findChild<QLabel *>(QStringLiteral("verdictLabel"));
+    QTRY_VERIFY_WITH_TIMEOUT(verdict->text().contains(QStringLiteral("No take of this layout")), 10000);
+    QVERIFY2(verdict->text().contains(QStringLiteral("No match"))
+                 && verdict->text().contains(QStringLiteral("38 channels")),
+             qPrintable(verdict->text()));
     window.stopSource();
 }
 

@@ -577,6 +577,10 @@ void TestUiWorkflows::switchingLibrariesStartsANewSession()
     MOTIONDEX_REQUIRE_SHARED_DATA(QStringLiteral("auslan-hq/tctodd6"));
     MainWindow window(testWindowOptions(m_dir.filePath(QStringLiteral("first.motiondex"))));
     QVERIFY(openLibrary(window, QStringLiteral("first")));
+    // Signs are shorter than two of the Compare tab's windows: it compares them whole.
+    auto *compareWindow = window.comparisonPanel()->findChild<QSpinBox *>(QStringLiteral("comparisonWindow"));
+    QVERIFY(compareWindow);
+    QTRY_COMPARE(compareWindow->value(), 0);
     PracticePanel *panel = window.practicePanel();
     QVERIFY(panel->setTarget(labelOf(signs().front())));
     panel->gradeFiles({attemptFile(QStringLiteral("tctodd6"), signs().front(), 1)}, LoadOptions{});
@@ -616,6 +620,8 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     QTest::keyClick(&window, Qt::Key_M, Qt::AltModifier);
     QTRY_COMPARE(tabs->currentWidget(), static_cast<QWidget *>(panel));
     QTRY_VERIFY(panel->setReferenceLabel(QStringLiteral("HuGaDB_v1_walking_04")));
+    // Walks of thousands of frames are cut into windows until the user chooses.
+    QTRY_COMPARE(panel->findChild<QSpinBox *>(QStringLiteral("comparisonWindow"))->value(), 128);
     panel->setWindow(128, 64);
     const auto median = [](const Comparison &c) {
         std::vector<double> d;

@@ -103,7 +103,9 @@ Comparison compareWithReferences(const MotionIndex &index, const Take &take, con
     } else if (c.window > 0) {
         spans = windowSpans(take.frameCount(), c.window, c.hop);
         if (spans.empty()) {
-            c.error = QStringLiteral("%1: %2 frames are fewer than one window of %3")
+            c.error = QStringLiteral(
+                          "%1: %2 frames are fewer than one window of %3; compare it whole, or in "
+                          "windows of at most %2 frames")
                           .arg(name)
                           .arg(take.frames.rows())
                           .arg(c.window);

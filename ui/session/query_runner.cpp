@@ -6,6 +6,8 @@
 #include <QElapsedTimer>
 #include <QtConcurrent>
 
+#include <stdexcept>
+
 namespace motiondex {
 
 QueryRunner::QueryRunner(SnapshotProvider provider, EmptyReason emptyReason, QObject *parent)
@@ -51,6 +53,7 @@ void QueryRunner::launch(Request request)
         if (!emptyReason.isEmpty()) {
             outcome.error = emptyReason;
         } else if (index->attributes() != request.frames.cols()) {
+            outcome.motionRefused = true;
             outcome.error = QObject::tr(
                                 "No take of this layout: the motion has %1 channels, the library's takes have %2.")
                                 .arg(request.frames.cols())
@@ -58,6 +61,9 @@ void QueryRunner::launch(Request request)
         } else {
             try {
                 outcome.result = index->query(request.frames, request.options, &outcome.profile);
+            } catch (const std::invalid_argument &e) { // what the index says of a motion it cannot rank
+                outcome.motionRefused = true;
+                outcome.error = QObject::tr("This motion cannot be matched: %1.").arg(QString::fromUtf8(e.what()));
             } catch (const std::exception &e) {
                 outcome.error = QObject::tr("No ranking for this motion: %1.").arg(QString::fromUtf8(e.what()));
             }

@@ -19,8 +19,12 @@ struct QueryOutcome
 {
     std::shared_ptr<const MotionIndex> index; // the snapshot that answered (for explain())
     QueryResult result;
-    PsiProfile profile;        // the query's, for explain()
-    QString error;             // why there is no ranking: the library is empty, the motion is still, ...
+    PsiProfile profile; // the query's, for explain()
+    QString error;      // why there is no ranking: the library is empty, the motion is still, ...
+    // The error is the motion's own: its channel layout is not the library's, or
+    // the index cannot rank it (too short, held still). That is a "no match"; the
+    // other errors (the library opening, empty or rebuilding) are not a judgement.
+    bool motionRefused = false;
     qint64 newestSampleNs = 0; // timestamp of the last frame in the queried window
     double elapsedMs = 0.0;
     quint64 serial = 0;
