@@ -367,9 +367,13 @@ void ComparisonPanel::display(const Comparison &c)
     m_chart->addSeries(score);
     m_chart->addSeries(threshold);
     auto *x = new QValueAxis;
-    m_chart->setTitle(c.gaitCycles ? tr("Score of each stride against the references")
-                                   : tr("Score of each window against the references"));
-    x->setTitleText(c.gaitCycles ? tr("first frame of the stride") : tr("first frame of the window"));
+    const bool whole = !c.gaitCycles && c.window == 0; // one verdict, drawn across the recording
+    m_chart->setTitle(whole          ? tr("Score of the whole recording against the references")
+                      : c.gaitCycles ? tr("Score of each stride against the references")
+                                     : tr("Score of each window against the references"));
+    x->setTitleText(whole          ? tr("frame")
+                    : c.gaitCycles ? tr("first frame of the stride")
+                                   : tr("first frame of the window"));
     x->setLabelFormat(QStringLiteral("%d"));
     x->setRange(c.windows.front().firstFrame, std::max(c.windows.back().firstFrame, c.windows.front().lastFrame));
     auto *y = new QValueAxis;

@@ -615,6 +615,14 @@
         <source>whole recording: not a match</source>
         <translation>ganze Aufzeichnung: kein Treffer</translation>
     </message>
+    <message>
+        <source>Score of the whole recording against the references</source>
+        <translation>Wert der ganzen Aufnahme gegenüber den Referenzen</translation>
+    </message>
+    <message>
+        <source>frame</source>
+        <translation>Frame</translation>
+    </message>
 </context>
 <context>
     <name>motiondex::HelpBrowser</name>

@@ -27,6 +27,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QChartView>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -734,6 +735,9 @@ void TestUiWorkflows::aNewWalkIsComparedWithThePatientsReferences()
     QCOMPARE(trend->item(trend->rowCount() - 1, 1)->text(), whole->count(VerdictKind::Match)
                                                                 ? QStringLiteral("whole recording: match")
                                                                 : QStringLiteral("whole recording: not a match"));
+    auto *chart = panel->findChild<QChartView *>();
+    QVERIFY(chart);
+    QCOMPARE(chart->chart()->title(), QStringLiteral("Score of the whole recording against the references"));
     panel->setWindow(128, 64);
     QVERIFY(hop->isEnabled());
 
