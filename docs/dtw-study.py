@@ -37,6 +37,7 @@ tests do not). Usage:
     docs/dtw-study.py --orders --splits 1,2,3,4,5
     docs/dtw-study.py --rates --splits 1,2,3,4,5
     docs/dtw-study.py --take-scale --splits 1,2,3,4,5
+    docs/dtw-study.py --ceiling [--splits 1,2,3,4,5,6] [--exclude LABEL,...]
 """
 import argparse
 import os
@@ -232,6 +233,37 @@ def verdict(takes, held_out, band, rate, excluded=(), dtw_matches=10):
     return tally(queries, excluded, lambda name, score: score >= thresholds[name])
 
 
+def ceiling(takes, held_out, band, excluded=(), dtw_matches=10, wrong_limit=0.01, unknown_limit=0.03):
+    """The most right answers any one threshold on a score could accept (%), chosen in hindsight
+    on the split's own queries: the lowest threshold at which at most `wrong_limit` of the
+    enrolled queries get *match* with a wrong label and at most `unknown_limit` of the unknown
+    ones get *match*. Not a result: a bound on what calibrating a threshold better could give,
+    whatever the calibration. A score whose ceiling is below a target cannot meet it."""
+    evidence = Evidence(prepare(takes, held_out, excluded), band, dtw_matches)
+    scores = {"psi": lambda e: (e["psi-label"], e["psi-ratio"]),
+              "rerank-min": lambda e: (e["picked"], min(e["picked-psi-ratio"], e["dtw-min-ratio"]))}
+    visible = np.ones(len(evidence.library), bool)
+    answers = [(label, evidence(evidence.normalise(x), visible)) for _, label, x in evidence.queries]
+    result = {}
+    for name, score_of in scores.items():
+        right, wrong, unknown = [], [], []
+        for label, e in answers:
+            picked, score = score_of(e)
+            (unknown if label in excluded else right if picked == label else wrong).append(score)
+        enrolled = len(right) + len(wrong)
+        best = 0
+        result[f"{name} threshold"] = float("inf")  # none: not even the highest right score keeps within
+        for t in sorted(set(right)):
+            if (sum(w >= t for w in wrong) <= wrong_limit * enrolled
+                    and sum(u >= t for u in unknown) <= unknown_limit * max(1, len(unknown))):
+                best = sum(r >= t for r in right)
+                result[f"{name} threshold"] = t  # the hindsight threshold itself
+                break
+        result[f"{name} top-1"] = 100.0 * len(right) / enrolled
+        result[f"{name} ceiling"] = 100.0 * best / enrolled
+    return result
+
+
 def tally(queries, excluded, accepts):
     """Top-1 and the verdict's shares (%) over a split's queries: (label, {name: (picked, score)})."""
     counts = {}
@@ -410,13 +442,17 @@ def main():
     parser.add_argument("--orders", action="store_true", help="compare ways of reordering Ψ's best instead")
     parser.add_argument("--rates", action="store_true", help="compare DTW with rates of change beside the values")
     parser.add_argument("--take-scale", action="store_true", help="compare floors of each take's own channel scale")
+    parser.add_argument("--ceiling", action="store_true",
+                        help="the most right answers one threshold could accept, chosen in hindsight (with --exclude)")
     args = parser.parse_args()
     takes = load(args.data)
     results = {}
     excluded = set(filter(None, args.exclude.split(",")))
     for s in [int(v) for v in args.splits.split(",")]:
         study = orders if args.orders else rates if args.rates else take_scale if args.take_scale else top1
-        if args.verdict or args.regions:
+        if args.ceiling:
+            results[s] = ceiling(takes, s, args.band, excluded, args.dtw_matches)
+        elif args.verdict or args.regions:
             results[s] = (regions if args.regions else verdict)(takes, s, args.band, args.rate, excluded, args.dtw_matches)
         else:
             results[s] = study(takes, s, args.band)
@@ -426,7 +462,7 @@ def main():
         means = {k: sum(results[s][k] for s in tuning) / len(tuning) for k in results[tuning[0]]}
         print("tuning mean (" + ",".join(map(str, tuning)) + "): " +
               ", ".join(f"{k} {v:.2f}" for k, v in means.items()))
-        if args.verdict or args.regions or args.orders or args.rates or args.take_scale:
+        if args.verdict or args.regions or args.orders or args.rates or args.take_scale or args.ceiling:
             return
         chosen = max((k for k in means if k.startswith("rerank")), key=lambda k: means[k])
         print(f"chosen on the tuning splits: {chosen} ({means[chosen]:.2f})")
