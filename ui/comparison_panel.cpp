@@ -260,7 +260,7 @@ bool ComparisonPanel::setReferenceLabel(const QString &label)
 
 void ComparisonPanel::followLibrary()
 {
-    // A sign library's takes (about 55 frames) are shorter than one window: a
+    // A sign library's takes (about 55 frames) are shorter than two windows: a
     // student's attempt is compared whole. A walk of thousands of frames is cut.
     const int typical = m_session ? m_session->takes()->typicalFrames() : 0;
     if (!m_windowFromLibrary || typical <= 0)

@@ -69,8 +69,9 @@ private:
     void updateButtons();
     void followLibrary();
 
-    // Until the user sets a window: recordings of at least two windows are
-    // cut into windows of this many frames, shorter ones compared whole.
+    // Until the user sets a window: when the library's typical take spans at
+    // least two windows of this many frames, recordings are cut into them;
+    // otherwise they are compared whole.
     static constexpr int kLibraryWindow = 128;
     bool m_windowFromLibrary = true;
     LibrarySession *m_session = nullptr;

@@ -13,7 +13,7 @@ namespace motiondex {
 
 namespace {
 
-const QString kFolderKey = QStringLiteral("files/motionFolder");
+constexpr char kFolderKey[] = "files/motionFolder";
 
 } // namespace
 
@@ -29,13 +29,13 @@ QString motionFileFilter()
 
 QString lastMotionFolder()
 {
-    return QSettings().value(kFolderKey).toString();
+    return QSettings().value(QLatin1String(kFolderKey)).toString();
 }
 
 void rememberMotionChoice(const QString &chosen)
 {
     if (!chosen.isEmpty())
-        QSettings().setValue(kFolderKey, QFileInfo(chosen).absolutePath());
+        QSettings().setValue(QLatin1String(kFolderKey), QFileInfo(chosen).absolutePath());
 }
 
 QString chooseMotionFile(QWidget *parent, const QString &title)
